@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.25)
+project(tsun VERSION 0.1.0 LANGUAGES CXX)
+
+option(TSUN_BUILD_TESTS "Build the tests" ON)
+option(TSUN_BUILD_BENCH "Build the benchmarks" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+include(GNUInstallDirs)
+include(cmake/Dependencies.cmake)
+
+configure_file(src/tsun/version.h.in ${CMAKE_BINARY_DIR}/generated/tsun/version.h @ONLY)
+
+# The library, in the order a frame flows through it.
+add_library(tsun_core STATIC
+  src/tsun/core/error.cpp
+  src/tsun/core/hash.cpp
+  src/tsun/style/params.cpp
+  src/tsun/style/registry.cpp
+  src/tsun/scene/frames.cpp
+  src/tsun/scene/scene_file.cpp
+  src/tsun/scene/camera.cpp
+  src/tsun/terrain/mesh.cpp
+  src/tsun/terrain/height_grid.cpp
+  src/tsun/terrain/height_map_reader.cpp
+  src/tsun/terrain/ascii_grid_reader.cpp
+  src/tsun/terrain/mesh_file_reader.cpp
+  src/tsun/terrain/registry.cpp
+  src/tsun/terrain/subdivision.cpp
+  src/tsun/terrain/terrain.cpp
+  src/tsun/view/view_buffers.cpp
+  src/tsun/view/outline_paths.cpp
+  src/tsun/brush/cardinal_spline.cpp
+  src/tsun/brush/round_brush.cpp
+  src/tsun/paper/canvas.cpp
+  src/tsun/output/colour.cpp
+  src/tsun/output/atomic_file.cpp
+  src/tsun/output/exr_writer.cpp
+  src/tsun/render/frame.cpp
+)
+target_include_directories(tsun_core PUBLIC src ${CMAKE_BINARY_DIR}/generated)
+target_compile_definitions(tsun_core PRIVATE TSUN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_options(tsun_core PRIVATE -Wall -Wextra)
+target_link_libraries(tsun_core PUBLIC
+  fmt::fmt yaml-cpp TBB::tbb Imath::Imath OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO
+  tsun_opensubdiv tsun_openmesh)
+
+add_subdirectory(plugins/styles)
+
+add_executable(tsun src/cmd/main.cpp src/cmd/info.cpp src/cmd/progress.cpp)
+target_compile_options(tsun PRIVATE -Wall -Wextra)
+target_link_libraries(tsun PRIVATE tsun_styles tsun_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+install(TARGETS tsun RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tsun/config)
+install(DIRECTORY samples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tsun/samples)
+
+if(TSUN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TSUN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,90 @@
+#include "info.h"
+
+#include <OpenImageIO/imageio.h>
+#include <fmt/format.h>
+
+#include <filesystem>
+
+#include "tsun/core/log.h"
+#include "tsun/scene/scene.h"
+#include "tsun/style/registry.h"
+#include "tsun/terrain/registry.h"
+#include "tsun/terrain/terrain.h"
+
+namespace tsun {
+namespace {
+
+void print_terrain(const TerrainSettings& settings, const TerrainReaderRegistry& readers) {
+  Log log([](Log::Level, const std::string& m) { fmt::print(stderr, "tsun: warning: {}\n", m); });
+  Terrain t = load_terrain(readers, settings, log);
+  const Box3f& b = t.mesh.bounds;
+  fmt::print("terrain   {}\n", settings.source);
+  fmt::print("format    {}\n", t.source.format);
+  if (t.source.grid_columns)
+    fmt::print("grid      {} x {} samples, cell {} m, {} no-data samples\n", t.source.grid_columns,
+               t.source.grid_rows, t.source.cell_size, t.source.nodata_samples);
+  size_t borders = 0;
+  for (const MeshEdge& e : t.edges) borders += e.f1 < 0;
+  fmt::print("mesh      {} vertices, {} triangles, {} edges ({} on borders)\n", t.mesh.positions.size(),
+             t.mesh.triangles.size(), t.edges.size(), borders);
+  fmt::print("bounds    x {:.6g}..{:.6g}  y {:.6g}..{:.6g}  z {:.6g}..{:.6g} (m)\n", b.min.x, b.max.x,
+             b.min.y, b.max.y, b.min.z, b.max.z);
+  fmt::print("heights   {:.6g}..{:.6g} m (relief {:.6g} m)\n", b.min.y, b.max.y, b.max.y - b.min.y);
+}
+
+void print_exr(const std::string& path) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw InputError({path, 0, 0}, fmt::format("cannot read: {}", OIIO::geterror()));
+  const OIIO::ImageSpec& s = in->spec();
+  fmt::print("image     {}  {} x {}, {} channels, {}\n", path, s.width, s.height, s.nchannels, in->format_name());
+  // Group channels into layers: "ink.Y" -> layer ink; "R" -> the beauty.
+  fmt::print("channels ");
+  for (const std::string& c : s.channelnames) fmt::print(" {}", c);
+  fmt::print("\n");
+  for (const auto& p : s.extra_attribs) {
+    std::string value = s.metadata_val(p, true);
+    if (value.size() > 200) value = value.substr(0, 200) + "...";
+    fmt::print("  {:<22} {}\n", p.name().string(), value);
+  }
+}
+
+}  // namespace
+
+int run_info(const std::string& path) {
+  namespace fs = std::filesystem;
+  if (!fs::exists(path)) throw InputError({path, 0, 0}, "no such file");
+  std::string ext = fs::path(path).extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  const TerrainReaderRegistry readers = builtin_terrain_readers();
+  if (ext == ".exr") {
+    // An EXR may be a height map too; a tsun frame says so in its header.
+    auto in = OIIO::ImageInput::open(path);
+    if (in && in->spec().find_attribute("tsun:version")) {
+      in.reset();
+      print_exr(path);
+      return 0;
+    }
+  }
+  if (readers.handles(path)) {
+    TerrainSettings t;
+    t.source = path;
+    t.source_location = {path, 0, 0};
+    print_terrain(t, readers);
+    return 0;
+  }
+  const StyleRegistry styles = builtin_styles();
+  Scene s = load_scene(path, {}, styles, readers);
+  fmt::print("scene     {}\n", s.file);
+  fmt::print("render    {} x {}, {} frames ({}..{})\n", s.render.width, s.render.height,
+             s.render.frames.size(), s.render.frames.front(), s.render.frames.back());
+  fmt::print("camera    {}\n", s.camera.keys.empty() ? std::string("default framing")
+                                                     : fmt::format("{} keys", s.camera.keys.size()));
+  std::string names;
+  for (const StyleInstance& st : s.styles) names += (names.empty() ? "" : ", ") + st.style;
+  fmt::print("styles    {}\n", names.empty() ? "(none)" : names);
+  fmt::print("output    {}\n", s.output.path.empty() ? s.name + ".####.exr" : s.output.path);
+  print_terrain(s.terrain, readers);
+  return 0;
+}
+
+}  // namespace tsun

@@ -1,0 +1,253 @@
+// The tsun command. Exit status: 0 success, 2 bad input or usage (nothing written), 1 any
+// other failure. Errors: one line on stderr, "tsun: error: FILE:LINE:COL: what is wrong".
+#include <CLI/CLI.hpp>
+#include <OpenImageIO/imageio.h>
+#include <fmt/format.h>
+#include <sys/resource.h>
+#include <tbb/global_control.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "info.h"
+#include "progress.h"
+#include "tsun/output/atomic_file.h"
+#include "tsun/output/colour.h"
+#include "tsun/render/frame.h"
+#include "tsun/scene/frames.h"
+#include "tsun/style/registry.h"
+#include "tsun/terrain/registry.h"
+#include "tsun/version.h"
+
+namespace fs = std::filesystem;
+
+namespace tsun {
+namespace {
+
+struct RenderOptions {
+  std::string scene;
+  std::string frames;
+  std::string output;
+  std::string preview;
+  int threads = 0;
+  bool skip_existing = false;
+  std::string progress = "auto";
+  std::string stats;
+  std::string cache;
+  std::string ocio;
+  std::vector<std::string> sets;
+};
+
+Log make_log() {
+  return Log([](Log::Level level, const std::string& m) {
+    if (level == Log::Level::Warning) fmt::print(stderr, "tsun: warning: {}\n", m);
+    else fmt::print(stderr, "tsun: {}\n", m);
+  });
+}
+
+double peak_memory_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;
+}
+
+void check_folder(const std::string& path, const char* what) {
+  fs::path folder = fs::path(path).parent_path();
+  if (!folder.empty() && !fs::is_directory(folder))
+    throw InputError(fmt::format("{} folder '{}' does not exist (create it first)", what, folder.string()));
+}
+
+// A frame written by tsun is complete or absent (atomic rename); still, make sure it opens.
+bool complete_exr(const std::string& path) {
+  if (!fs::exists(path)) return false;
+  auto in = OIIO::ImageInput::open(path);
+  return in && in->spec().width > 0;
+}
+
+int run_render(const RenderOptions& o) {
+  const Log log = make_log();
+  const StyleRegistry styles = builtin_styles();
+  const TerrainReaderRegistry readers = builtin_terrain_readers();
+  std::vector<Override> overrides;
+  for (const std::string& s : o.sets) overrides.push_back(parse_override(s));
+  const Scene scene = load_scene(o.scene, overrides, styles, readers);
+
+  std::vector<int> frames = scene.render.frames;
+  if (!o.frames.empty()) {
+    try {
+      frames = parse_frames(o.frames);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("-f: {}", e.what()));
+    }
+  }
+  std::string pattern = !o.output.empty() ? o.output
+                        : !scene.output.path.empty() ? scene.output.path
+                                                     : scene.name + ".####.exr";
+  std::string preview = !o.preview.empty() ? o.preview : scene.output.preview;
+  for (const std::string* p : {&pattern, &preview}) {
+    if (p->empty()) continue;
+    if (frames.size() > 1 && !has_frame_token(*p))
+      throw InputError(fmt::format("'{}' has no frame token (#### or $F4) but {} frames are asked for; "
+                                   "each would overwrite the last", *p, frames.size()));
+    check_folder(*p, p == &pattern ? "output" : "preview");
+  }
+  if (fs::path(pattern).extension() != ".exr")
+    throw InputError(fmt::format("output '{}' must end in .exr", pattern));
+  // Never overwrite what the user gave us.
+  for (int f : frames)
+    for (const std::string& input : {scene.file, scene.terrain.source}) {
+      std::error_code ec;
+      for (const std::string& out : {expand_frame_pattern(pattern, f), preview.empty() ? std::string() : expand_frame_pattern(preview, f)})
+        if (!out.empty() && fs::exists(out) && fs::equivalent(out, input, ec))
+          throw InputError(fmt::format("output '{}' is an input of this render; refusing to overwrite it", out));
+    }
+
+  const ColourManager colour(find_ocio_config(o.ocio));
+  Progress progress(Progress::parse(o.progress, isatty(STDOUT_FILENO)));
+  auto t0 = std::chrono::steady_clock::now();
+  const Terrain terrain = load_terrain(readers, scene.terrain, log);
+  double terrain_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const Shot shot(scene, terrain, styles, colour);
+
+  nlohmann::json stats;
+  stats["tsun_version"] = TSUN_VERSION;
+  stats["scene"] = scene.file;
+  stats["scene_hash"] = shot.scene_hash();
+  stats["terrain"] = {{"source", scene.terrain.source},
+                      {"vertices", terrain.mesh.positions.size()},
+                      {"triangles", terrain.mesh.triangles.size()},
+                      {"seconds", terrain_seconds}};
+  stats["frames"] = nlohmann::json::array();
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const int frame = frames[i];
+    const std::string path = expand_frame_pattern(pattern, frame);
+    const std::string preview_path = preview.empty() ? "" : expand_frame_pattern(preview, frame);
+    std::string label = fmt::format("frame {} ({}/{})", frame, i + 1, frames.size());
+    if (o.skip_existing && complete_exr(path)) {
+      fmt::print("skipped {} (exists)\n", path);
+      progress.update(double(i + 1) / frames.size(), label);
+      continue;
+    }
+    FrameStats fs;
+    RenderedFrame image = render_frame(shot, frame, fs, [&](double done) {
+      progress.update((i + done * 0.9) / frames.size(), label);
+    });
+    auto tw = std::chrono::steady_clock::now();
+    write_frame(shot, image, frame, path, preview_path);
+    fs.seconds.emplace_back("write", std::chrono::duration<double>(std::chrono::steady_clock::now() - tw).count());
+    progress.update(double(i + 1) / frames.size(), label);
+    fmt::print("wrote {}\n", path);
+    if (!preview_path.empty()) fmt::print("wrote {}\n", preview_path);
+    std::fflush(stdout);
+    nlohmann::json fj;
+    fj["frame"] = frame;
+    fj["output"] = path;
+    if (!preview_path.empty()) fj["preview"] = preview_path;
+    double total = 0;
+    for (auto& [stage, sec] : fs.seconds) fj["seconds"][stage] = sec, total += sec;
+    fj["seconds"]["total"] = total;
+    fj["strokes"] = fs.strokes;
+    fj["coverage"] = fs.coverage;
+    fj["diffusion_steps"] = 0;
+    fj["peak_memory_mb"] = peak_memory_mb();
+    stats["frames"].push_back(fj);
+  }
+  progress.finish();
+  if (!o.stats.empty()) {
+    check_folder(o.stats, "stats");
+    write_atomically(o.stats, [&](const std::string& tmp) {
+      std::ofstream out(tmp);
+      out << stats.dump(2) << "\n";
+      if (!out) throw Failure(fmt::format("{}: cannot write", o.stats));
+    });
+  }
+  return 0;
+}
+
+int run_styles(const std::string& name) {
+  const StyleRegistry styles = builtin_styles();
+  for (const StyleInfo& s : styles.styles()) {
+    if (!name.empty() && s.name != name) continue;
+    fmt::print("{}  (layer {}.Y)\n  {}\n", s.name, s.layer, s.summary);
+    for (const ParamDecl& p : s.params) {
+      std::string range = p.type == ParamType::Float || p.type == ParamType::Int
+                              ? fmt::format("[{:g}, {:g}]", p.min, p.max)
+                          : p.type == ParamType::Choice ? fmt::format("{}", fmt::join(p.choices, "|"))
+                                                        : std::string();
+      fmt::print("  {:<22} {:<6} {:<8} {:<14} {}\n", p.name, to_string(p.type),
+                 to_string(p.default_value), range, p.doc);
+    }
+  }
+  if (!name.empty() && !styles.find(name))
+    throw InputError(fmt::format("no style named '{}' (registered: {})", name, fmt::join(styles.names(), ", ")));
+  return 0;
+}
+
+}  // namespace
+}  // namespace tsun
+
+int main(int argc, char** argv) {
+  using namespace tsun;
+  CLI::App app{"tsun: Chinese landscape painting of 3D terrain, as multi-layer OpenEXR"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("tsun ") + TSUN_VERSION);
+  int threads = 0;
+
+  RenderOptions ro;
+  CLI::App* render = app.add_subcommand("render", "render frames of a scene (or of a bare terrain file)");
+  render->add_option("SCENE", ro.scene, "scene file (.yaml) or terrain file")->required();
+  render->add_option("-f,--frames", ro.frames, "frames: 12, 1-24, 1-24x2, 1,5,10-12");
+  render->add_option("-o,--output", ro.output, "output pattern, #### or $F4 for the frame");
+  render->add_option("--preview", ro.preview, "preview pattern (.png or .jpg)");
+  render->add_option("--threads", threads, "worker threads (0: all cores)")->check(CLI::Range(0, 1024));
+  render->add_flag("--skip-existing", ro.skip_existing, "do not re-render frames whose EXR exists");
+  render->add_option("--progress", ro.progress, "alf, percent, bar or none (default: bar on a terminal)");
+  render->add_option("--stats", ro.stats, "write figures per frame to this JSON file");
+  render->add_option("--cache", ro.cache, "surface-analysis cache file (reserved for tsun prepare)");
+  render->add_option("--ocio", ro.ocio, "OpenColorIO config (default: $OCIO, else tsun's own)");
+  render->add_option("--set", ro.sets, "override a scene value: key.path=value")->take_all();
+
+  std::string info_file;
+  CLI::App* info = app.add_subcommand("info", "describe a scene, a terrain or an output EXR");
+  info->add_option("FILE", info_file, "scene, terrain or EXR file")->required();
+  info->add_option("--threads", threads, "worker threads (0: all cores)")->check(CLI::Range(0, 1024));
+
+  std::string style_name;
+  CLI::App* styles = app.add_subcommand("styles", "list the registered styles and their parameters");
+  styles->add_option("NAME", style_name, "one style only");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    fmt::print(stderr, "tsun: error: {}\n", e.what());
+    return 2;
+  }
+
+  try {
+    std::unique_ptr<tbb::global_control> limit;
+    if (threads > 0)
+      limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
+    // Refuse absurd images before a decoder allocates them (OpenEXR 3.1 has heap CVEs).
+    OIIO::attribute("limits:imagesize_MB", 8192);
+    ro.threads = threads;
+    if (*render) return run_render(ro);
+    if (*info) return run_info(info_file);
+    if (*styles) return run_styles(style_name);
+  } catch (const InputError& e) {
+    fmt::print(stderr, "tsun: error: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "tsun: error: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}

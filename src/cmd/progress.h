@@ -1,0 +1,24 @@
+// Progress a farm manager or a person can read: `alf` prints ALF_PROGRESS n% (Tractor,
+// Alfred), `percent` prints "n% done" (a Deadline-style regex), `bar` redraws a bar on a terminal.
+#pragma once
+#include <cstdio>
+#include <string>
+
+namespace tsun {
+
+class Progress {
+ public:
+  enum class Mode { None, Alf, Percent, Bar };
+  explicit Progress(Mode mode) : mode_(mode) {}
+  static Mode parse(const std::string& text, bool stdout_is_terminal);
+
+  // fraction of the whole job in [0, 1]; label says what is happening now.
+  void update(double fraction, const std::string& label);
+  void finish();
+
+ private:
+  Mode mode_;
+  int last_percent_ = -1;
+};
+
+}  // namespace tsun

@@ -1,0 +1,33 @@
+// A dense 2D array in row-major order, y down: the shape of every image-space buffer.
+#pragma once
+#include <cstddef>
+#include <vector>
+
+namespace tsun {
+
+template <typename T>
+class Grid {
+ public:
+  Grid() = default;
+  Grid(int width, int height, const T& fill = T())
+      : width_(width), height_(height), data_(static_cast<size_t>(width) * height, fill) {}
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  size_t size() const { return data_.size(); }
+  bool contains(int x, int y) const { return x >= 0 && y >= 0 && x < width_ && y < height_; }
+
+  T& at(int x, int y) { return data_[static_cast<size_t>(y) * width_ + x]; }
+  const T& at(int x, int y) const { return data_[static_cast<size_t>(y) * width_ + x]; }
+  T* row(int y) { return data_.data() + static_cast<size_t>(y) * width_; }
+  const T* row(int y) const { return data_.data() + static_cast<size_t>(y) * width_; }
+  T* data() { return data_.data(); }
+  const T* data() const { return data_.data(); }
+
+ private:
+  int width_ = 0;
+  int height_ = 0;
+  std::vector<T> data_;
+};
+
+}  // namespace tsun

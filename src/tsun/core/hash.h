@@ -1,0 +1,26 @@
+// Content hashes for naming caches and stamping outputs (FNV-1a, 64-bit: stable across
+// machines and versions, which is all these hashes need; not for security).
+#pragma once
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace tsun {
+
+class ContentHash {
+ public:
+  ContentHash& add(std::string_view bytes) {
+    for (unsigned char c : bytes) {
+      value_ ^= c;
+      value_ *= 0x100000001b3ull;
+    }
+    return *this;
+  }
+  uint64_t value() const { return value_; }
+  std::string hex() const;
+
+ private:
+  uint64_t value_ = 0xcbf29ce484222325ull;
+};
+
+}  // namespace tsun

@@ -1,0 +1,94 @@
+#include "tsun/output/colour.h"
+
+#include <OpenColorIO/OpenColorIO.h>
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "tsun/core/error.h"
+
+namespace OCIO = OCIO_NAMESPACE;
+
+namespace tsun {
+namespace fs = std::filesystem;
+
+struct ColourManager::Impl {
+  OCIO::ConstConfigRcPtr config;
+  OCIO::ConstCPUProcessorRcPtr picked_to_working;
+  OCIO::ConstCPUProcessorRcPtr working_to_xyz;  // null when the config has no XYZ role
+};
+
+ColourManager::ColourManager(const std::string& path) : impl_(new Impl), config_path_(path) {
+  try {
+    impl_->config = OCIO::Config::CreateFromFile(path.c_str());
+    impl_->config->validate();
+    auto working = impl_->config->getColorSpace(OCIO::ROLE_SCENE_LINEAR);
+    if (!working) throw InputError({path, 0, 0}, "the OCIO config has no scene_linear role");
+    working_space_ = working->getName();
+    impl_->picked_to_working =
+        impl_->config->getProcessor(OCIO::ROLE_COLOR_PICKING, OCIO::ROLE_SCENE_LINEAR)
+            ->getDefaultCPUProcessor();
+    if (impl_->config->getColorSpace("cie_xyz_d65_interchange"))
+      impl_->working_to_xyz = impl_->config->getProcessor(OCIO::ROLE_SCENE_LINEAR, "cie_xyz_d65_interchange")
+                                  ->getDefaultCPUProcessor();
+    display_ = impl_->config->getDefaultDisplay();
+    view_ = impl_->config->getDefaultView(display_.c_str());
+  } catch (const OCIO::Exception& e) {
+    throw InputError({path, 0, 0}, fmt::format("OpenColorIO: {}", e.what()));
+  }
+}
+
+ColourManager::~ColourManager() = default;
+ColourManager::ColourManager(ColourManager&&) noexcept = default;
+
+V3f ColourManager::picked_to_working(const std::array<double, 3>& rgb) const {
+  float px[3] = {float(rgb[0]), float(rgb[1]), float(rgb[2])};
+  impl_->picked_to_working->applyRGB(px);
+  return V3f(px[0], px[1], px[2]);
+}
+
+std::array<float, 8> ColourManager::chromaticities() const {
+  // The primaries of the well-known working spaces; others are measured through XYZ (which
+  // gives them as adapted to D65, the config's interchange white).
+  if (working_space_ == "ACEScg")
+    return {0.713f, 0.293f, 0.165f, 0.830f, 0.128f, 0.044f, 0.32168f, 0.33767f};
+  if (working_space_ == "ACES2065-1")
+    return {0.7347f, 0.2653f, 0.0f, 1.0f, 0.0001f, -0.077f, 0.32168f, 0.33767f};
+  if (!impl_->working_to_xyz)
+    return {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f};  // Rec.709
+  std::array<float, 8> out{};
+  const float colours[4][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}};
+  for (int i = 0; i < 4; ++i) {
+    float px[3] = {colours[i][0], colours[i][1], colours[i][2]};
+    impl_->working_to_xyz->applyRGB(px);
+    float sum = px[0] + px[1] + px[2];
+    out[i * 2] = sum != 0 ? px[0] / sum : 0;
+    out[i * 2 + 1] = sum != 0 ? px[1] / sum : 0;
+  }
+  return out;
+}
+
+std::string find_ocio_config(const std::string& from_command_line) {
+  if (!from_command_line.empty()) {
+    if (!fs::exists(from_command_line)) throw InputError({from_command_line, 0, 0}, "no such OCIO config");
+    return from_command_line;
+  }
+  if (const char* env = std::getenv("OCIO"); env && *env) {
+    if (!fs::exists(env)) throw InputError({env, 0, 0}, "$OCIO names a file that does not exist");
+    return env;
+  }
+  // Installed: <prefix>/bin/tsun -> <prefix>/share/tsun/config; in the build tree: the source.
+  std::error_code ec;
+  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    fs::path installed = exe.parent_path().parent_path() / "share/tsun/config/ocio/config.ocio";
+    if (fs::exists(installed)) return installed.string();
+  }
+  fs::path source = fs::path(TSUN_SOURCE_DIR) / "config/ocio/config.ocio";
+  if (fs::exists(source)) return source.string();
+  throw Failure("cannot find tsun's OCIO config; set $OCIO or pass --ocio");
+}
+
+}  // namespace tsun

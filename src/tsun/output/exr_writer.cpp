@@ -1,0 +1,108 @@
+#include "tsun/output/exr_writer.h"
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/color.h>
+#include <OpenImageIO/imageio.h>
+#include <fmt/format.h>
+
+#include <filesystem>
+
+#include "tsun/core/error.h"
+#include "tsun/output/atomic_file.h"
+#include "tsun/output/colour.h"
+#include "tsun/version.h"
+
+namespace tsun {
+
+namespace {
+Imath::M44f to_float(const M44d& m) {
+  Imath::M44f f;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) f[i][j] = float(m[i][j]);
+  return f;
+}
+
+std::string format_for(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".png") return "png";
+  if (ext == ".jpg" || ext == ".jpeg") return "jpeg";
+  throw InputError(fmt::format("{}: a preview must be .png, .jpg or .jpeg", path));
+}
+}  // namespace
+
+void write_exr(const std::string& path, int width, int height,
+               const std::vector<ExrChannel>& channels, const ExrHeader& h) {
+  OIIO::ImageSpec spec(width, height, int(channels.size()), OIIO::TypeDesc::FLOAT);
+  spec.channelnames.clear();
+  for (const ExrChannel& c : channels) spec.channelnames.push_back(c.name);
+  spec.alpha_channel = -1;
+  spec.z_channel = -1;
+  for (size_t i = 0; i < channels.size(); ++i) {
+    if (channels[i].name == "A") spec.alpha_channel = int(i);
+    if (channels[i].name == "depth.Z") spec.z_channel = int(i);
+  }
+  spec.attribute("compression", h.compression);
+  // OIIO 2.4 does not store oiio:ColorSpace in EXR: record the space ourselves.
+  spec.attribute("tsun:colorSpace", h.colour_space);
+  spec.attribute("colorSpace", h.colour_space);
+  spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), h.chromaticities.data());
+  spec.attribute("tsun:paperColor", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, OIIO::TypeDesc::VEC3, OIIO::TypeDesc::COLOR), &h.paper_rgb);
+  spec.attribute("tsun:inkColor", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, OIIO::TypeDesc::VEC3, OIIO::TypeDesc::COLOR), &h.ink_rgb);
+  Imath::M44f w2c = to_float(h.world_to_camera), w2n = to_float(h.world_to_ndc);
+  spec.attribute("worldtocamera", OIIO::TypeMatrix, &w2c);
+  spec.attribute("worldtoscreen", OIIO::TypeMatrix, &w2n);
+  spec.attribute("tsun:frame", h.frame);
+  spec.attribute("tsun:version", TSUN_VERSION);
+  spec.attribute("tsun:sceneHash", h.scene_hash);
+  spec.attribute("tsun:sceneFile", h.scene_file);
+  spec.attribute("Software", fmt::format("tsun {}", TSUN_VERSION));
+
+  std::vector<float> pixels(size_t(width) * height * channels.size());
+  const size_t nc = channels.size();
+  for (size_t i = 0; i < size_t(width) * height; ++i)
+    for (size_t c = 0; c < nc; ++c) pixels[i * nc + c] = channels[c].pixels[i];
+
+  write_atomically(path, [&](const std::string& tmp) {
+    // The writer is chosen by name: the temporary's extension says nothing.
+    auto out = OIIO::ImageOutput::create("openexr");
+    if (!out) throw Failure("OpenImageIO has no OpenEXR writer");
+    if (!out->open(tmp, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) ||
+        !out->close())
+      throw Failure(fmt::format("{}: cannot write EXR: {}", path, out->geterror()));
+  });
+}
+
+void write_preview(const std::string& path, int width, int height, const float* r, const float* g,
+                   const float* b, const ColourManager& colour) {
+  const std::string format = format_for(path);
+  OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::FLOAT);
+  OIIO::ImageBuf src(spec);
+  std::vector<float> rgb(size_t(width) * height * 3);
+  for (size_t i = 0; i < size_t(width) * height; ++i) {
+    rgb[i * 3] = r[i];
+    rgb[i * 3 + 1] = g[i];
+    rgb[i * 3 + 2] = b[i];
+  }
+  src.set_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, rgb.data());
+  OIIO::ColorConfig config(colour.config_path());
+  OIIO::ImageBuf display;
+  if (!OIIO::ImageBufAlgo::ociodisplay(display, src, colour.display(), colour.view(),
+                                       colour.working_space(), "", false, "", "", &config))
+    throw Failure(fmt::format("{}: display transform failed: {}", path, display.geterror()));
+  OIIO::ImageSpec out_spec(width, height, 3, OIIO::TypeDesc::UINT8);
+  out_spec.attribute("oiio:ColorSpace", "sRGB");
+  if (format == "jpeg") out_spec.attribute("Compression", "jpeg:92");
+  std::vector<uint8_t> bytes(size_t(width) * height * 3);
+  display.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::UINT8, bytes.data());
+  write_atomically(path, [&](const std::string& tmp) {
+    auto out = OIIO::ImageOutput::create(format);
+    if (!out) throw Failure(fmt::format("OpenImageIO has no {} writer", format));
+    if (!out->open(tmp, out_spec) || !out->write_image(OIIO::TypeDesc::UINT8, bytes.data()) ||
+        !out->close())
+      throw Failure(fmt::format("{}: cannot write preview: {}", path, out->geterror()));
+  });
+}
+
+}  // namespace tsun

@@ -1,0 +1,38 @@
+// The frame on disk: one single-part scanline OpenEXR with every layer (design: output
+// layers), and an optional display-referred preview. Both written atomically.
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include "tsun/core/math.h"
+
+namespace tsun {
+
+class ColourManager;
+
+struct ExrChannel {
+  std::string name;  // "R", "ink.Y", "depth.Z" ...
+  const float* pixels;  // width * height floats, row-major
+};
+
+struct ExrHeader {
+  std::string colour_space;  // the working space the RGB is in
+  V3f paper_rgb, ink_rgb;    // in the working space
+  std::array<float, 8> chromaticities{};
+  M44d world_to_camera, world_to_ndc;
+  int frame = 0;
+  std::string scene_hash;
+  std::string scene_file;
+  std::string compression = "zip";
+};
+
+void write_exr(const std::string& path, int width, int height,
+               const std::vector<ExrChannel>& channels, const ExrHeader& header);
+
+// R, G, B in the working space -> the config's default display and view -> PNG or JPEG
+// (by the path's extension), tagged sRGB.
+void write_preview(const std::string& path, int width, int height, const float* r, const float* g,
+                   const float* b, const ColourManager& colour);
+
+}  // namespace tsun

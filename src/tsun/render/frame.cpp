@@ -1,0 +1,162 @@
+#include "tsun/render/frame.h"
+
+#include <fmt/format.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "tsun/core/hash.h"
+#include "tsun/output/exr_writer.h"
+
+namespace tsun {
+namespace {
+
+std::array<double, 3> preset_paper_color(const std::string& preset) {
+  if (preset == "silk") return {0.86, 0.80, 0.66};
+  if (preset == "sized") return {0.96, 0.95, 0.91};
+  return {0.93, 0.89, 0.80};  // hsuan: warm, unbleached rice paper
+}
+
+class StageTimer {
+ public:
+  StageTimer(FrameStats& stats, const StageCallback& cb, int total)
+      : stats_(stats), cb_(cb), total_(total), last_(std::chrono::steady_clock::now()) {}
+  void done(const std::string& stage) {
+    auto now = std::chrono::steady_clock::now();
+    stats_.seconds.emplace_back(stage, std::chrono::duration<double>(now - last_).count());
+    last_ = now;
+    if (cb_) cb_(double(++count_) / total_);
+  }
+
+ private:
+  FrameStats& stats_;
+  const StageCallback& cb_;
+  int total_, count_ = 0;
+  std::chrono::steady_clock::time_point last_;
+};
+
+}  // namespace
+
+Shot::Shot(const Scene& scene, const Terrain& terrain, const StyleRegistry& registry,
+           const ColourManager& colour)
+    : scene_(scene), terrain_(terrain), colour_(colour) {
+  for (const StyleInstance& inst : scene.styles) {
+    const StyleInfo* info = registry.find(inst.style);
+    if (!info) throw InputError(inst.where, fmt::format("unknown style '{}'", inst.style));
+    styles_.push_back({info, info->create(inst.params)});
+  }
+  const Box3f& b = terrain.mesh.bounds;
+  double diagonal = (to_d(b.max) - to_d(b.min)).length();
+  shading_.light_direction = scene.light.direction;
+  shading_.intensity = scene.light.intensity;
+  shading_.ambient = scene.light.ambient;
+  shading_.fog = scene.fog.enabled;
+  shading_.fog_start = scene.fog.start;
+  shading_.fog_half_distance = scene.fog.half_distance.value_or(std::max(diagonal, 1e-6));
+  shading_.fog_luminance = scene.fog.luminance;
+  paper_rgb_ = colour.picked_to_working(scene.paper.color.value_or(preset_paper_color(scene.paper.preset)));
+  ink_rgb_ = colour.picked_to_working(scene.brush.ink_color);
+  scene_hash_ = ContentHash().add(scene.canonical_text).hex();
+}
+
+CameraPose Shot::camera_pose(int frame) const {
+  if (!scene_.camera.keys.empty()) return interpolate_camera(scene_.camera.keys, frame);
+  return default_camera(terrain_.mesh.bounds, double(scene_.render.width) / scene_.render.height);
+}
+
+RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
+                           const StageCallback& on_stage) {
+  const Scene& scene = shot.scene();
+  const int W = scene.render.width, H = scene.render.height;
+  stats.frame = frame;
+  StageTimer timer(stats, on_stage, 4);
+
+  const Box3f& b = shot.terrain().mesh.bounds;
+  double diagonal = (to_d(b.max) - to_d(b.min)).length();
+  ViewCamera camera(shot.camera_pose(frame), W, H, std::max(1e-6, diagonal * 1e-5));
+  ViewBuffers view = render_view(shot.terrain().mesh, camera, shot.shading());
+  timer.done("view");
+
+  std::vector<std::string> layers;
+  for (const ShotStyle& s : shot.styles()) layers.push_back(s.info->layer);
+  std::vector<Stroke> strokes;
+  for (size_t i = 0; i < shot.styles().size(); ++i) {
+    FrameView fv{shot.terrain(), camera, view, scene.seed, frame, int(i)};
+    std::vector<Stroke> s = shot.styles()[i].style->strokes(fv);
+    stats.strokes[shot.styles()[i].info->name] = int(s.size());
+    for (Stroke& st : s) strokes.push_back(std::move(st));
+  }
+  timer.done("strokes");
+
+  // Marks are made in parallel and laid down in (layer, id) order: the same pixels for any
+  // thread count.
+  std::sort(strokes.begin(), strokes.end(), [](const Stroke& a, const Stroke& c) {
+    return a.layer != c.layer ? a.layer < c.layer : a.id < c.id;
+  });
+  RoundBrush brush;
+  std::vector<Mark> marks(strokes.size());
+  tbb::parallel_for(size_t(0), strokes.size(), [&](size_t i) { marks[i] = brush.paint(strokes[i], W, H); });
+  Canvas canvas(W, H, layers);
+  canvas.deposit(marks);
+  timer.done("brush");
+
+  RenderedFrame out{W, H, std::move(view), std::move(canvas), {}, {}, {}, {}, {}, {}};
+  out.ink = out.canvas.total_ink();
+  out.r = Grid<float>(W, H);
+  out.g = Grid<float>(W, H);
+  out.b = Grid<float>(W, H);
+  const V3f paper = shot.paper_rgb(), ink = shot.ink_rgb();
+  tbb::parallel_for(0, H, [&](int y) {
+    for (int x = 0; x < W; ++x) {
+      // The recombination rule of the design, which compositors rely on.
+      float k = std::min(out.ink.at(x, y), 1.0f);
+      V3f c = paper * (1 - k) + ink * k;
+      out.r.at(x, y) = c.x, out.g.at(x, y) = c.y, out.b.at(x, y) = c.z;
+    }
+  });
+  for (size_t i = 0; i < layers.size(); ++i) {
+    double sum = 0;
+    const Grid<float>& l = out.canvas.layer(int(i));
+    for (size_t p = 0; p < l.size(); ++p) sum += l.data()[p];
+    stats.coverage[layers[i]] = sum / double(l.size());
+  }
+  out.world_to_camera = camera.camera_from_world();
+  out.world_to_ndc = camera.camera_from_world() * camera.ndc_from_camera();
+  timer.done("compose");
+  return out;
+}
+
+void write_frame(const Shot& shot, const RenderedFrame& f, int frame, const std::string& path,
+                 const std::string& preview_path) {
+  const size_t n = size_t(f.width) * f.height;
+  std::vector<float> alpha(n, 1.0f);
+  std::vector<ExrChannel> channels{{"R", f.r.data()}, {"G", f.g.data()}, {"B", f.b.data()},
+                                   {"A", alpha.data()}, {"ink.Y", f.ink.data()}};
+  std::vector<std::string> names;
+  for (size_t i = 0; i < f.canvas.layer_names().size(); ++i)
+    names.push_back(f.canvas.layer_names()[i] + ".Y");
+  for (size_t i = 0; i < names.size(); ++i) channels.push_back({names[i], f.canvas.layer(int(i)).data()});
+  channels.push_back({"water.Y", f.canvas.water().data()});
+  channels.push_back({"luminance.Y", f.view.luminance.data()});
+  channels.push_back({"depth.Z", f.view.depth.data()});
+
+  ExrHeader h;
+  h.colour_space = shot.colour().working_space();
+  h.paper_rgb = shot.paper_rgb();
+  h.ink_rgb = shot.ink_rgb();
+  h.chromaticities = shot.colour().chromaticities();
+  h.world_to_camera = f.world_to_camera;
+  h.world_to_ndc = f.world_to_ndc;
+  h.frame = frame;
+  h.scene_hash = shot.scene_hash();
+  h.scene_file = shot.scene().file;
+  h.compression = shot.scene().output.compression;
+  write_exr(path, f.width, f.height, channels, h);
+  if (!preview_path.empty())
+    write_preview(preview_path, f.width, f.height, f.r.data(), f.g.data(), f.b.data(), shot.colour());
+}
+
+}  // namespace tsun

@@ -1,0 +1,77 @@
+// One frame, start to finish: camera -> view buffers -> strokes per style -> brush -> paper ->
+// layers. A Shot holds what stays fixed across frames.
+#pragma once
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tsun/core/log.h"
+#include "tsun/output/colour.h"
+#include "tsun/paper/canvas.h"
+#include "tsun/scene/camera.h"
+#include "tsun/scene/scene.h"
+#include "tsun/style/registry.h"
+#include "tsun/terrain/terrain.h"
+#include "tsun/view/view_buffers.h"
+
+namespace tsun {
+
+struct ShotStyle {
+  const StyleInfo* info;
+  std::unique_ptr<Style> style;
+};
+
+class Shot {
+ public:
+  Shot(const Scene& scene, const Terrain& terrain, const StyleRegistry& styles,
+       const ColourManager& colour);
+
+  const Scene& scene() const { return scene_; }
+  const Terrain& terrain() const { return terrain_; }
+  const ColourManager& colour() const { return colour_; }
+  const std::vector<ShotStyle>& styles() const { return styles_; }
+  CameraPose camera_pose(int frame) const;
+  const Shading& shading() const { return shading_; }
+  V3f paper_rgb() const { return paper_rgb_; }  // working space
+  V3f ink_rgb() const { return ink_rgb_; }
+  const std::string& scene_hash() const { return scene_hash_; }
+
+ private:
+  const Scene& scene_;
+  const Terrain& terrain_;
+  const ColourManager& colour_;
+  std::vector<ShotStyle> styles_;
+  Shading shading_;
+  V3f paper_rgb_, ink_rgb_;
+  std::string scene_hash_;
+};
+
+struct FrameStats {
+  int frame = 0;
+  std::string output;
+  std::vector<std::pair<std::string, double>> seconds;  // per stage, in order
+  std::map<std::string, int> strokes;                   // per style
+  std::map<std::string, double> coverage;               // per layer: mean ink density
+};
+
+struct RenderedFrame {
+  int width = 0, height = 0;
+  ViewBuffers view;
+  Canvas canvas;
+  Grid<float> ink;  // sum of layers
+  Grid<float> r, g, b;
+  M44d world_to_camera, world_to_ndc;
+};
+
+// Callback after each stage, with the fraction of the frame done, for progress reports.
+using StageCallback = std::function<void(double fraction_done)>;
+
+RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
+                           const StageCallback& on_stage = {});
+
+// Writes the EXR (and the preview when preview_path is not empty).
+void write_frame(const Shot& shot, const RenderedFrame& image, int frame, const std::string& path,
+                 const std::string& preview_path);
+
+}  // namespace tsun

@@ -1,0 +1,58 @@
+// The camera of a frame: keys interpolated smoothly in time, or a default framing of the
+// terrain; and the projection the view buffers and outlines share.
+#pragma once
+#include <vector>
+
+#include "tsun/core/math.h"
+#include "tsun/scene/scene.h"
+
+namespace tsun {
+
+struct CameraPose {
+  V3d position;
+  V3d look_at;
+  double fov = 40;  // vertical, degrees
+};
+
+// Cubic Hermite interpolation through the keys with tangents from the neighbouring keys
+// (Catmull-Rom, spaced by frame): position, look_at and fov are continuous and so is their
+// velocity. Before the first key and after the last the camera holds still.
+CameraPose interpolate_camera(const std::vector<CameraKey>& keys, double frame);
+
+// A three-quarter view from the south (from +Z towards -Z, 30 degrees up, turned 30 degrees
+// to the east) that fits the whole bounding box in the frame.
+CameraPose default_camera(const Box3f& bounds, double aspect, double fov = 40);
+
+// A perspective pinhole camera. Camera space: X right, Y up, looking down -Z.
+// Pixels: x right, y down, pixel (i, j) covers [i, i+1) x [j, j+1).
+class ViewCamera {
+ public:
+  ViewCamera(const CameraPose& pose, int width, int height, double near_clip);
+
+  const V3d& position() const { return position_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  double near_clip() const { return near_; }
+  const M44d& camera_from_world() const { return camera_from_world_; }
+  // Projection to normalised device coordinates [-1, 1]^2 (x right, y up), OpenGL-style depth.
+  const M44d& ndc_from_camera() const { return ndc_from_camera_; }
+
+  V3d to_camera(const V3d& world) const { return world * camera_from_world_; }
+  // Pixel position of a camera-space point in front of the camera (z < 0).
+  V2d camera_to_pixel(const V3d& c) const {
+    return V2d(width_ * 0.5 * (1 + c.x / (-c.z * tan_x_)), height_ * 0.5 * (1 - c.y / (-c.z * tan_y_)));
+  }
+  // World-space direction of the ray through a pixel position (unit length).
+  V3d ray_direction(double px, double py) const;
+
+ private:
+  V3d position_;
+  int width_, height_;
+  double near_;
+  double tan_x_, tan_y_;
+  M44d camera_from_world_;
+  M44d world_from_camera_;
+  M44d ndc_from_camera_;
+};
+
+}  // namespace tsun

@@ -1,0 +1,119 @@
+// A shot, as read from a scene file: everything a frame needs except the terrain's geometry.
+// Lengths in metres, Y up, gravity (0, -1, 0). Colours as the artist picked them (sRGB-encoded).
+#pragma once
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tsun/core/error.h"
+#include "tsun/core/math.h"
+#include "tsun/style/params.h"
+
+namespace tsun {
+
+class StyleRegistry;
+class TerrainReaderRegistry;
+
+enum class UpAxis { Y, Z };
+enum class SubdivisionScheme { Auto, Loop, Catmark };
+
+struct TerrainSettings {
+  std::string source;                // resolved: relative paths are taken from the scene's folder
+  SourceLocation source_location;    // where the scene named it, for errors about the file
+  std::optional<double> cell_size;   // metres between samples; grids default to 1 or the file's
+  double height_scale = 1.0;         // stored value times this = metres
+  UpAxis up = UpAxis::Y;             // for meshes
+  std::optional<double> nodata;      // height-map sample value that means "no data"
+  int subdivision_level = 0;
+  SubdivisionScheme subdivision_scheme = SubdivisionScheme::Auto;
+  double subdivision_max_memory_mb = 8192;
+};
+
+struct CameraKey {
+  double frame = 1;
+  V3d position;
+  V3d look_at;
+  double fov = 40;  // vertical, degrees
+  SourceLocation where;
+};
+
+struct CameraSettings {
+  std::vector<CameraKey> keys;  // empty: frame the whole terrain
+};
+
+struct LightSettings {
+  V3d direction{-0.5, 0.8, 0.6};  // towards the light
+  double intensity = 0.75;
+  double ambient = 0.3;
+};
+
+struct FogSettings {
+  bool enabled = true;
+  double start = 0;                     // metres from the camera where fog begins
+  std::optional<double> half_distance;  // metres past start where half the tone is fog
+  double luminance = 1.0;               // the fog's tone: 1 = bare paper
+};
+
+struct PaperSettings {
+  std::string preset = "hsuan";
+  std::optional<std::array<double, 3>> color;  // overrides the preset's, sRGB-encoded
+};
+
+struct BrushSettings {
+  std::string preset = "round";
+  std::array<double, 3> ink_color{0.06, 0.055, 0.05};  // sRGB-encoded
+};
+
+struct RenderSettings {
+  int width = 960;
+  int height = 540;
+  std::vector<int> frames{1};
+  double max_memory_mb = 16384;  // refuse frame buffers bigger than this
+};
+
+struct OutputSettings {
+  std::string path;     // pattern; empty: <scene name>.####.exr in the current folder
+  std::string preview;  // pattern of a PNG or JPEG; empty: none
+  std::string compression = "zip";
+};
+
+struct StyleInstance {
+  std::string style;
+  ParamSet params;
+  SourceLocation where;
+};
+
+struct Scene {
+  std::string file;  // the scene file, or the terrain file when given bare
+  std::string name;  // file stem, for default output names
+  std::string canonical_text;  // the resolved scene as YAML, for the scene hash
+  TerrainSettings terrain;
+  CameraSettings camera;
+  LightSettings light;
+  FogSettings fog;
+  PaperSettings paper;
+  BrushSettings brush;
+  std::vector<StyleInstance> styles;
+  RenderSettings render;
+  OutputSettings output;
+  uint64_t seed = 0;
+};
+
+// "key.path=value" from the command line.
+struct Override {
+  std::string path;
+  std::string value;
+};
+
+// Reads a scene file, or makes the default scene around a bare terrain file. Applies the
+// overrides, then checks every key: unknown keys, wrong types and out-of-range values throw
+// InputError naming file, line and column (or the --set that gave the value).
+Scene load_scene(const std::string& path, const std::vector<Override>& overrides,
+                 const StyleRegistry& styles, const TerrainReaderRegistry& readers);
+
+// Parses "a.b=value".
+Override parse_override(const std::string& text);
+
+}  // namespace tsun

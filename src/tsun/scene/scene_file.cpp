@@ -1,0 +1,419 @@
+// The scene file reader. Every key is checked against what tsun knows, with the place it came
+// from, so a typo in a farm template fails loudly instead of rendering the wrong shot.
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "tsun/scene/frames.h"
+#include "tsun/scene/scene.h"
+#include "tsun/style/registry.h"
+#include "tsun/terrain/registry.h"
+
+namespace tsun {
+namespace fs = std::filesystem;
+namespace {
+
+std::string kind_of(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map: return "a map";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Scalar: return fmt::format("'{}'", n.Scalar());
+    default: return "nothing";
+  }
+}
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+// Reads typed values out of the YAML tree, knowing for each path whether it came from the file
+// (with a line and column) or from a --set on the command line.
+class Reader {
+ public:
+  Reader(std::string file, std::vector<Override> overrides)
+      : file_(std::move(file)), overrides_(std::move(overrides)) {}
+
+  SourceLocation where(const YAML::Node& n, const std::string& path) const {
+    for (auto it = overrides_.rbegin(); it != overrides_.rend(); ++it) {
+      if (path == it->path || path.rfind(it->path + ".", 0) == 0)
+        return {fmt::format("--set {}={}", it->path, it->value), 0, 0};
+    }
+    if (!n.IsDefined() || n.Mark().is_null()) return {file_, 0, 0};
+    return {file_, n.Mark().line + 1, n.Mark().column + 1};
+  }
+
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& path,
+                         const std::string& message) const {
+    throw InputError(where(n, path), message);
+  }
+
+  void keys(const YAML::Node& map, const std::string& path,
+            std::initializer_list<const char*> allowed) const {
+    if (!map.IsMap()) fail(map, path, fmt::format("{} must be a map, got {}", path, kind_of(map)));
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      std::string key = it->first.as<std::string>();
+      bool known = false;
+      for (const char* a : allowed) known = known || key == a;
+      if (!known) {
+        std::vector<std::string> names(allowed.begin(), allowed.end());
+        std::string full = path.empty() ? key : path + "." + key;
+        fail(it->first, full, fmt::format("unknown key '{}' (known here: {})", full, join(names)));
+      }
+    }
+  }
+
+  const YAML::Node& scalar(const YAML::Node& n, const std::string& path, const char* want) const {
+    if (!n.IsScalar()) fail(n, path, fmt::format("{} must be {}, got {}", path, want, kind_of(n)));
+    return n;
+  }
+
+  double real(const YAML::Node& n, const std::string& path, double min, double max) const {
+    scalar(n, path, "a number");
+    double v = 0;
+    try {
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(n, path, fmt::format("{} must be a number, got {}", path, kind_of(n)));
+    }
+    if (!std::isfinite(v) || v < min || v > max)
+      fail(n, path, fmt::format("{} = {} is out of range [{:g}, {:g}]", path, n.Scalar(), min, max));
+    return v;
+  }
+
+  int64_t integer(const YAML::Node& n, const std::string& path, int64_t min, int64_t max) const {
+    scalar(n, path, "an integer");
+    long long v = 0;
+    try {
+      v = n.as<long long>();
+    } catch (const YAML::Exception&) {
+      fail(n, path, fmt::format("{} must be an integer, got {}", path, kind_of(n)));
+    }
+    if (v < min || v > max)
+      fail(n, path, fmt::format("{} = {} is out of range [{}, {}]", path, v, min, max));
+    return v;
+  }
+
+  bool boolean(const YAML::Node& n, const std::string& path) const {
+    scalar(n, path, "true or false");
+    try {
+      return n.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(n, path, fmt::format("{} must be true or false, got {}", path, kind_of(n)));
+    }
+  }
+
+  std::string string(const YAML::Node& n, const std::string& path) const {
+    return scalar(n, path, "a string").Scalar();
+  }
+
+  std::string choice(const YAML::Node& n, const std::string& path,
+                     const std::vector<std::string>& choices) const {
+    std::string v = string(n, path);
+    for (const auto& c : choices)
+      if (v == c) return v;
+    fail(n, path, fmt::format("{} = '{}' is not one of: {}", path, v, join(choices)));
+  }
+
+  std::array<double, 3> triple(const YAML::Node& n, const std::string& path, double min,
+                               double max) const {
+    if (!n.IsSequence() || n.size() != 3)
+      fail(n, path, fmt::format("{} must be a list of 3 numbers, got {}", path, kind_of(n)));
+    std::array<double, 3> v{};
+    for (size_t i = 0; i < 3; ++i)
+      v[i] = real(n[i], fmt::format("{}[{}]", path, i), min, max);
+    return v;
+  }
+
+  V3d vec3(const YAML::Node& n, const std::string& path) const {
+    auto t = triple(n, path, -1e12, 1e12);
+    return V3d(t[0], t[1], t[2]);
+  }
+
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+  std::vector<Override> overrides_;
+};
+
+bool is_index(const std::string& s) {
+  return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+}
+
+// Puts one --set value into the tree, creating maps on the way.
+void apply_override(YAML::Node& root, const Override& o) {
+  YAML::Node value;
+  try {
+    value = YAML::Load(o.value);
+  } catch (const YAML::Exception& e) {
+    throw InputError({fmt::format("--set {}={}", o.path, o.value), 0, 0},
+                     fmt::format("the value is not valid YAML: {}", e.msg));
+  }
+  if (!value.IsDefined() || value.IsNull()) value = YAML::Node(o.value);
+  std::vector<std::string> parts;
+  std::stringstream ss(o.path);
+  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+  YAML::Node node = root;
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const std::string& part = parts[i];
+    if (part.empty())
+      throw InputError({"--set " + o.path, 0, 0}, "empty key in the path");
+    YAML::Node next;
+    if (node.IsSequence()) {
+      if (!is_index(part) || std::stoul(part) >= node.size())
+        throw InputError({fmt::format("--set {}={}", o.path, o.value), 0, 0},
+                         fmt::format("'{}' is not an index of that list (it has {} items)", part,
+                                     node.size()));
+      next.reset(node[std::stoul(part)]);
+    } else {
+      if (node.IsScalar())
+        throw InputError({fmt::format("--set {}={}", o.path, o.value), 0, 0},
+                         fmt::format("'{}' is a value, not a map", parts[i - 1]));
+      next.reset(node[part]);
+    }
+    if (i + 1 == parts.size()) {
+      next = value;  // assigns into the tree (yaml-cpp nodes are references)
+    } else if (!next.IsDefined() || next.IsNull()) {
+      next = YAML::Node(YAML::NodeType::Map);
+    }
+    node.reset(next);
+  }
+}
+
+void read_terrain(const Reader& r, const YAML::Node& n, const std::string& base, Scene& s) {
+  r.keys(n, "terrain", {"source", "cell_size", "height_scale", "up", "nodata", "subdivision"});
+  if (!n["source"]) r.fail(n, "terrain", "terrain.source is missing: name a height map or mesh");
+  TerrainSettings& t = s.terrain;
+  std::string src = r.string(n["source"], "terrain.source");
+  fs::path p(src);
+  t.source = p.is_absolute() ? src : (fs::path(base) / p).lexically_normal().string();
+  t.source_location = r.where(n["source"], "terrain.source");
+  if (n["cell_size"]) t.cell_size = r.real(n["cell_size"], "terrain.cell_size", 1e-9, 1e9);
+  if (n["height_scale"])
+    t.height_scale = r.real(n["height_scale"], "terrain.height_scale", -1e9, 1e9);
+  if (n["up"]) t.up = r.choice(n["up"], "terrain.up", {"y", "z"}) == "z" ? UpAxis::Z : UpAxis::Y;
+  if (n["nodata"]) t.nodata = r.real(n["nodata"], "terrain.nodata", -1e300, 1e300);
+  if (const YAML::Node sub = n["subdivision"]) {
+    r.keys(sub, "terrain.subdivision", {"level", "scheme", "max_memory_mb"});
+    if (sub["level"])
+      t.subdivision_level = int(r.integer(sub["level"], "terrain.subdivision.level", 0, 8));
+    if (sub["scheme"]) {
+      std::string scheme =
+          r.choice(sub["scheme"], "terrain.subdivision.scheme", {"auto", "loop", "catmark"});
+      t.subdivision_scheme = scheme == "loop"      ? SubdivisionScheme::Loop
+                             : scheme == "catmark" ? SubdivisionScheme::Catmark
+                                                   : SubdivisionScheme::Auto;
+    }
+    if (sub["max_memory_mb"])
+      t.subdivision_max_memory_mb =
+          r.real(sub["max_memory_mb"], "terrain.subdivision.max_memory_mb", 1, 1e9);
+  }
+}
+
+void read_camera(const Reader& r, const YAML::Node& n, Scene& s) {
+  r.keys(n, "camera", {"keys", "file"});
+  if (n["file"])
+    r.fail(n["file"], "camera.file",
+           "camera files are not supported by this version of tsun; give camera.keys");
+  if (!n["keys"]) return;
+  const YAML::Node keys = n["keys"];
+  if (!keys.IsSequence() || keys.size() == 0)
+    r.fail(keys, "camera.keys", "camera.keys must be a list of at least one key");
+  for (size_t i = 0; i < keys.size(); ++i) {
+    std::string path = fmt::format("camera.keys.{}", i);
+    const YAML::Node k = keys[i];
+    r.keys(k, path, {"frame", "position", "look_at", "fov"});
+    for (const char* required : {"frame", "position", "look_at"})
+      if (!k[required]) r.fail(k, path, fmt::format("{} has no '{}'", path, required));
+    CameraKey key;
+    key.where = r.where(k, path);
+    key.frame = r.real(k["frame"], path + ".frame", -1e7, 1e7);
+    key.position = r.vec3(k["position"], path + ".position");
+    key.look_at = r.vec3(k["look_at"], path + ".look_at");
+    if (k["fov"]) key.fov = r.real(k["fov"], path + ".fov", 0.1, 179);
+    if ((key.position - key.look_at).length() <= 0)
+      r.fail(k, path, fmt::format("{}: position and look_at are the same point", path));
+    for (const CameraKey& other : s.camera.keys)
+      if (other.frame == key.frame)
+        r.fail(k["frame"], path + ".frame",
+               fmt::format("two camera keys at frame {:g}", key.frame));
+    s.camera.keys.push_back(key);
+  }
+}
+
+void read_styles(const Reader& r, const YAML::Node& n, const StyleRegistry& registry, Scene& s) {
+  if (!n.IsSequence()) r.fail(n, "styles", "styles must be a list of {style: NAME, ...}");
+  for (size_t i = 0; i < n.size(); ++i) {
+    std::string path = fmt::format("styles.{}", i);
+    const YAML::Node item = n[i];
+    if (!item.IsMap() || !item["style"])
+      r.fail(item, path, fmt::format("{} must be a map with a 'style' key", path));
+    StyleInstance inst;
+    inst.style = r.string(item["style"], path + ".style");
+    inst.where = r.where(item, path);
+    const StyleInfo* info = registry.find(inst.style);
+    if (!info)
+      r.fail(item["style"], path + ".style",
+             fmt::format("unknown style '{}' (registered: {})", inst.style, join(registry.names())));
+    for (const ParamDecl& d : info->params) inst.params.set(d.name, d.default_value);
+    for (auto it = item.begin(); it != item.end(); ++it) {
+      std::string key = it->first.as<std::string>();
+      if (key == "style") continue;
+      std::string kpath = path + "." + key;
+      const ParamDecl* decl = nullptr;
+      for (const ParamDecl& d : info->params)
+        if (d.name == key) decl = &d;
+      if (!decl) {
+        std::vector<std::string> names;
+        for (const ParamDecl& d : info->params) names.push_back(d.name);
+        r.fail(it->first, kpath,
+               fmt::format("style '{}' has no parameter '{}' (it has: {})", inst.style, key,
+                           join(names)));
+      }
+      switch (decl->type) {
+        case ParamType::Float: inst.params.set(key, r.real(it->second, kpath, decl->min, decl->max)); break;
+        case ParamType::Int:
+          inst.params.set(key, r.integer(it->second, kpath, int64_t(decl->min), int64_t(decl->max)));
+          break;
+        case ParamType::Bool: inst.params.set(key, r.boolean(it->second, kpath)); break;
+        case ParamType::Choice: inst.params.set(key, r.choice(it->second, kpath, decl->choices)); break;
+      }
+    }
+    for (const StyleInstance& other : s.styles)
+      if (other.style == inst.style)
+        r.fail(item, path,
+               fmt::format("style '{}' is listed twice; each style paints one layer", inst.style));
+    s.styles.push_back(std::move(inst));
+  }
+}
+
+void read_rest(const Reader& r, const YAML::Node& root, Scene& s) {
+  if (const YAML::Node n = root["light"]) {
+    r.keys(n, "light", {"direction", "intensity", "ambient"});
+    if (n["direction"]) {
+      s.light.direction = r.vec3(n["direction"], "light.direction");
+      if (s.light.direction.length() <= 0)
+        r.fail(n["direction"], "light.direction", "light.direction must not be zero");
+    }
+    if (n["intensity"]) s.light.intensity = r.real(n["intensity"], "light.intensity", 0, 10);
+    if (n["ambient"]) s.light.ambient = r.real(n["ambient"], "light.ambient", 0, 10);
+  }
+  if (const YAML::Node n = root["fog"]) {
+    r.keys(n, "fog", {"enabled", "start", "half_distance", "luminance"});
+    if (n["enabled"]) s.fog.enabled = r.boolean(n["enabled"], "fog.enabled");
+    if (n["start"]) s.fog.start = r.real(n["start"], "fog.start", 0, 1e12);
+    if (n["half_distance"])
+      s.fog.half_distance = r.real(n["half_distance"], "fog.half_distance", 1e-9, 1e12);
+    if (n["luminance"]) s.fog.luminance = r.real(n["luminance"], "fog.luminance", 0, 1);
+  }
+  if (const YAML::Node n = root["paper"]) {
+    r.keys(n, "paper", {"preset", "color"});
+    if (n["preset"]) s.paper.preset = r.choice(n["preset"], "paper.preset", {"hsuan", "silk", "sized"});
+    if (n["color"]) s.paper.color = r.triple(n["color"], "paper.color", 0, 1);
+  }
+  if (const YAML::Node n = root["brush"]) {
+    r.keys(n, "brush", {"preset", "ink_color"});
+    if (n["preset"]) s.brush.preset = r.choice(n["preset"], "brush.preset", {"round"});
+    if (n["ink_color"]) s.brush.ink_color = r.triple(n["ink_color"], "brush.ink_color", 0, 1);
+  }
+  if (const YAML::Node n = root["render"]) {
+    r.keys(n, "render", {"width", "height", "frames", "max_memory_mb"});
+    if (n["width"]) s.render.width = int(r.integer(n["width"], "render.width", 1, 65536));
+    if (n["height"]) s.render.height = int(r.integer(n["height"], "render.height", 1, 65536));
+    if (n["max_memory_mb"])
+      s.render.max_memory_mb = r.real(n["max_memory_mb"], "render.max_memory_mb", 1, 1e9);
+    if (n["frames"]) {
+      try {
+        s.render.frames = parse_frames(r.string(n["frames"], "render.frames"));
+      } catch (const InputError& e) {
+        r.fail(n["frames"], "render.frames", e.what());
+      }
+    }
+    // Frame buffers hold about 64 bytes a pixel (view buffers, layers, the written image).
+    double mb = double(s.render.width) * s.render.height * 64.0 / (1024.0 * 1024.0);
+    if (mb > s.render.max_memory_mb) {
+      const YAML::Node& at = n["width"] ? n["width"] : n;
+      r.fail(at, "render.width",
+             fmt::format("{}x{} needs about {:.0f} MB of frame buffers, more than "
+                         "render.max_memory_mb = {:.0f}",
+                         s.render.width, s.render.height, mb, s.render.max_memory_mb));
+    }
+  }
+  if (const YAML::Node n = root["output"]) {
+    r.keys(n, "output", {"path", "preview", "compression"});
+    if (n["path"]) s.output.path = r.string(n["path"], "output.path");
+    if (n["preview"]) s.output.preview = r.string(n["preview"], "output.preview");
+    if (n["compression"])
+      s.output.compression = r.choice(n["compression"], "output.compression",
+                                      {"none", "rle", "zip", "zips", "piz", "pxr24", "b44",
+                                       "b44a", "dwaa", "dwab"});
+  }
+  if (root["seed"]) s.seed = uint64_t(r.integer(root["seed"], "seed", 0, INT64_MAX));
+}
+
+}  // namespace
+
+Override parse_override(const std::string& text) {
+  size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError(fmt::format("--set '{}': expected key.path=value", text));
+  return {text.substr(0, eq), text.substr(eq + 1)};
+}
+
+Scene load_scene(const std::string& path, const std::vector<Override>& overrides,
+                 const StyleRegistry& styles, const TerrainReaderRegistry& readers) {
+  Scene s;
+  s.file = path;
+  s.name = fs::path(path).stem().string();
+  std::string base = fs::path(path).parent_path().string();
+  if (!fs::exists(path)) throw InputError({path, 0, 0}, "no such file");
+  if (fs::is_directory(path)) throw InputError({path, 0, 0}, "is a folder, not a scene or terrain");
+
+  YAML::Node root;
+  if (readers.handles(path)) {
+    // A bare terrain file: the default shot around it.
+    root = YAML::Node(YAML::NodeType::Map);
+    root["terrain"]["source"] = fs::path(path).filename().string();
+  } else {
+    std::ifstream in(path);
+    if (!in) throw InputError({path, 0, 0}, "cannot be read");
+    try {
+      root = YAML::Load(in);
+    } catch (const YAML::ParserException& e) {
+      throw InputError({path, e.mark.line + 1, e.mark.column + 1}, e.msg);
+    }
+    if (root.IsNull()) throw InputError({path, 0, 0}, "the scene file is empty");
+    if (!root.IsMap()) throw InputError({path, 1, 1}, "a scene file must be a map of keys");
+  }
+  for (const Override& o : overrides) apply_override(root, o);
+
+  Reader r(path, overrides);
+  r.keys(root, "", {"terrain", "camera", "light", "fog", "paper", "brush", "styles", "render",
+                    "output", "seed"});
+  if (!root["terrain"]) r.fail(root, "terrain", "the scene has no terrain");
+  read_terrain(r, root["terrain"], base, s);
+  if (root["camera"]) read_camera(r, root["camera"], s);
+  read_rest(r, root, s);
+  if (root["styles"]) {
+    read_styles(r, root["styles"], styles, s);
+  } else {
+    StyleInstance outline;
+    outline.style = "outline";
+    if (const StyleInfo* info = styles.find("outline"))
+      for (const ParamDecl& d : info->params) outline.params.set(d.name, d.default_value);
+    s.styles.push_back(std::move(outline));
+  }
+  YAML::Emitter emitter;
+  emitter << root;
+  s.canonical_text = emitter.c_str();
+  return s;
+}
+
+}  // namespace tsun

@@ -1,0 +1,31 @@
+// A style decides which lines of a frame to paint and with what width and ink; the brush
+// paints them. Each style is one folder under plugins/styles/.
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "tsun/brush/stroke.h"
+#include "tsun/scene/camera.h"
+#include "tsun/style/params.h"
+#include "tsun/terrain/terrain.h"
+#include "tsun/view/view_buffers.h"
+
+namespace tsun {
+
+// What a style sees of one frame.
+struct FrameView {
+  const Terrain& terrain;
+  const ViewCamera& camera;
+  const ViewBuffers& view;
+  uint64_t seed = 0;
+  int frame = 0;
+  int layer = 0;  // the canvas layer this style's strokes go to
+};
+
+class Style {
+ public:
+  virtual ~Style() = default;
+  virtual std::vector<Stroke> strokes(const FrameView& frame) const = 0;
+};
+
+}  // namespace tsun

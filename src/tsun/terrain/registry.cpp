@@ -1,0 +1,65 @@
+#include "tsun/terrain/registry.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "tsun/core/error.h"
+#include "tsun/scene/scene.h"
+#include "tsun/terrain/readers.h"
+
+namespace tsun {
+namespace {
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+}  // namespace
+
+void TerrainReaderRegistry::add(TerrainReader reader) {
+  for (const std::string& ext : reader.extensions)
+    if (find("x" + ext))
+      throw Failure(fmt::format("terrain readers '{}' and '{}' both claim '{}'", find("x" + ext)->name,
+                                reader.name, ext));
+  readers_.push_back(std::move(reader));
+}
+
+const TerrainReader* TerrainReaderRegistry::find(const std::string& path) const {
+  std::string ext = lower_extension(path);
+  for (const TerrainReader& r : readers_)
+    if (std::find(r.extensions.begin(), r.extensions.end(), ext) != r.extensions.end()) return &r;
+  return nullptr;
+}
+
+TerrainReaderRegistry builtin_terrain_readers() {
+  TerrainReaderRegistry registry;
+  registry.add({"height map", {".png", ".tif", ".tiff", ".exr"}, read_height_map});
+  registry.add({"ESRI ASCII grid", {".asc"}, read_ascii_grid});
+  registry.add({"mesh", {".obj", ".ply", ".off", ".stl"}, read_mesh_file});
+  return registry;
+}
+
+TerrainData read_terrain(const TerrainReaderRegistry& readers, const TerrainSettings& settings,
+                         const Log& log) {
+  const TerrainReader* reader = readers.find(settings.source);
+  if (!reader) {
+    std::string known;
+    for (const TerrainReader& r : readers.readers())
+      for (const std::string& e : r.extensions) known += (known.empty() ? "" : " ") + e;
+    throw InputError(settings.source_location,
+                     fmt::format("{}: no terrain reader for this extension (known: {})",
+                                 settings.source, known));
+  }
+  if (!std::filesystem::exists(settings.source))
+    throw InputError(settings.source_location,
+                     fmt::format("terrain file '{}' does not exist", settings.source));
+  TerrainData data = reader->read(settings, log);
+  if (data.degenerate_faces_removed)
+    log.warning(fmt::format("{}: removed {} degenerate faces", settings.source,
+                            data.degenerate_faces_removed));
+  return data;
+}
+
+}  // namespace tsun

@@ -1,0 +1,16 @@
+// A terrain ready for frames: read, refined, triangulated, with its edge list.
+#pragma once
+#include "tsun/terrain/registry.h"
+
+namespace tsun {
+
+struct Terrain {
+  TerrainData source;  // what the reader found (the mesh inside is the unrefined one)
+  TriangleMesh mesh;
+  std::vector<MeshEdge> edges;
+};
+
+Terrain load_terrain(const TerrainReaderRegistry& readers, const TerrainSettings& settings,
+                     const Log& log);
+
+}  // namespace tsun

@@ -1,0 +1,200 @@
+#include "tsun/view/outline_paths.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "tsun/core/random.h"
+
+namespace tsun {
+
+double OutlinePath::length() const {
+  double l = 0;
+  for (size_t i = 1; i < points.size(); ++i) l += (points[i] - points[i - 1]).length();
+  return l;
+}
+
+OutlineEdges find_outline_edges(const TriangleMesh& mesh, const std::vector<MeshEdge>& edges,
+                                const V3d& eye) {
+  const size_t F = mesh.triangles.size();
+  // Front-facing: the normal points towards the eye, N . (P - C) < 0 (thesis 7.2).
+  std::vector<uint8_t> front(F);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, F, 8192), [&](const auto& r) {
+    for (size_t f = r.begin(); f != r.end(); ++f) {
+      const V3f& p = mesh.positions[mesh.triangles[f][0]];
+      front[f] = to_d(mesh.face_normals[f]).dot(to_d(p) - eye) < 0;
+    }
+  });
+  std::vector<uint8_t> kind(edges.size());  // 0 none, 1 silhouette, 2 border
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, edges.size(), 8192), [&](const auto& r) {
+    for (size_t e = r.begin(); e != r.end(); ++e) {
+      const MeshEdge& m = edges[e];
+      kind[e] = m.f1 < 0 ? 2 : (front[m.f0] != front[m.f1] ? 1 : 0);
+    }
+  });
+  OutlineEdges out;
+  for (size_t e = 0; e < edges.size(); ++e) {
+    if (kind[e] == 1) out.silhouette.push_back(int(e));
+    if (kind[e] == 2) out.border.push_back(int(e));
+  }
+  return out;
+}
+
+std::vector<std::vector<int>> chain_edges(const TriangleMesh& mesh,
+                                          const std::vector<MeshEdge>& edges,
+                                          const std::vector<int>& selected) {
+  // Vertex -> selected edges, as compressed rows.
+  std::vector<int> start(mesh.positions.size() + 1, 0);
+  for (int e : selected) {
+    ++start[edges[e].v0 + 1];
+    ++start[edges[e].v1 + 1];
+  }
+  for (size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
+  std::vector<int> incident(start.back());
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (int k = 0; k < int(selected.size()); ++k) {
+    incident[fill[edges[selected[k]].v0]++] = k;
+    incident[fill[edges[selected[k]].v1]++] = k;
+  }
+  std::vector<uint8_t> used(selected.size(), 0);
+  auto other = [&](int k, int v) { return edges[selected[k]].v0 == v ? edges[selected[k]].v1 : edges[selected[k]].v0; };
+  // From vertex v, having arrived from `prev`, the unused edge that turns least.
+  auto next_edge = [&](int prev, int v) {
+    V3d in = prev >= 0 ? (to_d(mesh.positions[v]) - to_d(mesh.positions[prev])) : V3d(0);
+    double in_len = in.length();
+    int best = -1;
+    double best_cos = -2;
+    for (int i = start[v]; i < start[v + 1]; ++i) {
+      int k = incident[i];
+      if (used[k]) continue;
+      V3d out = to_d(mesh.positions[other(k, v)]) - to_d(mesh.positions[v]);
+      double c = in_len > 0 ? in.dot(out) / (in_len * out.length()) : 0;
+      if (c > best_cos) {
+        best_cos = c;
+        best = k;
+      }
+    }
+    return best;
+  };
+  auto walk = [&](std::vector<int>& chain) {
+    while (true) {
+      int v = chain.back(), prev = chain.size() > 1 ? chain[chain.size() - 2] : -1;
+      int k = next_edge(prev, v);
+      if (k < 0) return;
+      used[k] = 1;
+      chain.push_back(other(k, v));
+    }
+  };
+  std::vector<std::vector<int>> chains;
+  for (int k = 0; k < int(selected.size()); ++k) {
+    if (used[k]) continue;
+    used[k] = 1;
+    std::vector<int> forward{edges[selected[k]].v0, edges[selected[k]].v1};
+    walk(forward);
+    std::vector<int> backward{forward[1], forward[0]};
+    walk(backward);
+    std::vector<int> chain(backward.rbegin(), backward.rend() - 2);
+    chain.insert(chain.end(), forward.begin(), forward.end());
+    chains.push_back(std::move(chain));
+  }
+  return chains;
+}
+
+namespace {
+
+// Is a point at camera distance d visible at pixel (x, y)? The nearest depth in the 3x3
+// neighbourhood is compared: a silhouette lies on a depth edge, so the face in front of it
+// may own only the pixels to one side.
+bool visible(const ViewBuffers& view, double px, double py, double d, double tolerance) {
+  int x = int(std::floor(px)), y = int(std::floor(py));
+  if (!view.depth.contains(x, y)) return false;
+  float nearest = std::numeric_limits<float>::infinity();
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx)
+      if (view.depth.contains(x + dx, y + dy)) nearest = std::min(nearest, view.depth.at(x + dx, y + dy));
+  return !std::isfinite(nearest) || d <= nearest * (1 + tolerance);
+}
+
+}  // namespace
+
+std::vector<OutlinePath> find_outline_paths(const TriangleMesh& mesh,
+                                            const std::vector<MeshEdge>& edges,
+                                            const ViewCamera& cam, const ViewBuffers& view,
+                                            const OutlineOptions& options) {
+  OutlineEdges found = find_outline_edges(mesh, edges, cam.position());
+  struct Chain {
+    std::vector<int> vertices;
+    bool border;
+  };
+  std::vector<Chain> chains;
+  if (options.silhouettes)
+    for (auto& c : chain_edges(mesh, edges, found.silhouette)) chains.push_back({std::move(c), false});
+  if (options.borders)
+    for (auto& c : chain_edges(mesh, edges, found.border)) chains.push_back({std::move(c), true});
+
+  // Each chain is sampled along its projection and cut where it is hidden or off screen.
+  std::vector<std::vector<OutlinePath>> per_chain(chains.size());
+  tbb::parallel_for(size_t(0), chains.size(), [&](size_t ci) {
+    const Chain& chain = chains[ci];
+    uint64_t chain_key = random_bits({uint64_t(chain.vertices.front()), uint64_t(chain.vertices.back()),
+                                      chain.border});
+    OutlinePath run;
+    // The latest visible sample not yet in the run: added when the run ends between vertices.
+    bool pending = false;
+    V2f pending_point;
+    float pending_depth = 0;
+    auto close_run = [&]() {
+      if (pending) run.points.push_back(pending_point), run.depth.push_back(pending_depth);
+      pending = false;
+      if (run.points.size() >= 2) {
+        run.id = random_bits({chain_key, per_chain[ci].size()});
+        run.border = chain.border;
+        per_chain[ci].push_back(std::move(run));
+      }
+      run = OutlinePath();
+    };
+    for (size_t i = 0; i + 1 < chain.vertices.size(); ++i) {
+      V3d a = cam.to_camera(to_d(mesh.positions[chain.vertices[i]]));
+      V3d b = cam.to_camera(to_d(mesh.positions[chain.vertices[i + 1]]));
+      const double zn = -cam.near_clip();
+      if (a.z > zn || b.z > zn) {  // behind the near plane: the line breaks here
+        close_run();
+        continue;
+      }
+      V2d pa = cam.camera_to_pixel(a), pb = cam.camera_to_pixel(b);
+      int steps = std::max(1, int(std::ceil((pb - pa).length() / options.sample_spacing)));
+      steps = std::min(steps, 100000);
+      for (int s = 0; s <= steps; ++s) {
+        if (s == 0 && !run.points.empty()) continue;  // the previous segment's end, already in
+        double t = double(s) / steps;
+        // Lerp in camera space, then project: the exact point of the 3D edge.
+        V3d c = a + (b - a) * t;
+        V2d p = cam.camera_to_pixel(c);
+        float d = float(c.length());
+        if (!visible(view, p.x, p.y, d, options.visibility_tolerance)) {
+          close_run();
+          continue;
+        }
+        V2f q(float(p.x), float(p.y));
+        // A run keeps its first sample, the mesh vertices it passes, and its last sample.
+        if (run.points.empty() || s == steps) {
+          run.points.push_back(q);
+          run.depth.push_back(d);
+          pending = false;
+        } else {
+          pending = true;
+          pending_point = q;
+          pending_depth = d;
+        }
+      }
+    }
+    close_run();
+  });
+  std::vector<OutlinePath> paths;
+  for (auto& v : per_chain)
+    for (auto& p : v) paths.push_back(std::move(p));
+  return paths;
+}
+
+}  // namespace tsun

@@ -1,0 +1,50 @@
+// Which lines make the outline (thesis 7.2): silhouette edges (between a front- and a
+// back-facing triangle) and border edges, chained into long paths over the mesh, then cut to
+// the parts the depth buffer shows. How the lines are painted is the brush's business.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "tsun/core/math.h"
+#include "tsun/scene/camera.h"
+#include "tsun/terrain/mesh.h"
+#include "tsun/view/view_buffers.h"
+
+namespace tsun {
+
+struct OutlinePath {
+  uint64_t id = 0;             // from the chain's first mesh edge: stable while the line exists
+  std::vector<V2f> points;     // pixels
+  std::vector<float> depth;    // camera distance at each point
+  bool border = false;         // on the terrain's border rather than a silhouette
+  double length() const;
+};
+
+struct OutlineOptions {
+  bool silhouettes = true;
+  bool borders = true;
+  double visibility_tolerance = 0.01;  // relative depth slack of the visibility test
+  double sample_spacing = 0.5;         // pixels between visibility samples
+};
+
+struct OutlineEdges {
+  std::vector<int> silhouette;  // indices into the edge list
+  std::vector<int> border;
+};
+
+// The silhouette and border edges for a viewpoint (in edge-list order).
+OutlineEdges find_outline_edges(const TriangleMesh& mesh, const std::vector<MeshEdge>& edges,
+                                const V3d& eye);
+
+// Chains of mesh vertices through the given edges: at a vertex where several edges meet, the
+// chain goes on along the straightest one.
+std::vector<std::vector<int>> chain_edges(const TriangleMesh& mesh,
+                                          const std::vector<MeshEdge>& edges,
+                                          const std::vector<int>& selected);
+
+std::vector<OutlinePath> find_outline_paths(const TriangleMesh& mesh,
+                                            const std::vector<MeshEdge>& edges,
+                                            const ViewCamera& camera, const ViewBuffers& view,
+                                            const OutlineOptions& options);
+
+}  // namespace tsun

@@ -1,0 +1,5 @@
+include(GoogleTest)
+file(GLOB _unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
+add_executable(tsun_unit_tests ${_unit_tests})
+target_link_libraries(tsun_unit_tests PRIVATE tsun_styles tsun_core GTest::gtest GTest::gtest_main)
+gtest_discover_tests(tsun_unit_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Installs the Debian packages tsun needs, only those missing. Idempotent; prints nothing
+# when everything is there. Usage: tools/install-deps.sh [extra packages...]
+set -euo pipefail
+packages=(
+  cmake g++ make pkg-config
+  libopenimageio-dev openimageio-tools libopenexr-dev
+  libopencolorio-dev opencolorio-tools
+  libosd-dev libopenmesh-dev libtbb-dev
+  libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  "$@"
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+echo "tsun: installing missing packages: ${missing[*]}"
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+$sudo env DEBIAN_FRONTEND=noninteractive apt-get update -q
+$sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
