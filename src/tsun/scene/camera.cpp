@@ -56,11 +56,26 @@ CameraPose default_camera(const Box3f& bounds, double aspect, double fov) {
   const double elevation = 30 * M_PI / 180, azimuth = 30 * M_PI / 180;
   V3d dir(std::sin(azimuth) * std::cos(elevation), std::sin(elevation),
           std::cos(azimuth) * std::cos(elevation));  // from the centre towards the camera
-  double half_v = fov * M_PI / 360;
-  double half_h = std::atan(std::tan(half_v) * aspect);
-  double distance = radius / std::sin(std::min(half_v, half_h));
-  // The bounding sphere is loose for flat terrain: pull in to 85% so it fills the frame.
-  return {centre + dir * (distance * 0.85), centre, fov};
+  // The nearest distance at which all eight corners of the box land inside 90% of the frame.
+  const double tan_v = std::tan(fov * M_PI / 360), tan_h = tan_v * aspect;
+  auto fits = [&](double distance) {
+    V3d eye = centre + dir * distance;
+    V3d forward = (centre - eye).normalized();
+    V3d right = forward.cross(V3d(0, 1, 0)).normalized();
+    V3d up = right.cross(forward);
+    for (int i = 0; i < 8; ++i) {
+      V3d corner(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z);
+      V3d v = corner - eye;
+      double z = v.dot(forward);
+      if (z <= 0 || std::abs(v.dot(right)) > 0.9 * z * tan_h || std::abs(v.dot(up)) > 0.9 * z * tan_v)
+        return false;
+    }
+    return true;
+  };
+  double near = 0, far = radius * 2;
+  while (!fits(far)) far *= 2;
+  for (int i = 0; i < 50; ++i) (fits((near + far) / 2) ? far : near) = (near + far) / 2;
+  return {centre + dir * far, centre, fov};
 }
 
 ViewCamera::ViewCamera(const CameraPose& pose, int width, int height, double near_clip)

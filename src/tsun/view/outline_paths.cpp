@@ -41,7 +41,7 @@ OutlineEdges find_outline_edges(const TriangleMesh& mesh, const std::vector<Mesh
   return out;
 }
 
-std::vector<std::vector<int>> chain_edges(const TriangleMesh& mesh,
+std::vector<EdgeChain> chain_edges(const TriangleMesh& mesh,
                                           const std::vector<MeshEdge>& edges,
                                           const std::vector<int>& selected) {
   // Vertex -> selected edges, as compressed rows.
@@ -77,25 +77,30 @@ std::vector<std::vector<int>> chain_edges(const TriangleMesh& mesh,
     }
     return best;
   };
-  auto walk = [&](std::vector<int>& chain) {
+  auto walk = [&](std::vector<int>& chain, std::vector<int>& chain_edges) {
     while (true) {
       int v = chain.back(), prev = chain.size() > 1 ? chain[chain.size() - 2] : -1;
       int k = next_edge(prev, v);
       if (k < 0) return;
       used[k] = 1;
       chain.push_back(other(k, v));
+      chain_edges.push_back(selected[k]);
     }
   };
-  std::vector<std::vector<int>> chains;
+  std::vector<EdgeChain> chains;
   for (int k = 0; k < int(selected.size()); ++k) {
     if (used[k]) continue;
     used[k] = 1;
-    std::vector<int> forward{edges[selected[k]].v0, edges[selected[k]].v1};
-    walk(forward);
-    std::vector<int> backward{forward[1], forward[0]};
-    walk(backward);
-    std::vector<int> chain(backward.rbegin(), backward.rend() - 2);
-    chain.insert(chain.end(), forward.begin(), forward.end());
+    std::vector<int> fwd{edges[selected[k]].v0, edges[selected[k]].v1}, fwd_e{selected[k]};
+    walk(fwd, fwd_e);
+    std::vector<int> back{fwd[1], fwd[0]}, back_e{selected[k]};
+    walk(back, back_e);
+    // back runs from the first edge backwards: reverse it and join it to fwd.
+    EdgeChain chain;
+    chain.vertices.assign(back.rbegin(), back.rend() - 2);
+    chain.vertices.insert(chain.vertices.end(), fwd.begin(), fwd.end());
+    chain.edges.assign(back_e.rbegin(), back_e.rend() - 1);
+    chain.edges.insert(chain.edges.end(), fwd_e.begin(), fwd_e.end());
     chains.push_back(std::move(chain));
   }
   return chains;
@@ -103,17 +108,22 @@ std::vector<std::vector<int>> chain_edges(const TriangleMesh& mesh,
 
 namespace {
 
-// Is a point at camera distance d visible at pixel (x, y)? The nearest depth in the 3x3
-// neighbourhood is compared: a silhouette lies on a depth edge, so the face in front of it
-// may own only the pixels to one side.
-bool visible(const ViewBuffers& view, double px, double py, double d, double tolerance) {
+// Is a point of edge `e`, at camera distance d, visible at pixel (x, y)? It is when a pixel of
+// the 3x3 neighbourhood shows one of the edge's own faces, or something no nearer than the
+// point. (Comparing with the nearest depth around fails at ridges seen at a grazing angle:
+// the slope in front of a ridge is nearer than the ridge itself.)
+bool visible(const ViewBuffers& view, const MeshEdge& e, double px, double py, double d,
+             double tolerance) {
   int x = int(std::floor(px)), y = int(std::floor(py));
   if (!view.depth.contains(x, y)) return false;
-  float nearest = std::numeric_limits<float>::infinity();
+  const float limit = float(d * (1 - tolerance));
   for (int dy = -1; dy <= 1; ++dy)
-    for (int dx = -1; dx <= 1; ++dx)
-      if (view.depth.contains(x + dx, y + dy)) nearest = std::min(nearest, view.depth.at(x + dx, y + dy));
-  return !std::isfinite(nearest) || d <= nearest * (1 + tolerance);
+    for (int dx = -1; dx <= 1; ++dx) {
+      if (!view.depth.contains(x + dx, y + dy)) continue;
+      int32_t f = view.face.at(x + dx, y + dy);
+      if (f == e.f0 || (e.f1 >= 0 && f == e.f1) || view.depth.at(x + dx, y + dy) >= limit) return true;
+    }
+  return false;
 }
 
 }  // namespace
@@ -124,7 +134,7 @@ std::vector<OutlinePath> find_outline_paths(const TriangleMesh& mesh,
                                             const OutlineOptions& options) {
   OutlineEdges found = find_outline_edges(mesh, edges, cam.position());
   struct Chain {
-    std::vector<int> vertices;
+    EdgeChain path;
     bool border;
   };
   std::vector<Chain> chains;
@@ -137,7 +147,8 @@ std::vector<OutlinePath> find_outline_paths(const TriangleMesh& mesh,
   std::vector<std::vector<OutlinePath>> per_chain(chains.size());
   tbb::parallel_for(size_t(0), chains.size(), [&](size_t ci) {
     const Chain& chain = chains[ci];
-    uint64_t chain_key = random_bits({uint64_t(chain.vertices.front()), uint64_t(chain.vertices.back()),
+    const std::vector<int>& vertices = chain.path.vertices;
+    uint64_t chain_key = random_bits({uint64_t(vertices.front()), uint64_t(vertices.back()),
                                       chain.border});
     OutlinePath run;
     // The latest visible sample not yet in the run: added when the run ends between vertices.
@@ -154,9 +165,10 @@ std::vector<OutlinePath> find_outline_paths(const TriangleMesh& mesh,
       }
       run = OutlinePath();
     };
-    for (size_t i = 0; i + 1 < chain.vertices.size(); ++i) {
-      V3d a = cam.to_camera(to_d(mesh.positions[chain.vertices[i]]));
-      V3d b = cam.to_camera(to_d(mesh.positions[chain.vertices[i + 1]]));
+    for (size_t i = 0; i + 1 < vertices.size(); ++i) {
+      const MeshEdge& edge = edges[chain.path.edges[i]];
+      V3d a = cam.to_camera(to_d(mesh.positions[vertices[i]]));
+      V3d b = cam.to_camera(to_d(mesh.positions[vertices[i + 1]]));
       const double zn = -cam.near_clip();
       if (a.z > zn || b.z > zn) {  // behind the near plane: the line breaks here
         close_run();
@@ -172,7 +184,7 @@ std::vector<OutlinePath> find_outline_paths(const TriangleMesh& mesh,
         V3d c = a + (b - a) * t;
         V2d p = cam.camera_to_pixel(c);
         float d = float(c.length());
-        if (!visible(view, p.x, p.y, d, options.visibility_tolerance)) {
+        if (!visible(view, edge, p.x, p.y, d, options.visibility_tolerance)) {
           close_run();
           continue;
         }

@@ -36,9 +36,15 @@ struct OutlineEdges {
 OutlineEdges find_outline_edges(const TriangleMesh& mesh, const std::vector<MeshEdge>& edges,
                                 const V3d& eye);
 
+// A path over the mesh: vertices[i] to vertices[i + 1] is the edge edges[i].
+struct EdgeChain {
+  std::vector<int> vertices;
+  std::vector<int> edges;
+};
+
 // Chains of mesh vertices through the given edges: at a vertex where several edges meet, the
 // chain goes on along the straightest one.
-std::vector<std::vector<int>> chain_edges(const TriangleMesh& mesh,
+std::vector<EdgeChain> chain_edges(const TriangleMesh& mesh,
                                           const std::vector<MeshEdge>& edges,
                                           const std::vector<int>& selected);
 

@@ -1,0 +1,42 @@
+# The Li River between Guilin and Yangshuo: tower karst on both banks, seen from a camera that
+# drifts slowly downstream (south) above the water. `make demo` renders frames 1, 25 and 49.
+#
+# Terrain: yangshuo_li_river_648x648_u16_feet.png, 648 x 648 samples about 90 m apart, heights
+# in feet (see CREDITS.md).
+terrain:
+  source: yangshuo_li_river_648x648_u16_feet.png
+  cell_size: 90          # metres between samples
+  height_scale: 0.3048   # the file stores feet
+
+camera:
+  keys:
+    - {frame: 1,  position: [27000, 700, 20700], look_at: [28800, 150, 29700], fov: 50}
+    - {frame: 25, position: [27450, 690, 22050], look_at: [29250, 150, 31050], fov: 50}
+    - {frame: 49, position: [27900, 680, 23400], look_at: [29700, 150, 32400], fov: 50}
+
+light:
+  direction: [-0.5, 0.8, 0.6]   # towards the light: high in the north-west... of the picture
+  intensity: 0.75
+  ambient: 0.3
+
+fog:
+  start: 500            # metres: the near banks stay clear
+  half_distance: 9000   # metres past start where half the tone is mist
+
+paper:
+  preset: hsuan
+
+styles:
+  - style: outline
+    width: 2.5
+
+render:
+  width: 960
+  height: 540
+  frames: "1-49x24"
+
+output:
+  path: out/li_river.####.exr
+  preview: out/li_river.####.jpg
+
+seed: 1
