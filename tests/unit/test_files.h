@@ -1,0 +1,53 @@
+// Helpers for tests that need small files: a fresh folder per test, text and image writers.
+#pragma once
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace tsun::testing {
+
+inline std::filesystem::path temp_folder() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  auto dir = std::filesystem::temp_directory_path() /
+             (std::string("tsun_test_") + info->test_suite_name() + "_" + info->name());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+inline std::string write_text(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+  return path.string();
+}
+
+// Writes one channel of `values` (width x height) in `type`, tiled when tile > 0.
+inline std::string write_image(const std::filesystem::path& path, int width, int height,
+                               OIIO::TypeDesc type, const std::vector<float>& values, int tile = 0) {
+  OIIO::ImageSpec spec(width, height, 1, type);
+  if (tile > 0) spec.tile_width = spec.tile_height = tile;
+  auto out = OIIO::ImageOutput::create(path.string());
+  EXPECT_TRUE(out && out->open(path.string(), spec)) << OIIO::geterror();
+  // Integers are written in their own type, so the stored values are the given ones.
+  bool ok = false;
+  if (type == OIIO::TypeDesc::UINT16) {
+    std::vector<uint16_t> v(values.begin(), values.end());
+    ok = out->write_image(type, v.data());
+  } else if (type == OIIO::TypeDesc::UINT8) {
+    std::vector<uint8_t> v(values.begin(), values.end());
+    ok = out->write_image(type, v.data());
+  } else if (type == OIIO::TypeDesc::INT16) {
+    std::vector<int16_t> v(values.begin(), values.end());
+    ok = out->write_image(type, v.data());
+  } else {
+    ok = out->write_image(OIIO::TypeDesc::FLOAT, values.data());
+  }
+  EXPECT_TRUE(ok) << out->geterror();
+  out->close();
+  return path.string();
+}
+
+}  // namespace tsun::testing
