@@ -48,7 +48,7 @@ target_compile_definitions(tsun_core PRIVATE TSUN_SOURCE_DIR="${CMAKE_SOURCE_DIR
 target_compile_options(tsun_core PRIVATE -Wall -Wextra)
 target_link_libraries(tsun_core PUBLIC
   fmt::fmt yaml-cpp TBB::tbb Imath::Imath OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO
-  tsun_opensubdiv tsun_openmesh)
+  tsun_opensubdiv tsun_openmesh TIFF::TIFF)
 
 add_subdirectory(plugins/styles)
 

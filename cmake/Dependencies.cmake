@@ -8,6 +8,8 @@ find_package(TBB REQUIRED)
 find_package(Imath REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(nlohmann_json REQUIRED)
+# libtiff (libtiff-dev): only to check TIFF height maps are complete; OIIO reads them.
+find_package(TIFF REQUIRED)
 
 # Drops include directories a Debian target names but that do not exist; CMake's generate
 # step fails on them.

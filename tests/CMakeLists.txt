@@ -1,5 +1,19 @@
 include(GoogleTest)
 file(GLOB _unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
 add_executable(tsun_unit_tests ${_unit_tests})
+target_compile_definitions(tsun_unit_tests PRIVATE TSUN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(tsun_unit_tests PRIVATE tsun_styles tsun_core GTest::gtest GTest::gtest_main)
 gtest_discover_tests(tsun_unit_tests DISCOVERY_TIMEOUT 60)
+
+# End to end: the tsun command on the sample and on bad input.
+add_executable(tsun_e2e_tests e2e/render_test.cpp e2e/bad_input_test.cpp)
+target_compile_definitions(tsun_e2e_tests PRIVATE
+  TSUN_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TSUN_BINARY="$<TARGET_FILE:tsun>")
+target_link_libraries(tsun_e2e_tests PRIVATE tsun_core GTest::gtest GTest::gtest_main)
+add_dependencies(tsun_e2e_tests tsun)
+gtest_discover_tests(tsun_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The shipped OCIO config must pass OpenColorIO's own checker.
+add_test(NAME ocio_config_passes_ociocheck
+         COMMAND ociocheck --iconfig ${CMAKE_SOURCE_DIR}/config/ocio/config.ocio)
+set_tests_properties(ocio_config_passes_ociocheck PROPERTIES PASS_REGULAR_EXPRESSION "Validation[^\n]*\n[ ]*passed")

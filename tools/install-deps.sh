@@ -7,7 +7,7 @@ packages=(
   libopenimageio-dev openimageio-tools libopenexr-dev
   libopencolorio-dev opencolorio-tools
   libosd-dev libopenmesh-dev libtbb-dev
-  libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev
+  libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libtiff-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   "$@"
 )

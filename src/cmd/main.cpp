@@ -186,6 +186,15 @@ int run_styles(const std::string& name) {
   return 0;
 }
 
+// The one-line error of the contract. Library messages (OIIO's geterror) can hold several
+// lines: fold them into one.
+int fail(int status, std::string message) {
+  for (size_t i; (i = message.find('\n')) != std::string::npos;)
+    message.replace(i, 1, i + 1 == message.size() ? "" : "; ");
+  fmt::print(stderr, "tsun: error: {}\n", message);
+  return status;
+}
+
 }  // namespace
 }  // namespace tsun
 
@@ -204,7 +213,8 @@ int main(int argc, char** argv) {
   render->add_option("--preview", ro.preview, "preview pattern (.png or .jpg)");
   render->add_option("--threads", threads, "worker threads (0: all cores)")->check(CLI::Range(0, 1024));
   render->add_flag("--skip-existing", ro.skip_existing, "do not re-render frames whose EXR exists");
-  render->add_option("--progress", ro.progress, "alf, percent, bar or none (default: bar on a terminal)");
+  render->add_option("--progress", ro.progress, "alf, percent, bar or none (default: bar on a terminal)")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   render->add_option("--stats", ro.stats, "write figures per frame to this JSON file");
   render->add_option("--cache", ro.cache, "surface-analysis cache file (reserved for tsun prepare)");
   render->add_option("--ocio", ro.ocio, "OpenColorIO config (default: $OCIO, else tsun's own)");
@@ -228,8 +238,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    fmt::print(stderr, "tsun: error: {}\n", e.what());
-    return 2;
+    return fail(2, e.what());
   }
 
   try {
@@ -243,11 +252,9 @@ int main(int argc, char** argv) {
     if (*info) return run_info(info_file);
     if (*styles) return run_styles(style_name);
   } catch (const InputError& e) {
-    fmt::print(stderr, "tsun: error: {}\n", e.what());
-    return 2;
+    return fail(2, e.what());
   } catch (const std::exception& e) {
-    fmt::print(stderr, "tsun: error: {}\n", e.what());
-    return 1;
+    return fail(1, e.what());
   }
   return 0;
 }

@@ -4,7 +4,10 @@
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
+#include <tiffio.h>
+
 #include <cmath>
+#include <memory>
 
 #include "tsun/scene/scene.h"
 #include "tsun/terrain/height_grid.h"
@@ -14,13 +17,35 @@ namespace tsun {
 
 namespace {
 constexpr long kMaxSamples = 400L * 1000 * 1000;  // beyond this a height map is surely wrong
+
+// OpenImageIO 2.4 returns zeros, without an error, for the missing strips of a truncated
+// compressed TIFF: a half-copied DEM would render as flat ground. libtiff says so when every
+// strip or tile is decoded once; its messages are collected, not printed.
+void check_tiff_complete(const std::string& path) {
+  TIFFSetErrorHandler(nullptr);
+  TIFFSetWarningHandler(nullptr);
+  std::unique_ptr<TIFF, void (*)(TIFF*)> tif(TIFFOpen(path.c_str(), "r"), TIFFClose);
+  if (!tif) throw InputError({path, 0, 0}, "cannot read height map: libtiff cannot open it");
+  const bool tiled = TIFFIsTiled(tif.get());
+  const tmsize_t size = tiled ? TIFFTileSize(tif.get()) : TIFFStripSize(tif.get());
+  std::vector<unsigned char> buffer(size_t(std::max<tmsize_t>(size, 1)));
+  const uint32_t count = tiled ? TIFFNumberOfTiles(tif.get()) : TIFFNumberOfStrips(tif.get());
+  for (uint32_t i = 0; i < count; ++i) {
+    tmsize_t got = tiled ? TIFFReadEncodedTile(tif.get(), i, buffer.data(), size)
+                         : TIFFReadEncodedStrip(tif.get(), i, buffer.data(), size);
+    if (got < 0)
+      throw InputError({path, 0, 0}, fmt::format("cannot read height map: {} {} of {} is missing or "
+                                                 "corrupt (truncated file?)",
+                                                 tiled ? "tile" : "strip", i + 1, count));
+  }
+}
 }
 
 TerrainData read_height_map(const TerrainSettings& t, const Log& log) {
   const SourceLocation file{t.source, 0, 0};
   auto in = OIIO::ImageInput::open(t.source);
   if (!in) {
-    std::string why = OIIO::geterror();
+    std::string why = OIIO::geterror();  // taking the message also stops OIIO printing it at exit
     throw InputError(file, fmt::format("cannot read height map: {}", why.empty() ? "unknown error" : why));
   }
   const OIIO::ImageSpec& spec = in->spec();
@@ -54,9 +79,11 @@ TerrainData read_height_map(const TerrainSettings& t, const Log& log) {
   }
   if (!ok) {
     std::string why = in->geterror();
+    OIIO::geterror();  // drain the global copy too
     throw InputError(file, fmt::format("cannot read height map pixels (truncated or corrupt?): {}",
                                        why.empty() ? "unknown error" : why));
   }
+  if (std::string(in->format_name()) == "tiff") check_tiff_complete(t.source);
   for (float& h : grid.heights) {
     if (t.nodata && h == float(*t.nodata)) h = NAN;
     else if (std::isfinite(h)) h = float(h * t.height_scale);

@@ -1,0 +1,121 @@
+// Every bad input: exit status 2, one error line naming the file, nothing written.
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include "run_tsun.h"
+
+namespace tsun::e2e {
+namespace {
+
+namespace fs = std::filesystem;
+
+void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+std::string bytes_of(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+void write_heightmap(const fs::path& p, int w, int h) {
+  OIIO::ImageSpec spec(w, h, 1, OIIO::TypeDesc::UINT16);
+  auto out = OIIO::ImageOutput::create(p.string());
+  ASSERT_TRUE(out && out->open(p.string(), spec));
+  std::vector<uint16_t> v(size_t(w) * h);
+  for (size_t i = 0; i < v.size(); ++i) v[i] = uint16_t((i * 37) % 500);
+  out->write_image(OIIO::TypeDesc::UINT16, v.data());
+  out->close();
+}
+
+// Runs `tsun render ARGS -o DIR/out.exr` and checks the bad-input contract.
+void expect_refused(const std::string& args, const std::string& must_mention, const fs::path& dir,
+                    const std::string& output = "") {
+  std::string out = output.empty() ? (dir / "out.exr").string() : output;
+  Result r = run("render " + args + " -o " + out + " --progress none", dir);
+  EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+  EXPECT_NE(r.err.find("tsun: error: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(must_mention), std::string::npos) << "expected '" << must_mention << "' in: " << r.err;
+  // Our message is one line (libraries may print their own lines before it).
+  std::string ours = r.err.substr(r.err.find("tsun: error: "));
+  EXPECT_EQ(std::count(ours.begin(), ours.end(), '\n'), 1) << ours;
+  EXPECT_FALSE(fs::exists(out)) << out;
+  for (const auto& entry : fs::directory_iterator(dir))
+    EXPECT_NE(entry.path().extension(), ".tmp") << "temporary left behind: " << entry.path();
+}
+
+TEST(BadInput, MissingFile) {
+  auto dir = fresh_folder();
+  expect_refused((dir / "nothing.yaml").string(), "nothing.yaml", dir);
+  write(dir / "s.yaml", "terrain: {source: gone.png}\n");
+  expect_refused((dir / "s.yaml").string(), "gone.png", dir);
+}
+
+TEST(BadInput, TruncatedOrCorruptImages) {
+  auto dir = fresh_folder();
+  write_heightmap(dir / "good.png", 64, 64);
+  std::string png = bytes_of(dir / "good.png");
+  write(dir / "cut.png", png.substr(0, png.size() / 2));
+  expect_refused((dir / "cut.png").string(), "cut.png", dir);
+  write_heightmap(dir / "good.tif", 64, 64);
+  std::string tif = bytes_of(dir / "good.tif");
+  write(dir / "cut.tif", tif.substr(0, tif.size() / 3));
+  expect_refused((dir / "cut.tif").string(), "cut.tif", dir);
+  write(dir / "junk.exr", "not an exr, not at all");
+  expect_refused((dir / "junk.exr").string(), "junk.exr", dir);
+  write_heightmap(dir / "good.exr", 64, 64);
+  std::string exr = bytes_of(dir / "good.exr");
+  write(dir / "cut.exr", exr.substr(0, exr.size() / 2));
+  expect_refused((dir / "cut.exr").string(), "cut.exr", dir);
+}
+
+TEST(BadInput, BadMeshesAndGrids) {
+  auto dir = fresh_folder();
+  write(dir / "nan.obj", "v 0 0 0\nv 1 0 0\nv 0 nan 1\nf 1 2 3\n");
+  expect_refused((dir / "nan.obj").string(), "nan.obj:3:5", dir);
+  write(dir / "nofaces.obj", "v 0 0 0\nv 1 0 0\nv 0 0 1\n");
+  expect_refused((dir / "nofaces.obj").string(), "nofaces.obj", dir);
+  write_heightmap(dir / "tiny.png", 1, 1);
+  expect_refused((dir / "tiny.png").string(), "tiny.png", dir);
+  write(dir / "g.asc", "ncols 3\nnrows 3\nxllcorner 0\nyllcorner 0\ncellsize 10\n1 2 3\n4 5 6\n");
+  expect_refused((dir / "g.asc").string(), "g.asc:7:", dir);
+}
+
+TEST(BadInput, SceneMistakes) {
+  auto dir = fresh_folder();
+  write_heightmap(dir / "dem.png", 16, 16);
+  auto scene = [&](const std::string& name, const std::string& extra) {
+    write(dir / name, "terrain:\n  source: dem.png\n" + extra);
+    return (dir / name).string();
+  };
+  expect_refused(scene("key.yaml", "rendr:\n  width: 10\n"), "key.yaml:3:1: unknown key 'rendr'", dir);
+  expect_refused(scene("type.yaml", "render:\n  width: [1, 2]\n"), "type.yaml:4:10:", dir);
+  expect_refused(scene("zero.yaml", "render:\n  width: 0\n"), "zero.yaml:4:10:", dir);
+  expect_refused(scene("huge.yaml", "render:\n  width: 65536\n  height: 65536\n"), "max_memory_mb", dir);
+  expect_refused(scene("frames.yaml", "render:\n  frames: 24-1\n"), "frames.yaml:4:11:", dir);
+}
+
+TEST(BadInput, CommandLineMistakes) {
+  auto dir = fresh_folder();
+  write_heightmap(dir / "dem.png", 16, 16);
+  std::string dem = (dir / "dem.png").string();
+  expect_refused(dem + " -f 24-1", "24-1", dir);
+  expect_refused(dem + " --set render.width=0", "--set render.width=0", dir);
+  expect_refused(dem + " --set render.height=abc", "render.height", dir);
+  expect_refused(dem, "does not exist", dir, (dir / "no_such_folder" / "out.exr").string());
+  expect_refused(dem + " -f 1-3", "no frame token", dir);
+  Result usage = run("render", dir);
+  EXPECT_EQ(usage.status, 2);
+  Result unknown = run("paint --everything", dir);
+  EXPECT_EQ(unknown.status, 2);
+}
+
+TEST(BadInput, InputsAreNeverOverwritten) {
+  auto dir = fresh_folder();
+  write_heightmap(dir / "dem.exr", 16, 16);
+  std::string before = bytes_of(dir / "dem.exr");
+  Result r = run("render " + (dir / "dem.exr").string() + " -o " + (dir / "dem.exr").string(), dir);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(bytes_of(dir / "dem.exr"), before);
+}
+
+}  // namespace
+}  // namespace tsun::e2e

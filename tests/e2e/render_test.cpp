@@ -1,0 +1,162 @@
+// The sample rendered by the real command, small: layers, the recombination rule, the outline,
+// determinism, frame patterns, previews, stats and info.
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "run_tsun.h"
+
+namespace tsun::e2e {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Exr {
+  OIIO::ImageSpec spec;
+  std::vector<float> pixels;
+  int channel(const std::string& name) const {
+    for (int i = 0; i < spec.nchannels; ++i)
+      if (spec.channelnames[i] == name) return i;
+    return -1;
+  }
+  float at(size_t pixel, int c) const { return pixels[pixel * spec.nchannels + c]; }
+};
+
+Exr read_exr(const fs::path& p) {
+  Exr e;
+  auto in = OIIO::ImageInput::open(p.string());
+  EXPECT_TRUE(in) << OIIO::geterror();
+  if (!in) return e;
+  e.spec = in->spec();
+  e.pixels.resize(size_t(e.spec.width) * e.spec.height * e.spec.nchannels);
+  EXPECT_TRUE(in->read_image(0, 0, 0, e.spec.nchannels, OIIO::TypeDesc::FLOAT, e.pixels.data()));
+  return e;
+}
+
+// Small frames, no previews unless a test asks (the sample's own go under ./out).
+const std::string kSmall = " --set render.width=320 --set render.height=180 --set output.preview= --progress none";
+
+TEST(Render, SampleFrameHasEveryLayerAndFollowsTheRecombinationRule) {
+  auto dir = fresh_folder();
+  auto out = dir / "f.####.exr";
+  Result r = run("render " + sample_scene() + " -f 1 -o " + out.string() + kSmall, dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  Exr e = read_exr(dir / "f.0001.exr");
+  for (const char* c : {"R", "G", "B", "A", "ink.Y", "outline.Y", "water.Y", "luminance.Y", "depth.Z"})
+    EXPECT_GE(e.channel(c), 0) << "missing channel " << c;
+  EXPECT_EQ(e.spec.width, 320);
+  EXPECT_EQ(e.spec.get_string_attribute("tsun:colorSpace"), "ACEScg");
+  EXPECT_EQ(e.spec.get_int_attribute("tsun:frame"), 1);
+  EXPECT_FALSE(e.spec.get_string_attribute("tsun:sceneHash").empty());
+  EXPECT_TRUE(e.spec.find_attribute("worldtocamera"));
+  EXPECT_TRUE(e.spec.find_attribute("chromaticities"));
+  const OIIO::ParamValue* paper = e.spec.find_attribute("tsun:paperColor");
+  const OIIO::ParamValue* ink = e.spec.find_attribute("tsun:inkColor");
+  ASSERT_TRUE(paper && ink);
+  const float* P = static_cast<const float*>(paper->data());
+  const float* K = static_cast<const float*>(ink->data());
+  const int R = e.channel("R"), G = e.channel("G"), B = e.channel("B"), I = e.channel("ink.Y"),
+            O = e.channel("outline.Y"), L = e.channel("luminance.Y"), Z = e.channel("depth.Z");
+  size_t inked = 0, terrain = 0;
+  const size_t n = size_t(e.spec.width) * e.spec.height;
+  for (size_t i = 0; i < n; ++i) {
+    float k = e.at(i, I);
+    ASSERT_NEAR(k, e.at(i, O), 1e-6);  // the only style's layer is all the ink
+    float m = std::min(k, 1.0f);
+    ASSERT_NEAR(e.at(i, R), P[0] * (1 - m) + K[0] * m, 1e-5);
+    ASSERT_NEAR(e.at(i, G), P[1] * (1 - m) + K[1] * m, 1e-5);
+    ASSERT_NEAR(e.at(i, B), P[2] * (1 - m) + K[2] * m, 1e-5);
+    ASSERT_GE(e.at(i, L), 0.0f);
+    ASSERT_LE(e.at(i, L), 1.0f);
+    inked += k > 0.2f;
+    terrain += std::isfinite(e.at(i, Z));
+  }
+  // The outline is lines, not fill and not nothing.
+  double coverage = double(inked) / n;
+  EXPECT_GT(coverage, 0.005) << coverage;
+  EXPECT_LT(coverage, 0.25) << coverage;
+  EXPECT_GT(terrain, n / 4);  // the camera sees the terrain
+}
+
+TEST(Render, SamePixelsForAnyThreadCount) {
+  auto dir = fresh_folder();
+  ASSERT_EQ(run("render " + sample_scene() + " -f 25 --threads 1 -o " + (dir / "one.exr").string() + kSmall, dir).status, 0);
+  ASSERT_EQ(run("render " + sample_scene() + " -f 25 --threads 2 -o " + (dir / "two.exr").string() + kSmall, dir).status, 0);
+  Exr a = read_exr(dir / "one.exr"), b = read_exr(dir / "two.exr");
+  ASSERT_EQ(a.pixels.size(), b.pixels.size());
+  EXPECT_TRUE(a.pixels == b.pixels || std::equal(a.pixels.begin(), a.pixels.end(), b.pixels.begin(),
+                                                 [](float x, float y) { return x == y || (std::isinf(x) && std::isinf(y)); }));
+}
+
+TEST(Render, FramePatternsPreviewsSkipExistingAndStats) {
+  auto dir = fresh_folder();
+  std::string args = "render " + sample_scene() + " -f 1-2 -o '" + (dir / "s.$F4.exr").string() + "' --preview " +
+                     (dir / "s.####.png").string() + " --stats " + (dir / "stats.json").string() +
+                     " --set render.width=320 --set render.height=180 --progress none";
+  Result r = run(args, dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* f : {"s.0001.exr", "s.0002.exr", "s.0001.png", "s.0002.png", "stats.json"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  EXPECT_NE(r.out.find("wrote " + (dir / "s.0002.exr").string()), std::string::npos) << r.out;
+  auto png = OIIO::ImageInput::open((dir / "s.0001.png").string());
+  ASSERT_TRUE(png);
+  EXPECT_EQ(png->spec().get_string_attribute("oiio:ColorSpace"), "sRGB");
+  std::string stats = slurp(dir / "stats.json");
+  for (const char* key : {"\"triangles\": 837218", "\"outline\"", "\"peak_memory_mb\"", "\"view\"", "\"coverage\""})
+    EXPECT_NE(stats.find(key), std::string::npos) << key;
+  // Nothing left behind under a temporary name.
+  for (const auto& entry : fs::directory_iterator(dir))
+    EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
+  // Again with --skip-existing after removing one frame: only that one is rendered.
+  fs::remove(dir / "s.0002.exr");
+  Result again = run(args + " --skip-existing", dir);
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_NE(again.out.find("skipped " + (dir / "s.0001.exr").string()), std::string::npos) << again.out;
+  EXPECT_NE(again.out.find("wrote " + (dir / "s.0002.exr").string()), std::string::npos) << again.out;
+}
+
+TEST(Render, FarmProgressLines) {
+  auto dir = fresh_folder();
+  Result r = run("render " + sample_scene() + " -f 1 -o " + (dir / "p.exr").string() + kSmall + " --progress alf", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("ALF_PROGRESS 100%\n"), std::string::npos) << r.out;
+}
+
+TEST(Render, BareTerrainFileWithDefaults) {
+  auto dir = fresh_folder();
+  std::string dem = std::string(TSUN_SOURCE_DIR) + "/samples/li_river/yangshuo_li_river_648x648_u16_feet.png";
+  Result r = run("render " + dem + " --set terrain.cell_size=90 --set terrain.height_scale=0.3048 -o " +
+                     (dir / "bare.exr").string() + kSmall, dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  Exr e = read_exr(dir / "bare.exr");
+  // The default camera frames the whole terrain: terrain in the middle, paper in the corners.
+  const int Z = e.channel("depth.Z");
+  EXPECT_TRUE(std::isfinite(e.at(size_t(90) * 320 + 160, Z)));
+  EXPECT_TRUE(std::isinf(e.at(0, Z)));
+}
+
+TEST(Info, DescribesSceneTerrainAndOutput) {
+  auto dir = fresh_folder();
+  ASSERT_EQ(run("render " + sample_scene() + " -f 1 -o " + (dir / "i.exr").string() + kSmall, dir).status, 0);
+  Result exr = run("info " + (dir / "i.exr").string(), dir);
+  ASSERT_EQ(exr.status, 0) << exr.err;
+  EXPECT_NE(exr.out.find("outline.Y"), std::string::npos) << exr.out;
+  EXPECT_NE(exr.out.find("tsun:sceneHash"), std::string::npos) << exr.out;
+  Result scene = run("info " + sample_scene(), dir);
+  ASSERT_EQ(scene.status, 0) << scene.err;
+  EXPECT_NE(scene.out.find("837218 triangles"), std::string::npos) << scene.out;
+  EXPECT_NE(scene.out.find("3 frames"), std::string::npos) << scene.out;
+}
+
+TEST(Styles, ListsTheOutlineAndItsParameters) {
+  auto dir = fresh_folder();
+  Result r = run("styles", dir);
+  ASSERT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("outline"), std::string::npos);
+  EXPECT_NE(r.out.find("tension"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace tsun::e2e

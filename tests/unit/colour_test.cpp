@@ -1,0 +1,37 @@
+#include "tsun/output/colour.h"
+
+#include <gtest/gtest.h>
+
+#include "tsun/core/error.h"
+
+namespace tsun {
+namespace {
+
+const std::string kConfig = std::string(TSUN_SOURCE_DIR) + "/config/ocio/config.ocio";
+
+TEST(Colour, ShippedConfigWorksInACEScg) {
+  ColourManager c(kConfig);
+  EXPECT_EQ(c.working_space(), "ACEScg");
+  EXPECT_EQ(c.display(), "sRGB");
+  // sRGB white is the working space's white; sRGB 0.5 is linear 0.214.
+  V3f white = c.picked_to_working({1, 1, 1});
+  EXPECT_NEAR(white.x, 1, 2e-3);
+  EXPECT_NEAR(white.y, 1, 2e-3);
+  EXPECT_NEAR(white.z, 1, 2e-3);
+  V3f grey = c.picked_to_working({0.5, 0.5, 0.5});
+  EXPECT_NEAR(grey.y, 0.2140, 2e-3);
+  // Pure sRGB red is inside AP1: positive in every channel, mostly red.
+  V3f red = c.picked_to_working({1, 0, 0});
+  EXPECT_GT(red.x, red.y);
+  EXPECT_GT(red.y, 0);
+  auto chroma = c.chromaticities();
+  EXPECT_FLOAT_EQ(chroma[0], 0.713f);
+}
+
+TEST(Colour, BadConfigIsAnInputError) {
+  EXPECT_THROW(ColourManager("/nonexistent.ocio"), InputError);
+  EXPECT_THROW(find_ocio_config("/nonexistent.ocio"), InputError);
+}
+
+}  // namespace
+}  // namespace tsun

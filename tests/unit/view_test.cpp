@@ -1,0 +1,115 @@
+#include <gtest/gtest.h>
+#include <tbb/task_arena.h>
+
+#include <cmath>
+
+#include "test_meshes.h"
+#include "tsun/view/outline_paths.h"
+#include "tsun/view/view_buffers.h"
+
+namespace tsun {
+namespace {
+
+TEST(Rasteriser, PlaneOfKnownDepth) {
+  // A big plane z = -10 in front of a camera at the origin looking down -Z.
+  PolygonMesh quad;
+  quad.positions = {V3f(-100, -100, -10), V3f(100, -100, -10), V3f(100, 100, -10), V3f(-100, 100, -10)};
+  quad.face_sizes = {4};
+  quad.face_indices = {0, 1, 2, 3};
+  TriangleMesh mesh = triangulate(quad);
+  ViewCamera cam({V3d(0, 0, 0), V3d(0, 0, -1), 60}, 160, 90, 0.01);
+  Shading s;
+  s.fog = false;
+  ViewBuffers v = render_view(mesh, cam, s);
+  for (int y = 0; y < 90; ++y)
+    for (int x = 0; x < 160; ++x) {
+      ASSERT_GE(v.face.at(x, y), 0) << x << "," << y;  // no cracks along the diagonal
+      V3d dir = cam.ray_direction(x + 0.5, y + 0.5);
+      EXPECT_NEAR(v.depth.at(x, y), 10.0 / -dir.z, 1e-4);
+      EXPECT_NEAR(v.normal.at(x, y).z, 1.0f, 1e-5);
+    }
+}
+
+TEST(Rasteriser, NearerTriangleWinsAndEmptyPixelsAreInfinite) {
+  PolygonMesh m;
+  m.positions = {V3f(-1, -1, -5), V3f(1, -1, -5), V3f(0, 1, -5), V3f(-1, -1, -3), V3f(1, -1, -3), V3f(0, 1, -3)};
+  m.face_sizes = {3, 3};
+  m.face_indices = {0, 1, 2, 3, 4, 5};
+  TriangleMesh mesh = triangulate(m);
+  ViewCamera cam({V3d(0, 0, 0), V3d(0, 0, -1), 90}, 64, 64, 0.01);
+  ViewBuffers v = render_view(mesh, cam, Shading());
+  EXPECT_EQ(v.face.at(32, 32), 1);
+  EXPECT_NEAR(v.depth.at(32, 32), 3.0, 0.01);
+  EXPECT_EQ(v.face.at(0, 0), -1);
+  EXPECT_TRUE(std::isinf(v.depth.at(0, 0)));
+}
+
+TEST(Rasteriser, SameBuffersForAnyThreadCount) {
+  TriangleMesh mesh = testing::bumpy_grid(120, 1.0f, 6.0f, 42);
+  ViewCamera cam({V3d(60, 40, 150), V3d(60, 0, 40), 50}, 320, 180, 0.01);
+  ViewBuffers one, two;
+  tbb::task_arena(1).execute([&] { one = render_view(mesh, cam, Shading()); });
+  tbb::task_arena(2).execute([&] { two = render_view(mesh, cam, Shading()); });
+  ASSERT_EQ(one.face.size(), two.face.size());
+  for (size_t i = 0; i < one.face.size(); ++i) {
+    ASSERT_EQ(one.face.data()[i], two.face.data()[i]);
+    ASSERT_EQ(one.luminance.data()[i], two.luminance.data()[i]);
+  }
+}
+
+TEST(Silhouette, SphereGivesOneClosedLoopOfTheExpectedRadius) {
+  const double R = 1, fov = 30;
+  TriangleMesh mesh = testing::sphere(float(R));
+  auto edges = build_edges(mesh);
+  V3d eye(0.3, 0.2, 5);
+  ViewCamera cam({eye, V3d(0, 0, 0), fov}, 400, 400, 0.01);
+  ViewBuffers view = render_view(mesh, cam, Shading());
+  OutlineOptions opt;
+  std::vector<OutlinePath> paths = find_outline_paths(mesh, edges, cam, view, opt);
+  ASSERT_EQ(paths.size(), 1u);
+  const OutlinePath& loop = paths[0];
+  EXPECT_LT((loop.points.front() - loop.points.back()).length(), 1.0f);  // closed
+  // The silhouette of a sphere seen from distance D is a circle of angular radius asin(R / D).
+  const double D = eye.length();
+  const double expected = 200 * std::tan(std::asin(R / D)) / std::tan(fov * M_PI / 360);
+  V2d centre = cam.camera_to_pixel(cam.to_camera(V3d(0, 0, 0)));
+  for (const V2f& p : loop.points) EXPECT_NEAR((V2d(p.x, p.y) - centre).length(), expected, expected * 0.02);
+  EXPECT_NEAR(loop.length(), 2 * M_PI * expected, 2 * M_PI * expected * 0.03);
+}
+
+TEST(Silhouette, HiddenBordersAreCut) {
+  // A sphere in front of a plane's border: the part of the border behind the sphere is hidden.
+  PolygonMesh quad;
+  quad.positions = {V3f(-5, -0.2f, -8), V3f(5, -0.2f, -8), V3f(5, -0.2f, -18), V3f(-5, -0.2f, -18)};
+  quad.face_sizes = {4};
+  quad.face_indices = {0, 1, 2, 3};
+  TriangleMesh plane = triangulate(quad);
+  auto edges = build_edges(plane);
+  ViewCamera cam({V3d(0, 0, 0), V3d(0, -0.2, -10), 60}, 300, 200, 0.01);
+  ViewBuffers open_view = render_view(plane, cam, Shading());
+  OutlineOptions opt;
+  opt.silhouettes = false;
+  size_t open_runs = find_outline_paths(plane, edges, cam, open_view, opt).size();
+  // Now put a wall in front of the middle of the near border, and keep only the plane's edges.
+  TriangleMesh both = plane;
+  int base = int(both.positions.size());
+  for (V3f p : {V3f(-0.5f, -1, -5), V3f(0.5f, -1, -5), V3f(0.5f, 1, -5), V3f(-0.5f, 1, -5)}) both.positions.push_back(p);
+  both.triangles.push_back({base, base + 1, base + 2});
+  both.triangles.push_back({base, base + 2, base + 3});
+  both.face_normals.push_back(V3f(0, 0, 1));
+  both.face_normals.push_back(V3f(0, 0, 1));
+  for (int i = 0; i < 4; ++i) both.vertex_normals.push_back(V3f(0, 0, 1));
+  ViewBuffers blocked = render_view(both, cam, Shading());
+  auto runs = find_outline_paths(plane, edges, cam, blocked, opt);
+  // The wall hides the middle of the near and of the far border: two cuts, two more runs.
+  EXPECT_EQ(runs.size(), open_runs + 2);
+  V2d lo = cam.camera_to_pixel(cam.to_camera(V3d(-0.5, 1, -5)));
+  V2d hi = cam.camera_to_pixel(cam.to_camera(V3d(0.5, -1, -5)));
+  for (const OutlinePath& run : runs)
+    for (const V2f& p : run.points)
+      EXPECT_FALSE(p.x > lo.x + 2 && p.x < hi.x - 2 && p.y > lo.y + 2 && p.y < hi.y - 2)
+          << "a line drawn through the wall at " << p;
+}
+
+}  // namespace
+}  // namespace tsun
