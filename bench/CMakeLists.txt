@@ -1,1 +1,9 @@
+# One outline frame of the sample DEM (837k triangles) at 1920x1080, and the exporter that hands
+# the same mesh and camera to Blender for the Freestyle comparison (bench/freestyle/compare.sh).
+add_executable(tsun_bench_outline outline_frame_bench.cpp)
+target_compile_definitions(tsun_bench_outline PRIVATE TSUN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(tsun_bench_outline PRIVATE tsun_styles tsun_core benchmark::benchmark)
 
+add_executable(tsun_bench_export export_for_blender.cpp)
+target_compile_definitions(tsun_bench_export PRIVATE TSUN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(tsun_bench_export PRIVATE tsun_styles tsun_core)

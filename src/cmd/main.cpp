@@ -127,7 +127,7 @@ int run_render(const RenderOptions& o) {
     const std::string preview_path = preview.empty() ? "" : expand_frame_pattern(preview, frame);
     std::string label = fmt::format("frame {} ({}/{})", frame, i + 1, frames.size());
     if (o.skip_existing && complete_exr(path)) {
-      fmt::print("skipped {} (exists)\n", path);
+      progress.line(fmt::format("skipped {} (exists)", path));
       progress.update(double(i + 1) / frames.size(), label);
       continue;
     }
@@ -139,9 +139,8 @@ int run_render(const RenderOptions& o) {
     write_frame(shot, image, frame, path, preview_path);
     fs.seconds.emplace_back("write", std::chrono::duration<double>(std::chrono::steady_clock::now() - tw).count());
     progress.update(double(i + 1) / frames.size(), label);
-    fmt::print("wrote {}\n", path);
-    if (!preview_path.empty()) fmt::print("wrote {}\n", preview_path);
-    std::fflush(stdout);
+    progress.line(fmt::format("wrote {}", path));
+    if (!preview_path.empty()) progress.line(fmt::format("wrote {}", preview_path));
     nlohmann::json fj;
     fj["frame"] = frame;
     fj["output"] = path;

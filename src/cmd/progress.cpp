@@ -42,3 +42,12 @@ void Progress::finish() {
 }
 
 }  // namespace tsun
+
+namespace tsun {
+void Progress::line(const std::string& text) {
+  if (mode_ == Mode::Bar) fmt::print("\r\033[K");
+  fmt::print("{}\n", text);
+  last_percent_ = -1;  // redraw the bar after the line
+  std::fflush(stdout);
+}
+}  // namespace tsun

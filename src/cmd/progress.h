@@ -15,6 +15,8 @@ class Progress {
   // fraction of the whole job in [0, 1]; label says what is happening now.
   void update(double fraction, const std::string& label);
   void finish();
+  // A line of output ("wrote ..."): on a terminal bar, clears the bar first.
+  void line(const std::string& text);
 
  private:
   Mode mode_;
