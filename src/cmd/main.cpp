@@ -36,7 +36,6 @@ struct RenderOptions {
   bool skip_existing = false;
   std::string progress = "auto";
   std::string stats;
-  std::string cache;
   std::string ocio;
   std::vector<std::string> sets;
 };
@@ -215,7 +214,6 @@ int main(int argc, char** argv) {
   render->add_option("--progress", ro.progress, "alf, percent, bar or none (default: bar on a terminal)")
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   render->add_option("--stats", ro.stats, "write figures per frame to this JSON file");
-  render->add_option("--cache", ro.cache, "surface-analysis cache file (reserved for tsun prepare)");
   render->add_option("--ocio", ro.ocio, "OpenColorIO config (default: $OCIO, else tsun's own)");
   render->add_option("--set", ro.sets, "override a scene value: key.path=value")->take_all();
 
