@@ -1,8 +1,8 @@
 // Writes the benchmark shot's triangle mesh (OBJ, through OpenMesh) and camera (JSON) for
 // bench/freestyle/render_freestyle.py. Usage: tsun_bench_export OUT.obj OUT.json
+#include <fmt/format.h>
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
-#include <fmt/format.h>
 
 #include <fstream>
 
@@ -25,7 +25,8 @@ int main(int argc, char** argv) {
   }
   CameraPose c = s.shot.camera_pose(1);
   std::ofstream(argv[2]) << fmt::format(
-      "{{\"position\": [{}, {}, {}], \"look_at\": [{}, {}, {}], \"fov\": {}, \"width\": {}, \"height\": {}, "
+      "{{\"position\": [{}, {}, {}], \"look_at\": [{}, {}, {}], \"fov\": {}, \"width\": {}, "
+      "\"height\": {}, "
       "\"triangles\": {}}}\n",
       c.position.x, c.position.y, c.position.z, c.look_at.x, c.look_at.y, c.look_at.z, c.fov,
       s.scene.render.width, s.scene.render.height, s.terrain.mesh.triangles.size());

@@ -25,10 +25,10 @@ void print_terrain(const TerrainSettings& settings, const TerrainReaderRegistry&
                t.source.grid_rows, t.source.cell_size, t.source.nodata_samples);
   size_t borders = 0;
   for (const MeshEdge& e : t.edges) borders += e.f1 < 0;
-  fmt::print("mesh      {} vertices, {} triangles, {} edges ({} on borders)\n", t.mesh.positions.size(),
-             t.mesh.triangles.size(), t.edges.size(), borders);
-  fmt::print("bounds    x {:.6g}..{:.6g}  y {:.6g}..{:.6g}  z {:.6g}..{:.6g} (m)\n", b.min.x, b.max.x,
-             b.min.y, b.max.y, b.min.z, b.max.z);
+  fmt::print("mesh      {} vertices, {} triangles, {} edges ({} on borders)\n",
+             t.mesh.positions.size(), t.mesh.triangles.size(), t.edges.size(), borders);
+  fmt::print("bounds    x {:.6g}..{:.6g}  y {:.6g}..{:.6g}  z {:.6g}..{:.6g} (m)\n", b.min.x,
+             b.max.x, b.min.y, b.max.y, b.min.z, b.max.z);
   fmt::print("heights   {:.6g}..{:.6g} m (relief {:.6g} m)\n", b.min.y, b.max.y, b.max.y - b.min.y);
 }
 
@@ -36,7 +36,8 @@ void print_exr(const std::string& path) {
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw InputError({path, 0, 0}, fmt::format("cannot read: {}", OIIO::geterror()));
   const OIIO::ImageSpec& s = in->spec();
-  fmt::print("image     {}  {} x {}, {} channels, {}\n", path, s.width, s.height, s.nchannels, in->format_name());
+  fmt::print("image     {}  {} x {}, {} channels, {}\n", path, s.width, s.height, s.nchannels,
+             in->format_name());
   // Group channels into layers: "ink.Y" -> layer ink; "R" -> the beauty.
   fmt::print("channels ");
   for (const std::string& c : s.channelnames) fmt::print(" {}", c);
@@ -77,8 +78,9 @@ int run_info(const std::string& path) {
   fmt::print("scene     {}\n", s.file);
   fmt::print("render    {} x {}, {} frames ({}..{})\n", s.render.width, s.render.height,
              s.render.frames.size(), s.render.frames.front(), s.render.frames.back());
-  fmt::print("camera    {}\n", s.camera.keys.empty() ? std::string("default framing")
-                                                     : fmt::format("{} keys", s.camera.keys.size()));
+  fmt::print("camera    {}\n", s.camera.keys.empty()
+                                   ? std::string("default framing")
+                                   : fmt::format("{} keys", s.camera.keys.size()));
   std::string names;
   for (const StyleInstance& st : s.styles) names += (names.empty() ? "" : ", ") + st.style;
   fmt::print("styles    {}\n", names.empty() ? "(none)" : names);

@@ -1,11 +1,11 @@
 // The tsun command. Exit status: 0 success, 2 bad input or usage (nothing written), 1 any
 // other failure. Errors: one line on stderr, "tsun: error: FILE:LINE:COL: what is wrong".
-#include <CLI/CLI.hpp>
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 #include <sys/resource.h>
 #include <tbb/global_control.h>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include <chrono>
 #include <filesystem>
@@ -42,8 +42,10 @@ struct RenderOptions {
 
 Log make_log() {
   return Log([](Log::Level level, const std::string& m) {
-    if (level == Log::Level::Warning) fmt::print(stderr, "tsun: warning: {}\n", m);
-    else fmt::print(stderr, "tsun: {}\n", m);
+    if (level == Log::Level::Warning)
+      fmt::print(stderr, "tsun: warning: {}\n", m);
+    else
+      fmt::print(stderr, "tsun: {}\n", m);
   });
 }
 
@@ -56,7 +58,8 @@ double peak_memory_mb() {
 void check_folder(const std::string& path, const char* what) {
   fs::path folder = fs::path(path).parent_path();
   if (!folder.empty() && !fs::is_directory(folder))
-    throw InputError(fmt::format("{} folder '{}' does not exist (create it first)", what, folder.string()));
+    throw InputError(
+        fmt::format("{} folder '{}' does not exist (create it first)", what, folder.string()));
 }
 
 // A frame written by tsun is complete or absent (atomic rename); still, make sure it opens.
@@ -82,15 +85,17 @@ int run_render(const RenderOptions& o) {
       throw InputError(fmt::format("-f: {}", e.what()));
     }
   }
-  std::string pattern = !o.output.empty() ? o.output
+  std::string pattern = !o.output.empty()            ? o.output
                         : !scene.output.path.empty() ? scene.output.path
                                                      : scene.name + ".####.exr";
   std::string preview = !o.preview.empty() ? o.preview : scene.output.preview;
   for (const std::string* p : {&pattern, &preview}) {
     if (p->empty()) continue;
     if (frames.size() > 1 && !has_frame_token(*p))
-      throw InputError(fmt::format("'{}' has no frame token (#### or $F4) but {} frames are asked for; "
-                                   "each would overwrite the last", *p, frames.size()));
+      throw InputError(
+          fmt::format("'{}' has no frame token (#### or $F4) but {} frames are asked for; "
+                      "each would overwrite the last",
+                      *p, frames.size()));
     check_folder(*p, p == &pattern ? "output" : "preview");
   }
   if (fs::path(pattern).extension() != ".exr")
@@ -99,16 +104,20 @@ int run_render(const RenderOptions& o) {
   for (int f : frames)
     for (const std::string& input : {scene.file, scene.terrain.source}) {
       std::error_code ec;
-      for (const std::string& out : {expand_frame_pattern(pattern, f), preview.empty() ? std::string() : expand_frame_pattern(preview, f)})
+      for (const std::string& out :
+           {expand_frame_pattern(pattern, f),
+            preview.empty() ? std::string() : expand_frame_pattern(preview, f)})
         if (!out.empty() && fs::exists(out) && fs::equivalent(out, input, ec))
-          throw InputError(fmt::format("output '{}' is an input of this render; refusing to overwrite it", out));
+          throw InputError(
+              fmt::format("output '{}' is an input of this render; refusing to overwrite it", out));
     }
 
   const ColourManager colour(find_ocio_config(o.ocio));
   Progress progress(Progress::parse(o.progress, isatty(STDOUT_FILENO)));
   auto t0 = std::chrono::steady_clock::now();
   const Terrain terrain = load_terrain(readers, scene.terrain, log);
-  double terrain_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  double terrain_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const Shot shot(scene, terrain, styles, colour);
 
   nlohmann::json stats;
@@ -136,7 +145,8 @@ int run_render(const RenderOptions& o) {
     });
     auto tw = std::chrono::steady_clock::now();
     write_frame(shot, image, frame, path, preview_path);
-    fs.seconds.emplace_back("write", std::chrono::duration<double>(std::chrono::steady_clock::now() - tw).count());
+    fs.seconds.emplace_back(
+        "write", std::chrono::duration<double>(std::chrono::steady_clock::now() - tw).count());
     progress.update(double(i + 1) / frames.size(), label);
     progress.line(fmt::format("wrote {}", path));
     if (!preview_path.empty()) progress.line(fmt::format("wrote {}", preview_path));
@@ -173,14 +183,16 @@ int run_styles(const std::string& name) {
     for (const ParamDecl& p : s.params) {
       std::string range = p.type == ParamType::Float || p.type == ParamType::Int
                               ? fmt::format("[{:g}, {:g}]", p.min, p.max)
-                          : p.type == ParamType::Choice ? fmt::format("{}", fmt::join(p.choices, "|"))
-                                                        : std::string();
+                          : p.type == ParamType::Choice
+                              ? fmt::format("{}", fmt::join(p.choices, "|"))
+                              : std::string();
       fmt::print("  {:<22} {:<6} {:<8} {:<14} {}\n", p.name, to_string(p.type),
                  to_string(p.default_value), range, p.doc);
     }
   }
   if (!name.empty() && !styles.find(name))
-    throw InputError(fmt::format("no style named '{}' (registered: {})", name, fmt::join(styles.names(), ", ")));
+    throw InputError(
+        fmt::format("no style named '{}' (registered: {})", name, fmt::join(styles.names(), ", ")));
   return 0;
 }
 
@@ -204,14 +216,18 @@ int main(int argc, char** argv) {
   int threads = 0;
 
   RenderOptions ro;
-  CLI::App* render = app.add_subcommand("render", "render frames of a scene (or of a bare terrain file)");
+  CLI::App* render =
+      app.add_subcommand("render", "render frames of a scene (or of a bare terrain file)");
   render->add_option("SCENE", ro.scene, "scene file (.yaml) or terrain file")->required();
   render->add_option("-f,--frames", ro.frames, "frames: 12, 1-24, 1-24x2, 1,5,10-12");
   render->add_option("-o,--output", ro.output, "output pattern, #### or $F4 for the frame");
   render->add_option("--preview", ro.preview, "preview pattern (.png or .jpg)");
-  render->add_option("--threads", threads, "worker threads (0: all cores)")->check(CLI::Range(0, 1024));
+  render->add_option("--threads", threads, "worker threads (0: all cores)")
+      ->check(CLI::Range(0, 1024));
   render->add_flag("--skip-existing", ro.skip_existing, "do not re-render frames whose EXR exists");
-  render->add_option("--progress", ro.progress, "alf, percent, bar or none (default: bar on a terminal)")
+  render
+      ->add_option("--progress", ro.progress,
+                   "alf, percent, bar or none (default: bar on a terminal)")
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   render->add_option("--stats", ro.stats, "write figures per frame to this JSON file");
   render->add_option("--ocio", ro.ocio, "OpenColorIO config (default: $OCIO, else tsun's own)");
@@ -220,10 +236,12 @@ int main(int argc, char** argv) {
   std::string info_file;
   CLI::App* info = app.add_subcommand("info", "describe a scene, a terrain or an output EXR");
   info->add_option("FILE", info_file, "scene, terrain or EXR file")->required();
-  info->add_option("--threads", threads, "worker threads (0: all cores)")->check(CLI::Range(0, 1024));
+  info->add_option("--threads", threads, "worker threads (0: all cores)")
+      ->check(CLI::Range(0, 1024));
 
   std::string style_name;
-  CLI::App* styles = app.add_subcommand("styles", "list the registered styles and their parameters");
+  CLI::App* styles =
+      app.add_subcommand("styles", "list the registered styles and their parameters");
   styles->add_option("NAME", style_name, "one style only");
 
   try {
@@ -241,7 +259,8 @@ int main(int argc, char** argv) {
   try {
     std::unique_ptr<tbb::global_control> limit;
     if (threads > 0)
-      limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
+      limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                    threads);
     // Refuse absurd images before a decoder allocates them (OpenEXR 3.1 has heap CVEs).
     OIIO::attribute("limits:imagesize_MB", 8192);
     ro.threads = threads;

@@ -23,15 +23,20 @@ void Progress::update(double fraction, const std::string& label) {
   if (mode_ == Mode::None || percent == last_percent_) return;
   last_percent_ = percent;
   switch (mode_) {
-    case Mode::Alf: fmt::print("ALF_PROGRESS {}%\n", percent); break;
-    case Mode::Percent: fmt::print("{}% done\n", percent); break;
+    case Mode::Alf:
+      fmt::print("ALF_PROGRESS {}%\n", percent);
+      break;
+    case Mode::Percent:
+      fmt::print("{}% done\n", percent);
+      break;
     case Mode::Bar: {
       int filled = percent * 30 / 100;
-      fmt::print("\r[{}{}] {:3d}% {}\033[K", std::string(filled, '#'), std::string(30 - filled, ' '),
-                 percent, label);
+      fmt::print("\r[{}{}] {:3d}% {}\033[K", std::string(filled, '#'),
+                 std::string(30 - filled, ' '), percent, label);
       break;
     }
-    case Mode::None: break;
+    case Mode::None:
+      break;
   }
   std::fflush(stdout);
 }

@@ -9,7 +9,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+void write(const fs::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
+}
 
 std::string bytes_of(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -33,7 +35,8 @@ void expect_refused(const std::string& args, const std::string& must_mention, co
   Result r = run("render " + args + " -o " + out + " --progress none", dir);
   EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
   EXPECT_NE(r.err.find("tsun: error: "), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find(must_mention), std::string::npos) << "expected '" << must_mention << "' in: " << r.err;
+  EXPECT_NE(r.err.find(must_mention), std::string::npos)
+      << "expected '" << must_mention << "' in: " << r.err;
   // Our message is one line (libraries may print their own lines before it).
   std::string ours = r.err.substr(r.err.find("tsun: error: "));
   EXPECT_EQ(std::count(ours.begin(), ours.end(), '\n'), 1) << ours;
@@ -86,10 +89,12 @@ TEST(BadInput, SceneMistakes) {
     write(dir / name, "terrain:\n  source: dem.png\n" + extra);
     return (dir / name).string();
   };
-  expect_refused(scene("key.yaml", "rendr:\n  width: 10\n"), "key.yaml:3:1: unknown key 'rendr'", dir);
+  expect_refused(scene("key.yaml", "rendr:\n  width: 10\n"), "key.yaml:3:1: unknown key 'rendr'",
+                 dir);
   expect_refused(scene("type.yaml", "render:\n  width: [1, 2]\n"), "type.yaml:4:10:", dir);
   expect_refused(scene("zero.yaml", "render:\n  width: 0\n"), "zero.yaml:4:10:", dir);
-  expect_refused(scene("huge.yaml", "render:\n  width: 65536\n  height: 65536\n"), "max_memory_mb", dir);
+  expect_refused(scene("huge.yaml", "render:\n  width: 65536\n  height: 65536\n"), "max_memory_mb",
+                 dir);
   expect_refused(scene("frames.yaml", "render:\n  frames: 24-1\n"), "frames.yaml:4:11:", dir);
 }
 

@@ -36,7 +36,8 @@ Exr read_exr(const fs::path& p) {
 }
 
 // Small frames, no previews unless a test asks (the sample's own go under ./out).
-const std::string kSmall = " --set render.width=320 --set render.height=180 --set output.preview= --progress none";
+const std::string kSmall =
+    " --set render.width=320 --set render.height=180 --set output.preview= --progress none";
 
 TEST(Render, SampleFrameHasEveryLayerAndFollowsTheRecombinationRule) {
   auto dir = fresh_folder();
@@ -44,7 +45,8 @@ TEST(Render, SampleFrameHasEveryLayerAndFollowsTheRecombinationRule) {
   Result r = run("render " + sample_scene() + " -f 1 -o " + out.string() + kSmall, dir);
   ASSERT_EQ(r.status, 0) << r.err;
   Exr e = read_exr(dir / "f.0001.exr");
-  for (const char* c : {"R", "G", "B", "A", "ink.Y", "outline.Y", "water.Y", "luminance.Y", "depth.Z"})
+  for (const char* c :
+       {"R", "G", "B", "A", "ink.Y", "outline.Y", "water.Y", "luminance.Y", "depth.Z"})
     EXPECT_GE(e.channel(c), 0) << "missing channel " << c;
   EXPECT_EQ(e.spec.width, 320);
   EXPECT_EQ(e.spec.get_string_attribute("tsun:colorSpace"), "ACEScg");
@@ -82,18 +84,29 @@ TEST(Render, SampleFrameHasEveryLayerAndFollowsTheRecombinationRule) {
 
 TEST(Render, SamePixelsForAnyThreadCount) {
   auto dir = fresh_folder();
-  ASSERT_EQ(run("render " + sample_scene() + " -f 25 --threads 1 -o " + (dir / "one.exr").string() + kSmall, dir).status, 0);
-  ASSERT_EQ(run("render " + sample_scene() + " -f 25 --threads 2 -o " + (dir / "two.exr").string() + kSmall, dir).status, 0);
+  ASSERT_EQ(run("render " + sample_scene() + " -f 25 --threads 1 -o " + (dir / "one.exr").string() +
+                    kSmall,
+                dir)
+                .status,
+            0);
+  ASSERT_EQ(run("render " + sample_scene() + " -f 25 --threads 2 -o " + (dir / "two.exr").string() +
+                    kSmall,
+                dir)
+                .status,
+            0);
   Exr a = read_exr(dir / "one.exr"), b = read_exr(dir / "two.exr");
   ASSERT_EQ(a.pixels.size(), b.pixels.size());
-  EXPECT_TRUE(a.pixels == b.pixels || std::equal(a.pixels.begin(), a.pixels.end(), b.pixels.begin(),
-                                                 [](float x, float y) { return x == y || (std::isinf(x) && std::isinf(y)); }));
+  EXPECT_TRUE(a.pixels == b.pixels ||
+              std::equal(a.pixels.begin(), a.pixels.end(), b.pixels.begin(), [](float x, float y) {
+                return x == y || (std::isinf(x) && std::isinf(y));
+              }));
 }
 
 TEST(Render, FramePatternsPreviewsSkipExistingAndStats) {
   auto dir = fresh_folder();
-  std::string args = "render " + sample_scene() + " -f 1-2 -o '" + (dir / "s.$F4.exr").string() + "' --preview " +
-                     (dir / "s.####.png").string() + " --stats " + (dir / "stats.json").string() +
+  std::string args = "render " + sample_scene() + " -f 1-2 -o '" + (dir / "s.$F4.exr").string() +
+                     "' --preview " + (dir / "s.####.png").string() + " --stats " +
+                     (dir / "stats.json").string() +
                      " --set render.width=320 --set render.height=180 --progress none";
   Result r = run(args, dir);
   ASSERT_EQ(r.status, 0) << r.err;
@@ -104,7 +117,8 @@ TEST(Render, FramePatternsPreviewsSkipExistingAndStats) {
   ASSERT_TRUE(png);
   EXPECT_EQ(png->spec().get_string_attribute("oiio:ColorSpace"), "sRGB");
   std::string stats = slurp(dir / "stats.json");
-  for (const char* key : {"\"triangles\": 837218", "\"outline\"", "\"peak_memory_mb\"", "\"view\"", "\"coverage\""})
+  for (const char* key :
+       {"\"triangles\": 837218", "\"outline\"", "\"peak_memory_mb\"", "\"view\"", "\"coverage\""})
     EXPECT_NE(stats.find(key), std::string::npos) << key;
   // Nothing left behind under a temporary name.
   for (const auto& entry : fs::directory_iterator(dir))
@@ -113,22 +127,29 @@ TEST(Render, FramePatternsPreviewsSkipExistingAndStats) {
   fs::remove(dir / "s.0002.exr");
   Result again = run(args + " --skip-existing", dir);
   ASSERT_EQ(again.status, 0) << again.err;
-  EXPECT_NE(again.out.find("skipped " + (dir / "s.0001.exr").string()), std::string::npos) << again.out;
-  EXPECT_NE(again.out.find("wrote " + (dir / "s.0002.exr").string()), std::string::npos) << again.out;
+  EXPECT_NE(again.out.find("skipped " + (dir / "s.0001.exr").string()), std::string::npos)
+      << again.out;
+  EXPECT_NE(again.out.find("wrote " + (dir / "s.0002.exr").string()), std::string::npos)
+      << again.out;
 }
 
 TEST(Render, FarmProgressLines) {
   auto dir = fresh_folder();
-  Result r = run("render " + sample_scene() + " -f 1 -o " + (dir / "p.exr").string() + kSmall + " --progress alf", dir);
+  Result r = run("render " + sample_scene() + " -f 1 -o " + (dir / "p.exr").string() + kSmall +
+                     " --progress alf",
+                 dir);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("ALF_PROGRESS 100%\n"), std::string::npos) << r.out;
 }
 
 TEST(Render, BareTerrainFileWithDefaults) {
   auto dir = fresh_folder();
-  std::string dem = std::string(TSUN_SOURCE_DIR) + "/samples/li_river/yangshuo_li_river_648x648_u16_feet.png";
-  Result r = run("render " + dem + " --set terrain.cell_size=90 --set terrain.height_scale=0.3048 -o " +
-                     (dir / "bare.exr").string() + kSmall, dir);
+  std::string dem =
+      std::string(TSUN_SOURCE_DIR) + "/samples/li_river/yangshuo_li_river_648x648_u16_feet.png";
+  Result r =
+      run("render " + dem + " --set terrain.cell_size=90 --set terrain.height_scale=0.3048 -o " +
+              (dir / "bare.exr").string() + kSmall,
+          dir);
   ASSERT_EQ(r.status, 0) << r.err;
   Exr e = read_exr(dir / "bare.exr");
   // The default camera frames the whole terrain: terrain in the middle, paper in the corners.
@@ -139,7 +160,9 @@ TEST(Render, BareTerrainFileWithDefaults) {
 
 TEST(Info, DescribesSceneTerrainAndOutput) {
   auto dir = fresh_folder();
-  ASSERT_EQ(run("render " + sample_scene() + " -f 1 -o " + (dir / "i.exr").string() + kSmall, dir).status, 0);
+  ASSERT_EQ(
+      run("render " + sample_scene() + " -f 1 -o " + (dir / "i.exr").string() + kSmall, dir).status,
+      0);
   Result exr = run("info " + (dir / "i.exr").string(), dir);
   ASSERT_EQ(exr.status, 0) << exr.err;
   EXPECT_NE(exr.out.find("outline.Y"), std::string::npos) << exr.out;

@@ -34,7 +34,8 @@ inline std::filesystem::path fresh_folder() {
 
 inline Result run(const std::string& args, const std::filesystem::path& dir) {
   auto out = dir / "stdout.txt", err = dir / "stderr.txt";
-  std::string cmd = std::string(TSUN_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
+  std::string cmd = std::string(TSUN_BINARY) + " " + args + " >" + out.string() + " 2>" +
+                    err.string() + " </dev/null";
   int raw = std::system(cmd.c_str());
   Result r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -43,6 +44,8 @@ inline Result run(const std::string& args, const std::filesystem::path& dir) {
   return r;
 }
 
-inline std::string sample_scene() { return std::string(TSUN_SOURCE_DIR) + "/samples/li_river/li_river.yaml"; }
+inline std::string sample_scene() {
+  return std::string(TSUN_SOURCE_DIR) + "/samples/li_river/li_river.yaml";
+}
 
 }  // namespace tsun::e2e

@@ -22,7 +22,9 @@ TEST(Camera, PassesThroughKeysAndHoldsOutside) {
   EXPECT_NEAR((interpolate_camera(k, 500).look_at - k[2].look_at).length(), 0, 1e-12);
   // Order of the keys in the file does not matter.
   auto reversed = std::vector<CameraKey>(k.rbegin(), k.rend());
-  EXPECT_NEAR((interpolate_camera(reversed, 7.3).position - interpolate_camera(k, 7.3).position).length(), 0, 1e-12);
+  EXPECT_NEAR(
+      (interpolate_camera(reversed, 7.3).position - interpolate_camera(k, 7.3).position).length(),
+      0, 1e-12);
 }
 
 TEST(Camera, VelocityIsContinuousAtAKey) {
@@ -44,7 +46,8 @@ TEST(Camera, DefaultFramingShowsTheWholeBox) {
   EXPECT_GT(pose.position.y, box.max.y);  // from above
   double margin = 1e9;
   for (int i = 0; i < 8; ++i) {
-    V3d corner(i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y, i & 4 ? box.max.z : box.min.z);
+    V3d corner(i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y,
+               i & 4 ? box.max.z : box.min.z);
     V2d p = cam.camera_to_pixel(cam.to_camera(corner));
     EXPECT_GE(p.x, 0);
     EXPECT_LE(p.x, 1600);

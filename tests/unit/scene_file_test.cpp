@@ -64,9 +64,12 @@ seed: 7
 TEST(SceneFile, ErrorsNameLineAndColumn) {
   const char* base = "terrain:\n  source: dem.png\n";
   // An unknown key, at its own line and column.
-  EXPECT_EQ(error_of(std::string(base) + "  cell_sise: 3\n").rfind("s.yaml:3:3: unknown key 'terrain.cell_sise'", 0), 0u)
+  EXPECT_EQ(error_of(std::string(base) + "  cell_sise: 3\n")
+                .rfind("s.yaml:3:3: unknown key 'terrain.cell_sise'", 0),
+            0u)
       << error_of(std::string(base) + "  cell_sise: 3\n");
-  EXPECT_EQ(error_of(std::string(base) + "rendr: {}\n").rfind("s.yaml:3:1: unknown key 'rendr'", 0), 0u);
+  EXPECT_EQ(error_of(std::string(base) + "rendr: {}\n").rfind("s.yaml:3:1: unknown key 'rendr'", 0),
+            0u);
   // A wrong type, at the value.
   std::string wrong = error_of(std::string(base) + "render:\n  width: wide\n");
   EXPECT_EQ(wrong.rfind("s.yaml:4:10: render.width must be an integer", 0), 0u) << wrong;
@@ -74,13 +77,20 @@ TEST(SceneFile, ErrorsNameLineAndColumn) {
   std::string zero = error_of(std::string(base) + "render: {width: 0}\n");
   EXPECT_EQ(zero.rfind("s.yaml:3:17: render.width = 0 is out of range", 0), 0u) << zero;
   // Too large to allocate.
-  EXPECT_NE(error_of(std::string(base) + "render: {width: 60000, height: 60000}\n").find("max_memory_mb"), std::string::npos);
+  EXPECT_NE(
+      error_of(std::string(base) + "render: {width: 60000, height: 60000}\n").find("max_memory_mb"),
+      std::string::npos);
   // Reversed frames.
-  EXPECT_NE(error_of(std::string(base) + "render: {frames: 24-1}\n").find("s.yaml:3:18"), std::string::npos);
+  EXPECT_NE(error_of(std::string(base) + "render: {frames: 24-1}\n").find("s.yaml:3:18"),
+            std::string::npos);
   // A style parameter that does not exist, and a style that does not exist.
-  EXPECT_NE(error_of(std::string(base) + "styles:\n  - {style: outline, widht: 2}\n").find("s.yaml:4:22: style 'outline' has no parameter 'widht'"), std::string::npos)
+  EXPECT_NE(error_of(std::string(base) + "styles:\n  - {style: outline, widht: 2}\n")
+                .find("s.yaml:4:22: style 'outline' has no parameter 'widht'"),
+            std::string::npos)
       << error_of(std::string(base) + "styles:\n  - {style: outline, widht: 2}\n");
-  EXPECT_NE(error_of(std::string(base) + "styles:\n  - {style: crayon}\n").find("unknown style 'crayon'"), std::string::npos);
+  EXPECT_NE(
+      error_of(std::string(base) + "styles:\n  - {style: crayon}\n").find("unknown style 'crayon'"),
+      std::string::npos);
   // Broken YAML.
   EXPECT_EQ(error_of("terrain: [\n").rfind("s.yaml:2:1:", 0), 0u) << error_of("terrain: [\n");
   EXPECT_NE(error_of("render: {}\n").find("no terrain"), std::string::npos);
@@ -88,7 +98,8 @@ TEST(SceneFile, ErrorsNameLineAndColumn) {
 
 TEST(SceneFile, OverridesApplyAndTheirErrorsNameTheSet) {
   auto dir = temp_folder();
-  auto path = write_text(dir / "s.yaml", "terrain: {source: dem.png}\nstyles:\n  - {style: outline}\n");
+  auto path =
+      write_text(dir / "s.yaml", "terrain: {source: dem.png}\nstyles:\n  - {style: outline}\n");
   Scene s = load(path, {parse_override("render.width=960"), parse_override("styles.0.width=7"),
                         parse_override("fog.enabled=false")});
   EXPECT_EQ(s.render.width, 960);
@@ -98,7 +109,10 @@ TEST(SceneFile, OverridesApplyAndTheirErrorsNameTheSet) {
     load(path, {parse_override("render.width=abc")});
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("--set render.width=abc: render.width must be an integer", 0), 0u) << e.what();
+    EXPECT_EQ(
+        std::string(e.what()).rfind("--set render.width=abc: render.width must be an integer", 0),
+        0u)
+        << e.what();
   }
   EXPECT_THROW(load(path, {parse_override("render.wdth=3")}), InputError);
   EXPECT_THROW(parse_override("novalue"), InputError);
@@ -106,7 +120,8 @@ TEST(SceneFile, OverridesApplyAndTheirErrorsNameTheSet) {
 
 TEST(SceneFile, ABareTerrainFileIsAScene) {
   auto dir = temp_folder();
-  auto dem = testing::write_image(dir / "dem.png", 4, 4, OIIO::TypeDesc::UINT16, std::vector<float>(16, 3));
+  auto dem = testing::write_image(dir / "dem.png", 4, 4, OIIO::TypeDesc::UINT16,
+                                  std::vector<float>(16, 3));
   Scene s = load(dem, {parse_override("terrain.cell_size=90")});
   EXPECT_EQ(s.terrain.source, dem);
   EXPECT_EQ(*s.terrain.cell_size, 90);

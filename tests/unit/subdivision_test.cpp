@@ -15,7 +15,8 @@ PolygonMesh grid(int n) {
   for (int r = 0; r + 1 < n; ++r)
     for (int c = 0; c + 1 < n; ++c) {
       m.face_sizes.push_back(4);
-      m.face_indices.insert(m.face_indices.end(), {r * n + c, (r + 1) * n + c, (r + 1) * n + c + 1, r * n + c + 1});
+      m.face_indices.insert(m.face_indices.end(),
+                            {r * n + c, (r + 1) * n + c, (r + 1) * n + c + 1, r * n + c + 1});
     }
   return m;
 }

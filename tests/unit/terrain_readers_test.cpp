@@ -51,16 +51,21 @@ TEST(HeightMaps, IntegerAndFloatFormatsKeepStoredValues) {
   TerrainData d = read(png16, t);
   EXPECT_NEAR(d.mesh.positions[5].y, 65535 * 0.3048, 1e-2);  // not normalised to 1
   expect_ramp(read(write_image(dir / "a8.png", 3, 2, OIIO::TypeDesc::UINT8, kRamp), t), 90, 0.3048);
-  expect_ramp(read(write_image(dir / "u16.tif", 3, 2, OIIO::TypeDesc::UINT16, kRamp), t), 90, 0.3048);
-  expect_ramp(read(write_image(dir / "i16.tif", 3, 2, OIIO::TypeDesc::INT16, kRamp), t), 90, 0.3048);
-  expect_ramp(read(write_image(dir / "f32.tif", 3, 2, OIIO::TypeDesc::FLOAT, kRamp), t), 90, 0.3048);
-  expect_ramp(read(write_image(dir / "tiled.tif", 3, 2, OIIO::TypeDesc::FLOAT, kRamp, 16), t), 90, 0.3048);
+  expect_ramp(read(write_image(dir / "u16.tif", 3, 2, OIIO::TypeDesc::UINT16, kRamp), t), 90,
+              0.3048);
+  expect_ramp(read(write_image(dir / "i16.tif", 3, 2, OIIO::TypeDesc::INT16, kRamp), t), 90,
+              0.3048);
+  expect_ramp(read(write_image(dir / "f32.tif", 3, 2, OIIO::TypeDesc::FLOAT, kRamp), t), 90,
+              0.3048);
+  expect_ramp(read(write_image(dir / "tiled.tif", 3, 2, OIIO::TypeDesc::FLOAT, kRamp, 16), t), 90,
+              0.3048);
   expect_ramp(read(write_image(dir / "f.exr", 3, 2, OIIO::TypeDesc::FLOAT, kRamp), t), 90, 0.3048);
 }
 
 TEST(HeightMaps, NegativeInt16HeightsSurvive) {
   auto dir = temp_folder();
-  TerrainData d = read(write_image(dir / "n.tif", 2, 2, OIIO::TypeDesc::INT16, {-100, -5, 0, 7}), {});
+  TerrainData d =
+      read(write_image(dir / "n.tif", 2, 2, OIIO::TypeDesc::INT16, {-100, -5, 0, 7}), {});
   EXPECT_FLOAT_EQ(d.mesh.positions[0].y, -100);
 }
 
@@ -83,8 +88,10 @@ TEST(HeightMaps, NoDataMakesHolesNotCliffs) {
 
 TEST(HeightMaps, TooSmallTruncatedAndMissingAreInputErrors) {
   auto dir = temp_folder();
-  EXPECT_THROW(read(write_image(dir / "one.png", 1, 1, OIIO::TypeDesc::UINT16, {3}), {}), InputError);
-  auto good = write_image(dir / "good.png", 64, 64, OIIO::TypeDesc::UINT16, std::vector<float>(4096, 7));
+  EXPECT_THROW(read(write_image(dir / "one.png", 1, 1, OIIO::TypeDesc::UINT16, {3}), {}),
+               InputError);
+  auto good =
+      write_image(dir / "good.png", 64, 64, OIIO::TypeDesc::UINT16, std::vector<float>(4096, 7));
   std::string bytes;
   {
     std::ifstream in(good, std::ios::binary);
@@ -105,21 +112,24 @@ TEST(AsciiGrid, ReadsHeaderCellSizeAndNoData) {
   TerrainData d = read(path, {});
   EXPECT_EQ(d.cell_size, 30);
   expect_ramp(d, 30, 1);
-  auto holes = write_text(dir / "h.asc", "ncols 3\nnrows 2\nxllcenter 0\nyllcenter 0\ncellsize 1\n"
-                                         "nodata_value -9999\n0 -9999 2\n3 4 5\n");
+  auto holes = write_text(dir / "h.asc",
+                          "ncols 3\nnrows 2\nxllcenter 0\nyllcenter 0\ncellsize 1\n"
+                          "nodata_value -9999\n0 -9999 2\n3 4 5\n");
   EXPECT_EQ(read(holes, {}).mesh.face_sizes.size(), 0u + 0u);  // both cells touch the hole
 }
 
 TEST(AsciiGrid, CountMismatchNamesLineAndColumn) {
   auto dir = temp_folder();
-  auto short_path = write_text(dir / "short.asc", "ncols 3\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\n0 1 2\n3 4\n");
+  auto short_path = write_text(
+      dir / "short.asc", "ncols 3\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\n0 1 2\n3 4\n");
   try {
     read(short_path, {});
     FAIL() << "expected an error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("short.asc:7:"), std::string::npos) << e.what();
   }
-  auto long_path = write_text(dir / "long.asc", "ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\n0 1\n2 3\n4\n");
+  auto long_path = write_text(
+      dir / "long.asc", "ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\n0 1\n2 3\n4\n");
   try {
     read(long_path, {});
     FAIL() << "expected an error";
@@ -135,17 +145,26 @@ const char* kTetraObj =
 TEST(Meshes, ObjPlyOffAndBothStlKinds) {
   auto dir = temp_folder();
   EXPECT_EQ(read(write_text(dir / "t.obj", kTetraObj), {}).mesh.face_sizes.size(), 4u);
-  EXPECT_EQ(read(write_text(dir / "t.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 0 1\n0 1 0\n"
-                                           "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 2 0 3\n"), {})
-                .mesh.face_sizes.size(), 4u);
-  EXPECT_EQ(read(write_text(dir / "t.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
-                                           "property float y\nproperty float z\nelement face 1\n"
-                                           "property list uchar int vertex_indices\nend_header\n"
-                                           "0 0 0\n1 0 0\n0 0 1\n3 0 1 2\n"), {})
-                .mesh.face_sizes.size(), 1u);
-  EXPECT_EQ(read(write_text(dir / "a.stl", "solid t\nfacet normal 0 1 0\nouter loop\nvertex 0 0 0\n"
-                                           "vertex 0 0 1\nvertex 1 0 0\nendloop\nendfacet\nendsolid t\n"), {})
-                .mesh.face_sizes.size(), 1u);
+  EXPECT_EQ(read(write_text(dir / "t.off",
+                            "OFF\n4 4 0\n0 0 0\n1 0 0\n0 0 1\n0 1 0\n"
+                            "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 2 0 3\n"),
+                 {})
+                .mesh.face_sizes.size(),
+            4u);
+  EXPECT_EQ(read(write_text(dir / "t.ply",
+                            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                            "property float y\nproperty float z\nelement face 1\n"
+                            "property list uchar int vertex_indices\nend_header\n"
+                            "0 0 0\n1 0 0\n0 0 1\n3 0 1 2\n"),
+                 {})
+                .mesh.face_sizes.size(),
+            1u);
+  EXPECT_EQ(read(write_text(dir / "a.stl",
+                            "solid t\nfacet normal 0 1 0\nouter loop\nvertex 0 0 0\n"
+                            "vertex 0 0 1\nvertex 1 0 0\nendloop\nendfacet\nendsolid t\n"),
+                 {})
+                .mesh.face_sizes.size(),
+            1u);
   // Binary STL: 80-byte header, count, then 50 bytes a triangle.
   std::string bin(80, ' ');
   auto put = [&](const void* p, size_t n) { bin.append(static_cast<const char*>(p), n); };
@@ -176,8 +195,10 @@ TEST(Meshes, NaNNoFacesAndDegenerateFaces) {
   }
   EXPECT_THROW(read(write_text(dir / "points.obj", "v 0 0 0\nv 1 0 0\nv 0 0 1\n"), {}), InputError);
   // One good triangle and one with all three vertices on a line.
-  TerrainData d = read(write_text(dir / "deg.obj", "v 0 0 0\nv 1 0 0\nv 0 0 1\nv 2 0 0\n"
-                                                   "f 1 3 2\nf 1 2 4\n"), {});
+  TerrainData d = read(write_text(dir / "deg.obj",
+                                  "v 0 0 0\nv 1 0 0\nv 0 0 1\nv 2 0 0\n"
+                                  "f 1 3 2\nf 1 2 4\n"),
+                       {});
   EXPECT_EQ(d.mesh.face_sizes.size(), 1u);
   EXPECT_EQ(d.degenerate_faces_removed, 1u);
 }
@@ -190,8 +211,8 @@ TEST(Registry, DuplicateExtensionIsRefusedAndUnknownIsAnInputError) {
 
 TEST(Terrain, GridTriangulatesToTwoTrianglesPerCellWithEdges) {
   auto dir = temp_folder();
-  TerrainSettings t = settings_for(write_image(dir / "g.tif", 4, 3, OIIO::TypeDesc::FLOAT,
-                                               std::vector<float>(12, 1.0f)));
+  TerrainSettings t = settings_for(
+      write_image(dir / "g.tif", 4, 3, OIIO::TypeDesc::FLOAT, std::vector<float>(12, 1.0f)));
   Terrain terrain = load_terrain(builtin_terrain_readers(), t, Log());
   EXPECT_EQ(terrain.mesh.triangles.size(), 3u * 2u * 2u);
   // Euler on a disc: E = V + F - 1; borders: 2 * (3 + 2) edges.

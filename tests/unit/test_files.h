@@ -26,7 +26,8 @@ inline std::string write_text(const std::filesystem::path& path, const std::stri
 
 // Writes one channel of `values` (width x height) in `type`, tiled when tile > 0.
 inline std::string write_image(const std::filesystem::path& path, int width, int height,
-                               OIIO::TypeDesc type, const std::vector<float>& values, int tile = 0) {
+                               OIIO::TypeDesc type, const std::vector<float>& values,
+                               int tile = 0) {
   OIIO::ImageSpec spec(width, height, 1, type);
   if (tile > 0) spec.tile_width = spec.tile_height = tile;
   auto out = OIIO::ImageOutput::create(path.string());

@@ -15,7 +15,8 @@ inline TriangleMesh sphere(float radius, int rings = 64, int segments = 128) {
     double phi = M_PI * r / rings;
     for (int s = 0; s < segments; ++s) {
       double th = 2 * M_PI * s / segments;
-      m.positions.emplace_back(float(radius * std::sin(phi) * std::cos(th)), float(radius * std::cos(phi)),
+      m.positions.emplace_back(float(radius * std::sin(phi) * std::cos(th)),
+                               float(radius * std::cos(phi)),
                                float(radius * std::sin(phi) * std::sin(th)));
     }
   }
@@ -48,7 +49,8 @@ inline TriangleMesh bumpy_grid(int n, float cell, float amplitude, uint64_t seed
   for (int r = 0; r + 1 < n; ++r)
     for (int c = 0; c + 1 < n; ++c) {
       m.face_sizes.push_back(4);
-      m.face_indices.insert(m.face_indices.end(), {r * n + c, (r + 1) * n + c, (r + 1) * n + c + 1, r * n + c + 1});
+      m.face_indices.insert(m.face_indices.end(),
+                            {r * n + c, (r + 1) * n + c, (r + 1) * n + c + 1, r * n + c + 1});
     }
   return triangulate(m);
 }

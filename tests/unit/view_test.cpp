@@ -13,7 +13,8 @@ namespace {
 TEST(Rasteriser, PlaneOfKnownDepth) {
   // A big plane z = -10 in front of a camera at the origin looking down -Z.
   PolygonMesh quad;
-  quad.positions = {V3f(-100, -100, -10), V3f(100, -100, -10), V3f(100, 100, -10), V3f(-100, 100, -10)};
+  quad.positions = {V3f(-100, -100, -10), V3f(100, -100, -10), V3f(100, 100, -10),
+                    V3f(-100, 100, -10)};
   quad.face_sizes = {4};
   quad.face_indices = {0, 1, 2, 3};
   TriangleMesh mesh = triangulate(quad);
@@ -32,7 +33,8 @@ TEST(Rasteriser, PlaneOfKnownDepth) {
 
 TEST(Rasteriser, NearerTriangleWinsAndEmptyPixelsAreInfinite) {
   PolygonMesh m;
-  m.positions = {V3f(-1, -1, -5), V3f(1, -1, -5), V3f(0, 1, -5), V3f(-1, -1, -3), V3f(1, -1, -3), V3f(0, 1, -3)};
+  m.positions = {V3f(-1, -1, -5), V3f(1, -1, -5), V3f(0, 1, -5),
+                 V3f(-1, -1, -3), V3f(1, -1, -3), V3f(0, 1, -3)};
   m.face_sizes = {3, 3};
   m.face_indices = {0, 1, 2, 3, 4, 5};
   TriangleMesh mesh = triangulate(m);
@@ -73,7 +75,8 @@ TEST(Silhouette, SphereGivesOneClosedLoopOfTheExpectedRadius) {
   const double D = eye.length();
   const double expected = 200 * std::tan(std::asin(R / D)) / std::tan(fov * M_PI / 360);
   V2d centre = cam.camera_to_pixel(cam.to_camera(V3d(0, 0, 0)));
-  for (const V2f& p : loop.points) EXPECT_NEAR((V2d(p.x, p.y) - centre).length(), expected, expected * 0.02);
+  for (const V2f& p : loop.points)
+    EXPECT_NEAR((V2d(p.x, p.y) - centre).length(), expected, expected * 0.02);
   EXPECT_NEAR(loop.length(), 2 * M_PI * expected, 2 * M_PI * expected * 0.03);
 }
 
@@ -93,7 +96,8 @@ TEST(Silhouette, HiddenBordersAreCut) {
   // Now put a wall in front of the middle of the near border, and keep only the plane's edges.
   TriangleMesh both = plane;
   int base = int(both.positions.size());
-  for (V3f p : {V3f(-0.5f, -1, -5), V3f(0.5f, -1, -5), V3f(0.5f, 1, -5), V3f(-0.5f, 1, -5)}) both.positions.push_back(p);
+  for (V3f p : {V3f(-0.5f, -1, -5), V3f(0.5f, -1, -5), V3f(0.5f, 1, -5), V3f(-0.5f, 1, -5)})
+    both.positions.push_back(p);
   both.triangles.push_back({base, base + 1, base + 2});
   both.triangles.push_back({base, base + 2, base + 3});
   both.face_normals.push_back(V3f(0, 0, 1));

@@ -37,7 +37,8 @@ class OutlineStyle : public Style {
     float near_depth = INFINITY, far_depth = 0;
     for (size_t i = 0; i < f.view.depth.size(); ++i) {
       float d = f.view.depth.data()[i];
-      if (std::isfinite(d)) near_depth = std::min(near_depth, d), far_depth = std::max(far_depth, d);
+      if (std::isfinite(d))
+        near_depth = std::min(near_depth, d), far_depth = std::max(far_depth, d);
     }
     const double span = std::max(1e-9, double(far_depth - near_depth));
     std::vector<Stroke> out;
@@ -84,15 +85,23 @@ StyleInfo tsun_style_outline() {
       "outline",
       "silhouette and border lines of the terrain (thesis 7.2)",
       {
-          ParamDecl::real("width", 2.5, 0, 100, "stroke width in pixels at 1080 lines, nearest to the camera"),
-          ParamDecl::real("far_width", 0.45, 0, 1, "width at the farthest terrain, as a fraction of width"),
-          ParamDecl::real("min_length", 6, 0, 1e6, "lines shorter than this many pixels (at 1080 lines) are not drawn"),
-          ParamDecl::real("taper", 0.15, 0, 0.5, "fraction of a line's length over which each end thins"),
+          ParamDecl::real("width", 2.5, 0, 100,
+                          "stroke width in pixels at 1080 lines, nearest to the camera"),
+          ParamDecl::real("far_width", 0.45, 0, 1,
+                          "width at the farthest terrain, as a fraction of width"),
+          ParamDecl::real("min_length", 6, 0, 1e6,
+                          "lines shorter than this many pixels (at 1080 lines) are not drawn"),
+          ParamDecl::real("taper", 0.15, 0, 0.5,
+                          "fraction of a line's length over which each end thins"),
           ParamDecl::real("ink", 0.95, 0, 1, "ink density the brush lays"),
-          ParamDecl::real("tension", 0.2, -1, 1, "Cardinal spline tension (0.2 hard rock, -0.5 soft rock)"),
-          ParamDecl::real("point_spacing", 3, 0.5, 100, "pixels between control points of the spline"),
-          ParamDecl::real("visibility_tolerance", 0.01, 0, 1, "relative depth slack when testing a line against the depth buffer"),
-          ParamDecl::boolean("borders", true, "draw the terrain's border edges as well as its silhouettes"),
+          ParamDecl::real("tension", 0.2, -1, 1,
+                          "Cardinal spline tension (0.2 hard rock, -0.5 soft rock)"),
+          ParamDecl::real("point_spacing", 3, 0.5, 100,
+                          "pixels between control points of the spline"),
+          ParamDecl::real("visibility_tolerance", 0.01, 0, 1,
+                          "relative depth slack when testing a line against the depth buffer"),
+          ParamDecl::boolean("borders", true,
+                             "draw the terrain's border edges as well as its silhouettes"),
       },
       [](const ParamSet& p) { return std::make_unique<OutlineStyle>(p); },
   };

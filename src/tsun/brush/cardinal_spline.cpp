@@ -18,7 +18,8 @@ V2f cardinal_point(const std::vector<V2f>& p, size_t i, float u, float tension) 
          m2 * (u3 - u2);
 }
 
-std::vector<SplineSample> sample_cardinal(const std::vector<V2f>& p, float tension, float max_step) {
+std::vector<SplineSample> sample_cardinal(const std::vector<V2f>& p, float tension,
+                                          float max_step) {
   std::vector<SplineSample> out;
   if (p.empty()) return out;
   out.push_back({p[0], 0});

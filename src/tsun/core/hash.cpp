@@ -3,5 +3,7 @@
 #include <fmt/format.h>
 
 namespace tsun {
-std::string ContentHash::hex() const { return fmt::format("{:016x}", value_); }
+std::string ContentHash::hex() const {
+  return fmt::format("{:016x}", value_);
+}
 }  // namespace tsun

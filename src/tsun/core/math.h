@@ -12,5 +12,7 @@ using V3d = Imath::V3d;
 using M44d = Imath::M44d;
 using Box3f = Imath::Box3f;
 
-inline V3d to_d(const V3f& v) { return V3d(v.x, v.y, v.z); }
+inline V3d to_d(const V3f& v) {
+  return V3d(v.x, v.y, v.z);
+}
 }  // namespace tsun

@@ -10,7 +10,8 @@
 namespace tsun {
 namespace fs = std::filesystem;
 
-void write_atomically(const std::string& path, const std::function<void(const std::string&)>& write) {
+void write_atomically(const std::string& path,
+                      const std::function<void(const std::string&)>& write) {
   fs::path final_path(path);
   fs::path folder = final_path.parent_path().empty() ? fs::path(".") : final_path.parent_path();
   // Hidden, with the pid: two processes rendering the same frame never share a temporary.

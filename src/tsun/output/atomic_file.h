@@ -8,6 +8,7 @@ namespace tsun {
 
 // Calls write(temporary_path); if it returns normally, renames the result to `path`. If it
 // throws, removes the temporary file and rethrows. The folder must exist.
-void write_atomically(const std::string& path, const std::function<void(const std::string&)>& write);
+void write_atomically(const std::string& path,
+                      const std::function<void(const std::string&)>& write);
 
 }  // namespace tsun

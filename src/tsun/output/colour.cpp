@@ -31,8 +31,9 @@ ColourManager::ColourManager(const std::string& path) : impl_(new Impl), config_
         impl_->config->getProcessor(OCIO::ROLE_COLOR_PICKING, OCIO::ROLE_SCENE_LINEAR)
             ->getDefaultCPUProcessor();
     if (impl_->config->getColorSpace("cie_xyz_d65_interchange"))
-      impl_->working_to_xyz = impl_->config->getProcessor(OCIO::ROLE_SCENE_LINEAR, "cie_xyz_d65_interchange")
-                                  ->getDefaultCPUProcessor();
+      impl_->working_to_xyz =
+          impl_->config->getProcessor(OCIO::ROLE_SCENE_LINEAR, "cie_xyz_d65_interchange")
+              ->getDefaultCPUProcessor();
     display_ = impl_->config->getDefaultDisplay();
     view_ = impl_->config->getDefaultView(display_.c_str());
   } catch (const OCIO::Exception& e) {
@@ -72,7 +73,8 @@ std::array<float, 8> ColourManager::chromaticities() const {
 
 std::string find_ocio_config(const std::string& from_command_line) {
   if (!from_command_line.empty()) {
-    if (!fs::exists(from_command_line)) throw InputError({from_command_line, 0, 0}, "no such OCIO config");
+    if (!fs::exists(from_command_line))
+      throw InputError({from_command_line, 0, 0}, "no such OCIO config");
     return from_command_line;
   }
   if (const char* env = std::getenv("OCIO"); env && *env) {

@@ -1,8 +1,8 @@
 #include "tsun/output/exr_writer.h"
 
+#include <OpenImageIO/color.h>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
-#include <OpenImageIO/color.h>
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
@@ -47,9 +47,14 @@ void write_exr(const std::string& path, int width, int height,
   // OIIO 2.4 does not store oiio:ColorSpace in EXR: record the space ourselves.
   spec.attribute("tsun:colorSpace", h.colour_space);
   spec.attribute("colorSpace", h.colour_space);
-  spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), h.chromaticities.data());
-  spec.attribute("tsun:paperColor", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, OIIO::TypeDesc::VEC3, OIIO::TypeDesc::COLOR), &h.paper_rgb);
-  spec.attribute("tsun:inkColor", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, OIIO::TypeDesc::VEC3, OIIO::TypeDesc::COLOR), &h.ink_rgb);
+  spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8),
+                 h.chromaticities.data());
+  spec.attribute("tsun:paperColor",
+                 OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, OIIO::TypeDesc::VEC3, OIIO::TypeDesc::COLOR),
+                 &h.paper_rgb);
+  spec.attribute("tsun:inkColor",
+                 OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, OIIO::TypeDesc::VEC3, OIIO::TypeDesc::COLOR),
+                 &h.ink_rgb);
   Imath::M44f w2c = to_float(h.world_to_camera), w2n = to_float(h.world_to_ndc);
   spec.attribute("worldtocamera", OIIO::TypeMatrix, &w2c);
   spec.attribute("worldtoscreen", OIIO::TypeMatrix, &w2n);

@@ -12,7 +12,7 @@ namespace tsun {
 class ColourManager;
 
 struct ExrChannel {
-  std::string name;  // "R", "ink.Y", "depth.Z" ...
+  std::string name;     // "R", "ink.Y", "depth.Z" ...
   const float* pixels;  // width * height floats, row-major
 };
 

@@ -57,7 +57,8 @@ Shot::Shot(const Scene& scene, const Terrain& terrain, const StyleRegistry& regi
   shading_.fog_start = scene.fog.start;
   shading_.fog_half_distance = scene.fog.half_distance.value_or(std::max(diagonal, 1e-6));
   shading_.fog_luminance = scene.fog.luminance;
-  paper_rgb_ = colour.picked_to_working(scene.paper.color.value_or(preset_paper_color(scene.paper.preset)));
+  paper_rgb_ =
+      colour.picked_to_working(scene.paper.color.value_or(preset_paper_color(scene.paper.preset)));
   ink_rgb_ = colour.picked_to_working(scene.brush.ink_color);
   scene_hash_ = ContentHash().add(scene.canonical_text).hex();
 }
@@ -98,7 +99,8 @@ RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
   });
   RoundBrush brush;
   std::vector<Mark> marks(strokes.size());
-  tbb::parallel_for(size_t(0), strokes.size(), [&](size_t i) { marks[i] = brush.paint(strokes[i], W, H); });
+  tbb::parallel_for(size_t(0), strokes.size(),
+                    [&](size_t i) { marks[i] = brush.paint(strokes[i], W, H); });
   Canvas canvas(W, H, layers);
   canvas.deposit(marks);
   timer.done("brush");
@@ -133,12 +135,16 @@ void write_frame(const Shot& shot, const RenderedFrame& f, int frame, const std:
                  const std::string& preview_path) {
   const size_t n = size_t(f.width) * f.height;
   std::vector<float> alpha(n, 1.0f);
-  std::vector<ExrChannel> channels{{"R", f.r.data()}, {"G", f.g.data()}, {"B", f.b.data()},
-                                   {"A", alpha.data()}, {"ink.Y", f.ink.data()}};
+  std::vector<ExrChannel> channels{{"R", f.r.data()},
+                                   {"G", f.g.data()},
+                                   {"B", f.b.data()},
+                                   {"A", alpha.data()},
+                                   {"ink.Y", f.ink.data()}};
   std::vector<std::string> names;
   for (size_t i = 0; i < f.canvas.layer_names().size(); ++i)
     names.push_back(f.canvas.layer_names()[i] + ".Y");
-  for (size_t i = 0; i < names.size(); ++i) channels.push_back({names[i], f.canvas.layer(int(i)).data()});
+  for (size_t i = 0; i < names.size(); ++i)
+    channels.push_back({names[i], f.canvas.layer(int(i)).data()});
   channels.push_back({"water.Y", f.canvas.water().data()});
   channels.push_back({"luminance.Y", f.view.luminance.data()});
   channels.push_back({"depth.Z", f.view.depth.data()});
@@ -156,7 +162,8 @@ void write_frame(const Shot& shot, const RenderedFrame& f, int frame, const std:
   h.compression = shot.scene().output.compression;
   write_exr(path, f.width, f.height, channels, h);
   if (!preview_path.empty())
-    write_preview(preview_path, f.width, f.height, f.r.data(), f.g.data(), f.b.data(), shot.colour());
+    write_preview(preview_path, f.width, f.height, f.r.data(), f.g.data(), f.b.data(),
+                  shot.colour());
 }
 
 }  // namespace tsun

@@ -11,7 +11,9 @@ struct Sample {
   double fov;
 };
 
-Sample sample_of(const CameraKey& k) { return {k.position, k.look_at, k.fov}; }
+Sample sample_of(const CameraKey& k) {
+  return {k.position, k.look_at, k.fov};
+}
 
 template <typename T>
 T hermite(const T& p0, const T& p1, const T& m0, const T& m1, double t, double h) {
@@ -24,9 +26,12 @@ T hermite(const T& p0, const T& p1, const T& m0, const T& m1, double t, double h
 
 CameraPose interpolate_camera(const std::vector<CameraKey>& unsorted, double frame) {
   std::vector<CameraKey> keys = unsorted;
-  std::sort(keys.begin(), keys.end(), [](const auto& a, const auto& b) { return a.frame < b.frame; });
-  if (frame <= keys.front().frame) return {keys.front().position, keys.front().look_at, keys.front().fov};
-  if (frame >= keys.back().frame) return {keys.back().position, keys.back().look_at, keys.back().fov};
+  std::sort(keys.begin(), keys.end(),
+            [](const auto& a, const auto& b) { return a.frame < b.frame; });
+  if (frame <= keys.front().frame)
+    return {keys.front().position, keys.front().look_at, keys.front().fov};
+  if (frame >= keys.back().frame)
+    return {keys.back().position, keys.back().look_at, keys.back().fov};
   size_t i = 0;
   while (keys[i + 1].frame < frame) ++i;
   const size_t n = keys.size();
@@ -67,7 +72,8 @@ CameraPose default_camera(const Box3f& bounds, double aspect, double fov) {
       V3d corner(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z);
       V3d v = corner - eye;
       double z = v.dot(forward);
-      if (z <= 0 || std::abs(v.dot(right)) > 0.9 * z * tan_h || std::abs(v.dot(up)) > 0.9 * z * tan_v)
+      if (z <= 0 || std::abs(v.dot(right)) > 0.9 * z * tan_h ||
+          std::abs(v.dot(up)) > 0.9 * z * tan_v)
         return false;
     }
     return true;
@@ -89,13 +95,13 @@ ViewCamera::ViewCamera(const CameraPose& pose, int width, int height, double nea
   V3d right = forward.cross(up).normalized();
   V3d true_up = right.cross(forward);
   // Imath multiplies row vectors: p_world = p_camera * world_from_camera.
-  world_from_camera_ = M44d(right.x, right.y, right.z, 0, true_up.x, true_up.y, true_up.z, 0,
-                            -forward.x, -forward.y, -forward.z, 0, position_.x, position_.y,
-                            position_.z, 1);
+  world_from_camera_ =
+      M44d(right.x, right.y, right.z, 0, true_up.x, true_up.y, true_up.z, 0, -forward.x, -forward.y,
+           -forward.z, 0, position_.x, position_.y, position_.z, 1);
   camera_from_world_ = world_from_camera_.inverse();
   const double f = 1e7 * near_;  // a far plane for the matrix only; nothing is clipped by it
-  ndc_from_camera_ = M44d(1 / tan_x_, 0, 0, 0, 0, 1 / tan_y_, 0, 0, 0, 0, -(f + near_) / (f - near_),
-                          -1, 0, 0, -2 * f * near_ / (f - near_), 0);
+  ndc_from_camera_ = M44d(1 / tan_x_, 0, 0, 0, 0, 1 / tan_y_, 0, 0, 0, 0,
+                          -(f + near_) / (f - near_), -1, 0, 0, -2 * f * near_ / (f - near_), 0);
 }
 
 V3d ViewCamera::ray_direction(double px, double py) const {

@@ -40,7 +40,8 @@ class ViewCamera {
   V3d to_camera(const V3d& world) const { return world * camera_from_world_; }
   // Pixel position of a camera-space point in front of the camera (z < 0).
   V2d camera_to_pixel(const V3d& c) const {
-    return V2d(width_ * 0.5 * (1 + c.x / (-c.z * tan_x_)), height_ * 0.5 * (1 - c.y / (-c.z * tan_y_)));
+    return V2d(width_ * 0.5 * (1 + c.x / (-c.z * tan_x_)),
+               height_ * 0.5 * (1 - c.y / (-c.z * tan_y_)));
   }
   // World-space direction of the ray through a pixel position (unit length).
   V3d ray_direction(double px, double py) const;

@@ -40,8 +40,8 @@ std::vector<int> parse_frames(const std::string& text) {
   size_t start = 0;
   while (start <= text.size()) {
     size_t comma = text.find(',', start);
-    std::string part = trim(text.substr(start, comma == std::string::npos ? std::string::npos
-                                                                          : comma - start));
+    std::string part =
+        trim(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
     start = comma == std::string::npos ? text.size() + 1 : comma + 1;
     if (part.empty()) throw InputError(fmt::format("bad frame list '{}': empty item", text));
     // A '-' after the first character separates a range (the first may be a minus sign).
@@ -62,11 +62,11 @@ std::vector<int> parse_frames(const std::string& text) {
     }
     int last = parse_int(trim(rest), text);
     if (last < first)
-      throw InputError(fmt::format(
-          "bad frame range '{}': it ends before it starts (write {}-{})", part, last, first));
+      throw InputError(fmt::format("bad frame range '{}': it ends before it starts (write {}-{})",
+                                   part, last, first));
     if ((static_cast<long>(last) - first) / step + frames.size() > kMaxFramesInList)
-      throw InputError(fmt::format("bad frame list '{}': more than {} frames", text,
-                                   kMaxFramesInList));
+      throw InputError(
+          fmt::format("bad frame list '{}': more than {} frames", text, kMaxFramesInList));
     for (long f = first; f <= last; f += step) frames.push_back(static_cast<int>(f));
   }
   std::vector<int> unique;

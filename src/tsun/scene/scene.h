@@ -20,12 +20,12 @@ enum class UpAxis { Y, Z };
 enum class SubdivisionScheme { Auto, Loop, Catmark };
 
 struct TerrainSettings {
-  std::string source;                // resolved: relative paths are taken from the scene's folder
-  SourceLocation source_location;    // where the scene named it, for errors about the file
-  std::optional<double> cell_size;   // metres between samples; grids default to 1 or the file's
-  double height_scale = 1.0;         // stored value times this = metres
-  UpAxis up = UpAxis::Y;             // for meshes
-  std::optional<double> nodata;      // height-map sample value that means "no data"
+  std::string source;               // resolved: relative paths are taken from the scene's folder
+  SourceLocation source_location;   // where the scene named it, for errors about the file
+  std::optional<double> cell_size;  // metres between samples; grids default to 1 or the file's
+  double height_scale = 1.0;        // stored value times this = metres
+  UpAxis up = UpAxis::Y;            // for meshes
+  std::optional<double> nodata;     // height-map sample value that means "no data"
   int subdivision_level = 0;
   SubdivisionScheme subdivision_scheme = SubdivisionScheme::Auto;
   double subdivision_max_memory_mb = 8192;
@@ -86,8 +86,8 @@ struct StyleInstance {
 };
 
 struct Scene {
-  std::string file;  // the scene file, or the terrain file when given bare
-  std::string name;  // file stem, for default output names
+  std::string file;            // the scene file, or the terrain file when given bare
+  std::string name;            // file stem, for default output names
   std::string canonical_text;  // the resolved scene as YAML, for the scene hash
   TerrainSettings terrain;
   CameraSettings camera;

@@ -20,10 +20,14 @@ namespace {
 
 std::string kind_of(const YAML::Node& n) {
   switch (n.Type()) {
-    case YAML::NodeType::Map: return "a map";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Scalar: return fmt::format("'{}'", n.Scalar());
-    default: return "nothing";
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Scalar:
+      return fmt::format("'{}'", n.Scalar());
+    default:
+      return "nothing";
   }
 }
 
@@ -83,7 +87,8 @@ class Reader {
       fail(n, path, fmt::format("{} must be a number, got {}", path, kind_of(n)));
     }
     if (!std::isfinite(v) || v < min || v > max)
-      fail(n, path, fmt::format("{} = {} is out of range [{:g}, {:g}]", path, n.Scalar(), min, max));
+      fail(n, path,
+           fmt::format("{} = {} is out of range [{:g}, {:g}]", path, n.Scalar(), min, max));
     return v;
   }
 
@@ -126,8 +131,7 @@ class Reader {
     if (!n.IsSequence() || n.size() != 3)
       fail(n, path, fmt::format("{} must be a list of 3 numbers, got {}", path, kind_of(n)));
     std::array<double, 3> v{};
-    for (size_t i = 0; i < 3; ++i)
-      v[i] = real(n[i], fmt::format("{}[{}]", path, i), min, max);
+    for (size_t i = 0; i < 3; ++i) v[i] = real(n[i], fmt::format("{}[{}]", path, i), min, max);
     return v;
   }
 
@@ -163,14 +167,13 @@ void apply_override(YAML::Node& root, const Override& o) {
   YAML::Node node = root;
   for (size_t i = 0; i < parts.size(); ++i) {
     const std::string& part = parts[i];
-    if (part.empty())
-      throw InputError({"--set " + o.path, 0, 0}, "empty key in the path");
+    if (part.empty()) throw InputError({"--set " + o.path, 0, 0}, "empty key in the path");
     YAML::Node next;
     if (node.IsSequence()) {
       if (!is_index(part) || std::stoul(part) >= node.size())
-        throw InputError({fmt::format("--set {}={}", o.path, o.value), 0, 0},
-                         fmt::format("'{}' is not an index of that list (it has {} items)", part,
-                                     node.size()));
+        throw InputError(
+            {fmt::format("--set {}={}", o.path, o.value), 0, 0},
+            fmt::format("'{}' is not an index of that list (it has {} items)", part, node.size()));
       next.reset(node[std::stoul(part)]);
     } else {
       if (node.IsScalar())
@@ -260,8 +263,9 @@ void read_styles(const Reader& r, const YAML::Node& n, const StyleRegistry& regi
     inst.where = r.where(item, path);
     const StyleInfo* info = registry.find(inst.style);
     if (!info)
-      r.fail(item["style"], path + ".style",
-             fmt::format("unknown style '{}' (registered: {})", inst.style, join(registry.names())));
+      r.fail(
+          item["style"], path + ".style",
+          fmt::format("unknown style '{}' (registered: {})", inst.style, join(registry.names())));
     for (const ParamDecl& d : info->params) inst.params.set(d.name, d.default_value);
     for (auto it = item.begin(); it != item.end(); ++it) {
       std::string key = it->first.as<std::string>();
@@ -278,12 +282,19 @@ void read_styles(const Reader& r, const YAML::Node& n, const StyleRegistry& regi
                            join(names)));
       }
       switch (decl->type) {
-        case ParamType::Float: inst.params.set(key, r.real(it->second, kpath, decl->min, decl->max)); break;
-        case ParamType::Int:
-          inst.params.set(key, r.integer(it->second, kpath, int64_t(decl->min), int64_t(decl->max)));
+        case ParamType::Float:
+          inst.params.set(key, r.real(it->second, kpath, decl->min, decl->max));
           break;
-        case ParamType::Bool: inst.params.set(key, r.boolean(it->second, kpath)); break;
-        case ParamType::Choice: inst.params.set(key, r.choice(it->second, kpath, decl->choices)); break;
+        case ParamType::Int:
+          inst.params.set(key,
+                          r.integer(it->second, kpath, int64_t(decl->min), int64_t(decl->max)));
+          break;
+        case ParamType::Bool:
+          inst.params.set(key, r.boolean(it->second, kpath));
+          break;
+        case ParamType::Choice:
+          inst.params.set(key, r.choice(it->second, kpath, decl->choices));
+          break;
       }
     }
     for (const StyleInstance& other : s.styles)
@@ -315,7 +326,8 @@ void read_rest(const Reader& r, const YAML::Node& root, Scene& s) {
   }
   if (const YAML::Node n = root["paper"]) {
     r.keys(n, "paper", {"preset", "color"});
-    if (n["preset"]) s.paper.preset = r.choice(n["preset"], "paper.preset", {"hsuan", "silk", "sized"});
+    if (n["preset"])
+      s.paper.preset = r.choice(n["preset"], "paper.preset", {"hsuan", "silk", "sized"});
     if (n["color"]) s.paper.color = r.triple(n["color"], "paper.color", 0, 1);
   }
   if (const YAML::Node n = root["brush"]) {
@@ -351,9 +363,9 @@ void read_rest(const Reader& r, const YAML::Node& root, Scene& s) {
     if (n["path"]) s.output.path = r.string(n["path"], "output.path");
     if (n["preview"]) s.output.preview = r.string(n["preview"], "output.preview");
     if (n["compression"])
-      s.output.compression = r.choice(n["compression"], "output.compression",
-                                      {"none", "rle", "zip", "zips", "piz", "pxr24", "b44",
-                                       "b44a", "dwaa", "dwab"});
+      s.output.compression =
+          r.choice(n["compression"], "output.compression",
+                   {"none", "rle", "zip", "zips", "piz", "pxr24", "b44", "b44a", "dwaa", "dwab"});
   }
   if (root["seed"]) s.seed = uint64_t(r.integer(root["seed"], "seed", 0, INT64_MAX));
 }
@@ -395,8 +407,9 @@ Scene load_scene(const std::string& path, const std::vector<Override>& overrides
   for (const Override& o : overrides) apply_override(root, o);
 
   Reader r(path, overrides);
-  r.keys(root, "", {"terrain", "camera", "light", "fog", "paper", "brush", "styles", "render",
-                    "output", "seed"});
+  r.keys(root, "",
+         {"terrain", "camera", "light", "fog", "paper", "brush", "styles", "render", "output",
+          "seed"});
   if (!root["terrain"]) r.fail(root, "terrain", "the scene has no terrain");
   read_terrain(r, root["terrain"], base, s);
   if (root["camera"]) read_camera(r, root["camera"], s);

@@ -18,16 +18,20 @@ ParamDecl ParamDecl::boolean(std::string name, bool def, std::string doc) {
 }
 ParamDecl ParamDecl::choice(std::string name, std::string def, std::vector<std::string> choices,
                             std::string doc) {
-  return {std::move(name), ParamType::Choice, std::move(def), 0, 0, std::move(doc),
-          std::move(choices)};
+  return {std::move(name), ParamType::Choice, std::move(def), 0, 0,
+          std::move(doc),  std::move(choices)};
 }
 
 std::string to_string(ParamType type) {
   switch (type) {
-    case ParamType::Float: return "float";
-    case ParamType::Int: return "int";
-    case ParamType::Bool: return "bool";
-    case ParamType::Choice: return "choice";
+    case ParamType::Float:
+      return "float";
+    case ParamType::Int:
+      return "int";
+    case ParamType::Bool:
+      return "bool";
+    case ParamType::Choice:
+      return "choice";
   }
   return "?";
 }
@@ -45,12 +49,19 @@ std::string to_string(const ParamValue& value) {
 const ParamValue& ParamSet::get(const std::string& name) const {
   auto it = values_.find(name);
   // A style asking for a parameter it never declared is a bug in the style, not the scene.
-  if (it == values_.end()) throw Failure(fmt::format("style parameter '{}' was not declared", name));
+  if (it == values_.end())
+    throw Failure(fmt::format("style parameter '{}' was not declared", name));
   return it->second;
 }
-double ParamSet::real(const std::string& name) const { return std::get<double>(get(name)); }
-int64_t ParamSet::integer(const std::string& name) const { return std::get<int64_t>(get(name)); }
-bool ParamSet::boolean(const std::string& name) const { return std::get<bool>(get(name)); }
+double ParamSet::real(const std::string& name) const {
+  return std::get<double>(get(name));
+}
+int64_t ParamSet::integer(const std::string& name) const {
+  return std::get<int64_t>(get(name));
+}
+bool ParamSet::boolean(const std::string& name) const {
+  return std::get<bool>(get(name));
+}
 const std::string& ParamSet::choice(const std::string& name) const {
   return std::get<std::string>(get(name));
 }

@@ -71,12 +71,14 @@ TerrainData read_ascii_grid(const TerrainSettings& t, const Log& log) {
                        w[0] == '+' || w[0] == '.'))
       break;
     std::string key = w;
-    std::transform(key.begin(), key.end(), key.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(key.begin(), key.end(), key.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     std::string value;
     SourceLocation value_at;
-    if (!words.next(value, value_at)) throw InputError(words.end(), fmt::format("'{}' has no value", w));
-    static const char* known[] = {"ncols", "nrows", "xllcorner", "xllcenter", "yllcorner",
-                                  "yllcenter", "cellsize", "nodata_value"};
+    if (!words.next(value, value_at))
+      throw InputError(words.end(), fmt::format("'{}' has no value", w));
+    static const char* known[] = {"ncols",     "nrows",     "xllcorner", "xllcenter",
+                                  "yllcorner", "yllcenter", "cellsize",  "nodata_value"};
     if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return key == k; }) ==
         std::end(known))
       throw InputError(at, fmt::format("unknown ESRI ASCII grid header key '{}'", w));
@@ -88,8 +90,9 @@ TerrainData read_ascii_grid(const TerrainSettings& t, const Log& log) {
   double ncols = header["ncols"], nrows = header["nrows"];
   if (ncols < 2 || nrows < 2 || ncols != std::floor(ncols) || nrows != std::floor(nrows) ||
       ncols * nrows > 4e8)
-    throw InputError({t.source, 1, 1},
-                     fmt::format("ncols {} x nrows {} is not a usable grid (at least 2x2)", ncols, nrows));
+    throw InputError(
+        {t.source, 1, 1},
+        fmt::format("ncols {} x nrows {} is not a usable grid (at least 2x2)", ncols, nrows));
   if (!(header["cellsize"] > 0)) throw InputError({t.source, 0, 0}, "cellsize must be positive");
 
   HeightGrid grid{int(ncols), int(nrows), {}};

@@ -34,19 +34,21 @@ void check_tiff_complete(const std::string& path) {
     tmsize_t got = tiled ? TIFFReadEncodedTile(tif.get(), i, buffer.data(), size)
                          : TIFFReadEncodedStrip(tif.get(), i, buffer.data(), size);
     if (got < 0)
-      throw InputError({path, 0, 0}, fmt::format("cannot read height map: {} {} of {} is missing or "
-                                                 "corrupt (truncated file?)",
-                                                 tiled ? "tile" : "strip", i + 1, count));
+      throw InputError({path, 0, 0},
+                       fmt::format("cannot read height map: {} {} of {} is missing or "
+                                   "corrupt (truncated file?)",
+                                   tiled ? "tile" : "strip", i + 1, count));
   }
 }
-}
+}  // namespace
 
 TerrainData read_height_map(const TerrainSettings& t, const Log& log) {
   const SourceLocation file{t.source, 0, 0};
   auto in = OIIO::ImageInput::open(t.source);
   if (!in) {
     std::string why = OIIO::geterror();  // taking the message also stops OIIO printing it at exit
-    throw InputError(file, fmt::format("cannot read height map: {}", why.empty() ? "unknown error" : why));
+    throw InputError(
+        file, fmt::format("cannot read height map: {}", why.empty() ? "unknown error" : why));
   }
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.width < 2 || spec.height < 2)
@@ -56,7 +58,8 @@ TerrainData read_height_map(const TerrainSettings& t, const Log& log) {
     throw InputError(file, fmt::format("{}x{} samples is more than tsun accepts ({})", spec.width,
                                        spec.height, kMaxSamples));
   if (spec.nchannels > 2)
-    log.warning(fmt::format("{}: has {} channels; using the first as height", t.source, spec.nchannels));
+    log.warning(
+        fmt::format("{}: has {} channels; using the first as height", t.source, spec.nchannels));
 
   // Read channel 0 in its own integer type when it has one, so values are not normalised.
   OIIO::TypeDesc type = spec.format;
@@ -69,13 +72,27 @@ TerrainData read_height_map(const TerrainSettings& t, const Log& log) {
     for (size_t i = 0; i < raw.size(); ++i) grid.heights[i] = float(raw[i]);
   };
   switch (type.basetype) {
-    case OIIO::TypeDesc::UINT8: read_as(uint8_t()); break;
-    case OIIO::TypeDesc::INT8: read_as(char()); break;
-    case OIIO::TypeDesc::UINT16: read_as(uint16_t()); break;
-    case OIIO::TypeDesc::INT16: read_as(int16_t()); break;
-    case OIIO::TypeDesc::UINT32: read_as(uint32_t()); break;
-    case OIIO::TypeDesc::INT32: read_as(int32_t()); break;
-    default: read_as(float()); break;
+    case OIIO::TypeDesc::UINT8:
+      read_as(uint8_t());
+      break;
+    case OIIO::TypeDesc::INT8:
+      read_as(char());
+      break;
+    case OIIO::TypeDesc::UINT16:
+      read_as(uint16_t());
+      break;
+    case OIIO::TypeDesc::INT16:
+      read_as(int16_t());
+      break;
+    case OIIO::TypeDesc::UINT32:
+      read_as(uint32_t());
+      break;
+    case OIIO::TypeDesc::INT32:
+      read_as(int32_t());
+      break;
+    default:
+      read_as(float());
+      break;
   }
   if (!ok) {
     std::string why = in->geterror();
@@ -85,9 +102,12 @@ TerrainData read_height_map(const TerrainSettings& t, const Log& log) {
   }
   if (std::string(in->format_name()) == "tiff") check_tiff_complete(t.source);
   for (float& h : grid.heights) {
-    if (t.nodata && h == float(*t.nodata)) h = NAN;
-    else if (std::isfinite(h)) h = float(h * t.height_scale);
-    else h = NAN;
+    if (t.nodata && h == float(*t.nodata))
+      h = NAN;
+    else if (std::isfinite(h))
+      h = float(h * t.height_scale);
+    else
+      h = NAN;
   }
   TerrainData d;
   d.format = fmt::format("height map ({} {})", in->format_name(), type.c_str());

@@ -54,7 +54,8 @@ TriangleMesh triangulate(const PolygonMesh& mesh, MeshReport* report) {
   out.face_normals.resize(out.triangles.size());
   tbb::parallel_for(size_t(0), out.triangles.size(), [&](size_t i) {
     const auto& t = out.triangles[i];
-    V3f c = (out.positions[t[1]] - out.positions[t[0]]).cross(out.positions[t[2]] - out.positions[t[0]]);
+    V3f c = (out.positions[t[1]] - out.positions[t[0]])
+                .cross(out.positions[t[2]] - out.positions[t[0]]);
     out.face_normals[i] = c.normalized();
   });
   // Area-weighted vertex normals, summed in face order so the result never depends on threads.

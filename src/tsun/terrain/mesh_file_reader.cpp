@@ -1,9 +1,9 @@
 // Meshes through OpenMesh: OBJ, PLY, OFF, STL (ASCII and binary). OpenMesh drops faces with bad
 // indices but does not look at coordinates, so non-finite positions and zero-area faces are
 // checked here.
+#include <fmt/format.h>
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
-#include <fmt/format.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -67,8 +67,10 @@ TerrainData read_mesh_file(const TerrainSettings& t, const Log& log) {
     auto p = om.point(vh);
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
       throw InputError(file, fmt::format("vertex {} has a non-finite coordinate", vh.idx()));
-    if (t.up == UpAxis::Z) m.positions.emplace_back(p[0], p[2], -p[1]);
-    else m.positions.emplace_back(p[0], p[1], p[2]);
+    if (t.up == UpAxis::Z)
+      m.positions.emplace_back(p[0], p[2], -p[1]);
+    else
+      m.positions.emplace_back(p[0], p[1], p[2]);
   }
   for (auto fh : om.faces()) {
     std::vector<int> face;

@@ -13,7 +13,8 @@ namespace tsun {
 namespace {
 std::string lower_extension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
 }  // namespace
@@ -21,8 +22,8 @@ std::string lower_extension(const std::string& path) {
 void TerrainReaderRegistry::add(TerrainReader reader) {
   for (const std::string& ext : reader.extensions)
     if (find("x" + ext))
-      throw Failure(fmt::format("terrain readers '{}' and '{}' both claim '{}'", find("x" + ext)->name,
-                                reader.name, ext));
+      throw Failure(fmt::format("terrain readers '{}' and '{}' both claim '{}'",
+                                find("x" + ext)->name, reader.name, ext));
   readers_.push_back(std::move(reader));
 }
 

@@ -14,11 +14,11 @@ struct TerrainSettings;
 // What a reader returns: the polygons, plus what it knows about the source.
 struct TerrainData {
   PolygonMesh mesh;
-  std::string format;          // "height map", "ESRI ASCII grid", "mesh"
-  int grid_columns = 0;        // for grids
+  std::string format;    // "height map", "ESRI ASCII grid", "mesh"
+  int grid_columns = 0;  // for grids
   int grid_rows = 0;
-  double cell_size = 0;        // for grids, metres
-  size_t nodata_samples = 0;   // for grids
+  double cell_size = 0;       // for grids, metres
+  size_t nodata_samples = 0;  // for grids
   size_t degenerate_faces_removed = 0;
 };
 

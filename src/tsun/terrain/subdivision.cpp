@@ -54,8 +54,9 @@ PolygonMesh subdivide(const PolygonMesh& mesh, const TerrainSettings& settings) 
   Sdc::SchemeType scheme = mesh.all_triangles() ? Sdc::SCHEME_LOOP : Sdc::SCHEME_CATMARK;
   if (settings.subdivision_scheme == SubdivisionScheme::Loop) {
     if (!mesh.all_triangles())
-      throw InputError("terrain.subdivision.scheme loop needs an all-triangle mesh; this one has "
-                       "quads or larger polygons (use catmark or auto)");
+      throw InputError(
+          "terrain.subdivision.scheme loop needs an all-triangle mesh; this one has "
+          "quads or larger polygons (use catmark or auto)");
     scheme = Sdc::SCHEME_LOOP;
   } else if (settings.subdivision_scheme == SubdivisionScheme::Catmark) {
     scheme = Sdc::SCHEME_CATMARK;

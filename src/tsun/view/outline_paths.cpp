@@ -41,9 +41,8 @@ OutlineEdges find_outline_edges(const TriangleMesh& mesh, const std::vector<Mesh
   return out;
 }
 
-std::vector<EdgeChain> chain_edges(const TriangleMesh& mesh,
-                                          const std::vector<MeshEdge>& edges,
-                                          const std::vector<int>& selected) {
+std::vector<EdgeChain> chain_edges(const TriangleMesh& mesh, const std::vector<MeshEdge>& edges,
+                                   const std::vector<int>& selected) {
   // Vertex -> selected edges, as compressed rows.
   std::vector<int> start(mesh.positions.size() + 1, 0);
   for (int e : selected) {
@@ -58,7 +57,9 @@ std::vector<EdgeChain> chain_edges(const TriangleMesh& mesh,
     incident[fill[edges[selected[k]].v1]++] = k;
   }
   std::vector<uint8_t> used(selected.size(), 0);
-  auto other = [&](int k, int v) { return edges[selected[k]].v0 == v ? edges[selected[k]].v1 : edges[selected[k]].v0; };
+  auto other = [&](int k, int v) {
+    return edges[selected[k]].v0 == v ? edges[selected[k]].v1 : edges[selected[k]].v0;
+  };
   // From vertex v, having arrived from `prev`, the unused edge that turns least.
   auto next_edge = [&](int prev, int v) {
     V3d in = prev >= 0 ? (to_d(mesh.positions[v]) - to_d(mesh.positions[prev])) : V3d(0);
@@ -121,7 +122,8 @@ bool visible(const ViewBuffers& view, const MeshEdge& e, double px, double py, d
     for (int dx = -1; dx <= 1; ++dx) {
       if (!view.depth.contains(x + dx, y + dy)) continue;
       int32_t f = view.face.at(x + dx, y + dy);
-      if (f == e.f0 || (e.f1 >= 0 && f == e.f1) || view.depth.at(x + dx, y + dy) >= limit) return true;
+      if (f == e.f0 || (e.f1 >= 0 && f == e.f1) || view.depth.at(x + dx, y + dy) >= limit)
+        return true;
     }
   return false;
 }
@@ -139,7 +141,8 @@ std::vector<OutlinePath> find_outline_paths(const TriangleMesh& mesh,
   };
   std::vector<Chain> chains;
   if (options.silhouettes)
-    for (auto& c : chain_edges(mesh, edges, found.silhouette)) chains.push_back({std::move(c), false});
+    for (auto& c : chain_edges(mesh, edges, found.silhouette))
+      chains.push_back({std::move(c), false});
   if (options.borders)
     for (auto& c : chain_edges(mesh, edges, found.border)) chains.push_back({std::move(c), true});
 
@@ -148,8 +151,8 @@ std::vector<OutlinePath> find_outline_paths(const TriangleMesh& mesh,
   tbb::parallel_for(size_t(0), chains.size(), [&](size_t ci) {
     const Chain& chain = chains[ci];
     const std::vector<int>& vertices = chain.path.vertices;
-    uint64_t chain_key = random_bits({uint64_t(vertices.front()), uint64_t(vertices.back()),
-                                      chain.border});
+    uint64_t chain_key =
+        random_bits({uint64_t(vertices.front()), uint64_t(vertices.back()), chain.border});
     OutlinePath run;
     // The latest visible sample not yet in the run: added when the run ends between vertices.
     bool pending = false;

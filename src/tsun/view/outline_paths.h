@@ -13,10 +13,10 @@
 namespace tsun {
 
 struct OutlinePath {
-  uint64_t id = 0;             // from the chain's first mesh edge: stable while the line exists
-  std::vector<V2f> points;     // pixels
-  std::vector<float> depth;    // camera distance at each point
-  bool border = false;         // on the terrain's border rather than a silhouette
+  uint64_t id = 0;           // from the chain's first mesh edge: stable while the line exists
+  std::vector<V2f> points;   // pixels
+  std::vector<float> depth;  // camera distance at each point
+  bool border = false;       // on the terrain's border rather than a silhouette
   double length() const;
 };
 
@@ -44,9 +44,8 @@ struct EdgeChain {
 
 // Chains of mesh vertices through the given edges: at a vertex where several edges meet, the
 // chain goes on along the straightest one.
-std::vector<EdgeChain> chain_edges(const TriangleMesh& mesh,
-                                          const std::vector<MeshEdge>& edges,
-                                          const std::vector<int>& selected);
+std::vector<EdgeChain> chain_edges(const TriangleMesh& mesh, const std::vector<MeshEdge>& edges,
+                                   const std::vector<int>& selected);
 
 std::vector<OutlinePath> find_outline_paths(const TriangleMesh& mesh,
                                             const std::vector<MeshEdge>& edges,

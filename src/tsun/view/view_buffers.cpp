@@ -179,7 +179,8 @@ ViewBuffers render_view(const TriangleMesh& mesh, const ViewCamera& cam, const S
       if (f < 0) continue;
       // The exact point: the pixel's ray meets the winning triangle's plane.
       const auto& t = mesh.triangles[f];
-      V3d a = to_d(mesh.positions[t[0]]), b = to_d(mesh.positions[t[1]]), c = to_d(mesh.positions[t[2]]);
+      V3d a = to_d(mesh.positions[t[0]]), b = to_d(mesh.positions[t[1]]),
+          c = to_d(mesh.positions[t[2]]);
       V3d dir = cam.ray_direction(x + 0.5, y + 0.5);
       V3d n = (b - a).cross(c - a);
       double denom = n.dot(dir);

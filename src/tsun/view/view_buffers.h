@@ -22,10 +22,10 @@ struct Shading {
 };
 
 struct ViewBuffers {
-  Grid<int32_t> face;    // triangle index, -1 where there is no terrain
-  Grid<float> depth;     // distance from the camera, +inf where there is no terrain
-  Grid<V3f> normal;      // world-space shading normal (zero where there is no terrain)
-  Grid<float> luminance; // [0, 1], shaded and fogged
+  Grid<int32_t> face;     // triangle index, -1 where there is no terrain
+  Grid<float> depth;      // distance from the camera, +inf where there is no terrain
+  Grid<V3f> normal;       // world-space shading normal (zero where there is no terrain)
+  Grid<float> luminance;  // [0, 1], shaded and fogged
 };
 
 // Rasterises the mesh and shades it. Parallel over bands of rows; each pixel's winner is the
