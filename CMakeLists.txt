@@ -20,6 +20,7 @@ configure_file(src/tsun/version.h.in ${CMAKE_BINARY_DIR}/generated/tsun/version.
 add_library(tsun_core STATIC
   src/tsun/core/error.cpp
   src/tsun/core/hash.cpp
+  src/tsun/core/path.cpp
   src/tsun/style/params.cpp
   src/tsun/style/registry.cpp
   src/tsun/scene/frames.cpp

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "tsun/core/log.h"
+#include "tsun/core/path.h"
 #include "tsun/scene/scene.h"
 #include "tsun/style/registry.h"
 #include "tsun/terrain/registry.h"
@@ -54,8 +55,7 @@ void print_exr(const std::string& path) {
 int run_info(const std::string& path) {
   namespace fs = std::filesystem;
   if (!fs::exists(path)) throw InputError({path, 0, 0}, "no such file");
-  std::string ext = fs::path(path).extension().string();
-  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  const std::string ext = lower_extension(path);
   const TerrainReaderRegistry readers = builtin_terrain_readers();
   if (ext == ".exr") {
     // An EXR may be a height map too; a tsun frame says so in its header.

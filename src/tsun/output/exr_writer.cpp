@@ -6,9 +6,8 @@
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
-#include <filesystem>
-
 #include "tsun/core/error.h"
+#include "tsun/core/path.h"
 #include "tsun/output/atomic_file.h"
 #include "tsun/output/colour.h"
 #include "tsun/version.h"
@@ -24,8 +23,7 @@ Imath::M44f to_float(const M44d& m) {
 }
 
 std::string format_for(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  const std::string ext = lower_extension(path);
   if (ext == ".png") return "png";
   if (ext == ".jpg" || ext == ".jpeg") return "jpeg";
   throw InputError(fmt::format("{}: a preview must be .png, .jpg or .jpeg", path));

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "tsun/core/path.h"
 #include "tsun/scene/scene.h"
 #include "tsun/terrain/readers.h"
 
@@ -17,12 +18,6 @@ namespace tsun {
 namespace {
 
 using OMesh = OpenMesh::PolyMesh_ArrayKernelT<>;
-
-std::string lower_extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
 
 // OBJ is text, so a bad coordinate can be pointed at: find the first vertex line with a
 // non-finite number.

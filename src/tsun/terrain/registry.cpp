@@ -6,32 +6,28 @@
 #include <filesystem>
 
 #include "tsun/core/error.h"
+#include "tsun/core/path.h"
 #include "tsun/scene/scene.h"
 #include "tsun/terrain/readers.h"
 
 namespace tsun {
-namespace {
-std::string lower_extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
-}  // namespace
 
 void TerrainReaderRegistry::add(TerrainReader reader) {
   for (const std::string& ext : reader.extensions)
-    if (find("x" + ext))
-      throw Failure(fmt::format("terrain readers '{}' and '{}' both claim '{}'",
-                                find("x" + ext)->name, reader.name, ext));
+    if (const TerrainReader* other = find_extension(ext))
+      throw Failure(fmt::format("terrain readers '{}' and '{}' both claim '{}'", other->name,
+                                reader.name, ext));
   readers_.push_back(std::move(reader));
 }
 
-const TerrainReader* TerrainReaderRegistry::find(const std::string& path) const {
-  std::string ext = lower_extension(path);
+const TerrainReader* TerrainReaderRegistry::find_extension(const std::string& ext) const {
   for (const TerrainReader& r : readers_)
     if (std::find(r.extensions.begin(), r.extensions.end(), ext) != r.extensions.end()) return &r;
   return nullptr;
+}
+
+const TerrainReader* TerrainReaderRegistry::find(const std::string& path) const {
+  return find_extension(lower_extension(path));
 }
 
 TerrainReaderRegistry builtin_terrain_readers() {

@@ -34,7 +34,8 @@ class TerrainReaderRegistry {
  public:
   // Throws Failure on a duplicate extension: a registry is checked when it is built.
   void add(TerrainReader reader);
-  const TerrainReader* find(const std::string& path) const;  // by the path's extension
+  const TerrainReader* find(const std::string& path) const;           // by the path's extension
+  const TerrainReader* find_extension(const std::string& ext) const;  // ".png"
   bool handles(const std::string& path) const { return find(path) != nullptr; }
   const std::vector<TerrainReader>& readers() const { return readers_; }
 
