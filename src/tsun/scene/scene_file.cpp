@@ -266,7 +266,7 @@ void read_styles(const Reader& r, const YAML::Node& n, const StyleRegistry& regi
       r.fail(
           item["style"], path + ".style",
           fmt::format("unknown style '{}' (registered: {})", inst.style, join(registry.names())));
-    for (const ParamDecl& d : info->params) inst.params.set(d.name, d.default_value);
+    inst.params = info->defaults();
     for (auto it = item.begin(); it != item.end(); ++it) {
       std::string key = it->first.as<std::string>();
       if (key == "style") continue;
@@ -419,8 +419,7 @@ Scene load_scene(const std::string& path, const std::vector<Override>& overrides
   } else {
     StyleInstance outline;
     outline.style = "outline";
-    if (const StyleInfo* info = styles.find("outline"))
-      for (const ParamDecl& d : info->params) outline.params.set(d.name, d.default_value);
+    if (const StyleInfo* info = styles.find("outline")) outline.params = info->defaults();
     s.styles.push_back(std::move(outline));
   }
   YAML::Emitter emitter;

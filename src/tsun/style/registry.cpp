@@ -6,6 +6,12 @@
 
 namespace tsun {
 
+ParamSet StyleInfo::defaults() const {
+  ParamSet set;
+  for (const ParamDecl& d : params) set.set(d.name, d.default_value);
+  return set;
+}
+
 void StyleRegistry::add(StyleInfo info) {
   for (const StyleInfo& s : styles_)
     if (s.name == info.name || s.layer == info.layer)
