@@ -32,7 +32,6 @@ struct RenderOptions {
   std::string frames;
   std::string output;
   std::string preview;
-  int threads = 0;
   bool skip_existing = false;
   std::string progress = "auto";
   std::string stats;
@@ -98,6 +97,7 @@ int run_render(const RenderOptions& o) {
                       *p, frames.size()));
     check_folder(*p, p == &pattern ? "output" : "preview");
   }
+  if (!o.stats.empty()) check_folder(o.stats, "stats");
   if (fs::path(pattern).extension() != ".exr")
     throw InputError(fmt::format("output '{}' must end in .exr", pattern));
   // Never overwrite what the user gave us.
@@ -165,7 +165,6 @@ int run_render(const RenderOptions& o) {
   }
   progress.finish();
   if (!o.stats.empty()) {
-    check_folder(o.stats, "stats");
     write_atomically(o.stats, [&](const std::string& tmp) {
       std::ofstream out(tmp);
       out << stats.dump(2) << "\n";
@@ -263,7 +262,6 @@ int main(int argc, char** argv) {
                                                     threads);
     // Refuse absurd images before a decoder allocates them (OpenEXR 3.1 has heap CVEs).
     OIIO::attribute("limits:imagesize_MB", 8192);
-    ro.threads = threads;
     if (*render) return run_render(ro);
     if (*info) return run_info(info_file);
     if (*styles) return run_styles(style_name);

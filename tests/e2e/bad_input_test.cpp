@@ -107,6 +107,9 @@ TEST(BadInput, CommandLineMistakes) {
   expect_refused(dem + " --set render.height=abc", "render.height", dir);
   expect_refused(dem, "does not exist", dir, (dir / "no_such_folder" / "out.exr").string());
   expect_refused(dem + " -f 1-3", "no frame token", dir);
+  // Found before any frame is rendered, so no frame is written either.
+  expect_refused(dem + " --stats " + (dir / "no_such_folder" / "s.json").string(), "stats folder",
+                 dir);
   Result usage = run("render", dir);
   EXPECT_EQ(usage.status, 2);
   Result unknown = run("paint --everything", dir);
