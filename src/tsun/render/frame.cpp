@@ -56,6 +56,7 @@ Shot::Shot(const Scene& scene, const Terrain& terrain, const StyleRegistry& regi
   shading_.fog = scene.fog.enabled;
   shading_.fog_start = scene.fog.start;
   shading_.fog_half_distance = scene.fog.half_distance.value_or(std::max(diagonal, 1e-6));
+  near_clip_ = std::max(1e-6, diagonal * 1e-5);
   shading_.fog_luminance = scene.fog.luminance;
   paper_rgb_ =
       colour.picked_to_working(scene.paper.color.value_or(preset_paper_color(scene.paper.preset)));
@@ -68,6 +69,10 @@ CameraPose Shot::camera_pose(int frame) const {
   return default_camera(terrain_.mesh.bounds, double(scene_.render.width) / scene_.render.height);
 }
 
+ViewCamera Shot::camera(int frame) const {
+  return ViewCamera(camera_pose(frame), scene_.render.width, scene_.render.height, near_clip_);
+}
+
 RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
                            const StageCallback& on_stage) {
   const Scene& scene = shot.scene();
@@ -75,9 +80,7 @@ RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
   stats.frame = frame;
   StageTimer timer(stats, on_stage, 4);
 
-  const Box3f& b = shot.terrain().mesh.bounds;
-  double diagonal = (to_d(b.max) - to_d(b.min)).length();
-  ViewCamera camera(shot.camera_pose(frame), W, H, std::max(1e-6, diagonal * 1e-5));
+  const ViewCamera camera = shot.camera(frame);
   ViewBuffers view = render_view(shot.terrain().mesh, camera, shot.shading());
   timer.done("view");
 

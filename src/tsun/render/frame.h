@@ -32,6 +32,8 @@ class Shot {
   const ColourManager& colour() const { return colour_; }
   const std::vector<ShotStyle>& styles() const { return styles_; }
   CameraPose camera_pose(int frame) const;
+  // The camera of a frame, at the scene's resolution.
+  ViewCamera camera(int frame) const;
   const Shading& shading() const { return shading_; }
   V3f paper_rgb() const { return paper_rgb_; }  // working space
   V3f ink_rgb() const { return ink_rgb_; }
@@ -43,6 +45,7 @@ class Shot {
   const ColourManager& colour_;
   std::vector<ShotStyle> styles_;
   Shading shading_;
+  double near_clip_;  // from the terrain's size, the same for every frame
   V3f paper_rgb_, ink_rgb_;
   std::string scene_hash_;
 };
