@@ -9,23 +9,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void write(const fs::path& p, const std::string& text) {
-  std::ofstream(p, std::ios::binary) << text;
-}
+using testing::read_bytes;
+using testing::write_text;
 
-std::string bytes_of(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
+// A small 16-bit height map with some relief.
 void write_heightmap(const fs::path& p, int w, int h) {
-  OIIO::ImageSpec spec(w, h, 1, OIIO::TypeDesc::UINT16);
-  auto out = OIIO::ImageOutput::create(p.string());
-  ASSERT_TRUE(out && out->open(p.string(), spec));
-  std::vector<uint16_t> v(size_t(w) * h);
-  for (size_t i = 0; i < v.size(); ++i) v[i] = uint16_t((i * 37) % 500);
-  out->write_image(OIIO::TypeDesc::UINT16, v.data());
-  out->close();
+  std::vector<float> v(size_t(w) * h);
+  for (size_t i = 0; i < v.size(); ++i) v[i] = float((i * 37) % 500);
+  testing::write_image(p, w, h, OIIO::TypeDesc::UINT16, v);
 }
 
 // Runs `tsun render ARGS -o DIR/out.exr` and checks the bad-input contract.
@@ -46,47 +37,48 @@ void expect_refused(const std::string& args, const std::string& must_mention, co
 }
 
 TEST(BadInput, MissingFile) {
-  auto dir = fresh_folder();
+  auto dir = testing::temp_folder();
   expect_refused((dir / "nothing.yaml").string(), "nothing.yaml", dir);
-  write(dir / "s.yaml", "terrain: {source: gone.png}\n");
+  write_text(dir / "s.yaml", "terrain: {source: gone.png}\n");
   expect_refused((dir / "s.yaml").string(), "gone.png", dir);
 }
 
 TEST(BadInput, TruncatedOrCorruptImages) {
-  auto dir = fresh_folder();
+  auto dir = testing::temp_folder();
   write_heightmap(dir / "good.png", 64, 64);
-  std::string png = bytes_of(dir / "good.png");
-  write(dir / "cut.png", png.substr(0, png.size() / 2));
+  std::string png = read_bytes(dir / "good.png");
+  write_text(dir / "cut.png", png.substr(0, png.size() / 2));
   expect_refused((dir / "cut.png").string(), "cut.png", dir);
   write_heightmap(dir / "good.tif", 64, 64);
-  std::string tif = bytes_of(dir / "good.tif");
-  write(dir / "cut.tif", tif.substr(0, tif.size() / 3));
+  std::string tif = read_bytes(dir / "good.tif");
+  write_text(dir / "cut.tif", tif.substr(0, tif.size() / 3));
   expect_refused((dir / "cut.tif").string(), "cut.tif", dir);
-  write(dir / "junk.exr", "not an exr, not at all");
+  write_text(dir / "junk.exr", "not an exr, not at all");
   expect_refused((dir / "junk.exr").string(), "junk.exr", dir);
   write_heightmap(dir / "good.exr", 64, 64);
-  std::string exr = bytes_of(dir / "good.exr");
-  write(dir / "cut.exr", exr.substr(0, exr.size() / 2));
+  std::string exr = read_bytes(dir / "good.exr");
+  write_text(dir / "cut.exr", exr.substr(0, exr.size() / 2));
   expect_refused((dir / "cut.exr").string(), "cut.exr", dir);
 }
 
 TEST(BadInput, BadMeshesAndGrids) {
-  auto dir = fresh_folder();
-  write(dir / "nan.obj", "v 0 0 0\nv 1 0 0\nv 0 nan 1\nf 1 2 3\n");
+  auto dir = testing::temp_folder();
+  write_text(dir / "nan.obj", "v 0 0 0\nv 1 0 0\nv 0 nan 1\nf 1 2 3\n");
   expect_refused((dir / "nan.obj").string(), "nan.obj:3:5", dir);
-  write(dir / "nofaces.obj", "v 0 0 0\nv 1 0 0\nv 0 0 1\n");
+  write_text(dir / "nofaces.obj", "v 0 0 0\nv 1 0 0\nv 0 0 1\n");
   expect_refused((dir / "nofaces.obj").string(), "nofaces.obj", dir);
   write_heightmap(dir / "tiny.png", 1, 1);
   expect_refused((dir / "tiny.png").string(), "tiny.png", dir);
-  write(dir / "g.asc", "ncols 3\nnrows 3\nxllcorner 0\nyllcorner 0\ncellsize 10\n1 2 3\n4 5 6\n");
+  write_text(dir / "g.asc",
+             "ncols 3\nnrows 3\nxllcorner 0\nyllcorner 0\ncellsize 10\n1 2 3\n4 5 6\n");
   expect_refused((dir / "g.asc").string(), "g.asc:7:", dir);
 }
 
 TEST(BadInput, SceneMistakes) {
-  auto dir = fresh_folder();
+  auto dir = testing::temp_folder();
   write_heightmap(dir / "dem.png", 16, 16);
   auto scene = [&](const std::string& name, const std::string& extra) {
-    write(dir / name, "terrain:\n  source: dem.png\n" + extra);
+    write_text(dir / name, "terrain:\n  source: dem.png\n" + extra);
     return (dir / name).string();
   };
   expect_refused(scene("key.yaml", "rendr:\n  width: 10\n"), "key.yaml:3:1: unknown key 'rendr'",
@@ -99,7 +91,7 @@ TEST(BadInput, SceneMistakes) {
 }
 
 TEST(BadInput, CommandLineMistakes) {
-  auto dir = fresh_folder();
+  auto dir = testing::temp_folder();
   write_heightmap(dir / "dem.png", 16, 16);
   std::string dem = (dir / "dem.png").string();
   expect_refused(dem + " -f 24-1", "24-1", dir);
@@ -117,12 +109,12 @@ TEST(BadInput, CommandLineMistakes) {
 }
 
 TEST(BadInput, InputsAreNeverOverwritten) {
-  auto dir = fresh_folder();
+  auto dir = testing::temp_folder();
   write_heightmap(dir / "dem.exr", 16, 16);
-  std::string before = bytes_of(dir / "dem.exr");
+  std::string before = read_bytes(dir / "dem.exr");
   Result r = run("render " + (dir / "dem.exr").string() + " -o " + (dir / "dem.exr").string(), dir);
   EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_EQ(bytes_of(dir / "dem.exr"), before);
+  EXPECT_EQ(read_bytes(dir / "dem.exr"), before);
 }
 
 }  // namespace

@@ -40,7 +40,7 @@ const std::string kSmall =
     " --set render.width=320 --set render.height=180 --set output.preview= --progress none";
 
 TEST(Render, SampleFrameHasEveryLayerAndFollowsTheRecombinationRule) {
-  auto dir = fresh_folder();
+  auto dir = testing::temp_folder();
   auto out = dir / "f.####.exr";
   Result r = run("render " + sample_scene() + " -f 1 -o " + out.string() + kSmall, dir);
   ASSERT_EQ(r.status, 0) << r.err;
@@ -83,7 +83,7 @@ TEST(Render, SampleFrameHasEveryLayerAndFollowsTheRecombinationRule) {
 }
 
 TEST(Render, SamePixelsForAnyThreadCount) {
-  auto dir = fresh_folder();
+  auto dir = testing::temp_folder();
   ASSERT_EQ(run("render " + sample_scene() + " -f 25 --threads 1 -o " + (dir / "one.exr").string() +
                     kSmall,
                 dir)
@@ -103,7 +103,7 @@ TEST(Render, SamePixelsForAnyThreadCount) {
 }
 
 TEST(Render, FramePatternsPreviewsSkipExistingAndStats) {
-  auto dir = fresh_folder();
+  auto dir = testing::temp_folder();
   std::string args = "render " + sample_scene() + " -f 1-2 -o '" + (dir / "s.$F4.exr").string() +
                      "' --preview " + (dir / "s.####.png").string() + " --stats " +
                      (dir / "stats.json").string() +
@@ -116,7 +116,7 @@ TEST(Render, FramePatternsPreviewsSkipExistingAndStats) {
   auto png = OIIO::ImageInput::open((dir / "s.0001.png").string());
   ASSERT_TRUE(png);
   EXPECT_EQ(png->spec().get_string_attribute("oiio:ColorSpace"), "sRGB");
-  std::string stats = slurp(dir / "stats.json");
+  std::string stats = testing::read_bytes(dir / "stats.json");
   for (const char* key :
        {"\"triangles\": 837218", "\"outline\"", "\"peak_memory_mb\"", "\"view\"", "\"coverage\""})
     EXPECT_NE(stats.find(key), std::string::npos) << key;
@@ -134,7 +134,7 @@ TEST(Render, FramePatternsPreviewsSkipExistingAndStats) {
 }
 
 TEST(Render, FarmProgressLines) {
-  auto dir = fresh_folder();
+  auto dir = testing::temp_folder();
   Result r = run("render " + sample_scene() + " -f 1 -o " + (dir / "p.exr").string() + kSmall +
                      " --progress alf",
                  dir);
@@ -143,7 +143,7 @@ TEST(Render, FarmProgressLines) {
 }
 
 TEST(Render, BareTerrainFileWithDefaults) {
-  auto dir = fresh_folder();
+  auto dir = testing::temp_folder();
   std::string dem =
       std::string(TSUN_SOURCE_DIR) + "/samples/li_river/yangshuo_li_river_648x648_u16_feet.png";
   Result r =
@@ -159,7 +159,7 @@ TEST(Render, BareTerrainFileWithDefaults) {
 }
 
 TEST(Info, DescribesSceneTerrainAndOutput) {
-  auto dir = fresh_folder();
+  auto dir = testing::temp_folder();
   ASSERT_EQ(
       run("render " + sample_scene() + " -f 1 -o " + (dir / "i.exr").string() + kSmall, dir).status,
       0);
@@ -174,7 +174,7 @@ TEST(Info, DescribesSceneTerrainAndOutput) {
 }
 
 TEST(Styles, ListsTheOutlineAndItsParameters) {
-  auto dir = fresh_folder();
+  auto dir = testing::temp_folder();
   Result r = run("styles", dir);
   ASSERT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("outline"), std::string::npos);

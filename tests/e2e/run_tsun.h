@@ -5,9 +5,9 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
+
+#include "test_files.h"
 
 namespace tsun::e2e {
 
@@ -16,22 +16,6 @@ struct Result {
   std::string out, err;
 };
 
-inline std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-inline std::filesystem::path fresh_folder() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  auto dir = std::filesystem::temp_directory_path() /
-             (std::string("tsun_e2e_") + info->test_suite_name() + "_" + info->name());
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
 inline Result run(const std::string& args, const std::filesystem::path& dir) {
   auto out = dir / "stdout.txt", err = dir / "stderr.txt";
   std::string cmd = std::string(TSUN_BINARY) + " " + args + " >" + out.string() + " 2>" +
@@ -39,8 +23,8 @@ inline Result run(const std::string& args, const std::filesystem::path& dir) {
   int raw = std::system(cmd.c_str());
   Result r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
+  r.out = testing::read_bytes(out);
+  r.err = testing::read_bytes(err);
   return r;
 }
 

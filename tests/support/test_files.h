@@ -1,4 +1,5 @@
-// Helpers for tests that need small files: a fresh folder per test, text and image writers.
+// Helpers for tests that need small files (unit and end-to-end alike): a fresh folder per
+// test, readers and writers of text and images.
 #pragma once
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
@@ -17,6 +18,11 @@ inline std::filesystem::path temp_folder() {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+inline std::string read_bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
 inline std::string write_text(const std::filesystem::path& path, const std::string& text) {
