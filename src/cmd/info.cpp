@@ -39,7 +39,6 @@ void print_exr(const std::string& path) {
   const OIIO::ImageSpec& s = in->spec();
   fmt::print("image     {}  {} x {}, {} channels, {}\n", path, s.width, s.height, s.nchannels,
              in->format_name());
-  // Group channels into layers: "ink.Y" -> layer ink; "R" -> the beauty.
   fmt::print("channels ");
   for (const std::string& c : s.channelnames) fmt::print(" {}", c);
   fmt::print("\n");

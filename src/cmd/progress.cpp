@@ -46,9 +46,6 @@ void Progress::finish() {
   std::fflush(stdout);
 }
 
-}  // namespace tsun
-
-namespace tsun {
 void Progress::line(const std::string& text) {
   if (mode_ == Mode::Bar) fmt::print("\r\033[K");
   fmt::print("{}\n", text);

@@ -1,9 +1,6 @@
 // outline: the silhouette and border lines of the terrain (thesis 7.2, Fig 7.4d), thick near
-// the camera and thin far away, tapered at both ends.
-//
-// | parameter            | type  | default | range      | meaning |
-// |----------------------|-------|---------|------------|---------|
-// (the table printed by `tsun styles outline` comes from the declarations below)
+// the camera and thin far away, tapered at both ends. Its parameters are declared once, in
+// tsun_style_outline() below; `tsun styles outline` prints them.
 #include <fmt/format.h>
 
 #include <algorithm>
