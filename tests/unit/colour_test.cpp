@@ -28,6 +28,19 @@ TEST(Colour, ShippedConfigWorksInACEScg) {
   EXPECT_FLOAT_EQ(chroma[0], 0.713f);
 }
 
+TEST(Colour, DisplayTransformUndoesThePickedEncoding) {
+  ColourManager c(kConfig);
+  // Picked sRGB -> working -> the sRGB display (Standard view) is the identity.
+  std::vector<float> rgb;
+  for (double v : {1.0, 0.5, 0.18}) {
+    V3f w = c.picked_to_working({v, v * 0.9, v * 0.8});
+    rgb.insert(rgb.end(), {w.x, w.y, w.z});
+  }
+  c.working_to_display(rgb);
+  const double expected[] = {1.0, 0.9, 0.8, 0.5, 0.45, 0.4, 0.18, 0.162, 0.144};
+  for (int i = 0; i < 9; ++i) EXPECT_NEAR(rgb[i], expected[i], 2e-3) << i;
+}
+
 TEST(Colour, BadConfigIsAnInputError) {
   EXPECT_THROW(ColourManager("/nonexistent.ocio"), InputError);
   EXPECT_THROW(find_ocio_config("/nonexistent.ocio"), InputError);

@@ -18,6 +18,7 @@ struct ColourManager::Impl {
   OCIO::ConstConfigRcPtr config;
   OCIO::ConstCPUProcessorRcPtr picked_to_working;
   OCIO::ConstCPUProcessorRcPtr working_to_xyz;  // null when the config has no XYZ role
+  OCIO::ConstCPUProcessorRcPtr working_to_display;
 };
 
 ColourManager::ColourManager(const std::string& path) : impl_(new Impl), config_path_(path) {
@@ -36,6 +37,11 @@ ColourManager::ColourManager(const std::string& path) : impl_(new Impl), config_
               ->getDefaultCPUProcessor();
     display_ = impl_->config->getDefaultDisplay();
     view_ = impl_->config->getDefaultView(display_.c_str());
+    auto to_display = OCIO::DisplayViewTransform::Create();
+    to_display->setSrc(working_space_.c_str());
+    to_display->setDisplay(display_.c_str());
+    to_display->setView(view_.c_str());
+    impl_->working_to_display = impl_->config->getProcessor(to_display)->getDefaultCPUProcessor();
   } catch (const OCIO::Exception& e) {
     throw InputError({path, 0, 0}, fmt::format("OpenColorIO: {}", e.what()));
   }
@@ -48,6 +54,12 @@ V3f ColourManager::picked_to_working(const std::array<double, 3>& rgb) const {
   float px[3] = {float(rgb[0]), float(rgb[1]), float(rgb[2])};
   impl_->picked_to_working->applyRGB(px);
   return V3f(px[0], px[1], px[2]);
+}
+
+void ColourManager::working_to_display(std::vector<float>& rgb) const {
+  if (rgb.empty()) return;
+  OCIO::PackedImageDesc image(rgb.data(), long(rgb.size() / 3), 1, 3);
+  impl_->working_to_display->apply(image);
 }
 
 std::array<float, 8> ColourManager::chromaticities() const {

@@ -4,6 +4,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "tsun/core/math.h"
 
@@ -23,6 +24,10 @@ class ColourManager {
 
   // From the color_picking role (sRGB-encoded in tsun's config) to the working space.
   V3f picked_to_working(const std::array<double, 3>& rgb) const;
+
+  // Working-space RGB (interleaved, in place) to the default display and view: what a
+  // preview shows. The processor is made once, with the config.
+  void working_to_display(std::vector<float>& rgb) const;
 
   // CIE xy of the working space's red, green, blue and white, for the EXR `chromaticities`.
   std::array<float, 8> chromaticities() const;

@@ -1,8 +1,5 @@
 #include "tsun/output/exr_writer.h"
 
-#include <OpenImageIO/color.h>
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
@@ -80,29 +77,20 @@ void write_exr(const std::string& path, int width, int height,
 void write_preview(const std::string& path, int width, int height, const float* r, const float* g,
                    const float* b, const ColourManager& colour) {
   const std::string format = format_for(path);
-  OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::FLOAT);
-  OIIO::ImageBuf src(spec);
   std::vector<float> rgb(size_t(width) * height * 3);
   for (size_t i = 0; i < size_t(width) * height; ++i) {
     rgb[i * 3] = r[i];
     rgb[i * 3 + 1] = g[i];
     rgb[i * 3 + 2] = b[i];
   }
-  src.set_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, rgb.data());
-  OIIO::ColorConfig config(colour.config_path());
-  OIIO::ImageBuf display;
-  if (!OIIO::ImageBufAlgo::ociodisplay(display, src, colour.display(), colour.view(),
-                                       colour.working_space(), "", false, "", "", &config))
-    throw Failure(fmt::format("{}: display transform failed: {}", path, display.geterror()));
+  colour.working_to_display(rgb);
   OIIO::ImageSpec out_spec(width, height, 3, OIIO::TypeDesc::UINT8);
   out_spec.attribute("oiio:ColorSpace", "sRGB");
   if (format == "jpeg") out_spec.attribute("Compression", "jpeg:92");
-  std::vector<uint8_t> bytes(size_t(width) * height * 3);
-  display.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::UINT8, bytes.data());
   write_atomically(path, [&](const std::string& tmp) {
     auto out = OIIO::ImageOutput::create(format);
     if (!out) throw Failure(fmt::format("OpenImageIO has no {} writer", format));
-    if (!out->open(tmp, out_spec) || !out->write_image(OIIO::TypeDesc::UINT8, bytes.data()) ||
+    if (!out->open(tmp, out_spec) || !out->write_image(OIIO::TypeDesc::FLOAT, rgb.data()) ||
         !out->close())
       throw Failure(fmt::format("{}: cannot write preview: {}", path, out->geterror()));
   });
