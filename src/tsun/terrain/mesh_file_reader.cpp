@@ -44,7 +44,7 @@ void check_obj_coordinates(const std::string& path) {
 
 }  // namespace
 
-TerrainData read_mesh_file(const TerrainSettings& t, const Log& log) {
+TerrainData read_mesh_file(const TerrainSettings& t, const Log& /*log*/) {
   const SourceLocation file{t.source, 0, 0};
   if (!std::filesystem::is_regular_file(t.source)) throw InputError(file, "no such file");
   if (lower_extension(t.source) == ".obj") check_obj_coordinates(t.source);
@@ -87,7 +87,6 @@ TerrainData read_mesh_file(const TerrainSettings& t, const Log& log) {
     throw InputError(file, d.degenerate_faces_removed
                                ? "every face of the mesh has zero area"
                                : "the mesh has no faces (a point cloud cannot be painted)");
-  (void)log;
   return d;
 }
 
