@@ -21,7 +21,8 @@ add_library(tsun_core STATIC
   src/tsun/core/error.cpp
   src/tsun/core/hash.cpp
   src/tsun/core/path.cpp
-  src/tsun/style/params.cpp
+  src/tsun/core/params.cpp
+  src/tsun/core/yaml_reader.cpp
   src/tsun/style/registry.cpp
   src/tsun/scene/frames.cpp
   src/tsun/scene/scene_file.cpp

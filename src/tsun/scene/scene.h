@@ -9,7 +9,8 @@
 
 #include "tsun/core/error.h"
 #include "tsun/core/math.h"
-#include "tsun/style/params.h"
+#include "tsun/core/params.h"
+#include "tsun/core/yaml_reader.h"
 
 namespace tsun {
 
@@ -99,12 +100,6 @@ struct Scene {
   RenderSettings render;
   OutputSettings output;
   uint64_t seed = 0;
-};
-
-// "key.path=value" from the command line.
-struct Override {
-  std::string path;
-  std::string value;
 };
 
 // Reads a scene file, or makes the default scene around a bare terrain file. Applies the

@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "tsun/core/yaml_reader.h"
 #include "tsun/scene/frames.h"
 #include "tsun/scene/scene.h"
 #include "tsun/style/registry.h"
@@ -17,135 +18,6 @@
 namespace tsun {
 namespace fs = std::filesystem;
 namespace {
-
-std::string kind_of(const YAML::Node& n) {
-  switch (n.Type()) {
-    case YAML::NodeType::Map:
-      return "a map";
-    case YAML::NodeType::Sequence:
-      return "a list";
-    case YAML::NodeType::Scalar:
-      return fmt::format("'{}'", n.Scalar());
-    default:
-      return "nothing";
-  }
-}
-
-std::string join(const std::vector<std::string>& items) {
-  std::string out;
-  for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
-  return out;
-}
-
-// Reads typed values out of the YAML tree, knowing for each path whether it came from the file
-// (with a line and column) or from a --set on the command line.
-class Reader {
- public:
-  Reader(std::string file, std::vector<Override> overrides)
-      : file_(std::move(file)), overrides_(std::move(overrides)) {}
-
-  SourceLocation where(const YAML::Node& n, const std::string& path) const {
-    for (auto it = overrides_.rbegin(); it != overrides_.rend(); ++it) {
-      if (path == it->path || path.rfind(it->path + ".", 0) == 0)
-        return {fmt::format("--set {}={}", it->path, it->value), 0, 0};
-    }
-    if (!n.IsDefined() || n.Mark().is_null()) return {file_, 0, 0};
-    return {file_, n.Mark().line + 1, n.Mark().column + 1};
-  }
-
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& path,
-                         const std::string& message) const {
-    throw InputError(where(n, path), message);
-  }
-
-  void keys(const YAML::Node& map, const std::string& path,
-            std::initializer_list<const char*> allowed) const {
-    if (!map.IsMap()) fail(map, path, fmt::format("{} must be a map, got {}", path, kind_of(map)));
-    for (auto it = map.begin(); it != map.end(); ++it) {
-      std::string key = it->first.as<std::string>();
-      bool known = false;
-      for (const char* a : allowed) known = known || key == a;
-      if (!known) {
-        std::vector<std::string> names(allowed.begin(), allowed.end());
-        std::string full = path.empty() ? key : path + "." + key;
-        fail(it->first, full, fmt::format("unknown key '{}' (known here: {})", full, join(names)));
-      }
-    }
-  }
-
-  const YAML::Node& scalar(const YAML::Node& n, const std::string& path, const char* want) const {
-    if (!n.IsScalar()) fail(n, path, fmt::format("{} must be {}, got {}", path, want, kind_of(n)));
-    return n;
-  }
-
-  double real(const YAML::Node& n, const std::string& path, double min, double max) const {
-    scalar(n, path, "a number");
-    double v = 0;
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(n, path, fmt::format("{} must be a number, got {}", path, kind_of(n)));
-    }
-    if (!std::isfinite(v) || v < min || v > max)
-      fail(n, path,
-           fmt::format("{} = {} is out of range [{:g}, {:g}]", path, n.Scalar(), min, max));
-    return v;
-  }
-
-  int64_t integer(const YAML::Node& n, const std::string& path, int64_t min, int64_t max) const {
-    scalar(n, path, "an integer");
-    long long v = 0;
-    try {
-      v = n.as<long long>();
-    } catch (const YAML::Exception&) {
-      fail(n, path, fmt::format("{} must be an integer, got {}", path, kind_of(n)));
-    }
-    if (v < min || v > max)
-      fail(n, path, fmt::format("{} = {} is out of range [{}, {}]", path, v, min, max));
-    return v;
-  }
-
-  bool boolean(const YAML::Node& n, const std::string& path) const {
-    scalar(n, path, "true or false");
-    try {
-      return n.as<bool>();
-    } catch (const YAML::Exception&) {
-      fail(n, path, fmt::format("{} must be true or false, got {}", path, kind_of(n)));
-    }
-  }
-
-  std::string string(const YAML::Node& n, const std::string& path) const {
-    return scalar(n, path, "a string").Scalar();
-  }
-
-  std::string choice(const YAML::Node& n, const std::string& path,
-                     const std::vector<std::string>& choices) const {
-    std::string v = string(n, path);
-    for (const auto& c : choices)
-      if (v == c) return v;
-    fail(n, path, fmt::format("{} = '{}' is not one of: {}", path, v, join(choices)));
-  }
-
-  std::array<double, 3> triple(const YAML::Node& n, const std::string& path, double min,
-                               double max) const {
-    if (!n.IsSequence() || n.size() != 3)
-      fail(n, path, fmt::format("{} must be a list of 3 numbers, got {}", path, kind_of(n)));
-    std::array<double, 3> v{};
-    for (size_t i = 0; i < 3; ++i) v[i] = real(n[i], fmt::format("{}[{}]", path, i), min, max);
-    return v;
-  }
-
-  V3d vec3(const YAML::Node& n, const std::string& path) const {
-    auto t = triple(n, path, -1e12, 1e12);
-    return V3d(t[0], t[1], t[2]);
-  }
-
-  const std::string& file() const { return file_; }
-
- private:
-  std::string file_;
-  std::vector<Override> overrides_;
-};
 
 bool is_index(const std::string& s) {
   return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
@@ -190,7 +62,7 @@ void apply_override(YAML::Node& root, const Override& o) {
   }
 }
 
-void read_terrain(const Reader& r, const YAML::Node& n, const std::string& base, Scene& s) {
+void read_terrain(const YamlReader& r, const YAML::Node& n, const std::string& base, Scene& s) {
   r.keys(n, "terrain", {"source", "cell_size", "height_scale", "up", "nodata", "subdivision"});
   if (!n["source"]) r.fail(n, "terrain", "terrain.source is missing: name a height map or mesh");
   TerrainSettings& t = s.terrain;
@@ -220,7 +92,7 @@ void read_terrain(const Reader& r, const YAML::Node& n, const std::string& base,
   }
 }
 
-void read_camera(const Reader& r, const YAML::Node& n, Scene& s) {
+void read_camera(const YamlReader& r, const YAML::Node& n, Scene& s) {
   r.keys(n, "camera", {"keys", "file"});
   if (n["file"])
     r.fail(n["file"], "camera.file",
@@ -251,7 +123,8 @@ void read_camera(const Reader& r, const YAML::Node& n, Scene& s) {
   }
 }
 
-void read_styles(const Reader& r, const YAML::Node& n, const StyleRegistry& registry, Scene& s) {
+void read_styles(const YamlReader& r, const YAML::Node& n, const StyleRegistry& registry,
+                 Scene& s) {
   if (!n.IsSequence()) r.fail(n, "styles", "styles must be a list of {style: NAME, ...}");
   for (size_t i = 0; i < n.size(); ++i) {
     std::string path = fmt::format("styles.{}", i);
@@ -267,36 +140,8 @@ void read_styles(const Reader& r, const YAML::Node& n, const StyleRegistry& regi
           item["style"], path + ".style",
           fmt::format("unknown style '{}' (registered: {})", inst.style, join(registry.names())));
     inst.params = info->defaults();
-    for (auto it = item.begin(); it != item.end(); ++it) {
-      std::string key = it->first.as<std::string>();
-      if (key == "style") continue;
-      std::string kpath = path + "." + key;
-      const ParamDecl* decl = nullptr;
-      for (const ParamDecl& d : info->params)
-        if (d.name == key) decl = &d;
-      if (!decl) {
-        std::vector<std::string> names;
-        for (const ParamDecl& d : info->params) names.push_back(d.name);
-        r.fail(it->first, kpath,
-               fmt::format("style '{}' has no parameter '{}' (it has: {})", inst.style, key,
-                           join(names)));
-      }
-      switch (decl->type) {
-        case ParamType::Float:
-          inst.params.set(key, r.real(it->second, kpath, decl->min, decl->max));
-          break;
-        case ParamType::Int:
-          inst.params.set(key,
-                          r.integer(it->second, kpath, int64_t(decl->min), int64_t(decl->max)));
-          break;
-        case ParamType::Bool:
-          inst.params.set(key, r.boolean(it->second, kpath));
-          break;
-        case ParamType::Choice:
-          inst.params.set(key, r.choice(it->second, kpath, decl->choices));
-          break;
-      }
-    }
+    r.params(item, path, info->params, fmt::format("style '{}'", inst.style), inst.params,
+             {"style"});
     for (const StyleInstance& other : s.styles)
       if (other.style == inst.style)
         r.fail(item, path,
@@ -305,7 +150,7 @@ void read_styles(const Reader& r, const YAML::Node& n, const StyleRegistry& regi
   }
 }
 
-void read_rest(const Reader& r, const YAML::Node& root, Scene& s) {
+void read_rest(const YamlReader& r, const YAML::Node& root, Scene& s) {
   if (const YAML::Node n = root["light"]) {
     r.keys(n, "light", {"direction", "intensity", "ambient"});
     if (n["direction"]) {
@@ -394,19 +239,11 @@ Scene load_scene(const std::string& path, const std::vector<Override>& overrides
     root = YAML::Node(YAML::NodeType::Map);
     root["terrain"]["source"] = fs::path(path).filename().string();
   } else {
-    std::ifstream in(path);
-    if (!in) throw InputError({path, 0, 0}, "cannot be read");
-    try {
-      root = YAML::Load(in);
-    } catch (const YAML::ParserException& e) {
-      throw InputError({path, e.mark.line + 1, e.mark.column + 1}, e.msg);
-    }
-    if (root.IsNull()) throw InputError({path, 0, 0}, "the scene file is empty");
-    if (!root.IsMap()) throw InputError({path, 1, 1}, "a scene file must be a map of keys");
+    root = load_yaml_file(path, "scene file");
   }
   for (const Override& o : overrides) apply_override(root, o);
 
-  Reader r(path, overrides);
+  YamlReader r(path, overrides);
   r.keys(root, "",
          {"terrain", "camera", "light", "fog", "paper", "brush", "styles", "render", "output",
           "seed"});

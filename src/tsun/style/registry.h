@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "tsun/style/params.h"
+#include "tsun/core/params.h"
 #include "tsun/style/style.h"
 
 namespace tsun {

@@ -6,7 +6,7 @@
 
 #include "tsun/brush/stroke.h"
 #include "tsun/scene/camera.h"
-#include "tsun/style/params.h"
+#include "tsun/core/params.h"
 #include "tsun/terrain/terrain.h"
 #include "tsun/view/view_buffers.h"
 

@@ -1,4 +1,4 @@
-#include "tsun/style/params.h"
+#include "tsun/core/params.h"
 
 #include <fmt/format.h>
 

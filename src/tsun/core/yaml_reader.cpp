@@ -1,0 +1,192 @@
+#include "tsun/core/yaml_reader.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+namespace tsun {
+namespace {
+
+std::string kind_of(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Scalar:
+      return fmt::format("'{}'", n.Scalar());
+    default:
+      return "nothing";
+  }
+}
+
+}  // namespace
+
+YAML::Node load_yaml_file(const std::string& path, const std::string& what) {
+  if (!std::filesystem::exists(path)) throw InputError({path, 0, 0}, "no such file");
+  if (std::filesystem::is_directory(path))
+    throw InputError({path, 0, 0}, fmt::format("is a folder, not a {}", what));
+  std::ifstream in(path);
+  if (!in) throw InputError({path, 0, 0}, "cannot be read");
+  YAML::Node root;
+  try {
+    root = YAML::Load(in);
+  } catch (const YAML::ParserException& e) {
+    throw InputError({path, e.mark.line + 1, e.mark.column + 1}, e.msg);
+  }
+  if (root.IsNull()) throw InputError({path, 0, 0}, fmt::format("the {} is empty", what));
+  if (!root.IsMap())
+    throw InputError({path, 1, 1}, fmt::format("a {} must be a map of keys", what));
+  return root;
+}
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+SourceLocation YamlReader::where(const YAML::Node& n, const std::string& path) const {
+  for (auto it = overrides_.rbegin(); it != overrides_.rend(); ++it) {
+    if (path == it->path || path.rfind(it->path + ".", 0) == 0)
+      return {fmt::format("--set {}={}", it->path, it->value), 0, 0};
+  }
+  if (!n.IsDefined() || n.Mark().is_null()) return {file_, 0, 0};
+  return {file_, n.Mark().line + 1, n.Mark().column + 1};
+}
+
+void YamlReader::fail(const YAML::Node& n, const std::string& path,
+                      const std::string& message) const {
+  throw InputError(where(n, path), message);
+}
+
+void YamlReader::keys(const YAML::Node& map, const std::string& path,
+                      const std::vector<std::string>& allowed) const {
+  if (!map.IsMap()) fail(map, path, fmt::format("{} must be a map, got {}", path, kind_of(map)));
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    std::string key = it->first.as<std::string>();
+    bool known = false;
+    for (const std::string& a : allowed) known = known || key == a;
+    if (!known) {
+      std::string full = path.empty() ? key : path + "." + key;
+      fail(it->first, full, fmt::format("unknown key '{}' (known here: {})", full, join(allowed)));
+    }
+  }
+}
+
+const YAML::Node& YamlReader::scalar(const YAML::Node& n, const std::string& path,
+                                     const char* want) const {
+  if (!n.IsScalar()) fail(n, path, fmt::format("{} must be {}, got {}", path, want, kind_of(n)));
+  return n;
+}
+
+double YamlReader::real(const YAML::Node& n, const std::string& path, double min,
+                        double max) const {
+  scalar(n, path, "a number");
+  double v = 0;
+  try {
+    v = n.as<double>();
+  } catch (const YAML::Exception&) {
+    fail(n, path, fmt::format("{} must be a number, got {}", path, kind_of(n)));
+  }
+  if (!std::isfinite(v) || v < min || v > max)
+    fail(n, path, fmt::format("{} = {} is out of range [{:g}, {:g}]", path, n.Scalar(), min, max));
+  return v;
+}
+
+int64_t YamlReader::integer(const YAML::Node& n, const std::string& path, int64_t min,
+                            int64_t max) const {
+  scalar(n, path, "an integer");
+  long long v = 0;
+  try {
+    v = n.as<long long>();
+  } catch (const YAML::Exception&) {
+    fail(n, path, fmt::format("{} must be an integer, got {}", path, kind_of(n)));
+  }
+  if (v < min || v > max)
+    fail(n, path, fmt::format("{} = {} is out of range [{}, {}]", path, v, min, max));
+  return v;
+}
+
+bool YamlReader::boolean(const YAML::Node& n, const std::string& path) const {
+  scalar(n, path, "true or false");
+  try {
+    return n.as<bool>();
+  } catch (const YAML::Exception&) {
+    fail(n, path, fmt::format("{} must be true or false, got {}", path, kind_of(n)));
+  }
+}
+
+std::string YamlReader::string(const YAML::Node& n, const std::string& path) const {
+  return scalar(n, path, "a string").Scalar();
+}
+
+std::string YamlReader::choice(const YAML::Node& n, const std::string& path,
+                               const std::vector<std::string>& choices) const {
+  std::string v = string(n, path);
+  for (const auto& c : choices)
+    if (v == c) return v;
+  fail(n, path, fmt::format("{} = '{}' is not one of: {}", path, v, join(choices)));
+}
+
+std::array<double, 3> YamlReader::triple(const YAML::Node& n, const std::string& path, double min,
+                                         double max) const {
+  if (!n.IsSequence() || n.size() != 3)
+    fail(n, path, fmt::format("{} must be a list of 3 numbers, got {}", path, kind_of(n)));
+  std::array<double, 3> v{};
+  for (size_t i = 0; i < 3; ++i) v[i] = real(n[i], fmt::format("{}[{}]", path, i), min, max);
+  return v;
+}
+
+V3d YamlReader::vec3(const YAML::Node& n, const std::string& path) const {
+  auto t = triple(n, path, -1e12, 1e12);
+  return V3d(t[0], t[1], t[2]);
+}
+
+V2f YamlReader::vec2(const YAML::Node& n, const std::string& path, double min, double max) const {
+  if (!n.IsSequence() || n.size() != 2)
+    fail(n, path, fmt::format("{} must be a list of 2 numbers, got {}", path, kind_of(n)));
+  return V2f(float(real(n[0], path + "[0]", min, max)), float(real(n[1], path + "[1]", min, max)));
+}
+
+ParamValue YamlReader::param(const YAML::Node& n, const std::string& path,
+                             const ParamDecl& decl) const {
+  switch (decl.type) {
+    case ParamType::Float:
+      return real(n, path, decl.min, decl.max);
+    case ParamType::Int:
+      return integer(n, path, int64_t(decl.min), int64_t(decl.max));
+    case ParamType::Bool:
+      return boolean(n, path);
+    case ParamType::Choice:
+      return choice(n, path, decl.choices);
+  }
+  return {};
+}
+
+void YamlReader::params(const YAML::Node& map, const std::string& path,
+                        const std::vector<ParamDecl>& decls, const std::string& owner,
+                        ParamSet& into, const std::vector<std::string>& skip) const {
+  if (!map.IsMap()) fail(map, path, fmt::format("{} must be a map, got {}", path, kind_of(map)));
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    std::string key = it->first.as<std::string>();
+    bool skipped = false;
+    for (const std::string& s : skip) skipped = skipped || s == key;
+    if (skipped) continue;
+    std::string kpath = path.empty() ? key : path + "." + key;
+    const ParamDecl* decl = nullptr;
+    for (const ParamDecl& d : decls)
+      if (d.name == key) decl = &d;
+    if (!decl) {
+      std::vector<std::string> names;
+      for (const ParamDecl& d : decls) names.push_back(d.name);
+      fail(it->first, kpath,
+           fmt::format("{} has no parameter '{}' (it has: {})", owner, key, join(names)));
+    }
+    into.set(key, param(it->second, kpath, *decl));
+  }
+}
+
+}  // namespace tsun
