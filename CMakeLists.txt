@@ -23,6 +23,7 @@ add_library(tsun_core STATIC
   src/tsun/core/path.cpp
   src/tsun/core/params.cpp
   src/tsun/core/yaml_reader.cpp
+  src/tsun/core/config_path.cpp
   src/tsun/style/registry.cpp
   src/tsun/scene/frames.cpp
   src/tsun/scene/scene_file.cpp
@@ -38,11 +39,15 @@ add_library(tsun_core STATIC
   src/tsun/view/view_buffers.cpp
   src/tsun/view/outline_paths.cpp
   src/tsun/brush/cardinal_spline.cpp
-  src/tsun/brush/round_brush.cpp
+  src/tsun/brush/brush_params.cpp
+  src/tsun/brush/brush_presets.cpp
+  src/tsun/brush/bristles.cpp
+  src/tsun/brush/hairy_brush.cpp
   src/tsun/paper/canvas.cpp
   src/tsun/output/colour.cpp
   src/tsun/output/atomic_file.cpp
   src/tsun/output/exr_writer.cpp
+  src/tsun/output/painting.cpp
   src/tsun/render/frame.cpp
 )
 target_include_directories(tsun_core PUBLIC src ${CMAKE_BINARY_DIR}/generated)

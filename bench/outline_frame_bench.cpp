@@ -17,7 +17,7 @@ void BM_OutlineFrame1080p(benchmark::State& state) {
   for (auto _ : state) {
     FrameStats stats;
     RenderedFrame f = render_frame(s.shot, 1, stats);
-    benchmark::DoNotOptimize(f.ink.data());
+    benchmark::DoNotOptimize(f.painting.ink.data());
     for (auto& [stage, sec] : stats.seconds) state.counters[stage] += sec;
     state.counters["strokes"] = stats.strokes["outline"];
   }

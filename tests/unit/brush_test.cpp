@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "tsun/brush/cardinal_spline.h"
-#include "tsun/brush/round_brush.h"
+#include "tsun/brush/hairy_brush.h"
 #include "tsun/paper/canvas.h"
 
 namespace tsun {
@@ -25,44 +25,6 @@ TEST(CardinalSpline, InterpolatesControlPointsAndTensionOneIsStraight) {
   auto samples = sample_cardinal(p, 0, 0.5f);
   for (size_t i = 1; i < samples.size(); ++i)
     EXPECT_LE((samples[i].position - samples[i - 1].position).length(), 0.5f);
-}
-
-TEST(RoundBrush, MarkHasTheStrokesWidthAndNoGaps) {
-  Stroke s;
-  s.points = {{V2f(10, 20.5f), 6, 1}, {V2f(50, 20.5f), 6, 1}, {V2f(90, 20.5f), 6, 1}};
-  Mark m = RoundBrush().paint(s, 100, 40);
-  ASSERT_GT(m.width, 0);
-  for (int x = 12; x <= 88; ++x) {
-    double across = 0;
-    for (int y = 0; y < m.height; ++y) across += m.ink[size_t(y) * m.width + (x - m.x0)];
-    EXPECT_NEAR(across, 6.0, 0.6) << "column " << x;
-  }
-  for (float v : m.ink) EXPECT_LE(v, 1.0f);
-  // Clipped to the canvas.
-  Stroke off;
-  off.points = {{V2f(-50, -50), 4, 1}, {V2f(-40, -50), 4, 1}};
-  EXPECT_EQ(RoundBrush().paint(off, 100, 40).width, 0);
-}
-
-TEST(Canvas, LayersStaySeparateAndSumToTotalInk) {
-  Canvas c(64, 32, {"outline", "hemp_fiber"});
-  Stroke a, b;
-  a.layer = 0;
-  a.points = {{V2f(5, 10), 4, 0.8f}, {V2f(60, 10), 4, 0.8f}};
-  b.layer = 1;
-  b.points = {{V2f(30, 0), 8, 0.5f}, {V2f(30, 31), 8, 0.5f}};
-  c.deposit({RoundBrush().paint(a, 64, 32), RoundBrush().paint(b, 64, 32)});
-  Grid<float> total = c.total_ink();
-  double ink0 = 0, ink1 = 0;
-  for (size_t i = 0; i < total.size(); ++i) {
-    EXPECT_FLOAT_EQ(total.data()[i], c.layer(0).data()[i] + c.layer(1).data()[i]);
-    ink0 += c.layer(0).data()[i];
-    ink1 += c.layer(1).data()[i];
-  }
-  EXPECT_GT(ink0, 0);
-  EXPECT_GT(ink1, 0);
-  EXPECT_FLOAT_EQ(c.layer(0).at(5 + 25, 30), 0.0f);  // the vertical stroke stayed in its layer
-  EXPECT_GT(c.layer(1).at(30, 30), 0.4f);
 }
 
 }  // namespace

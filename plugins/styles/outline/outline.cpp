@@ -20,6 +20,7 @@ class OutlineStyle : public Style {
         min_length_(p.real("min_length")),
         taper_(p.real("taper")),
         ink_(p.real("ink")),
+        pressure_(p.real("pressure")),
         tension_(p.real("tension")),
         spacing_(p.real("point_spacing")) {
     options_.borders = p.boolean("borders");
@@ -46,6 +47,8 @@ class OutlineStyle : public Style {
       s.id = path.id;
       s.layer = f.layer;
       s.tension = float(tension_);
+      s.technique = Technique::Vertical;  // outlines are drawn with the brush upright (5.2)
+      s.brush = f.brush;
       // Thin the control points to about point_spacing pixels apart; keep both ends.
       double along = 0, since = 1e30;
       for (size_t i = 0; i < path.points.size(); ++i) {
@@ -59,10 +62,13 @@ class OutlineStyle : public Style {
         since = 0;
         double t = (path.depth[i] - near_depth) / span;
         double width = width_ * scale * (1 + (far_width_ - 1) * std::clamp(t, 0.0, 1.0));
-        // Taper: the brush lands and lifts over `taper` of the length at each end.
+        // Taper: the brush lands and lifts over `taper` of the length at each end, its pressure
+        // rising from a light touch, which narrows the line (eq. 5.6).
         double end = std::min(along, length - along) / std::max(1e-9, taper_ * length);
         double lift = taper_ > 0 ? std::sqrt(std::clamp(end, 0.0, 1.0)) : 1.0;
-        s.points.push_back({path.points[i], float(width * (0.25 + 0.75 * lift)), float(ink_)});
+        double pressure = kLanding + (pressure_ - kLanding) * lift;
+        float b = float(width / 2);
+        s.points.push_back({path.points[i], b * 0.6f, b, float(pressure), float(ink_)});
       }
       if (s.points.size() >= 2) out.push_back(std::move(s));
     }
@@ -70,7 +76,8 @@ class OutlineStyle : public Style {
   }
 
  private:
-  double width_, far_width_, min_length_, taper_, ink_, tension_, spacing_;
+  static constexpr double kLanding = 0.12;  // pressure where a line starts and ends
+  double width_, far_width_, min_length_, taper_, ink_, pressure_, tension_, spacing_;
   OutlineOptions options_;
 };
 
@@ -91,6 +98,8 @@ StyleInfo tsun_style_outline() {
           ParamDecl::real("taper", 0.15, 0, 0.5,
                           "fraction of a line's length over which each end thins"),
           ParamDecl::real("ink", 0.95, 0, 1, "ink density the brush lays"),
+          ParamDecl::real("pressure", 0.8, 0.12, 1,
+                          "brush pressure along a line (eq. 5.6; below 0.5 the line narrows)"),
           ParamDecl::real("tension", 0.2, -1, 1,
                           "Cardinal spline tension (0.2 hard rock, -0.5 soft rock)"),
           ParamDecl::real("point_spacing", 3, 0.5, 100,

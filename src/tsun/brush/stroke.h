@@ -1,24 +1,34 @@
-// A stroke: what a style asks the brush to paint. Control points in pixels, with the width and
-// ink the brush should have there; the brush draws a Cardinal spline through them.
+// A stroke: what a style (or a strokes file) asks the brush to paint. Control points in pixels,
+// with the contact ellipse's semi-axes, the pressure and the ink tone there; the brush's centre
+// follows a Cardinal spline through them (thesis 5.1.1).
 #pragma once
 #include <cstdint>
 #include <vector>
 
+#include "tsun/brush/brush_params.h"
 #include "tsun/core/math.h"
 
 namespace tsun {
 
+// Vertical: brush upright, tip in the middle of the stroke, pressure per control point (5.2).
+// Slanted: brush tipped, point on one edge, pressure from eqs. 5.7 and 5.8 (5.3).
+enum class Technique { Vertical, Slanted };
+
 struct StrokePoint {
-  V2f position;     // pixels
-  float width = 1;  // full width of the mark, pixels
-  float ink = 1;    // ink density the brush lays there, [0, 1]
+  V2f position;        // pixels, y down
+  float a = 1;         // short semi-axis A of the contact ellipse, along the motion, pixels
+  float b = 1;         // long semi-axis B, across the motion: the stroke is 2B wide
+  float pressure = 1;  // P in [0, 1] (vertical strokes)
+  float ink = 1;       // ink tone the brush carries there, [0, 1] (1 = full black)
 };
 
 struct Stroke {
   uint64_t id = 0;  // stable across frames: keys the brush's random numbers
   int layer = 0;    // which canvas layer receives the ink
+  Technique technique = Technique::Vertical;
   std::vector<StrokePoint> points;
-  float tension = 0;  // Cardinal spline tension t (thesis Fig 5.5: 0.2 hard rock, -0.5 soft)
+  float tension = 0;  // Cardinal spline tension t (Fig 5.5: 0.2 hard rock, -0.5 soft)
+  BrushParams brush;
 };
 
 }  // namespace tsun

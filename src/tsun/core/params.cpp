@@ -50,7 +50,7 @@ const ParamValue& ParamSet::get(const std::string& name) const {
   auto it = values_.find(name);
   // A style asking for a parameter it never declared is a bug in the style, not the scene.
   if (it == values_.end())
-    throw Failure(fmt::format("style parameter '{}' was not declared", name));
+    throw Failure(fmt::format("parameter '{}' was not declared", name));
   return it->second;
 }
 double ParamSet::real(const std::string& name) const {
@@ -64,6 +64,12 @@ bool ParamSet::boolean(const std::string& name) const {
 }
 const std::string& ParamSet::choice(const std::string& name) const {
   return std::get<std::string>(get(name));
+}
+
+ParamSet defaults_of(const std::vector<ParamDecl>& decls) {
+  ParamSet set;
+  for (const ParamDecl& d : decls) set.set(d.name, d.default_value);
+  return set;
 }
 
 }  // namespace tsun

@@ -48,4 +48,7 @@ class ParamSet {
   std::map<std::string, ParamValue> values_;
 };
 
+// Every declared parameter at its default.
+ParamSet defaults_of(const std::vector<ParamDecl>& decls);
+
 }  // namespace tsun

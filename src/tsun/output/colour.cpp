@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "tsun/core/config_path.h"
 #include "tsun/core/error.h"
 
 namespace OCIO = OCIO_NAMESPACE;
@@ -93,15 +94,7 @@ std::string find_ocio_config(const std::string& from_command_line) {
     if (!fs::exists(env)) throw InputError({env, 0, 0}, "$OCIO names a file that does not exist");
     return env;
   }
-  // Installed: <prefix>/bin/tsun -> <prefix>/share/tsun/config; in the build tree: the source.
-  std::error_code ec;
-  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    fs::path installed = exe.parent_path().parent_path() / "share/tsun/config/ocio/config.ocio";
-    if (fs::exists(installed)) return installed.string();
-  }
-  fs::path source = fs::path(TSUN_SOURCE_DIR) / "config/ocio/config.ocio";
-  if (fs::exists(source)) return source.string();
+  if (std::string shipped = find_config_file("ocio/config.ocio"); !shipped.empty()) return shipped;
   throw Failure("cannot find tsun's OCIO config; set $OCIO or pass --ocio");
 }
 

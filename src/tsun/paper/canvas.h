@@ -1,10 +1,9 @@
 // The paper a frame is painted on: ink density per layer (the outline and each style keep
-// their own, so a compositor can separate them) and water.
+// their own, so a compositor can separate them) and the water the strokes brought.
 #pragma once
 #include <string>
 #include <vector>
 
-#include "tsun/brush/round_brush.h"
 #include "tsun/core/grid.h"
 
 namespace tsun {
@@ -19,9 +18,13 @@ class Canvas {
   const Grid<float>& layer(int i) const { return layers_[i]; }
   const Grid<float>& water() const { return water_; }
 
-  // Lays marks on the paper in the order given (callers sort by stroke id, so the result does
-  // not depend on which thread made which mark). Ink over ink: d = 1 - (1 - d)(1 - a).
-  void deposit(const std::vector<Mark>& marks);
+  // One stroke's ink and water at one papel. Ink over ink blends by thesis eq. 5.5 (in
+  // density, d = 1 - (1 - d)(1 - a)); water adds. Callers keep a fixed order per papel.
+  void deposit(int layer, int x, int y, float ink, float water) {
+    float& d = layers_[layer].at(x, y);
+    d = 1 - (1 - d) * (1 - ink);
+    water_.at(x, y) += water;
+  }
 
   // Total ink density: the sum of the layers, the rule compositors rely on.
   Grid<float> total_ink() const;

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "tsun/brush/hairy_brush.h"
 #include "tsun/core/hash.h"
 #include "tsun/output/exr_writer.h"
 
@@ -46,7 +47,7 @@ Shot::Shot(const Scene& scene, const Terrain& terrain, const StyleRegistry& regi
   for (const StyleInstance& inst : scene.styles) {
     const StyleInfo* info = registry.find(inst.style);
     if (!info) throw InputError(inst.where, fmt::format("unknown style '{}'", inst.style));
-    styles_.push_back({info, info->create(inst.params)});
+    styles_.push_back({info, info->create(inst.params), brush_params_from(inst.brush)});
   }
   const Box3f& b = terrain.mesh.bounds;
   double diagonal = (to_d(b.max) - to_d(b.min)).length();
@@ -88,43 +89,22 @@ RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
   for (const ShotStyle& s : shot.styles()) layers.push_back(s.info->layer);
   std::vector<Stroke> strokes;
   for (size_t i = 0; i < shot.styles().size(); ++i) {
-    FrameView fv{shot.terrain(), camera, view, scene.seed, frame, int(i)};
+    FrameView fv{shot.terrain(), camera, view, scene.seed, frame, int(i), shot.styles()[i].brush};
     std::vector<Stroke> s = shot.styles()[i].style->strokes(fv);
     stats.strokes[shot.styles()[i].info->name] = int(s.size());
     for (Stroke& st : s) strokes.push_back(std::move(st));
   }
   timer.done("strokes");
 
-  // Marks are made in parallel and laid down in (layer, id) order: the same pixels for any
-  // thread count.
-  std::sort(strokes.begin(), strokes.end(), [](const Stroke& a, const Stroke& c) {
-    return a.layer != c.layer ? a.layer < c.layer : a.id < c.id;
-  });
-  RoundBrush brush;
-  std::vector<Mark> marks(strokes.size());
-  tbb::parallel_for(size_t(0), strokes.size(),
-                    [&](size_t i) { marks[i] = brush.paint(strokes[i], W, H); });
   Canvas canvas(W, H, layers);
-  canvas.deposit(marks);
+  stats.bristle_deposits = paint_strokes(strokes, scene.seed, canvas).bristle_deposits;
   timer.done("brush");
 
-  RenderedFrame out{W, H, std::move(view), std::move(canvas), {}, {}, {}, {}, {}, {}};
-  out.ink = out.canvas.total_ink();
-  out.r = Grid<float>(W, H);
-  out.g = Grid<float>(W, H);
-  out.b = Grid<float>(W, H);
-  const V3f paper = shot.paper_rgb(), ink = shot.ink_rgb();
-  tbb::parallel_for(0, H, [&](int y) {
-    for (int x = 0; x < W; ++x) {
-      // The recombination rule of the design, which compositors rely on.
-      float k = std::min(out.ink.at(x, y), 1.0f);
-      V3f c = paper * (1 - k) + ink * k;
-      out.r.at(x, y) = c.x, out.g.at(x, y) = c.y, out.b.at(x, y) = c.z;
-    }
-  });
+  RenderedFrame out{
+      std::move(view), compose(std::move(canvas), shot.paper_rgb(), shot.ink_rgb()), {}, {}};
   for (size_t i = 0; i < layers.size(); ++i) {
     double sum = 0;
-    const Grid<float>& l = out.canvas.layer(int(i));
+    const Grid<float>& l = out.painting.canvas.layer(int(i));
     for (size_t p = 0; p < l.size(); ++p) sum += l.data()[p];
     stats.coverage[layers[i]] = sum / double(l.size());
   }
@@ -136,22 +116,6 @@ RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
 
 void write_frame(const Shot& shot, const RenderedFrame& f, int frame, const std::string& path,
                  const std::string& preview_path) {
-  const size_t n = size_t(f.width) * f.height;
-  std::vector<float> alpha(n, 1.0f);
-  std::vector<ExrChannel> channels{{"R", f.r.data()},
-                                   {"G", f.g.data()},
-                                   {"B", f.b.data()},
-                                   {"A", alpha.data()},
-                                   {"ink.Y", f.ink.data()}};
-  std::vector<std::string> names;
-  for (size_t i = 0; i < f.canvas.layer_names().size(); ++i)
-    names.push_back(f.canvas.layer_names()[i] + ".Y");
-  for (size_t i = 0; i < names.size(); ++i)
-    channels.push_back({names[i], f.canvas.layer(int(i)).data()});
-  channels.push_back({"water.Y", f.canvas.water().data()});
-  channels.push_back({"luminance.Y", f.view.luminance.data()});
-  channels.push_back({"depth.Z", f.view.depth.data()});
-
   ExrHeader h;
   h.colour_space = shot.colour().working_space();
   h.paper_rgb = shot.paper_rgb();
@@ -163,10 +127,9 @@ void write_frame(const Shot& shot, const RenderedFrame& f, int frame, const std:
   h.scene_hash = shot.scene_hash();
   h.scene_file = shot.scene().file;
   h.compression = shot.scene().output.compression;
-  write_exr(path, f.width, f.height, channels, h);
-  if (!preview_path.empty())
-    write_preview(preview_path, f.width, f.height, f.r.data(), f.g.data(), f.b.data(),
-                  shot.colour());
+  write_painting(f.painting,
+                 {{"luminance.Y", f.view.luminance.data()}, {"depth.Z", f.view.depth.data()}}, h,
+                 path, preview_path, shot.colour());
 }
 
 }  // namespace tsun

@@ -8,7 +8,7 @@
 
 #include "tsun/core/log.h"
 #include "tsun/output/colour.h"
-#include "tsun/paper/canvas.h"
+#include "tsun/output/painting.h"
 #include "tsun/scene/camera.h"
 #include "tsun/scene/scene.h"
 #include "tsun/style/registry.h"
@@ -20,6 +20,7 @@ namespace tsun {
 struct ShotStyle {
   const StyleInfo* info;
   std::unique_ptr<Style> style;
+  BrushParams brush;
 };
 
 class Shot {
@@ -56,14 +57,12 @@ struct FrameStats {
   std::vector<std::pair<std::string, double>> seconds;  // per stage, in order
   std::map<std::string, int> strokes;                   // per style
   std::map<std::string, double> coverage;               // per layer: mean ink density
+  uint64_t bristle_deposits = 0;
 };
 
 struct RenderedFrame {
-  int width = 0, height = 0;
   ViewBuffers view;
-  Canvas canvas;
-  Grid<float> ink;  // sum of layers
-  Grid<float> r, g, b;
+  Painting painting;
   M44d world_to_camera, world_to_ndc;
 };
 

@@ -63,8 +63,9 @@ struct PaperSettings {
 };
 
 struct BrushSettings {
-  std::string preset = "round";
+  std::string preset = "mixed";  // a shipped preset (config/brushes/) or a .yaml file
   std::array<double, 3> ink_color{0.06, 0.055, 0.05};  // sRGB-encoded
+  ParamSet params;  // every brush parameter: the preset's, then the scene's own values
 };
 
 struct RenderSettings {
@@ -83,6 +84,7 @@ struct OutputSettings {
 struct StyleInstance {
   std::string style;
   ParamSet params;
+  ParamSet brush;  // the scene's brush, then this style's own `brush:` preset and values
   SourceLocation where;
 };
 

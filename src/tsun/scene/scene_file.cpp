@@ -9,6 +9,8 @@
 #include <set>
 #include <sstream>
 
+#include "tsun/brush/brush_params.h"
+#include "tsun/brush/brush_presets.h"
 #include "tsun/core/yaml_reader.h"
 #include "tsun/scene/frames.h"
 #include "tsun/scene/scene.h"
@@ -123,8 +125,24 @@ void read_camera(const YamlReader& r, const YAML::Node& n, Scene& s) {
   }
 }
 
+// A brush: a preset, then the values given next to it. `base` is the preset to start from
+// when the map names none.
+ParamSet read_brush(const YamlReader& r, const YAML::Node& n, const std::string& path,
+                    const std::string& folder, const ParamSet& base,
+                    const std::vector<std::string>& also) {
+  ParamSet params = base;
+  if (n["preset"])
+    params = find_brush_preset(r.string(n["preset"], path + ".preset"), folder,
+                               r.where(n["preset"], path + ".preset"))
+                 .params;
+  std::vector<std::string> skip = also;
+  skip.push_back("preset");
+  r.params(n, path, brush_param_decls(), path, params, skip);
+  return params;
+}
+
 void read_styles(const YamlReader& r, const YAML::Node& n, const StyleRegistry& registry,
-                 Scene& s) {
+                 const std::string& folder, Scene& s) {
   if (!n.IsSequence()) r.fail(n, "styles", "styles must be a list of {style: NAME, ...}");
   for (size_t i = 0; i < n.size(); ++i) {
     std::string path = fmt::format("styles.{}", i);
@@ -141,7 +159,10 @@ void read_styles(const YamlReader& r, const YAML::Node& n, const StyleRegistry& 
           fmt::format("unknown style '{}' (registered: {})", inst.style, join(registry.names())));
     inst.params = info->defaults();
     r.params(item, path, info->params, fmt::format("style '{}'", inst.style), inst.params,
-             {"style"});
+             {"style", "brush"});
+    inst.brush = s.brush.params;
+    if (item["brush"])
+      inst.brush = read_brush(r, item["brush"], path + ".brush", folder, s.brush.params, {});
     for (const StyleInstance& other : s.styles)
       if (other.style == inst.style)
         r.fail(item, path,
@@ -176,8 +197,6 @@ void read_rest(const YamlReader& r, const YAML::Node& root, Scene& s) {
     if (n["color"]) s.paper.color = r.triple(n["color"], "paper.color", 0, 1);
   }
   if (const YAML::Node n = root["brush"]) {
-    r.keys(n, "brush", {"preset", "ink_color"});
-    if (n["preset"]) s.brush.preset = r.choice(n["preset"], "brush.preset", {"round"});
     if (n["ink_color"]) s.brush.ink_color = r.triple(n["ink_color"], "brush.ink_color", 0, 1);
   }
   if (const YAML::Node n = root["render"]) {
@@ -251,17 +270,26 @@ Scene load_scene(const std::string& path, const std::vector<Override>& overrides
   read_terrain(r, root["terrain"], base, s);
   if (root["camera"]) read_camera(r, root["camera"], s);
   read_rest(r, root, s);
+  const YAML::Node brush = root["brush"] ? root["brush"] : YAML::Node(YAML::NodeType::Map);
+  s.brush.params = read_brush(r, brush, "brush", base,
+                              find_brush_preset(s.brush.preset, base, {}).params, {"ink_color"});
+  if (brush["preset"]) s.brush.preset = r.string(brush["preset"], "brush.preset");
   if (root["styles"]) {
-    read_styles(r, root["styles"], styles, s);
+    read_styles(r, root["styles"], styles, base, s);
   } else {
     StyleInstance outline;
     outline.style = "outline";
     if (const StyleInfo* info = styles.find("outline")) outline.params = info->defaults();
+    outline.brush = s.brush.params;
     s.styles.push_back(std::move(outline));
   }
   YAML::Emitter emitter;
   emitter << root;
   s.canonical_text = emitter.c_str();
+  // Presets live in files the scene only names: their values belong in the scene's hash.
+  for (const StyleInstance& inst : s.styles)
+    for (const auto& [name, value] : inst.brush.values())
+      s.canonical_text += fmt::format("# {} brush {}: {}\n", inst.style, name, to_string(value));
   return s;
 }
 

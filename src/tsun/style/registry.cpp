@@ -6,11 +6,7 @@
 
 namespace tsun {
 
-ParamSet StyleInfo::defaults() const {
-  ParamSet set;
-  for (const ParamDecl& d : params) set.set(d.name, d.default_value);
-  return set;
-}
+ParamSet StyleInfo::defaults() const { return defaults_of(params); }
 
 void StyleRegistry::add(StyleInfo info) {
   for (const StyleInfo& s : styles_)

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "tsun/brush/stroke.h"
-#include "tsun/scene/camera.h"
 #include "tsun/core/params.h"
+#include "tsun/scene/camera.h"
 #include "tsun/terrain/terrain.h"
 #include "tsun/view/view_buffers.h"
 
@@ -19,7 +19,8 @@ struct FrameView {
   const ViewBuffers& view;
   uint64_t seed = 0;
   int frame = 0;
-  int layer = 0;  // the canvas layer this style's strokes go to
+  int layer = 0;             // the canvas layer this style's strokes go to
+  const BrushParams& brush;  // the brush the scene gives this style; strokes start from it
 };
 
 class Style {

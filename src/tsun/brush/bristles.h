@@ -1,0 +1,32 @@
+// The bristles of the contact region and the two pressure laws (thesis 5.1, 5.2, 5.3.1).
+#pragma once
+#include <vector>
+
+#include "tsun/brush/brush_params.h"
+
+namespace tsun {
+
+// A bristle in the unit contact ellipse, in the frame that turns with the motion (eq. 5.4):
+// along = d cos(theta) (times the short semi-axis A), across = d sin(theta) (times B, positive
+// to the left of the motion).
+struct BristleSite {
+  float along = 0;
+  float across = 0;
+};
+
+// Eq. 5.1: radii every base_angle degrees from the direction of motion, bristles at distances
+// 1/n, 2/n ... 1 along each.
+std::vector<BristleSite> bristle_sites(float base_angle_degrees, int bristles_per_radius);
+
+// Eq. 5.6: how much of its ink a bristle gives under pressure P, from f, its distance from the
+// brush tip over the stroke's full width 2B. Bristles with f >= P do not touch the paper.
+inline float pressure_weight(float f, float pressure) {
+  if (f >= pressure) return 0;
+  return f / pressure * (pressure - 1) + 1;
+}
+
+// Eqs. 5.7 and 5.8: the slanted stroke's pressure at u in [0, 1] along its length, clamped to
+// [0, 1]; zero at both ends.
+float slanted_pressure(const BrushParams& brush, float u);
+
+}  // namespace tsun

@@ -1,0 +1,68 @@
+#include "tsun/brush/brush_params.h"
+
+#include <cmath>
+
+namespace tsun {
+
+int BrushParams::bristle_count() const {
+  return int(std::floor(360.0f / base_angle + 1e-4f)) * bristles_per_radius;
+}
+
+const std::vector<ParamDecl>& brush_param_decls() {
+  static const std::vector<ParamDecl> decls{
+      ParamDecl::real("base_angle", 36, 2, 180,
+                      "degrees between the radii bristles sit on (eq. 5.1); smaller = more"),
+      ParamDecl::integer("bristles_per_radius", 4, 1, 64,
+                         "bristles along each radius of the contact ellipse (eq. 5.1)"),
+      ParamDecl::real("ink_decreasing", 0.3, 0, 1,
+                      "lambda1: fraction of the brush's ink used up from start to end of a stroke"),
+      ParamDecl::real("soaking", 0.3, 0, 1,
+                      "lambda2: ink concentration falls by this fraction across the contact "
+                      "region, away from the tip"),
+      ParamDecl::real("material", 8, 0, 128,
+                      "rho: spread of each bristle's random ink offset, grey levels (soft sheep "
+                      "hair low, hard wolf hair high)"),
+      ParamDecl::real("dry_out", 30, 0, 255,
+                      "delta-d: a bristle holding less ink than this (grey levels) leaves gaps"),
+      ParamDecl::real("wetness", 150, 0, 255,
+                      "mu: water in the brush, grey levels; dry strokes are rough, wet smooth"),
+      ParamDecl::real("max_gap", 8, 0, 10000, "longest dry-out gap along a bristle, pixels"),
+      ParamDecl::choice("tip", "left", {"left", "right"},
+                        "slanted strokes: the side the brush point lies on, along the motion"),
+      ParamDecl::real("k1", 1, 0, 10, "slanted pressure weight K1 of P1 (eq. 5.8)"),
+      ParamDecl::real("k2", 0, 0, 10, "slanted pressure weight K2 of P2 = u(1-u) (eq. 5.8)"),
+      ParamDecl::real("k3", 0, 0, 10, "slanted pressure weight K3 of P3 (eq. 5.8)"),
+      ParamDecl::real("a1", 0, -100, 100, "P1 = u(1-u)(a1(1-u)^2 + b1(1-u) + c1) (eq. 5.7)"),
+      ParamDecl::real("b1", 6, -100, 100, "b1 of P1 (eq. 5.7)"),
+      ParamDecl::real("c1", 0.5, -100, 100, "c1 of P1 (eq. 5.7)"),
+      ParamDecl::real("a3", 0, -100, 100, "P3 = u(1-u)(a3 u^2 + b3 u + c3) (eq. 5.8)"),
+      ParamDecl::real("b3", 6, -100, 100, "b3 of P3 (eq. 5.8)"),
+      ParamDecl::real("c3", 0.5, -100, 100, "c3 of P3 (eq. 5.8)"),
+  };
+  return decls;
+}
+
+BrushParams brush_params_from(const ParamSet& p) {
+  BrushParams b;
+  b.base_angle = float(p.real("base_angle"));
+  b.bristles_per_radius = int(p.integer("bristles_per_radius"));
+  b.ink_decreasing = float(p.real("ink_decreasing"));
+  b.soaking = float(p.real("soaking"));
+  b.material = float(p.real("material"));
+  b.dry_out = float(p.real("dry_out"));
+  b.wetness = float(p.real("wetness"));
+  b.max_gap = float(p.real("max_gap"));
+  b.tip = p.choice("tip") == "right" ? TipSide::Right : TipSide::Left;
+  b.k1 = float(p.real("k1"));
+  b.k2 = float(p.real("k2"));
+  b.k3 = float(p.real("k3"));
+  b.a1 = float(p.real("a1"));
+  b.b1 = float(p.real("b1"));
+  b.c1 = float(p.real("c1"));
+  b.a3 = float(p.real("a3"));
+  b.b3 = float(p.real("b3"));
+  b.c3 = float(p.real("c3"));
+  return b;
+}
+
+}  // namespace tsun

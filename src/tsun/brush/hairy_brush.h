@@ -1,0 +1,72 @@
+// The virtual hairy brush of thesis chapter 5: a contact ellipse of bristles whose centre
+// follows the stroke's Cardinal spline, turned to the tangent, each bristle laying ink by its
+// pressure weight, its ink load (decreasing, soaking variation, bristle material) and its
+// dry-out gaps. Every mark tsun makes goes through paint_strokes().
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "tsun/brush/stroke.h"
+#include "tsun/paper/canvas.h"
+
+namespace tsun {
+
+// A rectangle of pixels, [x0, x1) x [y0, y1).
+struct PixelBox {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool empty() const { return x0 >= x1 || y0 >= y1; }
+};
+
+// One stroke made ready to paint: its path as a fine polyline with the brush's state at each
+// sample, its bristles with their ink, and their dry-out gaps. A pure function of the stroke
+// and the seed, so it is the same on every frame and thread.
+struct PreparedStroke {
+  struct Bristle {
+    float along, across;  // unit ellipse, across normalised so the outermost is +-1
+    float concentration;  // soaking variation lambda2 and material rho, before ink decreasing
+    int dry_row;          // row of `dry`, or -1 when this bristle never runs dry
+  };
+  int layer = 0;
+  Technique technique = Technique::Vertical;
+  BrushParams brush;
+  std::vector<V2f> position;                          // path samples
+  std::vector<float> arc;                             // arc length at each sample
+  std::vector<float> a, b, pressure, ink, footprint;  // per sample; footprint = bristle radius
+  float length = 0;
+  std::vector<Bristle> bristles;  // sorted by `across`
+  std::vector<uint8_t> dry;       // per dry-prone bristle, one flag per pixel of path
+  int dry_steps = 0;
+  PixelBox bounds;  // every pixel the stroke can touch, clipped to the canvas
+};
+
+// Per-thread working memory of HairyBrush::paint, reused between strokes.
+struct BrushScratch {
+  std::vector<float> distance2, t;
+  std::vector<int32_t> segment;
+};
+
+class HairyBrush {
+ public:
+  explicit HairyBrush(uint64_t seed) : seed_(seed) {}
+
+  PreparedStroke prepare(const Stroke& stroke, int canvas_width, int canvas_height) const;
+
+  // Lays the part of the stroke inside `box` on the canvas and returns how many bristle
+  // deposits that took.
+  uint64_t paint(const PreparedStroke& stroke, const PixelBox& box, BrushScratch& scratch,
+                 Canvas& canvas) const;
+
+ private:
+  uint64_t seed_;
+};
+
+struct BrushStats {
+  uint64_t strokes = 0;
+  uint64_t bristle_deposits = 0;  // (bristle, pixel) pairs that laid ink
+};
+
+// Paints strokes in (layer, id) order: tiles of the canvas in parallel, strokes in order within
+// a tile, so the pixels are the same for any thread count.
+BrushStats paint_strokes(const std::vector<Stroke>& strokes, uint64_t seed, Canvas& canvas);
+
+}  // namespace tsun

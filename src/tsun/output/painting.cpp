@@ -1,0 +1,44 @@
+#include "tsun/output/painting.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+
+namespace tsun {
+
+Painting compose(Canvas canvas, V3f paper, V3f ink_rgb) {
+  const int W = canvas.width(), H = canvas.height();
+  Painting p{std::move(canvas), {}, Grid<float>(W, H), Grid<float>(W, H), Grid<float>(W, H)};
+  p.ink = p.canvas.total_ink();
+  tbb::parallel_for(0, H, [&](int y) {
+    for (int x = 0; x < W; ++x) {
+      // The recombination rule of the design, which compositors rely on.
+      float k = std::min(p.ink.at(x, y), 1.0f);
+      V3f c = paper * (1 - k) + ink_rgb * k;
+      p.r.at(x, y) = c.x, p.g.at(x, y) = c.y, p.b.at(x, y) = c.z;
+    }
+  });
+  return p;
+}
+
+void write_painting(const Painting& p, const std::vector<ExrChannel>& extra,
+                    const ExrHeader& header, const std::string& path,
+                    const std::string& preview_path, const ColourManager& colour) {
+  const size_t n = size_t(p.width()) * p.height();
+  std::vector<float> alpha(n, 1.0f);
+  std::vector<ExrChannel> channels{{"R", p.r.data()},
+                                   {"G", p.g.data()},
+                                   {"B", p.b.data()},
+                                   {"A", alpha.data()},
+                                   {"ink.Y", p.ink.data()}};
+  const std::vector<std::string>& layers = p.canvas.layer_names();
+  for (size_t i = 0; i < layers.size(); ++i)
+    channels.push_back({layers[i] + ".Y", p.canvas.layer(int(i)).data()});
+  channels.push_back({"water.Y", p.canvas.water().data()});
+  for (const ExrChannel& c : extra) channels.push_back(c);
+  write_exr(path, p.width(), p.height(), channels, header);
+  if (!preview_path.empty())
+    write_preview(preview_path, p.width(), p.height(), p.r.data(), p.g.data(), p.b.data(), colour);
+}
+
+}  // namespace tsun
