@@ -43,7 +43,9 @@ add_library(tsun_core STATIC
   src/tsun/brush/brush_presets.cpp
   src/tsun/brush/bristles.cpp
   src/tsun/brush/hairy_brush.cpp
+  src/tsun/brush/strokes_file.cpp
   src/tsun/paper/canvas.cpp
+  src/tsun/paper/paper_presets.cpp
   src/tsun/output/colour.cpp
   src/tsun/output/atomic_file.cpp
   src/tsun/output/exr_writer.cpp
@@ -59,7 +61,8 @@ target_link_libraries(tsun_core PUBLIC
 
 add_subdirectory(plugins/styles)
 
-add_executable(tsun src/cmd/main.cpp src/cmd/info.cpp src/cmd/progress.cpp)
+add_executable(tsun src/cmd/main.cpp src/cmd/info.cpp src/cmd/progress.cpp src/cmd/output_paths.cpp
+  src/cmd/stroke.cpp)
 target_compile_options(tsun PRIVATE -Wall -Wextra)
 target_link_libraries(tsun PRIVATE tsun_styles tsun_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 

@@ -13,7 +13,9 @@
 #include <nlohmann/json.hpp>
 
 #include "info.h"
+#include "output_paths.h"
 #include "progress.h"
+#include "stroke.h"
 #include "tsun/output/atomic_file.h"
 #include "tsun/output/colour.h"
 #include "tsun/render/frame.h"
@@ -52,13 +54,6 @@ double peak_memory_mb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   return u.ru_maxrss / 1024.0;
-}
-
-void check_folder(const std::string& path, const char* what) {
-  fs::path folder = fs::path(path).parent_path();
-  if (!folder.empty() && !fs::is_directory(folder))
-    throw InputError(
-        fmt::format("{} folder '{}' does not exist (create it first)", what, folder.string()));
 }
 
 // A frame written by tsun is complete or absent (atomic rename); still, make sure it opens.
@@ -101,16 +96,11 @@ int run_render(const RenderOptions& o) {
   if (fs::path(pattern).extension() != ".exr")
     throw InputError(fmt::format("output '{}' must end in .exr", pattern));
   // Never overwrite what the user gave us.
-  for (int f : frames)
-    for (const std::string& input : {scene.file, scene.terrain.source}) {
-      std::error_code ec;
-      for (const std::string& out :
-           {expand_frame_pattern(pattern, f),
-            preview.empty() ? std::string() : expand_frame_pattern(preview, f)})
-        if (!out.empty() && fs::exists(out) && fs::equivalent(out, input, ec))
-          throw InputError(
-              fmt::format("output '{}' is an input of this render; refusing to overwrite it", out));
-    }
+  for (int f : frames) {
+    refuse_to_overwrite(expand_frame_pattern(pattern, f), {scene.file, scene.terrain.source});
+    if (!preview.empty())
+      refuse_to_overwrite(expand_frame_pattern(preview, f), {scene.file, scene.terrain.source});
+  }
 
   const ColourManager colour(find_ocio_config(o.ocio));
   Progress progress(Progress::parse(o.progress, isatty(STDOUT_FILENO)));
@@ -232,6 +222,17 @@ int main(int argc, char** argv) {
   render->add_option("--ocio", ro.ocio, "OpenColorIO config (default: $OCIO, else tsun's own)");
   render->add_option("--set", ro.sets, "override a scene value: key.path=value")->take_all();
 
+  StrokeOptions so;
+  CLI::App* stroke =
+      app.add_subcommand("stroke", "brush playground: paint a strokes file (chapter 5)");
+  stroke->add_option("STROKES", so.file, "strokes file (.yaml)")->required();
+  stroke->add_option("-o,--output", so.output, "output EXR")->required();
+  stroke->add_option("--preview", so.preview, "preview image (.png or .jpg)");
+  stroke->add_option("--stats", so.stats, "write figures to this JSON file");
+  stroke->add_option("--ocio", so.ocio, "OpenColorIO config (default: $OCIO, else tsun's own)");
+  stroke->add_option("--threads", threads, "worker threads (0: all cores)")
+      ->check(CLI::Range(0, 1024));
+
   std::string info_file;
   CLI::App* info = app.add_subcommand("info", "describe a scene, a terrain or an output EXR");
   info->add_option("FILE", info_file, "scene, terrain or EXR file")->required();
@@ -264,6 +265,7 @@ int main(int argc, char** argv) {
     OIIO::attribute("limits:imagesize_MB", 8192);
     if (*render) return run_render(ro);
     if (*info) return run_info(info_file);
+    if (*stroke) return run_stroke(so);
     if (*styles) return run_styles(style_name);
   } catch (const InputError& e) {
     return fail(2, e.what());

@@ -19,7 +19,8 @@ struct BristleSite {
 std::vector<BristleSite> bristle_sites(float base_angle_degrees, int bristles_per_radius);
 
 // Eq. 5.6: how much of its ink a bristle gives under pressure P, from f, its distance from the
-// brush tip over the stroke's full width 2B. Bristles with f >= P do not touch the paper.
+// brush tip over the farthest edge's. Bristles with f >= P do not touch the paper, so the
+// stroke is 2BP wide.
 inline float pressure_weight(float f, float pressure) {
   if (f >= pressure) return 0;
   return f / pressure * (pressure - 1) + 1;

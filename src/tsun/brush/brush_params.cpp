@@ -22,8 +22,9 @@ const std::vector<ParamDecl>& brush_param_decls() {
       ParamDecl::real("material", 8, 0, 128,
                       "rho: spread of each bristle's random ink offset, grey levels (soft sheep "
                       "hair low, hard wolf hair high)"),
-      ParamDecl::real("dry_out", 30, 0, 255,
-                      "delta-d: a bristle holding less ink than this (grey levels) leaves gaps"),
+      ParamDecl::real(
+          "dry_out", 30, 0, 255,
+          "delta-d: dryness, grey levels: how readily bristles run out of ink and leave gaps"),
       ParamDecl::real("wetness", 150, 0, 255,
                       "mu: water in the brush, grey levels; dry strokes are rough, wet smooth"),
       ParamDecl::real("max_gap", 8, 0, 10000, "longest dry-out gap along a bristle, pixels"),

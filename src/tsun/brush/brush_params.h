@@ -18,7 +18,7 @@ struct BrushParams {
   float ink_decreasing = 0.3f;  // lambda1: fraction of the ink used up from start to end
   float soaking = 0.3f;         // lambda2: concentration drop across the contact region
   float material = 8;           // rho: spread of each bristle's ink offset (grey levels)
-  float dry_out = 30;           // delta-d: bristles below this ink (grey levels) leave gaps
+  float dry_out = 30;           // delta-d: dryness (grey levels): how often bristles run dry
   float wetness = 150;          // mu: water in the brush (grey levels); dry = rough
   float max_gap = 8;            // longest dry-out gap, pixels (5.3.2)
   // Slanted stroke, 5.3: pressure = K1 P1 + K2 P2 + K3 P3 (eqs. 5.7, 5.8).

@@ -60,7 +60,7 @@ PreparedStroke HairyBrush::prepare(const Stroke& stroke, int W, int H) const {
     track_gap = std::max(track_gap, tracks[i] - tracks[i - 1]);
   if (track_gap <= 0) track_gap = 1;
   const float wet = brush.wetness / 255;
-  const float spread = track_gap * (0.6f + 1.4f * wet);
+  const float spread = track_gap * (0.35f + 1.3f * wet);
 
   for (const SplineSample& s : sample_cardinal(control, stroke.tension, kPathStep)) {
     if (!p.position.empty() && (s.position - p.position.back()).length() < 1e-4f) continue;
@@ -100,7 +100,7 @@ PreparedStroke HairyBrush::prepare(const Stroke& stroke, int W, int H) const {
   // Bristles: the ink each holds (soaking variation across the region, lambda2, and a random
   // offset per bristle for its material, rho, which a wet brush evens out: the horizontal
   // discontinuity of 5.3.2), and where each runs dry.
-  const float threshold = brush.dry_out / 255;
+  const float dryness = brush.dry_out / 255;
   const int max_gap = int(std::floor(brush.max_gap));
   p.dry_steps = int(std::ceil(p.length)) + 1;
   for (size_t i = 0; i < sites.size(); ++i) {
@@ -114,10 +114,13 @@ PreparedStroke HairyBrush::prepare(const Stroke& stroke, int W, int H) const {
     float noise = brush.material / 255 * normal_noise(seed_, stroke.id, i) * (1 - 0.5f * wet);
     b.concentration = 1 - brush.soaking * from_tip + noise;
     b.dry_row = -1;
-    // Vertical discontinuity (5.3.2): below delta-d a bristle may run dry for a gap of at most
-    // max_gap pixels, counting down as the brush moves, then deposits again for a while.
-    const float lowest = b.concentration * (1 - brush.ink_decreasing);
-    if (threshold > 0 && max_gap >= 1 && lowest < threshold) {
+    b.share = 1;
+    // Hard hair splays: the bristle's place in the pressure law moves a little (rho).
+    b.splay = brush.material / 255 * 0.5f * normal_noise(seed_, stroke.id, i + (1u << 20));
+    // Vertical discontinuity (5.3.2): a bristle runs dry for a gap of at most max_gap pixels,
+    // counting down as the brush moves, then deposits again for a while. Gaps come more often
+    // the drier the brush (delta-d up, mu down) and the less ink the bristle has left.
+    if (dryness > 0 && max_gap >= 1) {
       b.dry_row = int(p.dry.size() / p.dry_steps);
       p.dry.resize(p.dry.size() + p.dry_steps, 0);
       uint8_t* row = p.dry.data() + size_t(b.dry_row) * p.dry_steps;
@@ -132,8 +135,7 @@ PreparedStroke HairyBrush::prepare(const Stroke& stroke, int W, int H) const {
           continue;
         }
         float load = b.concentration * (1 - brush.ink_decreasing * std::min(1.0f, k / p.length));
-        if (load >= threshold) continue;
-        float chance = (1 - std::max(0.0f, load) / threshold) * (1 - wet);
+        float chance = dryness * (1 - wet) * (1 - std::clamp(load, 0.0f, 1.0f));
         if (random_uniform({seed_, stroke.id, i, kGapStart, uint64_t(k)}) >= chance) continue;
         int gap = 1 + int(random_uniform({seed_, stroke.id, i, kGapLength, uint64_t(k)}) * max_gap);
         gap = std::min(gap, max_gap);
@@ -146,6 +148,13 @@ PreparedStroke HairyBrush::prepare(const Stroke& stroke, int W, int H) const {
   }
   std::stable_sort(p.bristles.begin(), p.bristles.end(),
                    [](const auto& x, const auto& y) { return x.across < y.across; });
+  // Bristles on one track (theta and 180 - theta) share its footprint.
+  for (size_t i = 0; i < p.bristles.size();) {
+    size_t j = i;
+    while (j < p.bristles.size() && p.bristles[j].across - p.bristles[i].across < 1e-4f) ++j;
+    for (size_t k = i; k < j; ++k) p.bristles[k].share = 1.0f / float(j - i);
+    i = j;
+  }
   return p;
 }
 
@@ -233,32 +242,44 @@ uint64_t HairyBrush::paint(const PreparedStroke& p, const PixelBox& box, BrushSc
         i0 = std::lower_bound(across.begin(), across.end(), (v - rb) / Be) - across.begin();
         i1 = std::upper_bound(across.begin(), across.end(), (v + rb) / Be) - across.begin();
       }
-      float best_ink = 0, best_water = 0;
+      // Coverage: the footprints of the bristles that pass here with ink (bristles sharing a
+      // track count once between them). Amount: their mean pressure weight times ink load.
+      float cover = 0, amount = 0;
       for (size_t i = i0; i < i1; ++i) {
         const PreparedStroke::Bristle& b = p.bristles[i];
         const float lateral = b.across * Be;
         const float off = std::abs(lateral - v);
         if (off >= rb) continue;
-        // Eq. 5.6 with f = distance from the tip over 2B.
-        const float f = slanted ? (brush.tip == TipSide::Left ? B - lateral : B + lateral) / (2 * B)
-                                : std::abs(lateral) / (2 * B);
-        const float weight = pressure_weight(f, pressure);
-        if (weight <= 0) continue;
         // The centre was at sigma when this bristle passed over the pixel.
         const float sigma = s - A * b.along;
         if (sigma < 0 || sigma > p.length) continue;
         if (b.dry_row >= 0 &&
             p.dry[size_t(b.dry_row) * p.dry_steps + std::min(int(sigma), p.dry_steps - 1)])
           continue;
+        // Eq. 5.6, f = the bristle's distance from the tip over the farthest edge's (2B for a
+        // slanted brush, whose tip is on one edge; B for an upright one, tip in the middle; hard
+        // hair splays: rho moves it a little). Bristles touch where f < P; one at the contact edge
+        // lifts over a footprint's width instead of at once, so the edge does not step from track
+        // to track.
+        const float reach = slanted ? 2 * B : B;  // from the tip to the farthest edge
+        const float f = (slanted ? (brush.tip == TipSide::Left ? B - lateral : B + lateral)
+                                 : std::abs(lateral)) /
+                            reach +
+                        b.splay;
+        const float contact = std::clamp((pressure - f) * reach / rb + 0.5f, 0.0f, 1.0f);
+        if (contact <= 0) continue;
+        const float weight = f < pressure ? pressure_weight(std::max(f, 0.0f), pressure) : pressure;
         // Ink decreasing (lambda1) along the stroke.
-        float load = b.concentration * (1 - brush.ink_decreasing * (sigma / p.length));
-        if (load <= 0) continue;
-        const float tent = (1 - off / rb) * weight * coverage;
-        best_ink = std::max(best_ink, ink * std::min(load, 1.0f) * tent);
-        best_water = std::max(best_water, wet * tent);
+        const float load = std::clamp(
+            b.concentration * (1 - brush.ink_decreasing * (sigma / p.length)), 0.0f, 1.0f);
+        const float footprint = (1 - off / rb) * b.share * contact;
+        cover += footprint;
+        amount += footprint * weight * load;
         ++deposits;
       }
-      if (best_ink > 0 || best_water > 0) canvas.deposit(p.layer, x, y, best_ink, best_water);
+      if (cover <= 0) continue;
+      const float laid = std::min(1.0f, cover) * coverage;
+      canvas.deposit(p.layer, x, y, ink * laid * (amount / cover), wet * laid);
     }
   }
   return deposits;

@@ -25,6 +25,8 @@ struct PreparedStroke {
     float along, across;  // unit ellipse, across normalised so the outermost is +-1
     float concentration;  // soaking variation lambda2 and material rho, before ink decreasing
     int dry_row;          // row of `dry`, or -1 when this bristle never runs dry
+    float share;          // 1 / the number of bristles on this one's track
+    float splay;          // offset of its place in the pressure law (material rho)
   };
   int layer = 0;
   Technique technique = Technique::Vertical;

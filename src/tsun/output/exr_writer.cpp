@@ -50,9 +50,11 @@ void write_exr(const std::string& path, int width, int height,
   spec.attribute("tsun:inkColor",
                  OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, OIIO::TypeDesc::VEC3, OIIO::TypeDesc::COLOR),
                  &h.ink_rgb);
-  Imath::M44f w2c = to_float(h.world_to_camera), w2n = to_float(h.world_to_ndc);
-  spec.attribute("worldtocamera", OIIO::TypeMatrix, &w2c);
-  spec.attribute("worldtoscreen", OIIO::TypeMatrix, &w2n);
+  if (h.has_camera) {
+    Imath::M44f w2c = to_float(h.world_to_camera), w2n = to_float(h.world_to_ndc);
+    spec.attribute("worldtocamera", OIIO::TypeMatrix, &w2c);
+    spec.attribute("worldtoscreen", OIIO::TypeMatrix, &w2n);
+  }
   spec.attribute("tsun:frame", h.frame);
   spec.attribute("tsun:version", TSUN_VERSION);
   spec.attribute("tsun:sceneHash", h.scene_hash);

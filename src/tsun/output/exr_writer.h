@@ -20,6 +20,7 @@ struct ExrHeader {
   std::string colour_space;  // the working space the RGB is in
   V3f paper_rgb, ink_rgb;    // in the working space
   std::array<float, 8> chromaticities{};
+  bool has_camera = true;  // false: no camera matrices (the 2D playgrounds)
   M44d world_to_camera, world_to_ndc;
   int frame = 0;
   std::string scene_hash;

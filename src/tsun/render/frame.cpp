@@ -10,16 +10,11 @@
 
 #include "tsun/brush/hairy_brush.h"
 #include "tsun/core/hash.h"
+#include "tsun/paper/paper_presets.h"
 #include "tsun/output/exr_writer.h"
 
 namespace tsun {
 namespace {
-
-std::array<double, 3> preset_paper_color(const std::string& preset) {
-  if (preset == "silk") return {0.86, 0.80, 0.66};
-  if (preset == "sized") return {0.96, 0.95, 0.91};
-  return {0.93, 0.89, 0.80};  // hsuan: warm, unbleached rice paper
-}
 
 class StageTimer {
  public:
@@ -60,7 +55,7 @@ Shot::Shot(const Scene& scene, const Terrain& terrain, const StyleRegistry& regi
   near_clip_ = std::max(1e-6, diagonal * 1e-5);
   shading_.fog_luminance = scene.fog.luminance;
   paper_rgb_ =
-      colour.picked_to_working(scene.paper.color.value_or(preset_paper_color(scene.paper.preset)));
+      colour.picked_to_working(scene.paper.color.value_or(paper_preset_color(scene.paper.preset)));
   ink_rgb_ = colour.picked_to_working(scene.brush.ink_color);
   scene_hash_ = ContentHash().add(scene.canonical_text).hex();
 }

@@ -12,6 +12,7 @@
 #include "tsun/brush/brush_params.h"
 #include "tsun/brush/brush_presets.h"
 #include "tsun/core/yaml_reader.h"
+#include "tsun/paper/paper_presets.h"
 #include "tsun/scene/frames.h"
 #include "tsun/scene/scene.h"
 #include "tsun/style/registry.h"
@@ -193,7 +194,7 @@ void read_rest(const YamlReader& r, const YAML::Node& root, Scene& s) {
   if (const YAML::Node n = root["paper"]) {
     r.keys(n, "paper", {"preset", "color"});
     if (n["preset"])
-      s.paper.preset = r.choice(n["preset"], "paper.preset", {"hsuan", "silk", "sized"});
+      s.paper.preset = r.choice(n["preset"], "paper.preset", paper_preset_names());
     if (n["color"]) s.paper.color = r.triple(n["color"], "paper.color", 0, 1);
   }
   if (const YAML::Node n = root["brush"]) {

@@ -1,0 +1,79 @@
+#include "stroke.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "output_paths.h"
+#include "tsun/brush/hairy_brush.h"
+#include "tsun/brush/strokes_file.h"
+#include "tsun/core/error.h"
+#include "tsun/core/hash.h"
+#include "tsun/output/atomic_file.h"
+#include "tsun/output/colour.h"
+#include "tsun/output/painting.h"
+#include "tsun/paper/paper_presets.h"
+#include "tsun/version.h"
+
+namespace fs = std::filesystem;
+
+namespace tsun {
+
+int run_stroke(const StrokeOptions& o) {
+  if (fs::path(o.output).extension() != ".exr")
+    throw InputError(fmt::format("output '{}' must end in .exr", o.output));
+  check_folder(o.output, "output");
+  if (!o.preview.empty()) check_folder(o.preview, "preview");
+  if (!o.stats.empty()) check_folder(o.stats, "stats");
+  for (const std::string& out : {o.output, o.preview, o.stats}) refuse_to_overwrite(out, {o.file});
+  const StrokeSheet sheet = load_strokes_file(o.file);
+  const ColourManager colour(find_ocio_config(o.ocio));
+
+  auto t0 = std::chrono::steady_clock::now();
+  Canvas canvas(sheet.width, sheet.height, sheet.layers);
+  BrushStats stats = paint_strokes(sheet.strokes, sheet.seed, canvas);
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  const V3f paper =
+      colour.picked_to_working(sheet.paper_color.value_or(paper_preset_color(sheet.paper_preset)));
+  const V3f ink = colour.picked_to_working(sheet.ink_color);
+  Painting painting = compose(std::move(canvas), paper, ink);
+  ExrHeader h;
+  h.colour_space = colour.working_space();
+  h.paper_rgb = paper;
+  h.ink_rgb = ink;
+  h.chromaticities = colour.chromaticities();
+  h.has_camera = false;
+  h.scene_hash = ContentHash().add(sheet.canonical_text).hex();
+  h.scene_file = sheet.file;
+  write_painting(painting, {}, h, o.output, o.preview, colour);
+  fmt::print("wrote {}: {} strokes, {} bristle deposits in {:.3f} s\n", o.output, stats.strokes,
+             stats.bristle_deposits, seconds);
+  if (!o.preview.empty()) fmt::print("wrote {}\n", o.preview);
+  if (!o.stats.empty()) {
+    nlohmann::json j;
+    j["tsun_version"] = TSUN_VERSION;
+    j["strokes_file"] = sheet.file;
+    j["output"] = o.output;
+    j["strokes"] = stats.strokes;
+    j["bristle_deposits"] = stats.bristle_deposits;
+    j["seconds"]["brush"] = seconds;
+    for (size_t i = 0; i < sheet.layers.size(); ++i) {
+      double sum = 0;
+      const Grid<float>& l = painting.canvas.layer(int(i));
+      for (size_t p = 0; p < l.size(); ++p) sum += l.data()[p];
+      j["coverage"][sheet.layers[i]] = sum / double(l.size());
+    }
+    write_atomically(o.stats, [&](const std::string& tmp) {
+      std::ofstream out(tmp);
+      out << j.dump(2) << "\n";
+      if (!out) throw Failure(fmt::format("{}: cannot write", o.stats));
+    });
+  }
+  return 0;
+}
+
+}  // namespace tsun
