@@ -4,7 +4,7 @@
 # delta-d = dry_out, mu = wetness. Each stroke overlaps its neighbour so the ink blending of
 # eq. 5.5 shows where they cross.
 #   build/bin/tsun stroke samples/strokes/fig5_10_slanted.yaml -o out/fig5_10.exr --preview out/fig5_10.png
-paper: {width: 1400, height: 760, preset: hsuan}
+paper: {width: 1420, height: 600, preset: hsuan}
 seed: 510
 layers: [r1, r2]
 brush:
@@ -26,7 +26,7 @@ strokes:
     layer: r1
     id: 1
     tension: 0.2
-    points: [[322, 130], [432, 100], [552, 150], [652, 240]]
+    points: [[310, 130], [420, 100], [540, 150], [640, 240]]
     a: 10
     b: [34, 40, 38, 30]
     brush: {ink_decreasing: 0.23, soaking: 0.4, material: 6, dry_out: 36, wetness: 130,
@@ -36,7 +36,7 @@ strokes:
     layer: r1
     id: 2
     tension: 0.2
-    points: [[584, 130], [694, 100], [814, 150], [914, 240]]
+    points: [[560, 130], [670, 100], [790, 150], [890, 240]]
     a: 10
     b: [34, 40, 38, 30]
     brush: {ink_decreasing: 0.6, soaking: 0.6, material: 12, dry_out: 61, wetness: 130,
@@ -46,7 +46,7 @@ strokes:
     layer: r1
     id: 3
     tension: 0.2
-    points: [[846, 130], [956, 100], [1076, 150], [1176, 240]]
+    points: [[810, 130], [920, 100], [1040, 150], [1140, 240]]
     a: 10
     b: [34, 40, 38, 30]
     brush: {ink_decreasing: 0.8, soaking: 0.8, material: 10, dry_out: 65, wetness: 100,
@@ -56,7 +56,7 @@ strokes:
     layer: r1
     id: 4
     tension: 0.2
-    points: [[1108, 130], [1218, 100], [1338, 150], [1438, 240]]
+    points: [[1060, 130], [1170, 100], [1290, 150], [1390, 240]]
     a: 10
     b: [34, 40, 38, 30]
     brush: {ink_decreasing: 0.6, soaking: 0.4, material: 6, dry_out: 25, wetness: 150,
@@ -66,7 +66,7 @@ strokes:
     layer: r2
     id: 5
     tension: 0.2
-    points: [[60, 490], [170, 460], [290, 510], [390, 600]]
+    points: [[60, 380], [170, 350], [290, 400], [390, 490]]
     a: 10
     b: [34, 40, 38, 30]
     brush: {ink_decreasing: 0.6, soaking: 0.3, material: 12, dry_out: 47, wetness: 170,
@@ -76,7 +76,7 @@ strokes:
     layer: r2
     id: 6
     tension: 0.2
-    points: [[322, 490], [432, 460], [552, 510], [652, 600]]
+    points: [[310, 380], [420, 350], [540, 400], [640, 490]]
     a: 10
     b: [34, 40, 38, 30]
     brush: {ink_decreasing: 0.5, soaking: 0.5, material: 6, dry_out: 47, wetness: 170,
@@ -86,7 +86,7 @@ strokes:
     layer: r2
     id: 7
     tension: 0.2
-    points: [[584, 490], [694, 460], [814, 510], [914, 600]]
+    points: [[560, 380], [670, 350], [790, 400], [890, 490]]
     a: 10
     b: [34, 40, 38, 30]
     brush: {ink_decreasing: 0.5, soaking: 0.3, material: 14, dry_out: 76, wetness: 100,
@@ -96,7 +96,7 @@ strokes:
     layer: r2
     id: 8
     tension: 0.2
-    points: [[846, 490], [956, 460], [1076, 510], [1176, 600]]
+    points: [[810, 380], [920, 350], [1040, 400], [1140, 490]]
     a: 10
     b: [34, 40, 38, 30]
     brush: {ink_decreasing: 0.5, soaking: 0.5, material: 18, dry_out: 36, wetness: 100,
@@ -106,7 +106,7 @@ strokes:
     layer: r2
     id: 9
     tension: 0.2
-    points: [[1108, 490], [1218, 460], [1338, 510], [1438, 600]]
+    points: [[1060, 380], [1170, 350], [1290, 400], [1390, 490]]
     a: 10
     b: [34, 40, 38, 30]
     brush: {ink_decreasing: 0.36, soaking: 0.34, material: 30, dry_out: 100, wetness: 124,

@@ -102,7 +102,7 @@ PreparedStroke HairyBrush::prepare(const Stroke& stroke, int W, int H) const {
   // discontinuity of 5.3.2), and where each runs dry.
   const float dryness = brush.dry_out / 255;
   const int max_gap = int(std::floor(brush.max_gap));
-  p.dry_steps = int(std::ceil(p.length)) + 1;
+  p.dry_steps = int(std::ceil(p.length)) + 2;
   for (size_t i = 0; i < sites.size(); ++i) {
     PreparedStroke::Bristle b;
     b.along = sites[i].along;
@@ -135,7 +135,7 @@ PreparedStroke HairyBrush::prepare(const Stroke& stroke, int W, int H) const {
           continue;
         }
         float load = b.concentration * (1 - brush.ink_decreasing * std::min(1.0f, k / p.length));
-        float chance = dryness * (1 - wet) * (1 - std::clamp(load, 0.0f, 1.0f));
+        float chance = dryness * (1 - wet) * (1 - wet) * (1 - std::clamp(load, 0.0f, 1.0f));
         if (random_uniform({seed_, stroke.id, i, kGapStart, uint64_t(k)}) >= chance) continue;
         int gap = 1 + int(random_uniform({seed_, stroke.id, i, kGapLength, uint64_t(k)}) * max_gap);
         gap = std::min(gap, max_gap);
@@ -242,9 +242,11 @@ uint64_t HairyBrush::paint(const PreparedStroke& p, const PixelBox& box, BrushSc
         i0 = std::lower_bound(across.begin(), across.end(), (v - rb) / Be) - across.begin();
         i1 = std::upper_bound(across.begin(), across.end(), (v + rb) / Be) - across.begin();
       }
-      // Coverage: the footprints of the bristles that pass here with ink (bristles sharing a
-      // track count once between them). Amount: their mean pressure weight times ink load.
-      float cover = 0, amount = 0;
+      // Every bristle passing over the pixel covers part of it by its footprint (bristles on
+      // one track share theirs); those touching the paper with ink lay their pressure weight
+      // times their load there. Overlapping footprints are averaged, so a wet brush's dense
+      // tracks merge, and a bristle in a dry-out gap leaves its share of the pixel bare.
+      float cover = 0, ink_sum = 0, water_sum = 0;
       for (size_t i = i0; i < i1; ++i) {
         const PreparedStroke::Bristle& b = p.bristles[i];
         const float lateral = b.across * Be;
@@ -253,15 +255,23 @@ uint64_t HairyBrush::paint(const PreparedStroke& p, const PixelBox& box, BrushSc
         // The centre was at sigma when this bristle passed over the pixel.
         const float sigma = s - A * b.along;
         if (sigma < 0 || sigma > p.length) continue;
-        if (b.dry_row >= 0 &&
-            p.dry[size_t(b.dry_row) * p.dry_steps + std::min(int(sigma), p.dry_steps - 1)])
-          continue;
+        const float footprint = (1 - off / rb) * b.share;
+        cover += footprint;
+        // In a dry-out gap, with its ends softened over a pixel.
+        float wet_here = 1;
+        if (b.dry_row >= 0) {
+          const uint8_t* dry = p.dry.data() + size_t(b.dry_row) * p.dry_steps;
+          const int k = std::min(int(sigma), p.dry_steps - 2);
+          const float t = std::min(sigma - float(k), 1.0f);
+          wet_here = 1 - (dry[k] + (dry[k + 1] - dry[k]) * t);
+          if (wet_here <= 0) continue;
+        }
         // Eq. 5.6, f = the bristle's distance from the tip over the farthest edge's (2B for a
         // slanted brush, whose tip is on one edge; B for an upright one, tip in the middle; hard
         // hair splays: rho moves it a little). Bristles touch where f < P; one at the contact edge
         // lifts over a footprint's width instead of at once, so the edge does not step from track
         // to track.
-        const float reach = slanted ? 2 * B : B;  // from the tip to the farthest edge
+        const float reach = slanted ? 2 * B : B;
         const float f = (slanted ? (brush.tip == TipSide::Left ? B - lateral : B + lateral)
                                  : std::abs(lateral)) /
                             reach +
@@ -272,14 +282,13 @@ uint64_t HairyBrush::paint(const PreparedStroke& p, const PixelBox& box, BrushSc
         // Ink decreasing (lambda1) along the stroke.
         const float load = std::clamp(
             b.concentration * (1 - brush.ink_decreasing * (sigma / p.length)), 0.0f, 1.0f);
-        const float footprint = (1 - off / rb) * b.share * contact;
-        cover += footprint;
-        amount += footprint * weight * load;
+        ink_sum += footprint * wet_here * contact * weight * load;
+        water_sum += footprint * wet_here * contact * weight;
         ++deposits;
       }
-      if (cover <= 0) continue;
-      const float laid = std::min(1.0f, cover) * coverage;
-      canvas.deposit(p.layer, x, y, ink * laid * (amount / cover), wet * laid);
+      if (ink_sum <= 0 && water_sum <= 0) continue;
+      const float norm = coverage / std::max(1.0f, cover);
+      canvas.deposit(p.layer, x, y, ink * ink_sum * norm, wet * water_sum * norm);
     }
   }
   return deposits;
