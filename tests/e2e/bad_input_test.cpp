@@ -23,17 +23,8 @@ void write_heightmap(const fs::path& p, int w, int h) {
 void expect_refused(const std::string& args, const std::string& must_mention, const fs::path& dir,
                     const std::string& output = "") {
   std::string out = output.empty() ? (dir / "out.exr").string() : output;
-  Result r = run("render " + args + " -o " + out + " --progress none", dir);
-  EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
-  EXPECT_NE(r.err.find("tsun: error: "), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find(must_mention), std::string::npos)
-      << "expected '" << must_mention << "' in: " << r.err;
-  // Our message is one line (libraries may print their own lines before it).
-  std::string ours = r.err.substr(r.err.find("tsun: error: "));
-  EXPECT_EQ(std::count(ours.begin(), ours.end(), '\n'), 1) << ours;
-  EXPECT_FALSE(fs::exists(out)) << out;
-  for (const auto& entry : fs::directory_iterator(dir))
-    EXPECT_NE(entry.path().extension(), ".tmp") << "temporary left behind: " << entry.path();
+  expect_refused_command("render " + args + " -o " + out + " --progress none", must_mention, dir,
+                         out);
 }
 
 TEST(BadInput, MissingFile) {

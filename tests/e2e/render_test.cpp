@@ -13,28 +13,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Exr {
-  OIIO::ImageSpec spec;
-  std::vector<float> pixels;
-  int channel(const std::string& name) const {
-    for (int i = 0; i < spec.nchannels; ++i)
-      if (spec.channelnames[i] == name) return i;
-    return -1;
-  }
-  float at(size_t pixel, int c) const { return pixels[pixel * spec.nchannels + c]; }
-};
-
-Exr read_exr(const fs::path& p) {
-  Exr e;
-  auto in = OIIO::ImageInput::open(p.string());
-  EXPECT_TRUE(in) << OIIO::geterror();
-  if (!in) return e;
-  e.spec = in->spec();
-  e.pixels.resize(size_t(e.spec.width) * e.spec.height * e.spec.nchannels);
-  EXPECT_TRUE(in->read_image(0, 0, 0, e.spec.nchannels, OIIO::TypeDesc::FLOAT, e.pixels.data()));
-  return e;
-}
-
 // Small frames, no previews unless a test asks (the sample's own go under ./out).
 const std::string kSmall =
     " --set render.width=320 --set render.height=180 --set output.preview= --progress none";

@@ -1,11 +1,14 @@
 // Runs the built tsun command and collects its exit status and output.
 #pragma once
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "test_files.h"
 
@@ -26,6 +29,46 @@ inline Result run(const std::string& args, const std::filesystem::path& dir) {
   r.out = testing::read_bytes(out);
   r.err = testing::read_bytes(err);
   return r;
+}
+
+// Runs a tsun command that must be refused as bad input: exit status 2, one error line that
+// mentions `must_mention`, `output` not written, no temporary file left in `dir`.
+inline void expect_refused_command(const std::string& command, const std::string& must_mention,
+                                   const std::filesystem::path& dir, const std::string& output) {
+  Result r = run(command, dir);
+  EXPECT_EQ(r.status, 2) << command << "\n" << r.err;
+  EXPECT_NE(r.err.find("tsun: error: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(must_mention), std::string::npos)
+      << "expected '" << must_mention << "' in: " << r.err;
+  // Our message is one line (libraries may print their own lines before it).
+  std::string ours = r.err.substr(std::min(r.err.size(), r.err.find("tsun: error: ")));
+  EXPECT_EQ(std::count(ours.begin(), ours.end(), '\n'), 1) << ours;
+  EXPECT_FALSE(std::filesystem::exists(output)) << output;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    EXPECT_NE(entry.path().extension(), ".tmp") << "temporary left behind: " << entry.path();
+}
+
+// An EXR read whole, as floats.
+struct Exr {
+  OIIO::ImageSpec spec;
+  std::vector<float> pixels;
+  int channel(const std::string& name) const {
+    for (int i = 0; i < spec.nchannels; ++i)
+      if (spec.channelnames[i] == name) return i;
+    return -1;
+  }
+  float at(size_t pixel, int c) const { return pixels[pixel * spec.nchannels + c]; }
+};
+
+inline Exr read_exr(const std::filesystem::path& p) {
+  Exr e;
+  auto in = OIIO::ImageInput::open(p.string());
+  EXPECT_TRUE(in) << OIIO::geterror();
+  if (!in) return e;
+  e.spec = in->spec();
+  e.pixels.resize(size_t(e.spec.width) * e.spec.height * e.spec.nchannels);
+  EXPECT_TRUE(in->read_image(0, 0, 0, e.spec.nchannels, OIIO::TypeDesc::FLOAT, e.pixels.data()));
+  return e;
 }
 
 inline std::string sample_scene() {

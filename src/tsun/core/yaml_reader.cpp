@@ -180,7 +180,7 @@ void YamlReader::params(const YAML::Node& map, const std::string& path,
     for (const ParamDecl& d : decls)
       if (d.name == key) decl = &d;
     if (!decl) {
-      std::vector<std::string> names;
+      std::vector<std::string> names = skip;  // the other keys that are allowed here
       for (const ParamDecl& d : decls) names.push_back(d.name);
       fail(it->first, kpath,
            fmt::format("{} has no parameter '{}' (it has: {})", owner, key, join(names)));

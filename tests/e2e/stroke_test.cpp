@@ -1,0 +1,109 @@
+// `tsun stroke`, the brush playground: the shipped strokes files, its layers, its bad input;
+// and the scene's brush settings reaching the render.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "run_tsun.h"
+
+namespace tsun::e2e {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::write_text;
+
+std::string strokes_sample(const std::string& name) {
+  return std::string(TSUN_SOURCE_DIR) + "/samples/strokes/" + name;
+}
+
+TEST(Stroke, ShippedStrokesFilesPaintWithTheirLayers) {
+  auto dir = testing::temp_folder();
+  Result r =
+      run("stroke " + strokes_sample("fig5_10_slanted.yaml") + " -o " + (dir / "f.exr").string() +
+              " --preview " + (dir / "f.png").string() + " --stats " + (dir / "f.json").string(),
+          dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "f.png"));
+  EXPECT_NE(testing::read_bytes(dir / "f.json").find("bristle_deposits"), std::string::npos);
+  Exr e = read_exr(dir / "f.exr");
+  const int ink = e.channel("ink.Y"), r1 = e.channel("r1.Y"), r2 = e.channel("r2.Y");
+  ASSERT_GE(ink, 0);
+  ASSERT_GE(r1, 0);
+  ASSERT_GE(r2, 0);
+  EXPECT_GE(e.channel("water.Y"), 0);
+  EXPECT_FALSE(e.spec.find_attribute("worldtocamera"));  // no camera on a sheet of paper
+  double row1 = 0, row2 = 0;
+  const size_t n = size_t(e.spec.width) * e.spec.height;
+  for (size_t p = 0; p < n; ++p) {
+    ASSERT_NEAR(e.at(p, ink), e.at(p, r1) + e.at(p, r2), 1e-6);
+    row1 += e.at(p, r1), row2 += e.at(p, r2);
+  }
+  EXPECT_GT(row1, 0);
+  EXPECT_GT(row2, 0);
+
+  r = run("stroke " + strokes_sample("fig5_6_vertical.yaml") + " -o " + (dir / "v.exr").string(),
+          dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_GE(read_exr(dir / "v.exr").channel("strokes.Y"), 0);
+}
+
+TEST(Stroke, BadStrokesFilesAreRefusedAtTheirLineAndColumn) {
+  auto dir = testing::temp_folder();
+  const std::string out = (dir / "out.exr").string();
+  auto refused = [&](const std::string& name, const std::string& text, const std::string& what) {
+    write_text(dir / name, text);
+    expect_refused_command("stroke " + (dir / name).string() + " -o " + out, what, dir, out);
+  };
+  refused("one_point.yaml", "strokes:\n  - points: [[1, 2]]\n", "one_point.yaml:2:13:");
+  refused("negative.yaml", "strokes:\n  - points: [[1, 2], [30, 4]]\n    b: -3\n",
+          "negative.yaml:3:8:");
+  refused("pressure.yaml", "strokes:\n  - points: [[1, 2], [30, 4]]\n    pressure: [1, 1.5]\n",
+          "pressure.yaml:3:19:");
+  refused("key.yaml", "strokes:\n  - points: [[1, 2], [30, 4]]\n    presure: 1\n",
+          "key.yaml:3:5: unknown key 'strokes[0].presure'");
+  refused("brush_key.yaml", "brush: {wetnes: 3}\nstrokes: []\n", "brush_key.yaml:1:9:");
+  refused("preset.yaml", "brush: {preset: badger}\nstrokes: []\n", "no brush preset 'badger'");
+  refused("layer.yaml", "strokes:\n  - points: [[1, 2], [30, 4]]\n    layer: sky\n",
+          "layer.yaml:3:12: no layer 'sky'");
+  refused("technique.yaml", "strokes:\n  - points: [[1, 2], [30, 4]]\n    technique: flat\n",
+          "technique.yaml:3:16:");
+  refused("counts.yaml", "strokes:\n  - points: [[1, 2], [30, 4]]\n    a: [1, 2, 3]\n",
+          "counts.yaml:3:8:");
+  refused("syntax.yaml", "strokes: [\n", "syntax.yaml:2:");
+  // Command line: the output must be an EXR in a folder that exists.
+  write_text(dir / "good.yaml", "strokes:\n  - points: [[1, 2], [30, 4]]\n");
+  expect_refused_command(
+      "stroke " + (dir / "good.yaml").string() + " -o " + (dir / "a.png").string(),
+      "must end in .exr", dir, (dir / "a.png").string());
+  expect_refused_command(
+      "stroke " + (dir / "good.yaml").string() + " -o " + (dir / "no" / "a.exr").string(),
+      "does not exist", dir, (dir / "no" / "a.exr").string());
+}
+
+TEST(Stroke, ScenesChooseTheBrushAndEachStyleCanOverrideIt) {
+  auto dir = testing::temp_folder();
+  const std::string small =
+      " -f 1 --set render.width=160 --set render.height=90"
+      " --set output.preview= --progress none";
+  auto render = [&](const std::string& sets, const std::string& name) {
+    Result r = run("render " + sample_scene() + small + sets + " -o " + (dir / name).string(), dir);
+    EXPECT_EQ(r.status, 0) << r.err;
+    return read_exr(dir / name);
+  };
+  Exr mixed = render("", "mixed.exr");
+  Exr sheep = render(" --set brush.preset=sheep", "sheep.exr");
+  Exr styled = render(" --set 'styles=[{style: outline, brush: {preset: sheep}}]'", "styled.exr");
+  EXPECT_NE(mixed.spec.get_string_attribute("tsun:sceneHash"),
+            sheep.spec.get_string_attribute("tsun:sceneHash"));
+  EXPECT_NE(mixed.pixels, sheep.pixels);
+  EXPECT_EQ(sheep.pixels, styled.pixels);  // the same brush, reached two ways
+  expect_refused_command(
+      "render " + sample_scene() + small + " --set brush.wetnes=3 -o " + (dir / "bad.exr").string(),
+      "--set brush.wetnes=3", dir, (dir / "bad.exr").string());
+  expect_refused_command("render " + sample_scene() + small + " --set brush.preset=badger -o " +
+                             (dir / "bad.exr").string(),
+                         "no brush preset 'badger'", dir, (dir / "bad.exr").string());
+}
+
+}  // namespace
+}  // namespace tsun::e2e
