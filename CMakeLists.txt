@@ -42,6 +42,7 @@ add_library(tsun_core STATIC
   src/tsun/brush/brush_params.cpp
   src/tsun/brush/brush_presets.cpp
   src/tsun/brush/bristles.cpp
+  src/tsun/brush/bristle_sums.cpp
   src/tsun/brush/hairy_brush.cpp
   src/tsun/brush/strokes_file.cpp
   src/tsun/paper/canvas.cpp
@@ -55,6 +56,10 @@ add_library(tsun_core STATIC
 target_include_directories(tsun_core PUBLIC src ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(tsun_core PRIVATE TSUN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_compile_options(tsun_core PRIVATE -Wall -Wextra)
+# The brush's inner loops: sqrt need not set errno (tsun never reads it), so it stays one
+# instruction. Results are unchanged; only the error reporting of libm calls is dropped.
+set_source_files_properties(src/tsun/brush/hairy_brush.cpp src/tsun/brush/bristle_sums.cpp
+                            PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 target_link_libraries(tsun_core PUBLIC
   fmt::fmt yaml-cpp TBB::tbb Imath::Imath OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO
   tsun_opensubdiv tsun_openmesh TIFF::TIFF)

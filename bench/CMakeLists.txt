@@ -7,3 +7,7 @@ target_link_libraries(tsun_bench_outline PRIVATE tsun_styles tsun_core benchmark
 add_executable(tsun_bench_export export_for_blender.cpp)
 target_compile_definitions(tsun_bench_export PRIVATE TSUN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(tsun_bench_export PRIVATE tsun_styles tsun_core)
+
+# The brush alone: 10,000 strokes on a 1920x1080 sheet (issue 3's speed goal).
+add_executable(tsun_bench_brush brush_bench.cpp)
+target_link_libraries(tsun_bench_brush PRIVATE tsun_core benchmark::benchmark)

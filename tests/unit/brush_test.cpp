@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "tsun/brush/bristle_sums.h"
 #include "tsun/brush/bristles.h"
 #include "tsun/brush/cardinal_spline.h"
 #include "tsun/brush/hairy_brush.h"
@@ -356,6 +357,38 @@ TEST(HairyBrush, AStrokeIsTheSameWhateverElseIsPainted) {
   Canvas renamed = paint({s}, 200, 200, 9);
   EXPECT_NE(std::memcmp(alone.layer(0).data(), renamed.layer(0).data(), alone.layer(0).size() * 4),
             0);
+}
+
+TEST(BristleSums, FourLanesAgreeWithOneBristleAtATime) {
+  BristleArrays b;
+  b.resize(37);
+  const int steps = 50;
+  std::vector<uint8_t> dry(size_t(steps) * 3, 0);
+  for (size_t i = 0; i < dry.size(); ++i)
+    dry[i] = i >= size_t(steps) && random_bits({7, i}) % 3 == 0;
+  for (size_t i = 0; i < b.count; ++i) {
+    auto u = [&](uint64_t k) { return float(random_uniform({11, i, k})); };
+    b.across[i] = -1 + 2 * float(i) / float(b.count - 1);
+    b.along[i] = 2 * u(0) - 1, b.share[i] = 0.5f + 0.5f * u(1);
+    b.tip_offset[i] = 0.1f * u(2), b.tip_across[i] = std::abs(b.across[i]);
+    b.concentration[i] = 0.5f + 0.5f * u(3), b.ink_use[i] = 0.01f * u(4);
+    b.dry_offset[i] = int32_t(steps * (i % 3));
+  }
+  int inked = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    auto u = [&](uint64_t k) { return float(random_uniform({13, uint64_t(trial), k})); };
+    PixelBrush px{
+        6 * u(0) - 3, 2.5f, 1 / (0.5f + u(1)), 50 * u(2) - 2,     1 + 3 * u(3), 45,
+        u(4) + 0.01f, 0,    2.5f / 3,          3 * (0.5f + u(1)), dry.data(),   steps - 2};
+    px.inv_pressure = 1 / px.pressure;
+    size_t i0 = size_t(37 * u(5)), i1 = std::min<size_t>(37, i0 + size_t(20 * u(6)));
+    BristleSums fast = sum_bristles(b, i0, i1, px), slow = sum_bristles_reference(b, i0, i1, px);
+    EXPECT_NEAR(fast.cover, slow.cover, 1e-5f) << trial;
+    EXPECT_NEAR(fast.ink, slow.ink, 1e-5f) << trial;
+    EXPECT_NEAR(fast.water, slow.water, 1e-5f) << trial;
+    inked += slow.ink > 0.01f;
+  }
+  EXPECT_GT(inked, 50);  // the cases are not all empty
 }
 
 TEST(Canvas, LayersStaySeparateAndSumToTotalInk) {

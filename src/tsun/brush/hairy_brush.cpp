@@ -3,9 +3,11 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 
+#include "tsun/brush/bristle_sums.h"
 #include "tsun/brush/bristles.h"
 #include "tsun/brush/cardinal_spline.h"
 #include "tsun/core/random.h"
@@ -14,13 +16,13 @@ namespace tsun {
 namespace {
 
 // Streams of the counter-based generator, so no two uses share a number.
-enum RandomStream : uint64_t { kBristleNoise = 1, kGapStart = 2, kGapLength = 3 };
+enum RandomStream : uint64_t { kBristleNoise = 1, kGapStart = 2, kGapLength = 3, kGapAccept = 4 };
 
 // Smallest bristle footprint: the pixel-scale filter that keeps edges smooth.
 constexpr float kMinFootprint = 0.75f;
 // Path samples this far apart (pixels of chord) follow the spline to a twentieth of a pixel
 // on the curves strokes have; the nearest-sample search below leaves no gaps at any spacing.
-constexpr float kPathStep = 3.0f;
+constexpr float kPathStep = 5.0f;
 
 float lerp(float a, float b, float t) {
   return a + (b - a) * t;
@@ -28,10 +30,18 @@ float lerp(float a, float b, float t) {
 
 // An approximately normal number (sum of four uniforms), mean 0 and variance 1.
 float normal_noise(uint64_t seed, uint64_t id, uint64_t bristle) {
+  // Four 16-bit uniforms from one 64-bit draw.
+  const uint64_t bits = random_bits({seed, id, bristle, kBristleNoise});
   double sum = 0;
-  for (uint64_t k = 0; k < 4; ++k) sum += random_uniform({seed, id, bristle, kBristleNoise, k});
+  for (int k = 0; k < 4; ++k) sum += double((bits >> (16 * k)) & 0xffff) / 65536.0;
   return float((sum - 2.0) * std::sqrt(3.0));
 }
+
+// A bristle while a stroke is being prepared (PreparedStroke keeps them as arrays).
+struct Bristle {
+  float along, across, concentration, ink_use, tip_offset, tip_across;
+  int dry_row;  // row of `dry`; row 0 (never dry) for a bristle without gaps
+};
 
 }  // namespace
 
@@ -83,6 +93,10 @@ PreparedStroke HairyBrush::prepare(const Stroke& stroke, int W, int H) const {
     for (auto* v : {&p.a, &p.b, &p.pressure, &p.ink, &p.footprint}) v->push_back(v->back());
   }
   p.length = p.arc.back();
+  // A slanted stroke's pressure is a function of its length (eqs. 5.7, 5.8).
+  if (stroke.technique == Technique::Slanted)
+    for (size_t k = 0; k < p.arc.size(); ++k)
+      p.pressure[k] = slanted_pressure(brush, p.arc[k] / p.length);
 
   // Bounds: every sample's ellipse and footprint.
   float reach = 0, xmin = 1e30f, ymin = 1e30f, xmax = -1e30f, ymax = -1e30f;
@@ -103,8 +117,10 @@ PreparedStroke HairyBrush::prepare(const Stroke& stroke, int W, int H) const {
   const float dryness = brush.dry_out / 255;
   const int max_gap = int(std::floor(brush.max_gap));
   p.dry_steps = int(std::ceil(p.length)) + 2;
+  p.dry.assign(size_t(p.dry_steps), 0);  // row 0: for the bristles that never run dry
+  std::vector<Bristle> bristles;
   for (size_t i = 0; i < sites.size(); ++i) {
-    PreparedStroke::Bristle b;
+    Bristle b;
     b.along = sites[i].along;
     b.across = across_max > 0 ? sites[i].across / across_max : 0;
     // Normalised distance from the tip: the middle for a vertical brush, an edge for a slanted.
@@ -113,88 +129,155 @@ PreparedStroke HairyBrush::prepare(const Stroke& stroke, int W, int H) const {
                                                              : (1 + b.across) / 2;
     float noise = brush.material / 255 * normal_noise(seed_, stroke.id, i) * (1 - 0.5f * wet);
     b.concentration = 1 - brush.soaking * from_tip + noise;
-    b.dry_row = -1;
-    b.share = 1;
+    b.dry_row = 0;
     // Hard hair splays: the bristle's place in the pressure law moves a little (rho).
-    b.splay = brush.material / 255 * 0.5f * normal_noise(seed_, stroke.id, i + (1u << 20));
+    const float splay =
+        brush.material / 255 * 0.5f * normal_noise(seed_, stroke.id, i + (1u << 20));
+    // f, the distance from the tip over the farthest edge's: |across| Be / B upright (tip in
+    // the middle), 0.5 -+ across Be / 2B slanted (tip on the left or right edge).
+    const bool upright = stroke.technique == Technique::Vertical;
+    b.tip_offset = (upright ? 0.0f : 0.5f) + splay;
+    b.tip_across =
+        upright ? std::abs(b.across) : (brush.tip == TipSide::Left ? -b.across : b.across);
+    b.ink_use = b.concentration * brush.ink_decreasing / p.length;
     // Vertical discontinuity (5.3.2): a bristle runs dry for a gap of at most max_gap pixels,
     // counting down as the brush moves, then deposits again for a while. Gaps come more often
     // the drier the brush (delta-d up, mu down) and the less ink the bristle has left.
-    if (dryness > 0 && max_gap >= 1) {
-      b.dry_row = int(p.dry.size() / p.dry_steps);
-      p.dry.resize(p.dry.size() + p.dry_steps, 0);
-      uint8_t* row = p.dry.data() + size_t(b.dry_row) * p.dry_steps;
-      int gap_left = 0, recover = 0;
-      for (int k = 0; k < p.dry_steps; ++k) {
-        if (gap_left > 0) {
-          row[k] = 1, --gap_left;
+    // Each pixel of path a gap starts with chance(k); the chance grows as ink runs low, so
+    // candidates are drawn at the largest chance, skipping geometrically, and thinned: the same
+    // process as a draw per pixel, for a few random numbers per gap.
+    auto chance = [&](int k) {
+      float load = b.concentration * (1 - brush.ink_decreasing * std::min(1.0f, k / p.length));
+      return dryness * (1 - wet) * (1 - wet) * (1 - std::clamp(load, 0.0f, 1.0f));
+    };
+    const float most = std::max(chance(0), chance(p.dry_steps));
+    if (most > 0 && max_gap >= 1) {
+      const double skip = most < 1 ? 1 / std::log1p(-double(most)) : 0;
+      int k = 0;
+      for (uint64_t n = 0;; ++n) {
+        const double u = random_uniform({seed_, stroke.id, i, kGapStart, n});
+        k += int(std::floor(std::log1p(-u) * skip));
+        if (k >= p.dry_steps) break;
+        if (random_uniform({seed_, stroke.id, i, kGapAccept, n}) * most >= chance(k)) {
+          ++k;
           continue;
         }
-        if (recover > 0) {
-          --recover;
-          continue;
+        if (b.dry_row == 0) {
+          b.dry_row = int(p.dry.size() / p.dry_steps);
+          p.dry.resize(p.dry.size() + p.dry_steps, 0);
         }
-        float load = b.concentration * (1 - brush.ink_decreasing * std::min(1.0f, k / p.length));
-        float chance = dryness * (1 - wet) * (1 - wet) * (1 - std::clamp(load, 0.0f, 1.0f));
-        if (random_uniform({seed_, stroke.id, i, kGapStart, uint64_t(k)}) >= chance) continue;
-        int gap = 1 + int(random_uniform({seed_, stroke.id, i, kGapLength, uint64_t(k)}) * max_gap);
+        uint8_t* row = p.dry.data() + size_t(b.dry_row) * p.dry_steps;
+        int gap = 1 + int(random_uniform({seed_, stroke.id, i, kGapLength, n}) * max_gap);
         gap = std::min(gap, max_gap);
-        row[k] = 1;
-        gap_left = gap - 1;
-        recover = (gap + 1) / 2;
+        for (int g = k; g < std::min(k + gap, p.dry_steps); ++g) row[g] = 1;
+        k += gap + (gap + 1) / 2;  // the gap, then the bristle deposits again for a while
       }
     }
-    p.bristles.push_back(b);
+    bristles.push_back(b);
   }
-  std::stable_sort(p.bristles.begin(), p.bristles.end(),
-                   [](const auto& x, const auto& y) { return x.across < y.across; });
-  // Bristles on one track (theta and 180 - theta) share its footprint.
-  for (size_t i = 0; i < p.bristles.size();) {
+  std::stable_sort(bristles.begin(), bristles.end(),
+                   [](const Bristle& x, const Bristle& y) { return x.across < y.across; });
+  BristleArrays& out = p.bristles;
+  out.resize(bristles.size());
+  for (size_t i = 0; i < bristles.size();) {
+    // Bristles on one track (theta and 180 - theta) share its footprint.
     size_t j = i;
-    while (j < p.bristles.size() && p.bristles[j].across - p.bristles[i].across < 1e-4f) ++j;
-    for (size_t k = i; k < j; ++k) p.bristles[k].share = 1.0f / float(j - i);
+    while (j < bristles.size() && bristles[j].across - bristles[i].across < 1e-4f) ++j;
+    for (size_t k = i; k < j; ++k) {
+      const Bristle& b = bristles[k];
+      out.across[k] = b.across, out.along[k] = b.along, out.share[k] = 1.0f / float(j - i);
+      out.tip_offset[k] = b.tip_offset, out.tip_across[k] = b.tip_across;
+      out.concentration[k] = b.concentration, out.ink_use[k] = b.ink_use;
+      out.dry_offset[k] = b.dry_row * p.dry_steps;
+    }
     i = j;
   }
   return p;
 }
+
+namespace {
+
+// The x range [x0, x1) of row y whose pixel centres lie in the rectangle around a segment:
+// within `half_width` of its line, from `before` behind its start to `after` past its end.
+void row_span(V2f p0, V2f dir, float length, float half_width, float before, float after, int y,
+              int& x0, int& x1) {
+  float lo = -1e30f, hi = 1e30f;
+  const float wy = y + 0.5f - p0.y;
+  // Each side of the rectangle: lo_k <= n.x * (x + 0.5 - p0.x) + n.y * wy <= hi_k.
+  auto clip = [&](float nx, float ny, float a, float b) {
+    const float c = ny * wy;
+    if (std::abs(nx) < 1e-9f) {
+      if (c < a || c > b) lo = 1, hi = 0;
+      return;
+    }
+    const float inv = 1 / nx;
+    float u = (a - c) * inv, v = (b - c) * inv;
+    if (u > v) std::swap(u, v);
+    lo = std::max(lo, u), hi = std::min(hi, v);
+  };
+  clip(-dir.y, dir.x, -half_width, half_width);
+  clip(dir.x, dir.y, -before, length + after);
+  x0 = std::max(x0, int(std::ceil(lo + p0.x - 0.5f)));
+  x1 = std::min(x1, int(std::floor(hi + p0.x - 0.5f)) + 1);
+}
+
+}  // namespace
 
 uint64_t HairyBrush::paint(const PreparedStroke& p, const PixelBox& box, BrushScratch& scratch,
                            Canvas& canvas) const {
   const PixelBox r{std::max(box.x0, p.bounds.x0), std::max(box.y0, p.bounds.y0),
                    std::min(box.x1, p.bounds.x1), std::min(box.y1, p.bounds.y1)};
   if (r.empty() || p.position.size() < 2) return 0;
-  const int rw = r.x1 - r.x0, rh = r.y1 - r.y0;
-  // Per pixel: squared distance to the nearest point of the path, and that point as segment
-  // index + parameter. The nearest point gives the pixel's place in the stroke's own frame,
-  // which turns with the tangent (eqs. 5.3, 5.4).
-  scratch.distance2.assign(size_t(rw) * rh, INFINITY);
-  scratch.segment.resize(size_t(rw) * rh);
-  scratch.t.resize(size_t(rw) * rh);
+  // Per pixel of the box: squared distance to the nearest point of the path, and that point
+  // as segment index + parameter. The nearest point gives the pixel's place in the stroke's
+  // own frame, which turns with the tangent (eqs. 5.3, 5.4). The arrays stay at infinity
+  // between strokes; only the pixels a stroke touched are visited and reset.
+  const int bw = box.x1 - box.x0;
+  const size_t area = size_t(bw) * (box.y1 - box.y0);
+  if (scratch.distance2.size() != area) {
+    scratch.distance2.assign(area, INFINITY);
+    scratch.segment.resize(area);
+    scratch.t.resize(area);
+  }
+  scratch.touched.clear();
   float* best = scratch.distance2.data();
   const size_t segments = p.position.size() - 1;
   for (size_t k = 0; k < segments; ++k) {
     const V2f p0 = p.position[k], d = p.position[k + 1] - p0;
-    const float len2 = d.length2();
-    const float reach = std::max({p.a[k], p.b[k], p.a[k + 1], p.b[k + 1]}) +
-                        std::max(p.footprint[k], p.footprint[k + 1]) + 1;
-    // The first and last segments extend past the ends, for the ellipse's caps.
+    const float len2 = d.length2(), len = std::sqrt(len2), inv_len2 = 1 / len2;
+    const V2f dir = d / len;
+    const float rb = std::max(p.footprint[k], p.footprint[k + 1]);
+    // Across: the widest bristle track plus its footprint. Along: past each joint by as much
+    // as the outside of the turn there needs; the end segments reach the ellipse's caps.
+    const float half_width = std::max(p.b[k], p.b[k + 1]) + rb / 2 + 0.5f;
+    const float cap = std::max(p.a[k], p.a[k + 1]) + rb + 0.5f;
+    auto turn = [&](size_t joint) {  // how far the outer wedge of a joint reaches along
+      const V2f u = p.position[joint] - p.position[joint - 1];
+      const V2f w = p.position[joint + 1] - p.position[joint];
+      const float cross = std::abs(u.x * w.y - u.y * w.x), dot = u.x * w.x + u.y * w.y;
+      if (dot <= 0) return half_width;
+      return std::min(half_width, half_width * cross / (u.length() * w.length()) + 0.5f);
+    };
+    const float before = k == 0 ? std::max(cap, half_width) : turn(k);
+    const float after = k + 1 == segments ? std::max(cap, half_width) : turn(k + 1);
     const float tmin = k == 0 ? -1e30f : 0, tmax = k + 1 == segments ? 1e30f : 1;
-    int x0 = std::max(r.x0, int(std::floor(std::min(p0.x, p0.x + d.x) - reach)));
-    int x1 = std::min(r.x1, int(std::ceil(std::max(p0.x, p0.x + d.x) + reach)) + 1);
-    int y0 = std::max(r.y0, int(std::floor(std::min(p0.y, p0.y + d.y) - reach)));
-    int y1 = std::min(r.y1, int(std::ceil(std::max(p0.y, p0.y + d.y) + reach)) + 1);
+    const float reach = std::max(before, after) + half_width;
+    const int y0 = std::max(r.y0, int(std::floor(std::min(p0.y, p0.y + d.y) - reach)));
+    const int y1 = std::min(r.y1, int(std::ceil(std::max(p0.y, p0.y + d.y) + reach)) + 1);
     for (int y = y0; y < y1; ++y) {
-      float* brow = best + size_t(y - r.y0) * rw - r.x0;
-      int32_t* srow = scratch.segment.data() + size_t(y - r.y0) * rw - r.x0;
-      float* trow = scratch.t.data() + size_t(y - r.y0) * rw - r.x0;
+      int x0 = r.x0, x1 = r.x1;
+      row_span(p0, dir, len, half_width, before, after, y, x0, x1);
+      const int row = (y - box.y0) * bw - box.x0;
       const float wy = y + 0.5f - p0.y;
       for (int x = x0; x < x1; ++x) {
         const float wx = x + 0.5f - p0.x;
-        const float t = std::clamp((wx * d.x + wy * d.y) / len2, tmin, tmax);
+        const float t = std::clamp((wx * d.x + wy * d.y) * inv_len2, tmin, tmax);
         const float ex = wx - t * d.x, ey = wy - t * d.y;
         const float dist2 = ex * ex + ey * ey;
-        if (dist2 < brow[x] && dist2 < reach * reach) {
-          brow[x] = dist2, srow[x] = int32_t(k), trow[x] = t;
+        const int at = row + x;
+        if (dist2 < best[at]) {
+          if (best[at] == INFINITY) scratch.touched.push_back(((y - box.y0) << 16) | (x - box.x0));
+          best[at] = dist2, scratch.segment[at] = int32_t(k), scratch.t[at] = t;
         }
       }
     }
@@ -204,91 +287,76 @@ uint64_t HairyBrush::paint(const PreparedStroke& p, const PixelBox& box, BrushSc
   const bool slanted = p.technique == Technique::Slanted;
   const float wet = brush.wetness / 255;
   uint64_t deposits = 0;
-  std::vector<float> across(p.bristles.size());
-  for (size_t i = 0; i < p.bristles.size(); ++i) across[i] = p.bristles[i].across;
+  // The bristles as arrays, and a table from lateral place to the first bristle at or past it.
+  const size_t n = p.bristles.count;
+  const std::vector<float>& across = p.bristles.across;
+  constexpr int kBins = 64;
+  std::array<uint16_t, kBins + 1> first{};
+  for (int bin = 0, i = 0; bin <= kBins; ++bin) {
+    while (size_t(i) < n && across[i] < -1 + 2.0f * bin / kBins) ++i;
+    first[bin] = uint16_t(i);
+  }
+  auto lower = [&](float value) {
+    // (value + 1) clamped to >= 0 first, so the conversion truncates like floor.
+    int bin = std::min(int(std::max(value + 1, 0.0f) * (kBins / 2.0f)), kBins);
+    size_t i = first[bin];
+    while (i > 0 && across[i - 1] >= value) --i;
+    while (i < n && across[i] < value) ++i;
+    return i;
+  };
 
-  for (int y = r.y0; y < r.y1; ++y) {
-    const float* brow = best + size_t(y - r.y0) * rw - r.x0;
-    const int32_t* srow = scratch.segment.data() + size_t(y - r.y0) * rw - r.x0;
-    const float* trow = scratch.t.data() + size_t(y - r.y0) * rw - r.x0;
-    for (int x = r.x0; x < r.x1; ++x) {
-      if (!std::isfinite(brow[x])) continue;
-      const size_t k = size_t(srow[x]);
-      const float t = trow[x];
+  for (const int32_t packed : scratch.touched) {
+    const int x = box.x0 + (packed & 0xffff), y = box.y0 + (packed >> 16);
+    const int at = (packed >> 16) * bw + (packed & 0xffff);
+    const float dist2 = best[at];
+    best[at] = INFINITY;  // ready for the next stroke
+    {
+      const size_t k = size_t(scratch.segment[at]);
+      const float t = scratch.t[at];
+      const float tc = std::clamp(t, 0.0f, 1.0f);
+      const float B = lerp(p.b[k], p.b[k + 1], tc);
+      const float rb = lerp(p.footprint[k], p.footprint[k + 1], tc);
+      // Bristle tracks sit inside the ellipse so the painted edge (half the footprint) is at B.
+      const float Be = std::max(0.0f, B - rb / 2);
+      const float dist = std::sqrt(dist2);
+      if (dist >= Be + rb) continue;  // past the outermost track's footprint
       const V2f p0 = p.position[k], d = p.position[k + 1] - p0;
       const float seg_len = p.arc[k + 1] - p.arc[k];
       const V2f e = V2f(x + 0.5f, y + 0.5f) - (p0 + d * t);
       // Signed distance across the motion, positive to the left (y is down on paper).
-      const V2f left = V2f(d.y, -d.x) / seg_len;
-      const float v = (e.x * left.x + e.y * left.y) >= 0 ? e.length() : -e.length();
+      const float v = (e.x * d.y - e.y * d.x) >= 0 ? dist : -dist;
       const float s = p.arc[k] + t * seg_len;
-      const float tc = std::clamp(t, 0.0f, 1.0f);
-      const float A = lerp(p.a[k], p.a[k + 1], tc), B = lerp(p.b[k], p.b[k + 1], tc);
-      const float rb = lerp(p.footprint[k], p.footprint[k + 1], tc);
+      if (slanted && (s <= 0 || s >= p.length)) continue;  // the slanted brush has no caps
+      const float A = lerp(p.a[k], p.a[k + 1], tc);
       const float ink = lerp(p.ink[k], p.ink[k + 1], tc);
-      float pressure;
-      if (slanted) {
-        pressure = slanted_pressure(brush, s / p.length);
-      } else {
-        pressure = lerp(p.pressure[k], p.pressure[k + 1], tc);
-      }
+      const float pressure = lerp(p.pressure[k], p.pressure[k + 1], tc);
       if (pressure <= 0 || ink <= 0) continue;
-      // Bristle tracks sit inside the ellipse so the painted edge (half the footprint) is at B.
-      const float Be = std::max(0.0f, B - rb / 2);
-      const float coverage = std::min(1.0f, 2 * B / rb);
+      // Eq. 5.6 measures a bristle's distance from the tip against the farthest edge's: 2B
+      // for a slanted brush, whose tip is on one edge; B for an upright one, tip in the middle.
+      const float reach = slanted ? 2 * B : B;
+      const float q = 1 / (rb * pressure * reach);  // one division for three reciprocals
+      const float inv_rb = q * pressure * reach, inv_pressure = q * rb * reach;
+      const float tip_scale = Be * q * rb * pressure;
+      const float coverage = std::min(1.0f, 2 * B * inv_rb);
+      const float edge = reach * inv_rb;
       // Only bristles whose track passes within a footprint of this pixel can touch it.
-      size_t i0 = 0, i1 = across.size();
+      size_t i0 = 0, i1 = n;
       if (Be > 1e-6f) {
-        i0 = std::lower_bound(across.begin(), across.end(), (v - rb) / Be) - across.begin();
-        i1 = std::upper_bound(across.begin(), across.end(), (v + rb) / Be) - across.begin();
+        const float inv_be = 1 / Be;
+        i0 = lower((v - rb) * inv_be), i1 = lower((v + rb) * inv_be);
       }
       // Every bristle passing over the pixel covers part of it by its footprint (bristles on
       // one track share theirs); those touching the paper with ink lay their pressure weight
       // times their load there. Overlapping footprints are averaged, so a wet brush's dense
       // tracks merge, and a bristle in a dry-out gap leaves its share of the pixel bare.
-      float cover = 0, ink_sum = 0, water_sum = 0;
-      for (size_t i = i0; i < i1; ++i) {
-        const PreparedStroke::Bristle& b = p.bristles[i];
-        const float lateral = b.across * Be;
-        const float off = std::abs(lateral - v);
-        if (off >= rb) continue;
-        // The centre was at sigma when this bristle passed over the pixel.
-        const float sigma = s - A * b.along;
-        if (sigma < 0 || sigma > p.length) continue;
-        const float footprint = (1 - off / rb) * b.share;
-        cover += footprint;
-        // In a dry-out gap, with its ends softened over a pixel.
-        float wet_here = 1;
-        if (b.dry_row >= 0) {
-          const uint8_t* dry = p.dry.data() + size_t(b.dry_row) * p.dry_steps;
-          const int k = std::min(int(sigma), p.dry_steps - 2);
-          const float t = std::min(sigma - float(k), 1.0f);
-          wet_here = 1 - (dry[k] + (dry[k + 1] - dry[k]) * t);
-          if (wet_here <= 0) continue;
-        }
-        // Eq. 5.6, f = the bristle's distance from the tip over the farthest edge's (2B for a
-        // slanted brush, whose tip is on one edge; B for an upright one, tip in the middle; hard
-        // hair splays: rho moves it a little). Bristles touch where f < P; one at the contact edge
-        // lifts over a footprint's width instead of at once, so the edge does not step from track
-        // to track.
-        const float reach = slanted ? 2 * B : B;
-        const float f = (slanted ? (brush.tip == TipSide::Left ? B - lateral : B + lateral)
-                                 : std::abs(lateral)) /
-                            reach +
-                        b.splay;
-        const float contact = std::clamp((pressure - f) * reach / rb + 0.5f, 0.0f, 1.0f);
-        if (contact <= 0) continue;
-        const float weight = f < pressure ? pressure_weight(std::max(f, 0.0f), pressure) : pressure;
-        // Ink decreasing (lambda1) along the stroke.
-        const float load = std::clamp(
-            b.concentration * (1 - brush.ink_decreasing * (sigma / p.length)), 0.0f, 1.0f);
-        ink_sum += footprint * wet_here * contact * weight * load;
-        water_sum += footprint * wet_here * contact * weight;
-        ++deposits;
-      }
-      if (ink_sum <= 0 && water_sum <= 0) continue;
-      const float norm = coverage / std::max(1.0f, cover);
-      canvas.deposit(p.layer, x, y, ink * ink_sum * norm, wet * water_sum * norm);
+      const PixelBrush px{v,         Be,       inv_rb,       s,
+                          A,         p.length, pressure,     inv_pressure,
+                          tip_scale, edge,     p.dry.data(), p.dry_steps - 2};
+      const BristleSums sum = sum_bristles(p.bristles, i0, i1, px);
+      deposits += i1 - i0;
+      if (sum.water <= 0) continue;
+      const float norm = coverage / std::max(1.0f, sum.cover);
+      canvas.deposit(p.layer, x, y, ink * sum.ink * norm, wet * sum.water * norm);
     }
   }
   return deposits;

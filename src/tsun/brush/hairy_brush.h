@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "tsun/brush/bristle_sums.h"
 #include "tsun/brush/stroke.h"
 #include "tsun/paper/canvas.h"
 
@@ -21,13 +22,6 @@ struct PixelBox {
 // sample, its bristles with their ink, and their dry-out gaps. A pure function of the stroke
 // and the seed, so it is the same on every frame and thread.
 struct PreparedStroke {
-  struct Bristle {
-    float along, across;  // unit ellipse, across normalised so the outermost is +-1
-    float concentration;  // soaking variation lambda2 and material rho, before ink decreasing
-    int dry_row;          // row of `dry`, or -1 when this bristle never runs dry
-    float share;          // 1 / the number of bristles on this one's track
-    float splay;          // offset of its place in the pressure law (material rho)
-  };
   int layer = 0;
   Technique technique = Technique::Vertical;
   BrushParams brush;
@@ -35,8 +29,8 @@ struct PreparedStroke {
   std::vector<float> arc;                             // arc length at each sample
   std::vector<float> a, b, pressure, ink, footprint;  // per sample; footprint = bristle radius
   float length = 0;
-  std::vector<Bristle> bristles;  // sorted by `across`
-  std::vector<uint8_t> dry;       // per dry-prone bristle, one flag per pixel of path
+  BristleArrays bristles;    // sorted by `across`
+  std::vector<uint8_t> dry;  // rows of one flag per pixel of path: 1 = in a gap
   int dry_steps = 0;
   PixelBox bounds;  // every pixel the stroke can touch, clipped to the canvas
 };
@@ -44,7 +38,7 @@ struct PreparedStroke {
 // Per-thread working memory of HairyBrush::paint, reused between strokes.
 struct BrushScratch {
   std::vector<float> distance2, t;
-  std::vector<int32_t> segment;
+  std::vector<int32_t> segment, touched;
 };
 
 class HairyBrush {
@@ -64,7 +58,7 @@ class HairyBrush {
 
 struct BrushStats {
   uint64_t strokes = 0;
-  uint64_t bristle_deposits = 0;  // (bristle, pixel) pairs that laid ink
+  uint64_t bristle_deposits = 0;  // (bristle, pixel) pairs the brush worked out
 };
 
 // Paints strokes in (layer, id) order: tiles of the canvas in parallel, strokes in order within

@@ -1,0 +1,111 @@
+#include "tsun/brush/bristle_sums.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace tsun {
+
+void BristleArrays::resize(size_t n) {
+  count = n;
+  const size_t padded = n + kLanes;
+  for (auto* v : {&across, &along, &share, &tip_offset, &tip_across, &concentration, &ink_use})
+    v->assign(padded, 0.0f);
+  dry_offset.assign(padded, 0);
+}
+
+BristleSums sum_bristles_reference(const BristleArrays& b, size_t i0, size_t i1,
+                                   const PixelBrush& px) {
+  BristleSums sum;
+  for (size_t i = i0; i < i1; ++i) {
+    const float footprint =
+        std::max(0.0f, 1 - std::abs(b.across[i] * px.track_scale - px.v) * px.inv_footprint) *
+        b.share[i];
+    // The centre was at sigma when this bristle passed over the pixel.
+    const float sigma = px.s - px.short_axis * b.along[i];
+    const float passes = (sigma >= 0) & (sigma <= px.length) ? footprint : 0.0f;
+    // In a dry-out gap, with its ends softened over a pixel.
+    const float at = std::clamp(sigma, 0.0f, float(px.dry_last));
+    const int j = int(at);
+    const uint8_t* row = px.dry + b.dry_offset[i];
+    const float wet = 1 - (row[j] + float(row[j + 1] - row[j]) * (at - float(j)));
+    // Eq. 5.6: bristles touch where f < P; one at the contact edge lifts over a footprint's
+    // width instead of at once. Past the edge a bristle keeps the edge's weight, P.
+    const float f = b.tip_offset[i] + px.tip_scale * b.tip_across[i];
+    const float contact = std::clamp((px.pressure - f) * px.edge + 0.5f, 0.0f, 1.0f);
+    const float weight =
+        f < px.pressure ? 1 + std::max(f, 0.0f) * (1 - px.inv_pressure) : px.pressure;
+    const float load = std::clamp(b.concentration[i] - b.ink_use[i] * sigma, 0.0f, 1.0f);
+    const float laid = passes * wet * contact * weight;
+    sum.cover += passes;
+    sum.ink += laid * load;
+    sum.water += laid;
+  }
+  return sum;
+}
+
+namespace {
+
+// Four lanes in GCC's portable vector extension (SSE on x86-64, NEON on arm64).
+using f4 = float __attribute__((vector_size(16)));
+using i4 = int32_t __attribute__((vector_size(16)));
+
+f4 load(const std::vector<float>& v, size_t i) {
+  f4 out;
+  std::memcpy(&out, v.data() + i, sizeof out);
+  return out;
+}
+f4 vmax(f4 a, f4 b) {
+  return a > b ? a : b;
+}
+f4 vmin(f4 a, f4 b) {
+  return a < b ? a : b;
+}
+f4 vabs(f4 a) {
+  return a < 0 ? -a : a;
+}
+f4 clamp01(f4 a) {
+  return vmin(vmax(a, f4{} + 0.0f), f4{} + 1.0f);
+}
+f4 select(i4 mask, f4 a, f4 b) {
+  return mask ? a : b;
+}
+
+}  // namespace
+
+BristleSums sum_bristles(const BristleArrays& b, size_t i0, size_t i1, const PixelBrush& px) {
+  const f4 zero{}, one = zero + 1.0f;
+  f4 cover = zero, ink = zero, water = zero;
+  for (size_t i = i0; i < i1; i += BristleArrays::kLanes) {
+    const i4 lane = i4{0, 1, 2, 3} + int32_t(i);
+    const f4 footprint =
+        vmax(zero, one - vabs(load(b.across, i) * px.track_scale - px.v) * px.inv_footprint) *
+        load(b.share, i);
+    const f4 sigma = px.s - px.short_axis * load(b.along, i);
+    const f4 passes =
+        select((sigma >= 0) & (sigma <= px.length) & (lane < int32_t(i1)), footprint, zero);
+    const f4 at = vmin(vmax(sigma, zero), zero + float(px.dry_last));
+    const i4 j = __builtin_convertvector(at, i4);
+    const f4 frac = at - __builtin_convertvector(j, f4);
+    f4 d0, d1;
+    for (size_t l = 0; l < BristleArrays::kLanes; ++l) {
+      const uint8_t* row = px.dry + b.dry_offset[i + l] + j[l];
+      d0[l] = row[0], d1[l] = row[1];
+    }
+    const f4 wet = one - (d0 + (d1 - d0) * frac);
+    const f4 f = load(b.tip_offset, i) + px.tip_scale * load(b.tip_across, i);
+    const f4 contact = clamp01((px.pressure - f) * px.edge + 0.5f);
+    const f4 weight =
+        select(f < px.pressure, one + vmax(f, zero) * (1 - px.inv_pressure), zero + px.pressure);
+    const f4 ink_load = clamp01(load(b.concentration, i) - load(b.ink_use, i) * sigma);
+    const f4 laid = passes * wet * contact * weight;
+    cover += passes;
+    ink += laid * ink_load;
+    water += laid;
+  }
+  // Lanes summed in a fixed order: the same result on every run and thread.
+  return {(cover[0] + cover[1]) + (cover[2] + cover[3]), (ink[0] + ink[1]) + (ink[2] + ink[3]),
+          (water[0] + water[1]) + (water[2] + water[3])};
+}
+
+}  // namespace tsun
