@@ -18,6 +18,8 @@ build: deps
 demo: build
 	@mkdir -p out
 	build/bin/tsun render samples/li_river/li_river.yaml --progress percent --stats out/li_river.stats.json
+	build/bin/tsun stroke samples/strokes/fig5_10_slanted.yaml -o out/fig5_10_slanted.exr --preview out/fig5_10_slanted.png
+	build/bin/tsun stroke samples/strokes/fig5_6_vertical.yaml -o out/fig5_6_vertical.exr --preview out/fig5_6_vertical.png
 
 test: build
 	ctest --preset release -j $(JOBS)
@@ -25,8 +27,10 @@ test: build
 install: build
 	cmake --install build --prefix $(PREFIX)
 
-# The outline benchmark and the side-by-side with Blender's Freestyle (installs Blender).
+# The brush benchmark; the outline benchmark and the side-by-side with Blender's Freestyle
+# (installs Blender).
 bench: build
+	build/bin/tsun_bench_brush --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 	@tools/install-deps.sh blender
 	bench/freestyle/compare.sh
 

@@ -16,6 +16,8 @@
 #include "output_paths.h"
 #include "progress.h"
 #include "stroke.h"
+#include "tsun/brush/brush_params.h"
+#include "tsun/brush/brush_presets.h"
 #include "tsun/output/atomic_file.h"
 #include "tsun/output/colour.h"
 #include "tsun/render/frame.h"
@@ -150,6 +152,7 @@ int run_render(const RenderOptions& o) {
     fj["strokes"] = fs.strokes;
     fj["coverage"] = fs.coverage;
     fj["diffusion_steps"] = 0;
+    fj["bristle_deposits"] = fs.bristle_deposits;
     fj["peak_memory_mb"] = peak_memory_mb();
     stats["frames"].push_back(fj);
   }
@@ -182,6 +185,31 @@ int run_styles(const std::string& name) {
   if (!name.empty() && !styles.find(name))
     throw InputError(
         fmt::format("no style named '{}' (registered: {})", name, fmt::join(styles.names(), ", ")));
+  return 0;
+}
+
+int run_brushes(const std::string& name) {
+  const std::vector<BrushPreset> presets = shipped_brush_presets();
+  const std::vector<ParamDecl>& decls = brush_param_decls();
+  if (!name.empty()) {
+    const BrushPreset preset = find_brush_preset(name, ".", {});
+    fmt::print("{}  ({})\n  {}\n", preset.name, preset.file, preset.summary);
+    for (const ParamDecl& p : decls)
+      fmt::print("  {:<20} {:<8} {}\n", p.name, to_string(preset.params.values().at(p.name)),
+                 p.doc);
+    return 0;
+  }
+  fmt::print(
+      "brush presets (brush.preset in a scene, brush: {{preset: NAME}} in a style or "
+      "strokes file):\n");
+  for (const BrushPreset& p : presets) fmt::print("  {:<10} {}\n", p.name, p.summary);
+  fmt::print("\nbrush parameters (any of them next to the preset overrides it):\n");
+  for (const ParamDecl& p : decls) {
+    std::string range = p.type == ParamType::Choice ? fmt::format("{}", fmt::join(p.choices, "|"))
+                                                    : fmt::format("[{:g}, {:g}]", p.min, p.max);
+    fmt::print("  {:<20} {:<6} {:<8} {:<14} {}\n", p.name, to_string(p.type),
+               to_string(p.default_value), range, p.doc);
+  }
   return 0;
 }
 
@@ -244,6 +272,11 @@ int main(int argc, char** argv) {
       app.add_subcommand("styles", "list the registered styles and their parameters");
   styles->add_option("NAME", style_name, "one style only");
 
+  std::string brush_name;
+  CLI::App* brushes =
+      app.add_subcommand("brushes", "list the brush presets and the brush's parameters");
+  brushes->add_option("NAME", brush_name, "one preset (or a preset .yaml file) in full");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -266,6 +299,7 @@ int main(int argc, char** argv) {
     if (*render) return run_render(ro);
     if (*info) return run_info(info_file);
     if (*stroke) return run_stroke(so);
+    if (*brushes) return run_brushes(brush_name);
     if (*styles) return run_styles(style_name);
   } catch (const InputError& e) {
     return fail(2, e.what());
