@@ -173,13 +173,8 @@ int run_styles(const std::string& name) {
     if (!name.empty() && s.name != name) continue;
     fmt::print("{}  (layer {}.Y)\n  {}\n", s.name, s.layer, s.summary);
     for (const ParamDecl& p : s.params) {
-      std::string range = p.type == ParamType::Float || p.type == ParamType::Int
-                              ? fmt::format("[{:g}, {:g}]", p.min, p.max)
-                          : p.type == ParamType::Choice
-                              ? fmt::format("{}", fmt::join(p.choices, "|"))
-                              : std::string();
       fmt::print("  {:<22} {:<6} {:<8} {:<14} {}\n", p.name, to_string(p.type),
-                 to_string(p.default_value), range, p.doc);
+                 to_string(p.default_value), range_of(p), p.doc);
     }
   }
   if (!name.empty() && !styles.find(name))
@@ -195,7 +190,7 @@ int run_brushes(const std::string& name) {
     const BrushPreset preset = find_brush_preset(name, ".", {});
     fmt::print("{}  ({})\n  {}\n", preset.name, preset.file, preset.summary);
     for (const ParamDecl& p : decls)
-      fmt::print("  {:<20} {:<8} {}\n", p.name, to_string(preset.params.values().at(p.name)),
+      fmt::print("  {:<22} {:<8} {}\n", p.name, to_string(preset.params.values().at(p.name)),
                  p.doc);
     return 0;
   }
@@ -231,6 +226,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("tsun ") + TSUN_VERSION);
   int threads = 0;
+  auto add_threads = [&](CLI::App* command) {
+    command->add_option("--threads", threads, "worker threads (0: all cores)")
+        ->check(CLI::Range(0, 1024));
+  };
 
   RenderOptions ro;
   CLI::App* render =
@@ -239,8 +238,7 @@ int main(int argc, char** argv) {
   render->add_option("-f,--frames", ro.frames, "frames: 12, 1-24, 1-24x2, 1,5,10-12");
   render->add_option("-o,--output", ro.output, "output pattern, #### or $F4 for the frame");
   render->add_option("--preview", ro.preview, "preview pattern (.png or .jpg)");
-  render->add_option("--threads", threads, "worker threads (0: all cores)")
-      ->check(CLI::Range(0, 1024));
+  add_threads(render);
   render->add_flag("--skip-existing", ro.skip_existing, "do not re-render frames whose EXR exists");
   render
       ->add_option("--progress", ro.progress,
@@ -258,14 +256,12 @@ int main(int argc, char** argv) {
   stroke->add_option("--preview", so.preview, "preview image (.png or .jpg)");
   stroke->add_option("--stats", so.stats, "write figures to this JSON file");
   stroke->add_option("--ocio", so.ocio, "OpenColorIO config (default: $OCIO, else tsun's own)");
-  stroke->add_option("--threads", threads, "worker threads (0: all cores)")
-      ->check(CLI::Range(0, 1024));
+  add_threads(stroke);
 
   std::string info_file;
   CLI::App* info = app.add_subcommand("info", "describe a scene, a terrain or an output EXR");
   info->add_option("FILE", info_file, "scene, terrain or EXR file")->required();
-  info->add_option("--threads", threads, "worker threads (0: all cores)")
-      ->check(CLI::Range(0, 1024));
+  add_threads(info);
 
   std::string style_name;
   CLI::App* styles =

@@ -45,24 +45,28 @@ const std::vector<ParamDecl>& brush_param_decls() {
 
 BrushParams brush_params_from(const ParamSet& p) {
   BrushParams b;
-  b.base_angle = float(p.real("base_angle"));
+  // The real-valued parameters, by their names in the declaration.
+  const std::pair<const char*, float BrushParams::*> reals[] = {
+      {"base_angle", &BrushParams::base_angle},
+      {"ink_decreasing", &BrushParams::ink_decreasing},
+      {"soaking", &BrushParams::soaking},
+      {"material", &BrushParams::material},
+      {"dry_out", &BrushParams::dry_out},
+      {"wetness", &BrushParams::wetness},
+      {"max_gap", &BrushParams::max_gap},
+      {"k1", &BrushParams::k1},
+      {"k2", &BrushParams::k2},
+      {"k3", &BrushParams::k3},
+      {"a1", &BrushParams::a1},
+      {"b1", &BrushParams::b1},
+      {"c1", &BrushParams::c1},
+      {"a3", &BrushParams::a3},
+      {"b3", &BrushParams::b3},
+      {"c3", &BrushParams::c3},
+  };
+  for (const auto& [name, member] : reals) b.*member = float(p.real(name));
   b.bristles_per_radius = int(p.integer("bristles_per_radius"));
-  b.ink_decreasing = float(p.real("ink_decreasing"));
-  b.soaking = float(p.real("soaking"));
-  b.material = float(p.real("material"));
-  b.dry_out = float(p.real("dry_out"));
-  b.wetness = float(p.real("wetness"));
-  b.max_gap = float(p.real("max_gap"));
   b.tip = p.choice("tip") == "right" ? TipSide::Right : TipSide::Left;
-  b.k1 = float(p.real("k1"));
-  b.k2 = float(p.real("k2"));
-  b.k3 = float(p.real("k3"));
-  b.a1 = float(p.real("a1"));
-  b.b1 = float(p.real("b1"));
-  b.c1 = float(p.real("c1"));
-  b.a3 = float(p.real("a3"));
-  b.b3 = float(p.real("b3"));
-  b.c3 = float(p.real("c3"));
   return b;
 }
 

@@ -36,6 +36,17 @@ std::string to_string(ParamType type) {
   return "?";
 }
 
+std::string range_of(const ParamDecl& p) {
+  if (p.type == ParamType::Float || p.type == ParamType::Int)
+    return fmt::format("[{:g}, {:g}]", p.min, p.max);
+  if (p.type == ParamType::Choice) {
+    std::string out;
+    for (const std::string& c : p.choices) out += (out.empty() ? "" : "|") + c;
+    return out;
+  }
+  return {};
+}
+
 std::string to_string(const ParamValue& value) {
   struct Visitor {
     std::string operator()(double v) const { return fmt::format("{:g}", v); }
@@ -49,8 +60,7 @@ std::string to_string(const ParamValue& value) {
 const ParamValue& ParamSet::get(const std::string& name) const {
   auto it = values_.find(name);
   // A style asking for a parameter it never declared is a bug in the style, not the scene.
-  if (it == values_.end())
-    throw Failure(fmt::format("parameter '{}' was not declared", name));
+  if (it == values_.end()) throw Failure(fmt::format("parameter '{}' was not declared", name));
   return it->second;
 }
 double ParamSet::real(const std::string& name) const {

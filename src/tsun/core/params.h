@@ -31,6 +31,8 @@ struct ParamDecl {
 };
 
 std::string to_string(ParamType type);
+// "[min, max]" for numbers, "a|b|c" for choices, empty for booleans.
+std::string range_of(const ParamDecl& decl);
 std::string to_string(const ParamValue& value);
 
 // The values one style instance was given, defaults filled in.
