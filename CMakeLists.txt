@@ -24,6 +24,7 @@ add_library(tsun_core STATIC
   src/tsun/core/params.cpp
   src/tsun/core/yaml_reader.cpp
   src/tsun/core/config_path.cpp
+  src/tsun/core/presets.cpp
   src/tsun/style/registry.cpp
   src/tsun/scene/frames.cpp
   src/tsun/scene/scene_file.cpp
@@ -40,7 +41,6 @@ add_library(tsun_core STATIC
   src/tsun/view/outline_paths.cpp
   src/tsun/brush/cardinal_spline.cpp
   src/tsun/brush/brush_params.cpp
-  src/tsun/brush/brush_presets.cpp
   src/tsun/brush/bristles.cpp
   src/tsun/brush/bristle_sums.cpp
   src/tsun/brush/hairy_brush.cpp

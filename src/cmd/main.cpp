@@ -17,7 +17,6 @@
 #include "progress.h"
 #include "stroke.h"
 #include "tsun/brush/brush_params.h"
-#include "tsun/brush/brush_presets.h"
 #include "tsun/output/atomic_file.h"
 #include "tsun/output/colour.h"
 #include "tsun/render/frame.h"
@@ -184,10 +183,10 @@ int run_styles(const std::string& name) {
 }
 
 int run_brushes(const std::string& name) {
-  const std::vector<BrushPreset> presets = shipped_brush_presets();
+  const std::vector<Preset> presets = shipped_presets(brush_presets());
   const std::vector<ParamDecl>& decls = brush_param_decls();
   if (!name.empty()) {
-    const BrushPreset preset = find_brush_preset(name, ".", {});
+    const Preset preset = find_preset(brush_presets(), name, ".", {});
     fmt::print("{}  ({})\n  {}\n", preset.name, preset.file, preset.summary);
     for (const ParamDecl& p : decls)
       fmt::print("  {:<22} {:<8} {}\n", p.name, to_string(preset.params.values().at(p.name)),
@@ -197,7 +196,7 @@ int run_brushes(const std::string& name) {
   fmt::print(
       "brush presets (brush.preset in a scene, brush: {{preset: NAME}} in a style or "
       "strokes file):\n");
-  for (const BrushPreset& p : presets) fmt::print("  {:<10} {}\n", p.name, p.summary);
+  for (const Preset& p : presets) fmt::print("  {:<10} {}\n", p.name, p.summary);
   fmt::print("\nbrush parameters (any of them next to the preset overrides it):\n");
   for (const ParamDecl& p : decls) {
     std::string range = p.type == ParamType::Choice ? fmt::format("{}", fmt::join(p.choices, "|"))

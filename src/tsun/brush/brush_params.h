@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "tsun/core/params.h"
+#include "tsun/core/presets.h"
 
 namespace tsun {
 
@@ -31,6 +32,9 @@ struct BrushParams {
 };
 
 const std::vector<ParamDecl>& brush_param_decls();
+
+// Brush presets live in config/brushes/.
+PresetKind brush_presets();
 
 // From a ParamSet holding every declared brush parameter.
 BrushParams brush_params_from(const ParamSet& set);

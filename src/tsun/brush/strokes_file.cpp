@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <set>
 
-#include "tsun/brush/brush_presets.h"
 #include "tsun/core/yaml_reader.h"
 #include "tsun/paper/paper_presets.h"
 
@@ -35,7 +34,7 @@ ParamSet read_brush(const YamlReader& r, const YAML::Node& n, const std::string&
   ParamSet params = base;
   if (!n.IsMap()) r.fail(n, path, fmt::format("{} must be a map of brush parameters", path));
   if (n["preset"])
-    params = find_brush_preset(r.string(n["preset"], path + ".preset"), folder,
+    params = find_preset(brush_presets(), r.string(n["preset"], path + ".preset"), folder,
                                r.where(n["preset"], path + ".preset"))
                  .params;
   r.params(n, path, brush_param_decls(), path, params, {"preset"});
@@ -61,7 +60,7 @@ StrokeSheet load_strokes_file(const std::string& path) {
   }
   if (root["ink_color"]) sheet.ink_color = r.triple(root["ink_color"], "ink_color", 0, 1);
   if (root["seed"]) sheet.seed = uint64_t(r.integer(root["seed"], "seed", 0, INT64_MAX));
-  ParamSet brush = find_brush_preset("mixed", folder, {}).params;
+  ParamSet brush = find_preset(brush_presets(), "mixed", folder, {}).params;
   if (root["brush"]) brush = read_brush(r, root["brush"], "brush", folder, brush);
   if (const YAML::Node n = root["layers"]) {
     if (!n.IsSequence() || n.size() == 0)

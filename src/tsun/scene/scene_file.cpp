@@ -10,7 +10,6 @@
 #include <sstream>
 
 #include "tsun/brush/brush_params.h"
-#include "tsun/brush/brush_presets.h"
 #include "tsun/core/yaml_reader.h"
 #include "tsun/paper/paper_presets.h"
 #include "tsun/scene/frames.h"
@@ -133,7 +132,7 @@ ParamSet read_brush(const YamlReader& r, const YAML::Node& n, const std::string&
                     const std::vector<std::string>& also) {
   ParamSet params = base;
   if (n["preset"])
-    params = find_brush_preset(r.string(n["preset"], path + ".preset"), folder,
+    params = find_preset(brush_presets(), r.string(n["preset"], path + ".preset"), folder,
                                r.where(n["preset"], path + ".preset"))
                  .params;
   std::vector<std::string> skip = also;
@@ -273,7 +272,7 @@ Scene load_scene(const std::string& path, const std::vector<Override>& overrides
   read_rest(r, root, s);
   const YAML::Node brush = root["brush"] ? root["brush"] : YAML::Node(YAML::NodeType::Map);
   s.brush.params = read_brush(r, brush, "brush", base,
-                              find_brush_preset(s.brush.preset, base, {}).params, {"ink_color"});
+                              find_preset(brush_presets(), s.brush.preset, base, {}).params, {"ink_color"});
   if (brush["preset"]) s.brush.preset = r.string(brush["preset"], "brush.preset");
   if (root["styles"]) {
     read_styles(r, root["styles"], styles, base, s);
