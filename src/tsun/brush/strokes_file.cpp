@@ -29,18 +29,6 @@ std::vector<float> per_point(const YamlReader& r, const YAML::Node& n, const std
   return std::vector<float>(count, float(r.real(n, path, min, max)));
 }
 
-ParamSet read_brush(const YamlReader& r, const YAML::Node& n, const std::string& path,
-                    const std::string& folder, const ParamSet& base) {
-  ParamSet params = base;
-  if (!n.IsMap()) r.fail(n, path, fmt::format("{} must be a map of brush parameters", path));
-  if (n["preset"])
-    params = find_preset(brush_presets(), r.string(n["preset"], path + ".preset"), folder,
-                               r.where(n["preset"], path + ".preset"))
-                 .params;
-  r.params(n, path, brush_param_decls(), path, params, {"preset"});
-  return params;
-}
-
 }  // namespace
 
 StrokeSheet load_strokes_file(const std::string& path) {
@@ -61,7 +49,8 @@ StrokeSheet load_strokes_file(const std::string& path) {
   if (root["ink_color"]) sheet.ink_color = r.triple(root["ink_color"], "ink_color", 0, 1);
   if (root["seed"]) sheet.seed = uint64_t(r.integer(root["seed"], "seed", 0, INT64_MAX));
   ParamSet brush = find_preset(brush_presets(), "mixed", folder, {}).params;
-  if (root["brush"]) brush = read_brush(r, root["brush"], "brush", folder, brush);
+  if (root["brush"])
+    brush = read_preset_map(r, root["brush"], "brush", brush_presets(), folder, brush);
   if (const YAML::Node n = root["layers"]) {
     if (!n.IsSequence() || n.size() == 0)
       r.fail(n, "layers", "layers must be a list of layer names");
@@ -125,8 +114,9 @@ StrokeSheet load_strokes_file(const std::string& path) {
         r.fail(n["layer"], p + ".layer",
                fmt::format("no layer '{}' (layers: {})", name, join(sheet.layers)));
     }
-    s.brush = brush_params_from(n["brush"] ? read_brush(r, n["brush"], p + ".brush", folder, brush)
-                                           : brush);
+    s.brush = brush_params_from(
+        n["brush"] ? read_preset_map(r, n["brush"], p + ".brush", brush_presets(), folder, brush)
+                   : brush);
     sheet.strokes.push_back(std::move(s));
   }
   YAML::Emitter emitter;

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 #include "tsun/core/error.h"
 #include "tsun/core/params.h"
 
@@ -34,5 +36,14 @@ Preset find_preset(const PresetKind& kind, const std::string& name_or_path,
 
 // The shipped presets of a kind, by name.
 std::vector<Preset> shipped_presets(const PresetKind& kind);
+
+class YamlReader;
+
+// A map that may name a `preset` and set any of the kind's parameters beside it: the preset's
+// values (or `base` when it names none), then the map's own. Keys in `also` are allowed and
+// left to the caller.
+ParamSet read_preset_map(const YamlReader& reader, const YAML::Node& map, const std::string& path,
+                         const PresetKind& kind, const std::string& base_folder,
+                         const ParamSet& base, const std::vector<std::string>& also = {});
 
 }  // namespace tsun

@@ -125,22 +125,6 @@ void read_camera(const YamlReader& r, const YAML::Node& n, Scene& s) {
   }
 }
 
-// A brush: a preset, then the values given next to it. `base` is the preset to start from
-// when the map names none.
-ParamSet read_brush(const YamlReader& r, const YAML::Node& n, const std::string& path,
-                    const std::string& folder, const ParamSet& base,
-                    const std::vector<std::string>& also) {
-  ParamSet params = base;
-  if (n["preset"])
-    params = find_preset(brush_presets(), r.string(n["preset"], path + ".preset"), folder,
-                               r.where(n["preset"], path + ".preset"))
-                 .params;
-  std::vector<std::string> skip = also;
-  skip.push_back("preset");
-  r.params(n, path, brush_param_decls(), path, params, skip);
-  return params;
-}
-
 void read_styles(const YamlReader& r, const YAML::Node& n, const StyleRegistry& registry,
                  const std::string& folder, Scene& s) {
   if (!n.IsSequence()) r.fail(n, "styles", "styles must be a list of {style: NAME, ...}");
@@ -162,7 +146,8 @@ void read_styles(const YamlReader& r, const YAML::Node& n, const StyleRegistry& 
              {"style", "brush"});
     inst.brush = s.brush.params;
     if (item["brush"])
-      inst.brush = read_brush(r, item["brush"], path + ".brush", folder, s.brush.params, {});
+      inst.brush = read_preset_map(r, item["brush"], path + ".brush", brush_presets(), folder,
+                                   s.brush.params);
     for (const StyleInstance& other : s.styles)
       if (other.style == inst.style)
         r.fail(item, path,
@@ -192,8 +177,7 @@ void read_rest(const YamlReader& r, const YAML::Node& root, Scene& s) {
   }
   if (const YAML::Node n = root["paper"]) {
     r.keys(n, "paper", {"preset", "color"});
-    if (n["preset"])
-      s.paper.preset = r.choice(n["preset"], "paper.preset", paper_preset_names());
+    if (n["preset"]) s.paper.preset = r.choice(n["preset"], "paper.preset", paper_preset_names());
     if (n["color"]) s.paper.color = r.triple(n["color"], "paper.color", 0, 1);
   }
   if (const YAML::Node n = root["brush"]) {
@@ -271,8 +255,9 @@ Scene load_scene(const std::string& path, const std::vector<Override>& overrides
   if (root["camera"]) read_camera(r, root["camera"], s);
   read_rest(r, root, s);
   const YAML::Node brush = root["brush"] ? root["brush"] : YAML::Node(YAML::NodeType::Map);
-  s.brush.params = read_brush(r, brush, "brush", base,
-                              find_preset(brush_presets(), s.brush.preset, base, {}).params, {"ink_color"});
+  s.brush.params =
+      read_preset_map(r, brush, "brush", brush_presets(), base,
+                      find_preset(brush_presets(), s.brush.preset, base, {}).params, {"ink_color"});
   if (brush["preset"]) s.brush.preset = r.string(brush["preset"], "brush.preset");
   if (root["styles"]) {
     read_styles(r, root["styles"], styles, base, s);
