@@ -46,11 +46,16 @@ add_library(tsun_core STATIC
   src/tsun/brush/hairy_brush.cpp
   src/tsun/brush/strokes_file.cpp
   src/tsun/paper/canvas.cpp
-  src/tsun/paper/paper_presets.cpp
+  src/tsun/paper/paper_params.cpp
+  src/tsun/paper/paper_sheet.cpp
+  src/tsun/paper/diffusion.cpp
+  src/tsun/paper/paper_setup.cpp
+  src/tsun/paper/blot.cpp
   src/tsun/output/colour.cpp
   src/tsun/output/atomic_file.cpp
   src/tsun/output/exr_writer.cpp
   src/tsun/output/painting.cpp
+  src/tsun/render/ink.cpp
   src/tsun/render/frame.cpp
 )
 target_include_directories(tsun_core PUBLIC src ${CMAKE_BINARY_DIR}/generated)
@@ -67,7 +72,7 @@ target_link_libraries(tsun_core PUBLIC
 add_subdirectory(plugins/styles)
 
 add_executable(tsun src/cmd/main.cpp src/cmd/info.cpp src/cmd/progress.cpp src/cmd/output_paths.cpp
-  src/cmd/stroke.cpp)
+  src/cmd/stroke.cpp src/cmd/drop.cpp)
 target_compile_options(tsun PRIVATE -Wall -Wextra)
 target_link_libraries(tsun PRIVATE tsun_styles tsun_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 

@@ -9,3 +9,4 @@ material: 8
 dry_out: 30
 wetness: 150
 max_gap: 8
+coarseness: 0.1

@@ -9,3 +9,4 @@ material: 5
 dry_out: 15
 wetness: 200
 max_gap: 4
+coarseness: 0.05

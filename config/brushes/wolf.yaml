@@ -9,3 +9,4 @@ material: 16
 dry_out: 45
 wetness: 100
 max_gap: 10
+coarseness: 0.25

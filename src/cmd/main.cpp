@@ -12,11 +12,14 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "drop.h"
 #include "info.h"
 #include "output_paths.h"
 #include "progress.h"
+#include "stats_json.h"
 #include "stroke.h"
 #include "tsun/brush/brush_params.h"
+#include "tsun/paper/paper_params.h"
 #include "tsun/output/atomic_file.h"
 #include "tsun/output/colour.h"
 #include "tsun/render/frame.h"
@@ -150,7 +153,8 @@ int run_render(const RenderOptions& o) {
     fj["seconds"]["total"] = total;
     fj["strokes"] = fs.strokes;
     fj["coverage"] = fs.coverage;
-    fj["diffusion_steps"] = 0;
+    fj["diffusion_steps"] = fs.diffusion.steps;
+    fj["diffusion"] = diffusion_json(fs.diffusion);
     fj["bristle_deposits"] = fs.bristle_deposits;
     fj["peak_memory_mb"] = peak_memory_mb();
     stats["frames"].push_back(fj);
@@ -182,28 +186,22 @@ int run_styles(const std::string& name) {
   return 0;
 }
 
-int run_brushes(const std::string& name) {
-  const std::vector<Preset> presets = shipped_presets(brush_presets());
-  const std::vector<ParamDecl>& decls = brush_param_decls();
+// `tsun brushes` and `tsun papers`: a kind's presets and its parameters.
+int run_presets(const PresetKind& kind, const std::string& name, const std::string& how_named) {
   if (!name.empty()) {
-    const Preset preset = find_preset(brush_presets(), name, ".", {});
+    const Preset preset = find_preset(kind, name, ".", {});
     fmt::print("{}  ({})\n  {}\n", preset.name, preset.file, preset.summary);
-    for (const ParamDecl& p : decls)
-      fmt::print("  {:<22} {:<8} {}\n", p.name, to_string(preset.params.values().at(p.name)),
+    for (const ParamDecl& p : kind.decls)
+      fmt::print("  {:<22} {:<16} {}\n", p.name, to_string(preset.params.values().at(p.name)),
                  p.doc);
     return 0;
   }
-  fmt::print(
-      "brush presets (brush.preset in a scene, brush: {{preset: NAME}} in a style or "
-      "strokes file):\n");
-  for (const Preset& p : presets) fmt::print("  {:<10} {}\n", p.name, p.summary);
-  fmt::print("\nbrush parameters (any of them next to the preset overrides it):\n");
-  for (const ParamDecl& p : decls) {
-    std::string range = p.type == ParamType::Choice ? fmt::format("{}", fmt::join(p.choices, "|"))
-                                                    : fmt::format("[{:g}, {:g}]", p.min, p.max);
-    fmt::print("  {:<20} {:<6} {:<8} {:<14} {}\n", p.name, to_string(p.type),
-               to_string(p.default_value), range, p.doc);
-  }
+  fmt::print("{}s ({}):\n", kind.what, how_named);
+  for (const Preset& p : shipped_presets(kind)) fmt::print("  {:<10} {}\n", p.name, p.summary);
+  fmt::print("\nparameters (any of them beside the preset overrides it):\n");
+  for (const ParamDecl& p : kind.decls)
+    fmt::print("  {:<22} {:<6} {:<8} {:<14} {}\n", p.name, to_string(p.type),
+               to_string(p.default_value), range_of(p), p.doc);
   return 0;
 }
 
@@ -257,6 +255,26 @@ int main(int argc, char** argv) {
   stroke->add_option("--ocio", so.ocio, "OpenColorIO config (default: $OCIO, else tsun's own)");
   add_threads(stroke);
 
+  DropOptions dopt;
+  CLI::App* drop = app.add_subcommand("drop", "diffusion playground: a drop of ink (chapter 4)");
+  drop->add_option("--paper", dopt.paper, "paper preset, or a preset .yaml file");
+  drop->add_option("--steps", dopt.steps, "diffusion steps to run")->check(CLI::Range(0, 1000000));
+  drop->add_option("--humidity", dopt.humidity, "air humidity H, 0..1")->check(CLI::Range(0.0, 1.0));
+  drop->add_option("--ink", dopt.ink, "fine or coarse (how the ink was ground)");
+  drop->add_option("--size", dopt.size, "sheet size, papels")->check(CLI::Range(16, 8192));
+  drop->add_option("--radius", dopt.radius, "drop radius, papels")->check(CLI::Range(1.0, 4096.0));
+  drop->add_option("-o,--output", dopt.output, "output EXR")->required();
+  drop->add_option("--preview", dopt.preview, "preview image (.png or .jpg)");
+  drop->add_option("--stats", dopt.stats, "write figures to this JSON file");
+  drop->add_option("--ocio", dopt.ocio, "OpenColorIO config (default: $OCIO, else tsun's own)");
+  drop->add_option("--set", dopt.sets, "paper.KEY=VALUE or diffusion.KEY=VALUE")->take_all();
+  add_threads(drop);
+
+  std::string paper_name;
+  CLI::App* papers =
+      app.add_subcommand("papers", "list the paper presets and the paper's parameters");
+  papers->add_option("NAME", paper_name, "one preset (or a preset .yaml file) in full");
+
   std::string info_file;
   CLI::App* info = app.add_subcommand("info", "describe a scene, a terrain or an output EXR");
   info->add_option("FILE", info_file, "scene, terrain or EXR file")->required();
@@ -294,7 +312,13 @@ int main(int argc, char** argv) {
     if (*render) return run_render(ro);
     if (*info) return run_info(info_file);
     if (*stroke) return run_stroke(so);
-    if (*brushes) return run_brushes(brush_name);
+    if (*drop) return run_drop(dopt);
+    if (*papers)
+      return run_presets(paper_presets(), paper_name,
+                         "paper.preset in a scene or strokes file, --paper for tsun drop");
+    if (*brushes)
+      return run_presets(brush_presets(), brush_name,
+                         "brush.preset in a scene, brush: {preset: NAME} in a style or strokes file");
     if (*styles) return run_styles(style_name);
   } catch (const InputError& e) {
     return fail(2, e.what());

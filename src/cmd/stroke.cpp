@@ -15,7 +15,8 @@
 #include "tsun/output/atomic_file.h"
 #include "tsun/output/colour.h"
 #include "tsun/output/painting.h"
-#include "tsun/paper/paper_presets.h"
+#include "tsun/render/ink.h"
+#include "stats_json.h"
 #include "tsun/version.h"
 
 namespace fs = std::filesystem;
@@ -32,13 +33,13 @@ int run_stroke(const StrokeOptions& o) {
   const StrokeSheet sheet = load_strokes_file(o.file);
   const ColourManager colour(find_ocio_config(o.ocio));
 
-  auto t0 = std::chrono::steady_clock::now();
-  Canvas canvas(sheet.width, sheet.height, sheet.layers);
-  BrushStats stats = paint_strokes(sheet.strokes, sheet.seed, canvas);
-  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-  const V3f paper =
-      colour.picked_to_working(sheet.paper_color.value_or(paper_preset_color(sheet.paper_preset)));
+  const PaperSheet paper_sheet = make_sheet(sheet.paper, sheet.width, sheet.height);
+  InkResult ink_laid = lay_ink(sheet.strokes, sheet.seed, sheet.layers, sheet.width, sheet.height,
+                               sheet.paper, paper_sheet);
+  const BrushStats& stats = ink_laid.brush;
+  const double seconds = ink_laid.brush_seconds + ink_laid.diffusion_seconds;
+  Canvas& canvas = ink_laid.canvas;
+  const V3f paper = colour.picked_to_working(sheet.paper.params().color);
   const V3f ink = colour.picked_to_working(sheet.ink_color);
   Painting painting = compose(std::move(canvas), paper, ink);
   ExrHeader h;
@@ -60,7 +61,9 @@ int run_stroke(const StrokeOptions& o) {
     j["output"] = o.output;
     j["strokes"] = stats.strokes;
     j["bristle_deposits"] = stats.bristle_deposits;
-    j["seconds"]["brush"] = seconds;
+    j["seconds"]["brush"] = ink_laid.brush_seconds;
+    j["seconds"]["diffusion"] = ink_laid.diffusion_seconds;
+    j["diffusion"] = diffusion_json(ink_laid.diffusion);
     for (size_t i = 0; i < sheet.layers.size(); ++i) {
       double sum = 0;
       const Grid<float>& l = painting.canvas.layer(int(i));

@@ -48,6 +48,8 @@ struct Bristle {
 PreparedStroke HairyBrush::prepare(const Stroke& stroke, int W, int H) const {
   PreparedStroke p;
   p.layer = stroke.layer;
+  p.start = stroke.start;
+  p.canvas_width = W;
   p.technique = stroke.technique;
   p.brush = stroke.brush;
   if (stroke.points.size() < 2) return p;
@@ -224,7 +226,7 @@ void row_span(V2f p0, V2f dir, float length, float half_width, float before, flo
 }  // namespace
 
 uint64_t HairyBrush::paint(const PreparedStroke& p, const PixelBox& box, BrushScratch& scratch,
-                           Canvas& canvas) const {
+                           PaintTarget& target) const {
   const PixelBox r{std::max(box.x0, p.bounds.x0), std::max(box.y0, p.bounds.y0),
                    std::min(box.x1, p.bounds.x1), std::min(box.y1, p.bounds.y1)};
   if (r.empty() || p.position.size() < 2) return 0;
@@ -356,14 +358,26 @@ uint64_t HairyBrush::paint(const PreparedStroke& p, const PixelBox& box, BrushSc
       deposits += i1 - i0;
       if (sum.water <= 0) continue;
       const float norm = coverage / std::max(1.0f, sum.cover);
-      canvas.deposit(p.layer, x, y, ink * sum.ink * norm, wet * sum.water * norm);
+      const float laid = ink * sum.ink * norm, water = wet * sum.water * norm;
+      if (target.canvas) {
+        target.canvas->deposit(p.layer, x, y, laid, water);
+      } else {
+        const uint32_t step = p.start + uint32_t(std::max(0.0f, s) / target.segment_pixels);
+        const float coarse = laid * p.brush.coarseness;
+        target.deposits->push_back({uint32_t(y) * uint32_t(p.canvas_width) + uint32_t(x), step,
+                                    uint32_t(p.layer), water, laid - coarse, coarse});
+      }
     }
   }
   return deposits;
 }
 
-BrushStats paint_strokes(const std::vector<Stroke>& strokes, uint64_t seed, Canvas& canvas) {
-  const int W = canvas.width(), H = canvas.height();
+namespace {
+
+// Prepares the strokes and paints them tile by tile into one target per tile.
+template <typename MakeTarget, typename Finish>
+BrushStats paint_tiles(const std::vector<Stroke>& strokes, uint64_t seed, int W, int H,
+                       MakeTarget&& make_target, Finish&& finish) {
   std::vector<size_t> order(strokes.size());
   std::iota(order.begin(), order.end(), size_t(0));
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
@@ -391,12 +405,37 @@ BrushStats paint_strokes(const std::vector<Stroke>& strokes, uint64_t seed, Canv
     const int x0 = int(t % tx) * kTile, y0 = int(t / tx) * kTile;
     const PixelBox box{x0, y0, std::min(W, x0 + kTile), std::min(H, y0 + kTile)};
     BrushScratch scratch;
-    for (uint32_t i : tiles[t]) deposits[t] += brush.paint(prepared[i], box, scratch, canvas);
+    PaintTarget target = make_target(t);
+    for (uint32_t i : tiles[t]) deposits[t] += brush.paint(prepared[i], box, scratch, target);
   });
+  finish();
   BrushStats stats;
   stats.strokes = strokes.size();
   for (uint64_t d : deposits) stats.bristle_deposits += d;
   return stats;
+}
+
+}  // namespace
+
+BrushStats paint_strokes(const std::vector<Stroke>& strokes, uint64_t seed, Canvas& canvas) {
+  return paint_tiles(
+      strokes, seed, canvas.width(), canvas.height(),
+      [&](size_t) { return PaintTarget{&canvas, nullptr, 1}; }, [] {});
+}
+
+BrushStats paint_strokes(const std::vector<Stroke>& strokes, uint64_t seed, int W, int H,
+                         float segment_pixels, std::vector<InkDeposit>& deposits) {
+  const int tiles = ((W + 63) / 64) * ((H + 63) / 64);
+  std::vector<std::vector<InkDeposit>> per_tile{size_t(tiles)};
+  return paint_tiles(
+      strokes, seed, W, H,
+      [&](size_t t) { return PaintTarget{nullptr, &per_tile[t], segment_pixels}; },
+      [&] {
+        size_t n = deposits.size();
+        for (const auto& d : per_tile) n += d.size();
+        deposits.reserve(n);
+        for (const auto& d : per_tile) deposits.insert(deposits.end(), d.begin(), d.end());
+      });
 }
 
 }  // namespace tsun

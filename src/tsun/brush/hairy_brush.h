@@ -9,6 +9,7 @@
 #include "tsun/brush/bristle_sums.h"
 #include "tsun/brush/stroke.h"
 #include "tsun/paper/canvas.h"
+#include "tsun/paper/diffusion.h"
 
 namespace tsun {
 
@@ -23,6 +24,8 @@ struct PixelBox {
 // and the seed, so it is the same on every frame and thread.
 struct PreparedStroke {
   int layer = 0;
+  uint32_t start = 0;    // diffusion step at which the stroke begins
+  int canvas_width = 0;  // for the deposits' papel index
   Technique technique = Technique::Vertical;
   BrushParams brush;
   std::vector<V2f> position;                          // path samples
@@ -33,6 +36,15 @@ struct PreparedStroke {
   std::vector<uint8_t> dry;  // rows of one flag per pixel of path: 1 = in a gap
   int dry_steps = 0;
   PixelBox bounds;  // every pixel the stroke can touch, clipped to the canvas
+};
+
+// Where a brush's marks go: straight onto the canvas (ink over ink by eq. 5.5), or, when the
+// ink is to diffuse, into a list of deposits timed by stroke segmentation (thesis Fig 4.5): a
+// pixel's deposit arrives at step start + (its place along the stroke) / segment_pixels.
+struct PaintTarget {
+  Canvas* canvas = nullptr;
+  std::vector<InkDeposit>* deposits = nullptr;
+  float segment_pixels = 16;
 };
 
 // Per-thread working memory of HairyBrush::paint, reused between strokes.
@@ -50,7 +62,7 @@ class HairyBrush {
   // Lays the part of the stroke inside `box` on the canvas and returns how many bristle
   // deposits that took.
   uint64_t paint(const PreparedStroke& stroke, const PixelBox& box, BrushScratch& scratch,
-                 Canvas& canvas) const;
+                 PaintTarget& target) const;
 
  private:
   uint64_t seed_;
@@ -64,5 +76,9 @@ struct BrushStats {
 // Paints strokes in (layer, id) order: tiles of the canvas in parallel, strokes in order within
 // a tile, so the pixels are the same for any thread count.
 BrushStats paint_strokes(const std::vector<Stroke>& strokes, uint64_t seed, Canvas& canvas);
+
+// The same, as deposits for ink diffusion (in tile order, then stroke order: deterministic).
+BrushStats paint_strokes(const std::vector<Stroke>& strokes, uint64_t seed, int width, int height,
+                         float segment_pixels, std::vector<InkDeposit>& deposits);
 
 }  // namespace tsun

@@ -6,7 +6,6 @@
 #include <set>
 
 #include "tsun/core/yaml_reader.h"
-#include "tsun/paper/paper_presets.h"
 
 namespace tsun {
 namespace fs = std::filesystem;
@@ -37,14 +36,11 @@ StrokeSheet load_strokes_file(const std::string& path) {
   const std::string folder = fs::path(path).parent_path().string();
   StrokeSheet sheet;
   sheet.file = path;
-  r.keys(root, "", {"paper", "ink_color", "seed", "brush", "layers", "strokes"});
+  r.keys(root, "", {"paper", "diffusion", "ink_color", "seed", "brush", "layers", "strokes"});
+  sheet.paper = read_paper_setup(r, root, folder, {"width", "height"});
   if (const YAML::Node n = root["paper"]) {
-    r.keys(n, "paper", {"width", "height", "preset", "color"});
     if (n["width"]) sheet.width = int(r.integer(n["width"], "paper.width", 1, 16384));
     if (n["height"]) sheet.height = int(r.integer(n["height"], "paper.height", 1, 16384));
-    if (n["preset"])
-      sheet.paper_preset = r.choice(n["preset"], "paper.preset", paper_preset_names());
-    if (n["color"]) sheet.paper_color = r.triple(n["color"], "paper.color", 0, 1);
   }
   if (root["ink_color"]) sheet.ink_color = r.triple(root["ink_color"], "ink_color", 0, 1);
   if (root["seed"]) sheet.seed = uint64_t(r.integer(root["seed"], "seed", 0, INT64_MAX));
@@ -105,6 +101,7 @@ StrokeSheet load_strokes_file(const std::string& path) {
                         ? Technique::Slanted
                         : Technique::Vertical;
     if (n["tension"]) s.tension = float(r.real(n["tension"], p + ".tension", -1, 1));
+    if (n["start"]) s.start = uint32_t(r.integer(n["start"], p + ".start", 0, 1000000));
     if (n["layer"]) {
       s.layer = -1;
       std::string name = r.string(n["layer"], p + ".layer");

@@ -8,14 +8,14 @@
 #include <vector>
 
 #include "tsun/brush/stroke.h"
+#include "tsun/paper/paper_setup.h"
 
 namespace tsun {
 
 struct StrokeSheet {
   std::string file;
   int width = 800, height = 400;  // pixels
-  std::string paper_preset = "hsuan";
-  std::optional<std::array<double, 3>> paper_color;    // sRGB-encoded; default: the preset's
+  PaperSetup paper;  // paper: (preset, seed, parameters) and diffusion:
   std::array<double, 3> ink_color{0.06, 0.055, 0.05};  // sRGB-encoded
   uint64_t seed = 0;
   std::vector<std::string> layers{"strokes"};  // EXR layers, <name>.Y

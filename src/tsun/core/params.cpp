@@ -22,6 +22,10 @@ ParamDecl ParamDecl::choice(std::string name, std::string def, std::vector<std::
           std::move(doc),  std::move(choices)};
 }
 
+ParamDecl ParamDecl::color(std::string name, Rgb def, std::string doc) {
+  return {std::move(name), ParamType::Color, def, 0, 1, std::move(doc), {}};
+}
+
 std::string to_string(ParamType type) {
   switch (type) {
     case ParamType::Float:
@@ -32,12 +36,14 @@ std::string to_string(ParamType type) {
       return "bool";
     case ParamType::Choice:
       return "choice";
+    case ParamType::Color:
+      return "color";
   }
   return "?";
 }
 
 std::string range_of(const ParamDecl& p) {
-  if (p.type == ParamType::Float || p.type == ParamType::Int)
+  if (p.type == ParamType::Float || p.type == ParamType::Int || p.type == ParamType::Color)
     return fmt::format("[{:g}, {:g}]", p.min, p.max);
   if (p.type == ParamType::Choice) {
     std::string out;
@@ -53,6 +59,9 @@ std::string to_string(const ParamValue& value) {
     std::string operator()(int64_t v) const { return fmt::format("{}", v); }
     std::string operator()(bool v) const { return v ? "true" : "false"; }
     std::string operator()(const std::string& v) const { return v; }
+    std::string operator()(const Rgb& v) const {
+      return fmt::format("[{:g}, {:g}, {:g}]", v[0], v[1], v[2]);
+    }
   };
   return std::visit(Visitor{}, value);
 }
@@ -75,6 +84,7 @@ bool ParamSet::boolean(const std::string& name) const {
 const std::string& ParamSet::choice(const std::string& name) const {
   return std::get<std::string>(get(name));
 }
+Rgb ParamSet::color(const std::string& name) const { return std::get<Rgb>(get(name)); }
 
 ParamSet defaults_of(const std::vector<ParamDecl>& decls) {
   ParamSet set;

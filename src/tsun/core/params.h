@@ -1,6 +1,7 @@
 // Typed, declared parameters: a style states each of its parameters once (type, default, range,
 // one line of documentation) and the scene reader, `tsun styles` and the docs all read that.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -9,9 +10,10 @@
 
 namespace tsun {
 
-enum class ParamType { Float, Int, Bool, Choice };
+enum class ParamType { Float, Int, Bool, Choice, Color };
 
-using ParamValue = std::variant<double, int64_t, bool, std::string>;
+using Rgb = std::array<double, 3>;  // a colour as the artist picks it (sRGB-encoded), 0..1
+using ParamValue = std::variant<double, int64_t, bool, std::string, Rgb>;
 
 struct ParamDecl {
   std::string name;
@@ -28,6 +30,7 @@ struct ParamDecl {
   static ParamDecl boolean(std::string name, bool def, std::string doc);
   static ParamDecl choice(std::string name, std::string def, std::vector<std::string> choices,
                           std::string doc);
+  static ParamDecl color(std::string name, Rgb def, std::string doc);
 };
 
 std::string to_string(ParamType type);
@@ -43,6 +46,7 @@ class ParamSet {
   int64_t integer(const std::string& name) const;
   bool boolean(const std::string& name) const;
   const std::string& choice(const std::string& name) const;
+  Rgb color(const std::string& name) const;
   const std::map<std::string, ParamValue>& values() const { return values_; }
 
  private:

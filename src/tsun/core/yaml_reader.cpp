@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace tsun {
 namespace {
@@ -20,6 +21,10 @@ std::string kind_of(const YAML::Node& n) {
     default:
       return "nothing";
   }
+}
+
+bool is_index(const std::string& s) {
+  return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
 }
 
 }  // namespace
@@ -40,6 +45,44 @@ YAML::Node load_yaml_file(const std::string& path, const std::string& what) {
   if (!root.IsMap())
     throw InputError({path, 1, 1}, fmt::format("a {} must be a map of keys", what));
   return root;
+}
+
+void apply_override(YAML::Node& root, const Override& o) {
+  YAML::Node value;
+  try {
+    value = YAML::Load(o.value);
+  } catch (const YAML::Exception& e) {
+    throw InputError({fmt::format("--set {}={}", o.path, o.value), 0, 0},
+                     fmt::format("the value is not valid YAML: {}", e.msg));
+  }
+  if (!value.IsDefined() || value.IsNull()) value = YAML::Node(o.value);
+  std::vector<std::string> parts;
+  std::stringstream ss(o.path);
+  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+  YAML::Node node = root;
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const std::string& part = parts[i];
+    if (part.empty()) throw InputError({"--set " + o.path, 0, 0}, "empty key in the path");
+    YAML::Node next;
+    if (node.IsSequence()) {
+      if (!is_index(part) || std::stoul(part) >= node.size())
+        throw InputError(
+            {fmt::format("--set {}={}", o.path, o.value), 0, 0},
+            fmt::format("'{}' is not an index of that list (it has {} items)", part, node.size()));
+      next.reset(node[std::stoul(part)]);
+    } else {
+      if (node.IsScalar())
+        throw InputError({fmt::format("--set {}={}", o.path, o.value), 0, 0},
+                         fmt::format("'{}' is a value, not a map", parts[i - 1]));
+      next.reset(node[part]);
+    }
+    if (i + 1 == parts.size()) {
+      next = value;  // assigns into the tree (yaml-cpp nodes are references)
+    } else if (!next.IsDefined() || next.IsNull()) {
+      next = YAML::Node(YAML::NodeType::Map);
+    }
+    node.reset(next);
+  }
 }
 
 std::string join(const std::vector<std::string>& items) {
@@ -162,6 +205,8 @@ ParamValue YamlReader::param(const YAML::Node& n, const std::string& path,
       return boolean(n, path);
     case ParamType::Choice:
       return choice(n, path, decl.choices);
+    case ParamType::Color:
+      return triple(n, path, 0, 1);
   }
   return {};
 }

@@ -26,6 +26,10 @@ struct Override {
 // is an error naming `what` ("scene file", "strokes file").
 YAML::Node load_yaml_file(const std::string& path, const std::string& what);
 
+// Puts one --set value into the tree, creating maps on the way; a bad path or value throws
+// InputError naming the --set.
+void apply_override(YAML::Node& root, const Override& o);
+
 // "a, b, c".
 std::string join(const std::vector<std::string>& items);
 

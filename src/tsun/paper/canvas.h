@@ -26,6 +26,10 @@ class Canvas {
     water_.at(x, y) += water;
   }
 
+  // Replaces a layer's ink, or the water (the diffusion's result).
+  void set_layer(int i, Grid<float> ink) { layers_[i] = std::move(ink); }
+  void set_water(Grid<float> water) { water_ = std::move(water); }
+
   // Total ink density: the sum of the layers, the rule compositors rely on.
   Grid<float> total_ink() const;
 

@@ -10,7 +10,7 @@
 
 #include "tsun/brush/hairy_brush.h"
 #include "tsun/core/hash.h"
-#include "tsun/paper/paper_presets.h"
+#include "tsun/render/ink.h"
 #include "tsun/output/exr_writer.h"
 
 namespace tsun {
@@ -24,6 +24,12 @@ class StageTimer {
     auto now = std::chrono::steady_clock::now();
     stats_.seconds.emplace_back(stage, std::chrono::duration<double>(now - last_).count());
     last_ = now;
+    if (cb_) cb_(double(++count_) / total_);
+  }
+  // One stage made of parts timed by whoever ran it.
+  void done(const std::vector<std::pair<std::string, double>>& parts) {
+    for (const auto& part : parts) stats_.seconds.push_back(part);
+    last_ = std::chrono::steady_clock::now();
     if (cb_) cb_(double(++count_) / total_);
   }
 
@@ -54,8 +60,8 @@ Shot::Shot(const Scene& scene, const Terrain& terrain, const StyleRegistry& regi
   shading_.fog_half_distance = scene.fog.half_distance.value_or(std::max(diagonal, 1e-6));
   near_clip_ = std::max(1e-6, diagonal * 1e-5);
   shading_.fog_luminance = scene.fog.luminance;
-  paper_rgb_ =
-      colour.picked_to_working(scene.paper.color.value_or(paper_preset_color(scene.paper.preset)));
+  paper_rgb_ = colour.picked_to_working(scene.paper.params().color);
+  sheet_ = make_sheet(scene.paper, scene.render.width, scene.render.height);
   ink_rgb_ = colour.picked_to_working(scene.brush.ink_color);
   scene_hash_ = ContentHash().add(scene.canonical_text).hex();
 }
@@ -91,9 +97,11 @@ RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
   }
   timer.done("strokes");
 
-  Canvas canvas(W, H, layers);
-  stats.bristle_deposits = paint_strokes(strokes, scene.seed, canvas).bristle_deposits;
-  timer.done("brush");
+  InkResult ink = lay_ink(strokes, scene.seed, layers, W, H, scene.paper, shot.sheet());
+  stats.bristle_deposits = ink.brush.bristle_deposits;
+  stats.diffusion = ink.diffusion;
+  timer.done({{"brush", ink.brush_seconds}, {"diffusion", ink.diffusion_seconds}});
+  Canvas& canvas = ink.canvas;
 
   RenderedFrame out{
       std::move(view), compose(std::move(canvas), shot.paper_rgb(), shot.ink_rgb()), {}, {}};

@@ -9,6 +9,8 @@
 #include "tsun/core/log.h"
 #include "tsun/output/colour.h"
 #include "tsun/output/painting.h"
+#include "tsun/paper/diffusion.h"
+#include "tsun/paper/paper_sheet.h"
 #include "tsun/scene/camera.h"
 #include "tsun/scene/scene.h"
 #include "tsun/style/registry.h"
@@ -39,6 +41,7 @@ class Shot {
   V3f paper_rgb() const { return paper_rgb_; }  // working space
   V3f ink_rgb() const { return ink_rgb_; }
   const std::string& scene_hash() const { return scene_hash_; }
+  const PaperSheet& sheet() const { return sheet_; }  // made once: the same on every frame
 
  private:
   const Scene& scene_;
@@ -49,6 +52,7 @@ class Shot {
   double near_clip_;  // from the terrain's size, the same for every frame
   V3f paper_rgb_, ink_rgb_;
   std::string scene_hash_;
+  PaperSheet sheet_;
 };
 
 struct FrameStats {
@@ -58,6 +62,7 @@ struct FrameStats {
   std::map<std::string, int> strokes;                   // per style
   std::map<std::string, double> coverage;               // per layer: mean ink density
   uint64_t bristle_deposits = 0;
+  DiffusionStats diffusion;
 };
 
 struct RenderedFrame {

@@ -11,6 +11,7 @@
 #include "tsun/core/math.h"
 #include "tsun/core/params.h"
 #include "tsun/core/yaml_reader.h"
+#include "tsun/paper/paper_setup.h"
 
 namespace tsun {
 
@@ -57,10 +58,6 @@ struct FogSettings {
   double luminance = 1.0;               // the fog's tone: 1 = bare paper
 };
 
-struct PaperSettings {
-  std::string preset = "hsuan";
-  std::optional<std::array<double, 3>> color;  // overrides the preset's, sRGB-encoded
-};
 
 struct BrushSettings {
   std::string preset = "mixed";  // a shipped preset (config/brushes/) or a .yaml file
@@ -96,7 +93,7 @@ struct Scene {
   CameraSettings camera;
   LightSettings light;
   FogSettings fog;
-  PaperSettings paper;
+  PaperSetup paper;  // paper: and diffusion:
   BrushSettings brush;
   std::vector<StyleInstance> styles;
   RenderSettings render;

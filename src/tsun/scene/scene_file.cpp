@@ -11,7 +11,6 @@
 
 #include "tsun/brush/brush_params.h"
 #include "tsun/core/yaml_reader.h"
-#include "tsun/paper/paper_presets.h"
 #include "tsun/scene/frames.h"
 #include "tsun/scene/scene.h"
 #include "tsun/style/registry.h"
@@ -20,49 +19,6 @@
 namespace tsun {
 namespace fs = std::filesystem;
 namespace {
-
-bool is_index(const std::string& s) {
-  return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
-}
-
-// Puts one --set value into the tree, creating maps on the way.
-void apply_override(YAML::Node& root, const Override& o) {
-  YAML::Node value;
-  try {
-    value = YAML::Load(o.value);
-  } catch (const YAML::Exception& e) {
-    throw InputError({fmt::format("--set {}={}", o.path, o.value), 0, 0},
-                     fmt::format("the value is not valid YAML: {}", e.msg));
-  }
-  if (!value.IsDefined() || value.IsNull()) value = YAML::Node(o.value);
-  std::vector<std::string> parts;
-  std::stringstream ss(o.path);
-  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
-  YAML::Node node = root;
-  for (size_t i = 0; i < parts.size(); ++i) {
-    const std::string& part = parts[i];
-    if (part.empty()) throw InputError({"--set " + o.path, 0, 0}, "empty key in the path");
-    YAML::Node next;
-    if (node.IsSequence()) {
-      if (!is_index(part) || std::stoul(part) >= node.size())
-        throw InputError(
-            {fmt::format("--set {}={}", o.path, o.value), 0, 0},
-            fmt::format("'{}' is not an index of that list (it has {} items)", part, node.size()));
-      next.reset(node[std::stoul(part)]);
-    } else {
-      if (node.IsScalar())
-        throw InputError({fmt::format("--set {}={}", o.path, o.value), 0, 0},
-                         fmt::format("'{}' is a value, not a map", parts[i - 1]));
-      next.reset(node[part]);
-    }
-    if (i + 1 == parts.size()) {
-      next = value;  // assigns into the tree (yaml-cpp nodes are references)
-    } else if (!next.IsDefined() || next.IsNull()) {
-      next = YAML::Node(YAML::NodeType::Map);
-    }
-    node.reset(next);
-  }
-}
 
 void read_terrain(const YamlReader& r, const YAML::Node& n, const std::string& base, Scene& s) {
   r.keys(n, "terrain", {"source", "cell_size", "height_scale", "up", "nodata", "subdivision"});
@@ -175,11 +131,6 @@ void read_rest(const YamlReader& r, const YAML::Node& root, Scene& s) {
       s.fog.half_distance = r.real(n["half_distance"], "fog.half_distance", 1e-9, 1e12);
     if (n["luminance"]) s.fog.luminance = r.real(n["luminance"], "fog.luminance", 0, 1);
   }
-  if (const YAML::Node n = root["paper"]) {
-    r.keys(n, "paper", {"preset", "color"});
-    if (n["preset"]) s.paper.preset = r.choice(n["preset"], "paper.preset", paper_preset_names());
-    if (n["color"]) s.paper.color = r.triple(n["color"], "paper.color", 0, 1);
-  }
   if (const YAML::Node n = root["brush"]) {
     if (n["ink_color"]) s.brush.ink_color = r.triple(n["ink_color"], "brush.ink_color", 0, 1);
   }
@@ -248,12 +199,14 @@ Scene load_scene(const std::string& path, const std::vector<Override>& overrides
 
   YamlReader r(path, overrides);
   r.keys(root, "",
-         {"terrain", "camera", "light", "fog", "paper", "brush", "styles", "render", "output",
+         {"terrain", "camera", "light", "fog", "paper", "diffusion", "brush", "styles", "render",
+          "output",
           "seed"});
   if (!root["terrain"]) r.fail(root, "terrain", "the scene has no terrain");
   read_terrain(r, root["terrain"], base, s);
   if (root["camera"]) read_camera(r, root["camera"], s);
   read_rest(r, root, s);
+  s.paper = read_paper_setup(r, root, base, {});
   const YAML::Node brush = root["brush"] ? root["brush"] : YAML::Node(YAML::NodeType::Map);
   s.brush.params =
       read_preset_map(r, brush, "brush", brush_presets(), base,
@@ -272,6 +225,8 @@ Scene load_scene(const std::string& path, const std::vector<Override>& overrides
   emitter << root;
   s.canonical_text = emitter.c_str();
   // Presets live in files the scene only names: their values belong in the scene's hash.
+  for (const auto& [name, value] : s.paper.paper.values())
+    s.canonical_text += fmt::format("# paper {}: {}\n", name, to_string(value));
   for (const StyleInstance& inst : s.styles)
     for (const auto& [name, value] : inst.brush.values())
       s.canonical_text += fmt::format("# {} brush {}: {}\n", inst.style, name, to_string(value));

@@ -1,0 +1,453 @@
+#include "tsun/paper/diffusion.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace tsun {
+
+const std::vector<ParamDecl>& diffusion_param_decls() {
+  static const std::vector<ParamDecl> decls{
+      ParamDecl::boolean("enabled", true, "diffuse the ink (false: the brush's marks as laid)"),
+      ParamDecl::real("humidity", 0.5, 0, 1, "H of the evaporation E = h(1 - H) x water"),
+      ParamDecl::integer("max_steps", 150, 0, 100000, "steps at most"),
+      ParamDecl::real("stop_water", 0.02, 0, 1,
+                      "stop once the paper holds less than this share of the water laid"),
+      ParamDecl::real("segment_pixels", 16, 0.1, 1e6,
+                      "stroke segmentation: pixels of a stroke laid down per step"),
+  };
+  return decls;
+}
+
+DiffusionSettings diffusion_settings_from(const ParamSet& p) {
+  DiffusionSettings s;
+  s.enabled = p.boolean("enabled");
+  s.humidity = float(p.real("humidity"));
+  s.max_steps = int(p.integer("max_steps"));
+  s.stop_water = float(p.real("stop_water"));
+  s.segment_pixels = float(p.real("segment_pixels"));
+  return s;
+}
+
+namespace {
+
+// Carbon particles by how finely the ink was ground (4.2.2): diameter (in fine particle
+// diameters) and mass.
+constexpr int kClasses = 2;
+constexpr float kDiameter[kClasses] = {1.0f, 2.5f};
+constexpr float kMass[kClasses] = {1.0f, 6.0f};
+constexpr int kTile = 32;
+constexpr float kDry = 1e-7f;  // water below this is gone
+
+// The simulation's state: double-buffered water, inflow momentum and carbon (per layer and
+// particle size), the ink still on the surface, and each step's flow fractions.
+class InkFlow {
+ public:
+  InkFlow(const PaperSheet& paper, const PaperParams& params, const DiffusionSettings& settings,
+          int layers)
+      : paper_(paper),
+        params_(params),
+        W_(paper.width),
+        H_(paper.height),
+        S_(paper.stride),
+        layers_(layers),
+        tiles_x_((W_ + kTile - 1) / kTile),
+        tiles_y_((H_ + kTile - 1) / kTile) {
+    const size_t n = size_t(S_) * (H_ + 2);
+    for (int b = 0; b < 2; ++b) {
+      water_[b].assign(n, 0.0f), mx_[b].assign(n, 0.0f), my_[b].assign(n, 0.0f);
+      carbon_[b].assign(size_t(layers) * kClasses, {});
+    }
+    surface_water_.assign(n, 0.0f);
+    surface_carbon_.assign(size_t(layers) * kClasses, {});
+    for (auto& f : flow_) f.assign(n, 0.0f);
+    for (auto& m : mobile_) m.assign(n, 0.0f);
+    const size_t tiles = size_t(tiles_x_) * tiles_y_;
+    wet_.assign(tiles, 0), surface_.assign(tiles, 0), flow_dirty_.assign(tiles, 0);
+    ran_.assign(tiles, 0), ran_before_.assign(tiles, 0);
+    tile_water_.assign(tiles, 0), tile_evaporated_.assign(tiles, 0);
+    evaporation_ = params.evaporation * (1 - settings.humidity);
+  }
+
+  // Carbon planes are made when ink of that layer and size first arrives.
+  std::vector<float>& carbon(int buffer, int plane) {
+    auto& c = carbon_[buffer][plane];
+    if (c.empty()) c.assign(size_t(S_) * (H_ + 2), 0.0f);
+    return c;
+  }
+  std::vector<float>& surface_carbon(int plane) {
+    auto& c = surface_carbon_[plane];
+    if (c.empty()) c.assign(size_t(S_) * (H_ + 2), 0.0f);
+    return c;
+  }
+
+  // A deposit: the paper takes `uptake` of it at once, the rest waits on the surface.
+  void lay(const InkDeposit& d) {
+    const int x = int(d.papel % uint32_t(W_)), y = int(d.papel / uint32_t(W_));
+    const size_t i = paper_.index(x, y);
+    const float now = params_.uptake, later = 1 - params_.uptake;
+    water_[cur_][i] += d.water * now;
+    surface_water_[i] += d.water * later;
+    const float amount[kClasses] = {d.fine, d.coarse};
+    for (int c = 0; c < kClasses; ++c) {
+      if (amount[c] <= 0) continue;
+      const int plane = int(d.layer) * kClasses + c;
+      carbon(cur_, plane)[i] += amount[c] * now;
+      surface_carbon(plane)[i] += amount[c] * later;
+      carbon(1 - cur_, plane);  // both buffers exist from now on
+    }
+    const size_t t = tile_of(x, y);
+    wet_[t] = 1, surface_[t] = 1;
+  }
+
+  // Ink refilling (4.4.3): each step the paper takes `refill` of what is left on the surface,
+  // and all of it once that is very little.
+  void refill() {
+    tbb::parallel_for(size_t(0), surface_.size(), [&](size_t t) {
+      if (!surface_[t]) return;
+      bool left = false;
+      for_papels(t, [&](size_t i) {
+        const float w = surface_water_[i];
+        bool any = w > 0;
+        for (auto& c : surface_carbon_) any = any || (!c.empty() && c[i] > 0);
+        if (!any) return;
+        const float share = w < 1e-4f ? 1.0f : params_.refill;
+        water_[cur_][i] += w * share;
+        surface_water_[i] = w * (1 - share);
+        for (size_t plane = 0; plane < surface_carbon_.size(); ++plane) {
+          auto& sc = surface_carbon_[plane];
+          if (sc.empty() || sc[i] <= 0) continue;
+          const float c = share == 1.0f ? sc[i] : sc[i] * share;
+          carbon_[cur_][plane][i] += c;
+          sc[i] -= c;
+        }
+        left = left || surface_water_[i] > 0;
+        for (auto& c : surface_carbon_) left = left || (!c.empty() && c[i] > 0);
+      });
+      surface_[t] = left;
+      wet_[t] = 1;
+    });
+  }
+
+  // One step: out-flow fractions, then every papel gathers what flows in.
+  void step() {
+    // The tiles to run: the wet ones and their neighbours (which may receive water).
+    for (size_t t = 0; t < ran_.size(); ++t) {
+      ran_before_[t] = ran_[t];
+      const int tx = int(t % tiles_x_), ty = int(t / tiles_x_);
+      bool near = false;
+      for (int dy = -1; dy <= 1 && !near; ++dy)
+        for (int dx = -1; dx <= 1 && !near; ++dx) {
+          const int x = tx + dx, y = ty + dy;
+          near = x >= 0 && y >= 0 && x < tiles_x_ && y < tiles_y_ && wet_[size_t(y) * tiles_x_ + x];
+        }
+      ran_[t] = near;
+    }
+    tbb::parallel_for(size_t(0), ran_.size(), [&](size_t t) {
+      if (wet_[t]) {
+        out_flow(t);
+      } else if (flow_dirty_[t]) {  // a dry tile's neighbours must read no flow from it
+        for_papels(t, [&](size_t i) {
+          for (auto& f : flow_) f[i] = 0;
+          for (auto& m : mobile_) m[i] = 0;
+        });
+        flow_dirty_[t] = 0;
+      }
+    });
+    tbb::parallel_for(size_t(0), ran_.size(), [&](size_t t) {
+      if (ran_[t]) {
+        gather(t);
+      } else if (ran_before_[t]) {
+        copy_tile(t);  // the other buffer of a tile that stopped running is a step behind
+      }
+    });
+    cur_ = 1 - cur_;
+    for (size_t t = 0; t < wet_.size(); ++t)
+      if (ran_[t]) wet_[t] = tile_water_[t] > 0 || surface_[t];
+  }
+
+  double water() const {
+    double sum = 0;
+    for (size_t t = 0; t < tile_water_.size(); ++t)
+      if (ran_[t]) sum += tile_water_[t];
+    return sum;
+  }
+  double take_evaporated() {
+    double sum = 0;
+    for (size_t t = 0; t < tile_evaporated_.size(); ++t)
+      sum += tile_evaporated_[t], tile_evaporated_[t] = 0;
+    return sum;
+  }
+  uint64_t papels_ran() const {
+    uint64_t n = 0;
+    for (size_t t = 0; t < ran_.size(); ++t)
+      if (ran_[t]) n += uint64_t(tile_width(t)) * tile_height(t);
+    return n;
+  }
+  bool surface_left() const {
+    for (uint8_t s : surface_)
+      if (s) return true;
+    return false;
+  }
+
+  // The end: what is still on the surface sinks in where it is; the canvas gets the density
+  // of each layer and the water left.
+  void finish(Canvas& canvas, DiffusionStats& stats) {
+    for (size_t t = 0; t < surface_.size(); ++t)
+      if (surface_[t])
+        for_papels(t, [&](size_t i) {
+          water_[cur_][i] += surface_water_[i], surface_water_[i] = 0;
+          for (size_t plane = 0; plane < surface_carbon_.size(); ++plane)
+            if (!surface_carbon_[plane].empty())
+              carbon_[cur_][plane][i] += surface_carbon_[plane][i], surface_carbon_[plane][i] = 0;
+        });
+    const float inv_capacity = 1 / params_.capacity;
+    double carbon = 0, water = 0;
+    for (int l = 0; l < layers_; ++l) {
+      Grid<float> density(W_, H_, 0.0f);
+      for (int c = 0; c < kClasses; ++c) {
+        const auto& plane = carbon_[cur_][l * kClasses + c];
+        if (plane.empty()) continue;
+        for (int y = 0; y < H_; ++y) {
+          const float* src = plane.data() + paper_.index(0, y);
+          float* dst = density.row(y);
+          double row = 0;
+          for (int x = 0; x < W_; ++x) dst[x] += src[x] * inv_capacity, row += src[x];
+          carbon += row;
+        }
+      }
+      canvas.set_layer(l, std::move(density));
+    }
+    Grid<float> left(W_, H_, 0.0f);
+    for (int y = 0; y < H_; ++y) {
+      const float* src = water_[cur_].data() + paper_.index(0, y);
+      double row = 0;
+      for (int x = 0; x < W_; ++x) left.row(y)[x] = src[x], row += src[x];
+      water += row;
+    }
+    canvas.set_water(std::move(left));
+    stats.carbon_out = carbon;
+    stats.water_left = water;
+  }
+
+ private:
+  size_t tile_of(int x, int y) const { return size_t(y / kTile) * tiles_x_ + size_t(x / kTile); }
+  int tile_width(size_t t) const { return std::min(kTile, W_ - int(t % tiles_x_) * kTile); }
+  int tile_height(size_t t) const { return std::min(kTile, H_ - int(t / tiles_x_) * kTile); }
+
+  template <typename F>
+  void for_papels(size_t t, F&& f) const {
+    const int x0 = int(t % tiles_x_) * kTile, y0 = int(t / tiles_x_) * kTile;
+    for (int y = y0; y < y0 + tile_height(t); ++y) {
+      const size_t row = paper_.index(x0, y);
+      for (int x = 0; x < tile_width(t); ++x) f(row + size_t(x));
+    }
+  }
+
+  // Pass 1, eqs. 4.2-4.4, 4.6 and R_k: how much of each papel's water leaves towards each
+  // neighbour, as fractions of its water, and which carbon sizes go with it.
+  void out_flow(size_t t) {
+    const std::vector<float>& water = water_[cur_];
+    const std::vector<float>& mx = mx_[cur_];
+    const std::vector<float>& my = my_[cur_];
+    const int x0 = int(t % tiles_x_) * kTile, y0 = int(t / tiles_x_) * kTile;
+    const float a1 = params_.gradient_weight, a4 = params_.inertia_weight;
+    const float mass_filter = params_.mass_filter;
+    static constexpr float kInvLength[8] = {1, 0.70710678f, 1, 0.70710678f,
+                                            1, 0.70710678f, 1, 0.70710678f};
+    long offset[8];
+    for (int k = 0; k < 8; ++k) offset[k] = long(kNeighbourDy[k]) * S_ + kNeighbourDx[k];
+    for (int y = y0; y < y0 + tile_height(t); ++y) {
+      for (int x = x0; x < x0 + tile_width(t); ++x) {
+        const size_t i = paper_.index(x, y);
+        const float w = water[i];
+        const float free = w - paper_.holds[i];
+        if (free <= 0) {
+          for (auto& f : flow_) f[i] = 0;
+          mobile_[0][i] = mobile_[1][i] = 0;
+          continue;
+        }
+        // The four factors, per neighbour.
+        float g[8], in[8], gsum = 0, isum = 0;
+        const bool edge = x == 0 || y == 0 || x == W_ - 1 || y == H_ - 1;
+        for (int k = 0; k < 8; ++k) {
+          g[k] = std::max(0.0f, w - water[i + offset[k]]);  // eq. 4.4, u(W_c - W_k)
+          in[k] = std::max(0.0f, (mx[i] * kNeighbourDx[k] + my[i] * kNeighbourDy[k]) * kInvLength[k]);
+          if (edge) {
+            const int nx = x + kNeighbourDx[k], ny = y + kNeighbourDy[k];
+            if (nx < 0 || ny < 0 || nx >= W_ || ny >= H_) g[k] = in[k] = 0;
+          }
+          gsum += g[k], isum += in[k];
+        }
+        // Eq. 4.2's share K of the water that can go, split by R_k's weights between two
+        // flows. The gradient's (alpha1 G_k) goes downhill, and no more of it than would level
+        // the papel with its drier neighbours (Fig 4.4: between equally wet papels it stops),
+        // or it overshoots and the water rings from papel to papel. The rest (alpha2 A_k +
+        // alpha3 m_k + alpha4 I_k: capillary pull along the fibres, towards absorbent papels,
+        // and inertia) draws on all the free water, so the paper's grain shapes the spread.
+        const float pull_sum = paper_.pull_sum[i] + (isum > 0 ? a4 : 0);
+        const float total = a1 + pull_sum;
+        if (total <= 0 || (gsum <= 0 && pull_sum <= 0)) {
+          for (auto& f : flow_) f[i] = 0;
+          mobile_[0][i] = mobile_[1][i] = 0;
+          continue;
+        }
+        const float K = paper_.out_rate[i];
+        const float down = gsum > 0 ? K * (a1 / total) * std::min(free, gsum / 4) : 0;
+        const float drawn = K * (pull_sum / total) * free;
+        const float out = down + drawn;
+        const float gs = gsum > 0 ? down / (gsum * w) : 0;
+        const float ps = pull_sum > 0 ? drawn / (pull_sum * w) : 0;
+        const float is = isum > 0 ? a4 / isum : 0;
+        for (int k = 0; k < 8; ++k)
+          flow_[k][i] = gs * g[k] + ps * (paper_.pull[k][i] + is * in[k]);
+        // The filters of 4.2.2: a particle larger than the holes stays; one heavier than
+        // T_p = mass_filter * out-flow / hole^2 (eq. 4.3) stays.
+        const float hole = paper_.hole[i];
+        const float threshold = mass_filter * out / (hole * hole);
+        // What moves of the carbon that may: the fibres catch some on the way (4.1).
+        const float carry = 1 - params_.stickiness * paper_.absorbency[i];
+        for (int c = 0; c < kClasses; ++c)
+          mobile_[c][i] = kDiameter[c] <= hole && kMass[c] <= threshold ? carry : 0.0f;
+      }
+    }
+    flow_dirty_[t] = 1;
+  }
+
+  // Pass 2: every papel gathers from its eight neighbours, loses what it sent, evaporates.
+  void gather(size_t t) {
+    const int next = 1 - cur_;
+    const std::vector<float>& water = water_[cur_];
+    float* water_next = water_[next].data();
+    float* mx_next = mx_[next].data();
+    float* my_next = my_[next].data();
+    const int x0 = int(t % tiles_x_) * kTile, y0 = int(t / tiles_x_) * kTile;
+    const int w = tile_width(t);
+    long offset[8];
+    for (int k = 0; k < 8; ++k) offset[k] = long(kNeighbourDy[k]) * S_ + kNeighbourDx[k];
+    static constexpr float kInvLength[8] = {1, 0.70710678f, 1, 0.70710678f,
+                                            1, 0.70710678f, 1, 0.70710678f};
+    double tile_water = 0, tile_evaporated = 0;
+    float sent[kTile];
+    for (int y = y0; y < y0 + tile_height(t); ++y) {
+      const size_t row = paper_.index(x0, y);
+      for (int x = 0; x < w; ++x) {
+        float s = 0;
+        for (int k = 0; k < 8; ++k) s += flow_[k][row + x];
+        sent[x] = s;
+      }
+      for (int x = 0; x < w; ++x) {
+        const size_t i = row + size_t(x);
+        // From the neighbour in direction k, its flow in the opposite direction, (k + 4) % 8.
+        float in = 0, mx = 0, my = 0;
+        for (int k = 0; k < 8; ++k) {
+          const size_t q = size_t(long(i) + offset[k]);
+          const float flow = water[q] * flow_[(k + 4) & 7][q];
+          in += flow;
+          mx -= flow * kNeighbourDx[k] * kInvLength[k];
+          my -= flow * kNeighbourDy[k] * kInvLength[k];
+        }
+        float wn = water[i] * (1 - sent[x]) + in;
+        float e = evaporation_ * wn;
+        wn -= e;
+        if (wn < kDry) e += wn, wn = 0;
+        water_next[i] = wn, mx_next[i] = mx, my_next[i] = my;
+        tile_water += wn, tile_evaporated += e;
+      }
+      for (size_t plane = 0; plane < carbon_[cur_].size(); ++plane) {
+        const std::vector<float>& c = carbon_[cur_][plane];
+        if (c.empty()) continue;
+        const std::vector<float>& mobile = mobile_[plane % kClasses];
+        float* c_next = carbon_[next][plane].data();
+        for (int x = 0; x < w; ++x) {
+          const size_t i = row + size_t(x);
+          float in = 0;
+          for (int k = 0; k < 8; ++k) {
+            const size_t q = size_t(long(i) + offset[k]);
+            in += c[q] * mobile[q] * flow_[(k + 4) & 7][q];
+          }
+          c_next[i] = c[i] * (1 - sent[x] * mobile[i]) + in;
+        }
+      }
+    }
+    tile_water_[t] = tile_water;
+    tile_evaporated_[t] += tile_evaporated;
+  }
+
+  void copy_tile(size_t t) {
+    const int next = 1 - cur_;
+    auto copy = [&](const std::vector<float>& from, std::vector<float>& to) {
+      for_rows(t, [&](size_t row, int w) {
+        std::memcpy(to.data() + row, from.data() + row, sizeof(float) * size_t(w));
+      });
+    };
+    copy(water_[cur_], water_[next]);
+    copy(mx_[cur_], mx_[next]);
+    copy(my_[cur_], my_[next]);
+    for (size_t plane = 0; plane < carbon_[cur_].size(); ++plane)
+      if (!carbon_[cur_][plane].empty()) copy(carbon_[cur_][plane], carbon_[next][plane]);
+  }
+
+  template <typename F>
+  void for_rows(size_t t, F&& f) const {
+    const int x0 = int(t % tiles_x_) * kTile, y0 = int(t / tiles_x_) * kTile;
+    for (int y = y0; y < y0 + tile_height(t); ++y) f(paper_.index(x0, y), tile_width(t));
+  }
+
+  const PaperSheet& paper_;
+  const PaperParams& params_;
+  const int W_, H_, S_, layers_, tiles_x_, tiles_y_;
+  float evaporation_ = 0;
+  int cur_ = 0;
+  std::vector<float> water_[2], mx_[2], my_[2];
+  std::vector<std::vector<float>> carbon_[2];  // [buffer][layer * kClasses + size]
+  std::vector<float> surface_water_;
+  std::vector<std::vector<float>> surface_carbon_;
+  std::array<std::vector<float>, 8> flow_;        // fraction of the water leaving towards k
+  std::array<std::vector<float>, kClasses> mobile_;  // 1 where that carbon size can leave
+  std::vector<uint8_t> wet_, surface_, flow_dirty_, ran_, ran_before_;
+  std::vector<double> tile_water_, tile_evaporated_;
+};
+
+}  // namespace
+
+DiffusionStats diffuse(const PaperSheet& paper, const PaperParams& params,
+                       const DiffusionSettings& settings, std::vector<InkDeposit> deposits,
+                       Canvas& canvas) {
+  DiffusionStats stats;
+  // Deposits by step, keeping their given order within a step.
+  std::stable_sort(deposits.begin(), deposits.end(),
+                   [](const InkDeposit& a, const InkDeposit& b) { return a.step < b.step; });
+  for (const InkDeposit& d : deposits) {
+    stats.water_in += d.water;
+    stats.carbon_in += double(d.fine) + d.coarse;
+  }
+  InkFlow flow(paper, params, settings, int(canvas.layer_names().size()));
+  size_t next = 0;
+  double laid_water = 0;
+  int step = 0;
+  for (; step < settings.max_steps; ++step) {
+    for (; next < deposits.size() && deposits[next].step <= uint32_t(step); ++next) {
+      flow.lay(deposits[next]);
+      laid_water += deposits[next].water;
+    }
+    flow.refill();
+    flow.step();
+    stats.papel_updates += flow.papels_ran();
+    stats.water_evaporated += flow.take_evaporated();
+    const bool all_laid = next == deposits.size() && !flow.surface_left();
+    if (all_laid && flow.water() <= settings.stop_water * laid_water) {
+      ++step;
+      break;
+    }
+  }
+  // Segments not yet laid when the steps ran out land as they are.
+  for (; next < deposits.size(); ++next) flow.lay(deposits[next]);
+  stats.steps = step;
+  flow.finish(canvas, stats);
+  return stats;
+}
+
+}  // namespace tsun

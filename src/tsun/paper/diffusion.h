@@ -1,0 +1,48 @@
+// Ink diffusion in paper (thesis chapter 4): water flows from papel to papel, pulled by the
+// water gradient, the neighbours' absorbency, the fibres and its own inertia (4.3), carrying
+// the carbon it can (diameter and mass filters, 4.2.2), evaporating as it goes (4.4.2); ink left
+// on the surface refills the paper (4.4.3); strokes arrive segment by segment (Fig 4.5).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "tsun/paper/canvas.h"
+#include "tsun/paper/paper_params.h"
+#include "tsun/paper/paper_sheet.h"
+
+namespace tsun {
+
+struct DiffusionSettings {
+  bool enabled = true;
+  float humidity = 0.5f;      // H of 4.4.2, 0..1
+  int max_steps = 150;        // the simulation stops here at the latest
+  float stop_water = 0.02f;   // ...or once the paper holds less than this share of the water
+  float segment_pixels = 16;  // stroke segmentation: pixels of a stroke laid down per step
+};
+
+const std::vector<ParamDecl>& diffusion_param_decls();
+DiffusionSettings diffusion_settings_from(const ParamSet& set);
+
+// What one stroke laid on one papel, and when (the step its segment touches the paper).
+struct InkDeposit {
+  uint32_t papel;  // y * width + x
+  uint32_t step;
+  uint32_t layer;
+  float water;
+  float fine, coarse;  // carbon by particle size (1 = a full-black mark on capacity-1 paper)
+};
+
+struct DiffusionStats {
+  int steps = 0;
+  double carbon_in = 0, carbon_out = 0;  // deposited; in the paper at the end
+  double water_in = 0, water_left = 0, water_evaporated = 0;
+  uint64_t papel_updates = 0;  // papels simulated, summed over the steps
+};
+
+// Lays the deposits on the paper over time and lets them diffuse; the canvas receives each
+// layer's ink density (carbon over capacity, 4.4.4) and the water left.
+DiffusionStats diffuse(const PaperSheet& paper, const PaperParams& params,
+                       const DiffusionSettings& settings, std::vector<InkDeposit> deposits,
+                       Canvas& canvas);
+
+}  // namespace tsun

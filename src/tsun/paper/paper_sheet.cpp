@@ -1,0 +1,146 @@
+#include "tsun/paper/paper_sheet.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "tsun/core/random.h"
+
+namespace tsun {
+namespace {
+
+enum PaperStream : uint64_t { kAbsorbency = 1, kBlotch = 2, kHole = 3, kFibre = 4, kFibreLine = 5 };
+
+float white(uint64_t seed, uint64_t stream, int x, int y) {
+  return float(random_uniform({seed, stream, uint64_t(uint32_t(x)), uint64_t(uint32_t(y))}));
+}
+
+// Smooth value noise in [0, 1): random values on a lattice `scale` papels apart, blended.
+float value_noise(uint64_t seed, uint64_t stream, float x, float y, float scale) {
+  const float fx = x / scale, fy = y / scale;
+  const int ix = int(std::floor(fx)), iy = int(std::floor(fy));
+  float tx = fx - float(ix), ty = fy - float(iy);
+  tx = tx * tx * (3 - 2 * tx), ty = ty * ty * (3 - 2 * ty);
+  const float a = white(seed, stream, ix, iy), b = white(seed, stream, ix + 1, iy);
+  const float c = white(seed, stream, ix, iy + 1), d = white(seed, stream, ix + 1, iy + 1);
+  return (a + (b - a) * tx) + ((c + (d - c) * tx) - (a + (b - a) * tx)) * ty;
+}
+
+// Random fibres (Hsuan paper): straight segments scattered over the sheet, found per papel by
+// looking at the cells around it. Each cell of `cell` papels holds `count` fibres.
+struct FibreHit {
+  float strength = 0;  // 1 on the fibre's axis, 0 from 0.75 papel away
+  float angle = 0;
+};
+FibreHit nearest_fibre(uint64_t seed, int x, int y, float cell, int count, float length) {
+  FibreHit best;
+  const int cx = int(std::floor(x / cell)), cy = int(std::floor(y / cell));
+  const int reach = int(std::ceil(length / cell));
+  const float px = x + 0.5f, py = y + 0.5f;
+  for (int j = cy - reach; j <= cy + reach; ++j)
+    for (int i = cx - reach; i <= cx + reach; ++i)
+      for (int f = 0; f < count; ++f) {
+        auto u = [&](uint64_t k) {
+          return float(random_uniform({seed, kFibreLine, uint64_t(uint32_t(i)),
+                                       uint64_t(uint32_t(j)), uint64_t(f), k}));
+        };
+        const float fx = (i + u(0)) * cell, fy = (j + u(1)) * cell;
+        const float angle = std::numbers::pi_v<float> * u(2);
+        const float half = 0.5f * length * (0.5f + u(3));
+        const float dx = std::cos(angle), dy = std::sin(angle);
+        const float along = std::clamp((px - fx) * dx + (py - fy) * dy, -half, half);
+        const float ex = px - (fx + along * dx), ey = py - (fy + along * dy);
+        const float strength = 1 - std::sqrt(ex * ex + ey * ey) / 0.75f;
+        if (strength > best.strength) best = {strength, angle};
+      }
+  return best;
+}
+
+}  // namespace
+
+PaperSheet make_paper(const PaperParams& pp, int W, int H, uint64_t seed) {
+  PaperSheet p;
+  p.width = W, p.height = H, p.stride = W + 2;
+  const size_t n = size_t(W + 2) * (H + 2);
+  p.absorbency.assign(n, 0.0f);
+  p.hole.assign(n, 0.0f);
+  p.holds.assign(n, 0.0f);
+  p.out_rate.assign(n, 0.0f);
+  for (auto& plane : p.pull) plane.assign(n, 0.0f);
+  p.pull_sum.assign(n, 0.0f);
+
+  // Where random fibres lie: more absorbent, and the direction water follows there.
+  const bool lines = pp.fibres == FibreLayout::Random && pp.fibre_density > 0;
+  const float cell = std::max(8.0f, pp.fibre_length);
+  const int per_cell = std::max(1, int(std::lround(pp.fibre_density * cell * cell / 100)));
+  std::vector<FibreHit> fibre(lines ? size_t(W) * H : 0);
+  if (lines)
+    tbb::parallel_for(0, H, [&](int y) {
+      for (int x = 0; x < W; ++x)
+        fibre[size_t(y) * W + x] = nearest_fibre(seed, x, y, cell, per_cell, pp.fibre_length);
+    });
+
+  tbb::parallel_for(0, H, [&](int y) {
+    for (int x = 0; x < W; ++x) {
+      // Eq. 4.1, rand() half papel by papel, half in blotches `grain` across.
+      float r = white(seed, kAbsorbency, x, y);
+      if (pp.grain > 0) r = 0.05f * r + 0.95f * value_noise(seed, kBlotch, float(x), float(y), pp.grain);
+      const float on_fibre = lines ? fibre[size_t(y) * W + x].strength : 0.0f;
+      const float a = std::clamp(
+          pp.absorbency_base + pp.absorbency_var * r + pp.fibre_absorbency * on_fibre, 0.0f, 1.0f);
+      const size_t i = p.index(x, y);
+      p.absorbency[i] = a;
+      // Holes vary with the fibres' spacing, over a few papels rather than papel by papel.
+      const float h = pp.grain > 0 ? value_noise(seed, kHole, float(x), float(y), pp.grain)
+                                   : white(seed, kHole, x, y);
+      p.hole[i] = pp.hole_base + pp.hole_var * h;
+      p.holds[i] = pp.retention * (1.5f - a);  // absorbent papels pass water on sooner
+      p.out_rate[i] = std::min(1.0f, pp.flow_base + pp.flow_diff * a * a);  // eq. 4.2
+    }
+  });
+
+  tbb::parallel_for(0, H, [&](int y) {
+    for (int x = 0; x < W; ++x) {
+      const size_t i = p.index(x, y);
+      // The texture mask m_k: random fibres have a direction that wanders over fibre_length
+      // papels; woven threads run horizontally and vertically, the weft stronger, alternating
+      // over and under every weave_period papels.
+      float mask[8], mask_sum = 0, absorb[8], absorb_sum = 0;
+      float theta = 0;
+      if (pp.fibres == FibreLayout::Random) {
+        theta = 2 * std::numbers::pi_v<float> *
+                value_noise(seed, kFibre, float(x), float(y), pp.fibre_length);
+        if (lines && fibre[size_t(y) * W + x].strength > 0) theta = fibre[size_t(y) * W + x].angle;
+      }
+      const bool over = ((int(x / pp.weave_period) + int(y / pp.weave_period)) & 1) != 0;
+      for (int k = 0; k < 8; ++k) {
+        const int nx = x + kNeighbourDx[k], ny = y + kNeighbourDy[k];
+        const bool inside = nx >= 0 && ny >= 0 && nx < W && ny < H;
+        float along;
+        if (pp.fibres == FibreLayout::Random) {
+          const float angle = std::atan2(float(-kNeighbourDy[k]), float(kNeighbourDx[k]));
+          const float c = std::cos(angle - theta);
+          along = c * c;
+        } else {
+          const bool horizontal = kNeighbourDy[k] == 0, vertical = kNeighbourDx[k] == 0;
+          const float weft = pp.weave_aspect * (over ? 1.3f : 1.0f), warp = over ? 1.0f : 1.3f;
+          along = horizontal ? weft : vertical ? warp : 0.15f;
+        }
+        mask[k] = inside ? (1 - pp.fibre_strength) + pp.fibre_strength * along : 0.0f;
+        absorb[k] = inside ? p.absorbency[p.index(nx, ny)] : 0.0f;
+        mask_sum += mask[k], absorb_sum += absorb[k];
+      }
+      for (int k = 0; k < 8; ++k) {
+        const float A = absorb_sum > 0 ? absorb[k] / absorb_sum : 0;  // eq. 4.6
+        const float m = mask_sum > 0 ? mask[k] / mask_sum : 0;
+        p.pull[k][i] = pp.absorbency_weight * A + pp.texture_weight * m;
+        p.pull_sum[i] += p.pull[k][i];
+      }
+    }
+  });
+  return p;
+}
+
+}  // namespace tsun

@@ -1,0 +1,36 @@
+// A sheet of paper made of papels (thesis 4.1): absorbency, hole diameter and the fibre
+// texture's direction weights per papel. Made from the paper's parameters and a seed only, so
+// it is the same on every frame, like a real sheet fixed under the camera.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "tsun/paper/paper_params.h"
+
+namespace tsun {
+
+// The eight neighbours, counter-clockwise from east (y is down: north is dy = -1).
+constexpr int kNeighbourDx[8] = {1, 1, 0, -1, -1, -1, 0, 1};
+constexpr int kNeighbourDy[8] = {0, -1, -1, -1, 0, 1, 1, 1};
+
+struct PaperSheet {
+  int width = 0, height = 0;
+  // Grids with a border of one papel all round (index = (y + 1) * stride + x + 1), so every
+  // papel's eight neighbours can be read without a test.
+  int stride = 0;
+  std::vector<float> absorbency;  // eq. 4.1
+  std::vector<float> hole;        // diameter, in fine particle diameters
+  std::vector<float> holds;       // water a papel keeps before passing any on
+  std::vector<float> out_rate;    // K(p), eq. 4.2
+  // Per direction k: alpha2 A_k + alpha3 m_k (eqs. 4.6 and the texture mask), zero towards
+  // the border. Eight planes.
+  std::array<std::vector<float>, 8> pull;
+  std::vector<float> pull_sum;  // over the eight directions
+
+  size_t index(int x, int y) const { return size_t(y + 1) * stride + size_t(x + 1); }
+};
+
+PaperSheet make_paper(const PaperParams& params, int width, int height, uint64_t seed);
+
+}  // namespace tsun

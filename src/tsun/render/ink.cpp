@@ -1,0 +1,38 @@
+#include "tsun/render/ink.h"
+
+#include <chrono>
+
+namespace tsun {
+
+namespace {
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+InkResult lay_ink(const std::vector<Stroke>& strokes, uint64_t seed,
+                  std::vector<std::string> layer_names, int W, int H, const PaperSetup& setup,
+                  const PaperSheet& sheet) {
+  InkResult out{Canvas(W, H, std::move(layer_names)), {}, {}};
+  const DiffusionSettings settings = setup.diffusion_settings();
+  auto t0 = std::chrono::steady_clock::now();
+  if (!settings.enabled) {
+    out.brush = paint_strokes(strokes, seed, out.canvas);
+    out.brush_seconds = since(t0);
+    return out;
+  }
+  std::vector<InkDeposit> deposits;
+  out.brush = paint_strokes(strokes, seed, W, H, settings.segment_pixels, deposits);
+  out.brush_seconds = since(t0);
+  t0 = std::chrono::steady_clock::now();
+  out.diffusion = diffuse(sheet, setup.params(), settings, std::move(deposits), out.canvas);
+  out.diffusion_seconds = since(t0);
+  return out;
+}
+
+PaperSheet make_sheet(const PaperSetup& setup, int W, int H) {
+  if (!setup.diffusion_settings().enabled) return {};
+  return make_paper(setup.params(), W, H, setup.seed);
+}
+
+}  // namespace tsun

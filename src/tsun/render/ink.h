@@ -1,0 +1,30 @@
+// Strokes to ink on paper: the brush lays them, then (unless diffusion is off) the ink diffuses
+// through the sheet. The frame renderer and `tsun stroke` both end here.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "tsun/brush/hairy_brush.h"
+#include "tsun/paper/diffusion.h"
+#include "tsun/paper/paper_setup.h"
+#include "tsun/paper/paper_sheet.h"
+
+namespace tsun {
+
+struct InkResult {
+  Canvas canvas;
+  BrushStats brush;
+  DiffusionStats diffusion;
+  double brush_seconds = 0, diffusion_seconds = 0;
+};
+
+// `sheet` is the paper made for this size from `setup` (see make_sheet); it is not read when
+// diffusion is off.
+InkResult lay_ink(const std::vector<Stroke>& strokes, uint64_t seed,
+                  std::vector<std::string> layer_names, int width, int height,
+                  const PaperSetup& setup, const PaperSheet& sheet);
+
+// The sheet for a setup (an empty one when diffusion is off: nothing to make).
+PaperSheet make_sheet(const PaperSetup& setup, int width, int height);
+
+}  // namespace tsun
