@@ -3,23 +3,23 @@
 # rims where the water slows. tsun's default paper.
 summary: "Hsuan rice paper: absorbent, random fibres, irregular feathered edges (the default)"
 color: [0.93, 0.89, 0.80]
-absorbency_base: 0.5
-absorbency_var: 0.4
+absorbency_base: 0.1
+absorbency_var: 0.2
 grain: 5
 fibres: random
 fibre_strength: 1
-fibre_length: 8
-fibre_density: 1.5
-fibre_absorbency: 0.4
+fibre_length: 20
+fibre_density: 2
+fibre_absorbency: 0.6
 hole_base: 1.5
 hole_var: 2.5
 flow_base: 0.2
 flow_diff: 0.8
-retention: 0.015
+retention: 0.05
 gradient_weight: 0.2
-absorbency_weight: 1.0
+absorbency_weight: 4
 texture_weight: 1.5
 inertia_weight: 0.1
 mass_filter: 600
 stickiness: 0.3
-evaporation: 0.02
+evaporation: 0.03

@@ -24,11 +24,15 @@ fog:
   half_distance: 9000   # metres past start where half the tone is mist
 
 paper:
-  preset: hsuan
+  preset: hsuan         # the ink diffuses through Hsuan rice paper (thesis chapter 4)
+
+diffusion:
+  humidity: 0.4
 
 styles:
   - style: outline
     width: 2.5
+    brush: {preset: wolf, wetness: 70}   # contours with a drier, springier brush
 
 render:
   width: 960

@@ -41,7 +41,8 @@ int run_drop(const DropOptions& o) {
   for (const std::string& s : o.sets) {
     size_t eq = s.find('=');
     if (eq == std::string::npos || eq == 0)
-      throw InputError(fmt::format("--set '{}': expected paper.key=value or diffusion.key=value", s));
+      throw InputError(
+          fmt::format("--set '{}': expected paper.key=value or diffusion.key=value", s));
     overrides.push_back({s.substr(0, eq), s.substr(eq + 1)});
     if (overrides.back().path.rfind("paper.", 0) != 0 &&
         overrides.back().path.rfind("diffusion.", 0) != 0)
@@ -65,7 +66,7 @@ int run_drop(const DropOptions& o) {
       const float cover = float(std::clamp(o.radius + 0.5 - d, 0.0, 1.0));
       if (cover <= 0) continue;
       const float carbon = 1.5f * cover;
-      drop.push_back({uint32_t(y * n + x), 0, 0, 1.0f * cover, carbon * (1 - coarse),
+      drop.push_back({uint32_t(y * n + x), 0, 0, float(o.water) * cover, carbon * (1 - coarse),
                       carbon * coarse});
     }
   Canvas canvas(n, n, {"drop"});

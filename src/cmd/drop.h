@@ -8,9 +8,10 @@ struct DropOptions {
   std::string paper = "hsuan";  // preset name or .yaml file
   int steps = 150;              // runs exactly this many steps
   double humidity = 0.5;
-  std::string ink = "fine";     // fine or coarse
-  int size = 320;               // the sheet, square, papels
-  double radius = 12;           // of the drop, papels
+  std::string ink = "fine";  // fine or coarse
+  int size = 320;            // the sheet, square, papels
+  double radius = 8;         // of the drop, papels
+  double water = 3;          // per papel of the drop (a brush stroke lays up to 1)
   std::string output, preview, stats, ocio;
   std::vector<std::string> sets;  // paper.X=... or diffusion.X=...
 };

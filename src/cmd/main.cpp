@@ -19,9 +19,9 @@
 #include "stats_json.h"
 #include "stroke.h"
 #include "tsun/brush/brush_params.h"
-#include "tsun/paper/paper_params.h"
 #include "tsun/output/atomic_file.h"
 #include "tsun/output/colour.h"
+#include "tsun/paper/paper_params.h"
 #include "tsun/render/frame.h"
 #include "tsun/scene/frames.h"
 #include "tsun/style/registry.h"
@@ -259,10 +259,13 @@ int main(int argc, char** argv) {
   CLI::App* drop = app.add_subcommand("drop", "diffusion playground: a drop of ink (chapter 4)");
   drop->add_option("--paper", dopt.paper, "paper preset, or a preset .yaml file");
   drop->add_option("--steps", dopt.steps, "diffusion steps to run")->check(CLI::Range(0, 1000000));
-  drop->add_option("--humidity", dopt.humidity, "air humidity H, 0..1")->check(CLI::Range(0.0, 1.0));
+  drop->add_option("--humidity", dopt.humidity, "air humidity H, 0..1")
+      ->check(CLI::Range(0.0, 1.0));
   drop->add_option("--ink", dopt.ink, "fine or coarse (how the ink was ground)");
   drop->add_option("--size", dopt.size, "sheet size, papels")->check(CLI::Range(16, 8192));
   drop->add_option("--radius", dopt.radius, "drop radius, papels")->check(CLI::Range(1.0, 4096.0));
+  drop->add_option("--water", dopt.water, "water per papel of the drop")
+      ->check(CLI::Range(0.0, 1000.0));
   drop->add_option("-o,--output", dopt.output, "output EXR")->required();
   drop->add_option("--preview", dopt.preview, "preview image (.png or .jpg)");
   drop->add_option("--stats", dopt.stats, "write figures to this JSON file");
@@ -317,8 +320,9 @@ int main(int argc, char** argv) {
       return run_presets(paper_presets(), paper_name,
                          "paper.preset in a scene or strokes file, --paper for tsun drop");
     if (*brushes)
-      return run_presets(brush_presets(), brush_name,
-                         "brush.preset in a scene, brush: {preset: NAME} in a style or strokes file");
+      return run_presets(
+          brush_presets(), brush_name,
+          "brush.preset in a scene, brush: {preset: NAME} in a style or strokes file");
     if (*styles) return run_styles(style_name);
   } catch (const InputError& e) {
     return fail(2, e.what());

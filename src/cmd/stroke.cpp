@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "output_paths.h"
+#include "stats_json.h"
 #include "tsun/brush/hairy_brush.h"
 #include "tsun/brush/strokes_file.h"
 #include "tsun/core/error.h"
@@ -16,7 +17,6 @@
 #include "tsun/output/colour.h"
 #include "tsun/output/painting.h"
 #include "tsun/render/ink.h"
-#include "stats_json.h"
 #include "tsun/version.h"
 
 namespace fs = std::filesystem;

@@ -45,7 +45,9 @@ const std::vector<ParamDecl>& brush_param_decls() {
   return decls;
 }
 
-PresetKind brush_presets() { return {"brushes", "brush preset", brush_param_decls()}; }
+PresetKind brush_presets() {
+  return {"brushes", "brush preset", brush_param_decls()};
+}
 
 BrushParams brush_params_from(const ParamSet& p) {
   BrushParams b;

@@ -420,7 +420,10 @@ BrushStats paint_tiles(const std::vector<Stroke>& strokes, uint64_t seed, int W,
 BrushStats paint_strokes(const std::vector<Stroke>& strokes, uint64_t seed, Canvas& canvas) {
   return paint_tiles(
       strokes, seed, canvas.width(), canvas.height(),
-      [&](size_t) { return PaintTarget{&canvas, nullptr, 1}; }, [] {});
+      [&](size_t) {
+        return PaintTarget{&canvas, nullptr, 1};
+      },
+      [] {});
 }
 
 BrushStats paint_strokes(const std::vector<Stroke>& strokes, uint64_t seed, int W, int H,
@@ -429,7 +432,9 @@ BrushStats paint_strokes(const std::vector<Stroke>& strokes, uint64_t seed, int 
   std::vector<std::vector<InkDeposit>> per_tile{size_t(tiles)};
   return paint_tiles(
       strokes, seed, W, H,
-      [&](size_t t) { return PaintTarget{nullptr, &per_tile[t], segment_pixels}; },
+      [&](size_t t) {
+        return PaintTarget{nullptr, &per_tile[t], segment_pixels};
+      },
       [&] {
         size_t n = deposits.size();
         for (const auto& d : per_tile) n += d.size();

@@ -27,7 +27,7 @@ struct Stroke {
   int layer = 0;    // which canvas layer receives the ink
   Technique technique = Technique::Vertical;
   std::vector<StrokePoint> points;
-  float tension = 0;  // Cardinal spline tension t (Fig 5.5: 0.2 hard rock, -0.5 soft)
+  float tension = 0;   // Cardinal spline tension t (Fig 5.5: 0.2 hard rock, -0.5 soft)
   uint32_t start = 0;  // the diffusion step its first segment reaches the paper (4.4.1)
   BrushParams brush;
 };

@@ -15,7 +15,7 @@ namespace tsun {
 struct StrokeSheet {
   std::string file;
   int width = 800, height = 400;  // pixels
-  PaperSetup paper;  // paper: (preset, seed, parameters) and diffusion:
+  PaperSetup paper;               // paper: (preset, seed, parameters) and diffusion:
   std::array<double, 3> ink_color{0.06, 0.055, 0.05};  // sRGB-encoded
   uint64_t seed = 0;
   std::vector<std::string> layers{"strokes"};  // EXR layers, <name>.Y

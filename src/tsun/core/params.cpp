@@ -84,7 +84,9 @@ bool ParamSet::boolean(const std::string& name) const {
 const std::string& ParamSet::choice(const std::string& name) const {
   return std::get<std::string>(get(name));
 }
-Rgb ParamSet::color(const std::string& name) const { return std::get<Rgb>(get(name)); }
+Rgb ParamSet::color(const std::string& name) const {
+  return std::get<Rgb>(get(name));
+}
 
 ParamSet defaults_of(const std::vector<ParamDecl>& decls) {
   ParamSet set;

@@ -66,6 +66,7 @@ class InkFlow {
     for (auto& m : mobile_) m.assign(n, 0.0f);
     const size_t tiles = size_t(tiles_x_) * tiles_y_;
     wet_.assign(tiles, 0), surface_.assign(tiles, 0), flow_dirty_.assign(tiles, 0);
+    flowing_.assign(tiles, 0);
     ran_.assign(tiles, 0), ran_before_.assign(tiles, 0);
     tile_water_.assign(tiles, 0), tile_evaporated_.assign(tiles, 0);
     evaporation_ = params.evaporation * (1 - settings.humidity);
@@ -146,6 +147,7 @@ class InkFlow {
       ran_[t] = near;
     }
     tbb::parallel_for(size_t(0), ran_.size(), [&](size_t t) {
+      flowing_[t] = 0;
       if (wet_[t]) {
         out_flow(t);
       } else if (flow_dirty_[t]) {  // a dry tile's neighbours must read no flow from it
@@ -185,6 +187,12 @@ class InkFlow {
     for (size_t t = 0; t < ran_.size(); ++t)
       if (ran_[t]) n += uint64_t(tile_width(t)) * tile_height(t);
     return n;
+  }
+  // Whether any water moved this step: once none does, the carbon is where it will stay.
+  bool flowed() const {
+    for (uint8_t f : flowing_)
+      if (f) return true;
+    return false;
   }
   bool surface_left() const {
     for (uint8_t s : surface_)
@@ -249,6 +257,7 @@ class InkFlow {
   // Pass 1, eqs. 4.2-4.4, 4.6 and R_k: how much of each papel's water leaves towards each
   // neighbour, as fractions of its water, and which carbon sizes go with it.
   void out_flow(size_t t) {
+    bool flowing = false;
     const std::vector<float>& water = water_[cur_];
     const std::vector<float>& mx = mx_[cur_];
     const std::vector<float>& my = my_[cur_];
@@ -274,7 +283,8 @@ class InkFlow {
         const bool edge = x == 0 || y == 0 || x == W_ - 1 || y == H_ - 1;
         for (int k = 0; k < 8; ++k) {
           g[k] = std::max(0.0f, w - water[i + offset[k]]);  // eq. 4.4, u(W_c - W_k)
-          in[k] = std::max(0.0f, (mx[i] * kNeighbourDx[k] + my[i] * kNeighbourDy[k]) * kInvLength[k]);
+          in[k] =
+              std::max(0.0f, (mx[i] * kNeighbourDx[k] + my[i] * kNeighbourDy[k]) * kInvLength[k]);
           if (edge) {
             const int nx = x + kNeighbourDx[k], ny = y + kNeighbourDy[k];
             if (nx < 0 || ny < 0 || nx >= W_ || ny >= H_) g[k] = in[k] = 0;
@@ -295,14 +305,14 @@ class InkFlow {
           continue;
         }
         const float K = paper_.out_rate[i];
+        flowing = true;
         const float down = gsum > 0 ? K * (a1 / total) * std::min(free, gsum / 4) : 0;
         const float drawn = K * (pull_sum / total) * free;
         const float out = down + drawn;
         const float gs = gsum > 0 ? down / (gsum * w) : 0;
         const float ps = pull_sum > 0 ? drawn / (pull_sum * w) : 0;
         const float is = isum > 0 ? a4 / isum : 0;
-        for (int k = 0; k < 8; ++k)
-          flow_[k][i] = gs * g[k] + ps * (paper_.pull[k][i] + is * in[k]);
+        for (int k = 0; k < 8; ++k) flow_[k][i] = gs * g[k] + ps * (paper_.pull[k][i] + is * in[k]);
         // The filters of 4.2.2: a particle larger than the holes stays; one heavier than
         // T_p = mass_filter * out-flow / hole^2 (eq. 4.3) stays.
         const float hole = paper_.hole[i];
@@ -314,6 +324,7 @@ class InkFlow {
       }
     }
     flow_dirty_[t] = 1;
+    flowing_[t] = flowing;
   }
 
   // Pass 2: every papel gathers from its eight neighbours, loses what it sent, evaporates.
@@ -405,9 +416,9 @@ class InkFlow {
   std::vector<std::vector<float>> carbon_[2];  // [buffer][layer * kClasses + size]
   std::vector<float> surface_water_;
   std::vector<std::vector<float>> surface_carbon_;
-  std::array<std::vector<float>, 8> flow_;        // fraction of the water leaving towards k
+  std::array<std::vector<float>, 8> flow_;           // fraction of the water leaving towards k
   std::array<std::vector<float>, kClasses> mobile_;  // 1 where that carbon size can leave
-  std::vector<uint8_t> wet_, surface_, flow_dirty_, ran_, ran_before_;
+  std::vector<uint8_t> wet_, surface_, flow_dirty_, flowing_, ran_, ran_before_;
   std::vector<double> tile_water_, tile_evaporated_;
 };
 
@@ -438,7 +449,9 @@ DiffusionStats diffuse(const PaperSheet& paper, const PaperParams& params,
     stats.papel_updates += flow.papels_ran();
     stats.water_evaporated += flow.take_evaporated();
     const bool all_laid = next == deposits.size() && !flow.surface_left();
-    if (all_laid && flow.water() <= settings.stop_water * laid_water) {
+    // Done when the water is nearly gone, or when none of it moves any more (what is left
+    // only evaporates, and the carbon stays where it is).
+    if (all_laid && (flow.water() <= settings.stop_water * laid_water || !flow.flowed())) {
       ++step;
       break;
     }

@@ -28,8 +28,7 @@ const std::vector<ParamDecl>& paper_param_decls() {
       ParamDecl::real("retention", 0.015, 0, 10,
                       "water a papel holds (times 1.5 - absorbency) before passing water on"),
       ParamDecl::real("gradient_weight", 0.2, 0, 10, "alpha1: flow down the water gradient"),
-      ParamDecl::real("absorbency_weight", 1.0, 0, 10,
-                      "alpha2: flow towards absorbent neighbours"),
+      ParamDecl::real("absorbency_weight", 1.0, 0, 10, "alpha2: flow towards absorbent neighbours"),
       ParamDecl::real("texture_weight", 1.5, 0, 10, "alpha3: flow along the fibres"),
       ParamDecl::real("inertia_weight", 0.1, 0, 10, "alpha4: flow keeps its direction"),
       ParamDecl::real("mass_filter", 600, 0, 1e6,
@@ -80,6 +79,8 @@ PaperParams paper_params_from(const ParamSet& p) {
   return out;
 }
 
-PresetKind paper_presets() { return {"papers", "paper preset", paper_param_decls()}; }
+PresetKind paper_presets() {
+  return {"papers", "paper preset", paper_param_decls()};
+}
 
 }  // namespace tsun

@@ -17,12 +17,12 @@ struct PaperParams {
   float absorbency_base = 0.5f, absorbency_var = 0.4f, grain = 5;
   // Fibre texture (4.3.3): the 3x3 mask's weights along the fibres.
   FibreLayout fibres = FibreLayout::Random;
-  float fibre_strength = 1;  // 0: no preferred direction; 1: only along the fibres
-  float fibre_length = 8;       // papels: a random fibre's length, and how far it steers flow
-  float fibre_density = 1.5f;   // random fibres per 100 papels
+  float fibre_strength = 1;       // 0: no preferred direction; 1: only along the fibres
+  float fibre_length = 8;         // papels: a random fibre's length, and how far it steers flow
+  float fibre_density = 1.5f;     // random fibres per 100 papels
   float fibre_absorbency = 0.4f;  // added to the absorbency along a fibre
-  float weave_period = 6;       // silk: papels per thread crossing
-  float weave_aspect = 1.8f;    // silk: weight of the horizontal threads over the vertical
+  float weave_period = 6;         // silk: papels per thread crossing
+  float weave_aspect = 1.8f;      // silk: weight of the horizontal threads over the vertical
   // Holes between fibres (4.2.2), in units of a fine carbon particle's diameter.
   float hole_base = 1.5f, hole_var = 2.5f;
   // Out-flow, eq. 4.2: K = flow_base + flow_diff * absorbency^2 of the water a papel does not
@@ -31,9 +31,9 @@ struct PaperParams {
   // Direction weights alpha1..alpha4 of R_k (gradient, absorbency, texture, inertia).
   float gradient_weight = 0.2f, absorbency_weight = 1.0f, texture_weight = 1.5f;
   float inertia_weight = 0.1f;
-  float mass_filter = 600;  // eq. 4.3: T_p = mass_filter * out-flow / hole^2
-  float stickiness = 0.3f;  // share of the moving carbon the fibres catch (times absorbency)
-  float capacity = 1;      // carbon a papel holds at full black (4.4.4)
+  float mass_filter = 600;    // eq. 4.3: T_p = mass_filter * out-flow / hole^2
+  float stickiness = 0.3f;    // share of the moving carbon the fibres catch (times absorbency)
+  float capacity = 1;         // carbon a papel holds at full black (4.4.4)
   float evaporation = 0.02f;  // h: evaporated = evaporation * (1 - humidity) * water, per step
   float uptake = 0.5f;        // share of a deposit the papel takes at once (4.4.3)
   float refill = 0.3f;        // share of the ink left on the surface it takes each step

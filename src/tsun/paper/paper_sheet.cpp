@@ -43,8 +43,8 @@ FibreHit nearest_fibre(uint64_t seed, int x, int y, float cell, int count, float
     for (int i = cx - reach; i <= cx + reach; ++i)
       for (int f = 0; f < count; ++f) {
         auto u = [&](uint64_t k) {
-          return float(random_uniform({seed, kFibreLine, uint64_t(uint32_t(i)),
-                                       uint64_t(uint32_t(j)), uint64_t(f), k}));
+          return float(random_uniform(
+              {seed, kFibreLine, uint64_t(uint32_t(i)), uint64_t(uint32_t(j)), uint64_t(f), k}));
         };
         const float fx = (i + u(0)) * cell, fy = (j + u(1)) * cell;
         const float angle = std::numbers::pi_v<float> * u(2);
@@ -86,7 +86,8 @@ PaperSheet make_paper(const PaperParams& pp, int W, int H, uint64_t seed) {
     for (int x = 0; x < W; ++x) {
       // Eq. 4.1, rand() half papel by papel, half in blotches `grain` across.
       float r = white(seed, kAbsorbency, x, y);
-      if (pp.grain > 0) r = 0.05f * r + 0.95f * value_noise(seed, kBlotch, float(x), float(y), pp.grain);
+      if (pp.grain > 0)
+        r = 0.05f * r + 0.95f * value_noise(seed, kBlotch, float(x), float(y), pp.grain);
       const float on_fibre = lines ? fibre[size_t(y) * W + x].strength : 0.0f;
       const float a = std::clamp(
           pp.absorbency_base + pp.absorbency_var * r + pp.fibre_absorbency * on_fibre, 0.0f, 1.0f);

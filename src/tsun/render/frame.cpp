@@ -10,8 +10,8 @@
 
 #include "tsun/brush/hairy_brush.h"
 #include "tsun/core/hash.h"
-#include "tsun/render/ink.h"
 #include "tsun/output/exr_writer.h"
+#include "tsun/render/ink.h"
 
 namespace tsun {
 namespace {

@@ -1,0 +1,185 @@
+// Ink diffusion (thesis chapter 4), checked by properties: conservation, determinism, spread,
+// the papers' characters, the filter effect, wet-in-wet.
+#include <gtest/gtest.h>
+#include <tbb/task_arena.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "tsun/core/presets.h"
+#include "tsun/paper/blot.h"
+#include "tsun/paper/diffusion.h"
+#include "tsun/paper/paper_params.h"
+#include "tsun/paper/paper_sheet.h"
+
+namespace tsun {
+namespace {
+
+PaperParams preset(const std::string& name) {
+  return paper_params_from(find_preset(paper_presets(), name, ".", {}).params);
+}
+
+// A drop of ink: a disc of water and carbon at the sheet's centre, laid at step `step`.
+std::vector<InkDeposit> drop(int n, double radius, float water, float carbon, float coarse,
+                             uint32_t step = 0, uint32_t layer = 0, double cx = -1,
+                             double cy = -1) {
+  if (cx < 0) cx = n / 2.0, cy = n / 2.0;
+  std::vector<InkDeposit> out;
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const double d = std::hypot(x + 0.5 - cx, y + 0.5 - cy);
+      const float cover = float(std::clamp(radius + 0.5 - d, 0.0, 1.0));
+      if (cover > 0)
+        out.push_back({uint32_t(y * n + x), step, layer, water * cover,
+                       carbon * cover * (1 - coarse), carbon * cover * coarse});
+    }
+  return out;
+}
+
+struct Diffused {
+  Canvas canvas;
+  DiffusionStats stats;
+};
+
+Diffused run(const PaperParams& p, DiffusionSettings s, const std::vector<InkDeposit>& deposits,
+             int n = 160, int layers = 1) {
+  PaperSheet sheet = make_paper(p, n, n, 7);
+  std::vector<std::string> names;
+  for (int l = 0; l < layers; ++l) names.push_back("l" + std::to_string(l));
+  Diffused r{Canvas(n, n, names), {}};
+  r.stats = diffuse(sheet, p, s, deposits, r.canvas);
+  return r;
+}
+
+DiffusionSettings steps(int n, float humidity = 0.5f) {
+  DiffusionSettings s;
+  s.max_steps = n, s.humidity = humidity, s.stop_water = 0;
+  return s;
+}
+
+TEST(Diffusion, CarbonIsConservedAndWaterIsAccountedFor) {
+  for (const char* paper : {"hsuan", "silk", "sized"}) {
+    Diffused r = run(preset(paper), steps(120), drop(160, 10, 3, 1.5f, 0.3f));
+    EXPECT_GT(r.stats.carbon_in, 100);
+    EXPECT_LT(std::abs(r.stats.carbon_out - r.stats.carbon_in) / r.stats.carbon_in, 1e-4) << paper;
+    double ink = 0;
+    for (size_t i = 0; i < r.canvas.layer(0).size(); ++i) ink += r.canvas.layer(0).data()[i];
+    EXPECT_LT(std::abs(ink - r.stats.carbon_in) / r.stats.carbon_in, 1e-4) << paper;  // capacity 1
+    EXPECT_LT(std::abs(r.stats.water_left + r.stats.water_evaporated - r.stats.water_in) /
+                  r.stats.water_in,
+              1e-4)
+        << paper;
+  }
+}
+
+TEST(Diffusion, SamePixelsForOneAndTwoThreads) {
+  auto once = [&](int threads) {
+    Diffused* out = nullptr;
+    tbb::task_arena(threads).execute(
+        [&] { out = new Diffused(run(preset("hsuan"), steps(60), drop(160, 12, 3, 1, 0.5f))); });
+    Diffused r = std::move(*out);
+    delete out;
+    return r;
+  };
+  Diffused a = once(1), b = once(2);
+  EXPECT_EQ(
+      std::memcmp(a.canvas.layer(0).data(), b.canvas.layer(0).data(), a.canvas.layer(0).size() * 4),
+      0);
+  EXPECT_EQ(
+      std::memcmp(a.canvas.water().data(), b.canvas.water().data(), a.canvas.water().size() * 4),
+      0);
+}
+
+TEST(Diffusion, SpreadGrowsWithStepsAndHumidity) {
+  const PaperParams hsuan = preset("hsuan");
+  double last = 0;
+  for (int n : {5, 20, 60}) {
+    Diffused r = run(hsuan, steps(n), drop(160, 8, 3, 1.5f, 0));
+    const double radius = measure_blot(r.canvas.water(), 1e-4f).radius;
+    EXPECT_GT(radius, last) << n << " steps";
+    last = radius;
+  }
+  const double dry =
+      measure_blot(run(hsuan, steps(150, 0.1f), drop(160, 8, 3, 1.5f, 0)).canvas.layer(0), 0.02f)
+          .radius;
+  const double humid =
+      measure_blot(run(hsuan, steps(150, 0.9f), drop(160, 8, 3, 1.5f, 0)).canvas.layer(0), 0.02f)
+          .radius;
+  EXPECT_GT(humid, dry + 0.5);
+}
+
+TEST(Diffusion, SilkSpreadsAlongItsWeaveAndHsuanEdgesAreRough) {
+  // The blot where its ink is at least 0.1: its outline, holes included.
+  auto blot = [&](const char* paper) {
+    return measure_blot(run(preset(paper), steps(150), drop(160, 8, 3, 1.5f, 0)).canvas.layer(0),
+                        0.1f);
+  };
+  const Blot silk = blot("silk"), hsuan = blot("hsuan");
+  EXPECT_GT(silk.aspect, 1.2);      // wider than tall: the weft pulls harder
+  EXPECT_LT(silk.roughness, 1.1);   // and smooth
+  EXPECT_GT(hsuan.roughness, 1.5);  // feathered, broken by fibres
+  EXPECT_LT(hsuan.aspect, silk.aspect);
+}
+
+TEST(Diffusion, CoarseInkLeavesADarkerRimWhereItWasLaid) {
+  // The filter effect (4.2.2): coarse particles stay where the holes are too small or the
+  // flow too slow, so more of the carbon stays inside the drop's own disc, and its edge there
+  // is darker than fine ink's.
+  const PaperParams hsuan = preset("hsuan");
+  auto inside = [&](float coarse, double from, double to) {
+    Diffused r = run(hsuan, steps(150), drop(160, 12, 3, 1.5f, coarse));
+    double sum = 0;
+    for (int y = 0; y < 160; ++y)
+      for (int x = 0; x < 160; ++x) {
+        const double d = std::hypot(x + 0.5 - 80, y + 0.5 - 80);
+        if (d >= from && d < to) sum += r.canvas.layer(0).at(x, y);
+      }
+    return sum;
+  };
+  EXPECT_GT(inside(0.8f, 0, 12), inside(0, 0, 12) * 1.1);  // more stays in the drop
+  EXPECT_GT(inside(0.8f, 9, 12), inside(0, 9, 12) * 1.1);  // its rim darker
+  EXPECT_LT(inside(0.8f, 14, 40), inside(0, 14, 40));      // less runs beyond it
+}
+
+// Two strokes (discs here) side by side: a dilute wet one, then a dense dry one overlapping it.
+double dense_ink_beyond_its_area(int dense_start) {
+  const int n = 160;
+  std::vector<InkDeposit> d = drop(n, 20, 2.5f, 0.15f, 0, 0, 0, 65, 80);  // dilute
+  std::vector<InkDeposit> dense = drop(n, 8, 0.2f, 1.2f, 0, uint32_t(dense_start), 1, 85, 80);
+  d.insert(d.end(), dense.begin(), dense.end());
+  Diffused r = run(preset("hsuan"), steps(400), d, n, 2);
+  double beyond = 0;
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x)
+      if (std::hypot(x + 0.5 - 85, y + 0.5 - 80) > 11) beyond += r.canvas.layer(1).at(x, y);
+  return beyond;
+}
+
+TEST(Diffusion, DenseInkFollowingDiluteMergesIntoItWhileWet) {
+  // 4.5, Fig 4.7: laid into the dilute stroke while wet, the dense ink runs out into it; laid
+  // after the dilute one has dried, it stays close to where it was put.
+  const double wet = dense_ink_beyond_its_area(2), dry = dense_ink_beyond_its_area(300);
+  EXPECT_GT(wet, 3 * dry);
+  EXPECT_GT(wet, 5.0);
+}
+
+TEST(Diffusion, SegmentsArriveInOrderAlongTheStroke) {
+  // Stroke segmentation (Fig 4.5): deposits at later steps land later, so with the same ink
+  // an early segment has spread further than a late one.
+  const int n = 160;
+  std::vector<InkDeposit> d = drop(n, 6, 2, 1, 0, 0, 0, 50, 80);
+  std::vector<InkDeposit> late = drop(n, 6, 2, 1, 0, 60, 0, 110, 80);
+  d.insert(d.end(), late.begin(), late.end());
+  Diffused r = run(preset("hsuan"), steps(80), d, n);
+  double early_spread = 0, late_spread = 0;
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const float v = r.canvas.layer(0).at(x, y);
+      if (std::hypot(x + 0.5 - 50, y + 0.5 - 80) > 8 && x < 80) early_spread += v;
+      if (std::hypot(x + 0.5 - 110, y + 0.5 - 80) > 8 && x >= 80) late_spread += v;
+    }
+  EXPECT_GT(early_spread, late_spread * 1.5);
+}
+
+}  // namespace
+}  // namespace tsun
