@@ -90,8 +90,11 @@ TEST(Stroke, ScenesChooseTheBrushAndEachStyleCanOverrideIt) {
     EXPECT_EQ(r.status, 0) << r.err;
     return read_exr(dir / name);
   };
-  Exr mixed = render("", "mixed.exr");
-  Exr sheep = render(" --set brush.preset=sheep", "sheep.exr");
+  // The sample's outline carries a brush of its own; these renders replace it with one that
+  // does not, so the scene-wide brush reaches it.
+  const std::string plain = " --set 'styles=[{style: outline}]'";
+  Exr mixed = render(plain, "mixed.exr");
+  Exr sheep = render(plain + " --set brush.preset=sheep", "sheep.exr");
   Exr styled = render(" --set 'styles=[{style: outline, brush: {preset: sheep}}]'", "styled.exr");
   EXPECT_NE(mixed.spec.get_string_attribute("tsun:sceneHash"),
             sheep.spec.get_string_attribute("tsun:sceneHash"));
