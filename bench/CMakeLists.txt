@@ -11,3 +11,8 @@ target_link_libraries(tsun_bench_export PRIVATE tsun_styles tsun_core)
 # The brush alone: 10,000 strokes on a 1920x1080 sheet (issue 3's speed goal).
 add_executable(tsun_bench_brush brush_bench.cpp)
 target_link_libraries(tsun_bench_brush PRIVATE tsun_core benchmark::benchmark)
+
+# Ink diffusion of the sample's frame at 1080p, beside a plain copy of as many bytes (issue 4).
+add_executable(tsun_bench_diffusion diffusion_bench.cpp)
+target_compile_definitions(tsun_bench_diffusion PRIVATE TSUN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(tsun_bench_diffusion PRIVATE tsun_styles tsun_core benchmark::benchmark)

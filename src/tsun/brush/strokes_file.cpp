@@ -73,7 +73,8 @@ StrokeSheet load_strokes_file(const std::string& path) {
     const std::string p = fmt::format("strokes[{}]", i);
     const YAML::Node n = list[i];
     r.keys(n, p,
-           {"points", "a", "b", "pressure", "ink", "technique", "tension", "layer", "id", "brush"});
+           {"points", "a", "b", "pressure", "ink", "technique", "tension", "layer", "id", "start",
+            "brush"});
     Stroke s;
     s.id = n["id"] ? uint64_t(r.integer(n["id"], p + ".id", 0, INT64_MAX)) : uint64_t(i);
     if (!ids.insert(s.id).second)

@@ -1,0 +1,91 @@
+// The diffusion's speed goals (issue 4), on the sample's frame 1 at 1920x1080: the whole
+// diffusion under 2 s on the 2-core machine, and each step moving its data at no less than half
+// the bandwidth of a plain copy of the same arrays (BM_CopySameArrays, in the same run).
+// Run: build/bin/tsun_bench_diffusion [--benchmark_repetitions=3]
+#include <benchmark/benchmark.h>
+
+#include <cstring>
+
+#include "bench_shot.h"
+#include "tsun/render/ink.h"
+
+namespace tsun::bench {
+namespace {
+
+// Bytes one papel update reads and writes: pass 1 reads water, inflow momentum, four paper
+// grids, the nine pull planes and writes eight flow and two mobility planes; pass 2 reads the
+// flows, water, mobility and two carbon planes and writes water, momentum and carbon.
+constexpr double kBytesPerUpdate = 4 * (1 + 2 + 4 + 9 + 8 + 2) + 4 * (8 + 1 + 2 + 2 + 3 + 2);
+
+struct Frame {
+  BenchShot shot;
+  std::vector<InkDeposit> deposits;
+  Frame() {
+    const Scene& scene = shot.scene;
+    const ViewCamera camera = shot.shot.camera(1);
+    ViewBuffers view = render_view(shot.terrain.mesh, camera, shot.shot.shading());
+    std::vector<Stroke> strokes;
+    for (size_t i = 0; i < shot.shot.styles().size(); ++i) {
+      FrameView fv{shot.terrain, camera, view, scene.seed, 1, int(i), shot.shot.styles()[i].brush};
+      for (Stroke& s : shot.shot.styles()[i].style->strokes(fv)) strokes.push_back(std::move(s));
+    }
+    paint_strokes(strokes, scene.seed, scene.render.width, scene.render.height,
+                  scene.paper.diffusion_settings().segment_pixels, deposits);
+  }
+};
+
+Frame& frame() {
+  static Frame f;  // built once; benchmarks only read it
+  return f;
+}
+
+DiffusionStats last_run;
+
+void BM_DiffuseSampleFrame1080p(benchmark::State& state) {
+  Frame& f = frame();
+  const Scene& scene = f.shot.scene;
+  const PaperParams params = scene.paper.params();
+  const DiffusionSettings settings = scene.paper.diffusion_settings();
+  DiffusionStats stats;
+  for (auto _ : state) {
+    Canvas canvas(scene.render.width, scene.render.height, {"outline"});
+    stats = diffuse(f.shot.shot.sheet(), params, settings, f.deposits, canvas);
+    benchmark::DoNotOptimize(canvas.layer(0).data());
+  }
+  last_run = stats;
+  state.counters["steps"] = stats.steps;
+  state.counters["papel_updates"] = double(stats.papel_updates);
+  state.counters["updates_per_s"] = benchmark::Counter(
+      double(stats.papel_updates) * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["bytes_per_s"] =
+      benchmark::Counter(kBytesPerUpdate * double(stats.papel_updates) * state.iterations(),
+                         benchmark::Counter::kIsRate, benchmark::Counter::kIs1024);
+}
+BENCHMARK(BM_DiffuseSampleFrame1080p)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A plain copy of as many bytes as one average diffusion step moves.
+void BM_CopySameArrays(benchmark::State& state) {
+  Frame& f = frame();
+  const Scene& scene = f.shot.scene;
+  if (last_run.steps == 0) {
+    Canvas canvas(scene.render.width, scene.render.height, {"outline"});
+    last_run = diffuse(f.shot.shot.sheet(), scene.paper.params(), scene.paper.diffusion_settings(),
+                       f.deposits, canvas);
+  }
+  const size_t bytes =
+      size_t(kBytesPerUpdate * double(last_run.papel_updates) / std::max(1, last_run.steps));
+  std::vector<char> from(bytes / 2, 1), to(bytes / 2, 0);
+  for (auto _ : state) {
+    std::memcpy(to.data(), from.data(), from.size());
+    benchmark::DoNotOptimize(to.data());
+  }
+  state.counters["bytes_per_s"] = benchmark::Counter(
+      double(from.size()) * 2 * state.iterations(), benchmark::Counter::kIsRate,
+      benchmark::Counter::kIs1024);
+}
+BENCHMARK(BM_CopySameArrays)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace tsun::bench
+
+BENCHMARK_MAIN();
