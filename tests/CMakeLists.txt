@@ -11,7 +11,8 @@ add_executable(tsun_e2e_tests e2e/render_test.cpp e2e/bad_input_test.cpp e2e/str
 target_compile_definitions(tsun_e2e_tests PRIVATE
   TSUN_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TSUN_BINARY="$<TARGET_FILE:tsun>")
 target_include_directories(tsun_e2e_tests PRIVATE support)
-target_link_libraries(tsun_e2e_tests PRIVATE tsun_core GTest::gtest GTest::gtest_main)
+target_link_libraries(tsun_e2e_tests PRIVATE tsun_core GTest::gtest GTest::gtest_main
+  nlohmann_json::nlohmann_json)
 add_dependencies(tsun_e2e_tests tsun)
 gtest_discover_tests(tsun_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "run_tsun.h"
 
@@ -45,6 +46,12 @@ TEST(Stroke, ShippedStrokesFilesPaintWithTheirLayers) {
           dir);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_GE(read_exr(dir / "v.exr").channel("strokes.Y"), 0);
+  r = run("stroke " + strokes_sample("fig4_7_wet_in_wet.yaml") + " -o " + (dir / "w.exr").string(),
+          dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  Exr w = read_exr(dir / "w.exr");
+  EXPECT_GE(w.channel("dilute.Y"), 0);
+  EXPECT_GE(w.channel("dense.Y"), 0);
 }
 
 TEST(Stroke, BadStrokesFilesAreRefusedAtTheirLineAndColumn) {
@@ -106,6 +113,62 @@ TEST(Stroke, ScenesChooseTheBrushAndEachStyleCanOverrideIt) {
   expect_refused_command("render " + sample_scene() + small + " --set brush.preset=badger -o " +
                              (dir / "bad.exr").string(),
                          "no brush preset 'badger'", dir, (dir / "bad.exr").string());
+}
+
+}  // namespace
+}  // namespace tsun::e2e
+
+namespace tsun::e2e {
+namespace {
+
+TEST(Drop, WritesTheBlotAndItsFigures) {
+  auto dir = testing::temp_folder();
+  Result r = run("drop --paper silk --steps 40 -o " + (dir / "d.exr").string() + " --preview " +
+                     (dir / "d.png").string() + " --stats " + (dir / "d.json").string(),
+                 dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "d.png"));
+  const std::string stats = testing::read_bytes(dir / "d.json");
+  for (const char* key : {"spread_radius", "carbon_in", "carbon_out", "\"steps\": 40"})
+    EXPECT_NE(stats.find(key), std::string::npos) << key << " in " << stats;
+  Exr e = read_exr(dir / "d.exr");
+  EXPECT_GE(e.channel("drop.Y"), 0);
+  EXPECT_GE(e.channel("water.Y"), 0);
+}
+
+TEST(Drop, BadInputIsRefused) {
+  auto dir = testing::temp_folder();
+  const std::string out = (dir / "d.exr").string();
+  expect_refused_command("drop --paper blotting -o " + out, "(shipped: hsuan, silk, sized", dir,
+                         out);
+  expect_refused_command("drop --set paper.absorbency_base=2 -o " + out,
+                         "--set paper.absorbency_base=2", dir, out);
+  expect_refused_command("drop --steps -3 -o " + out, "--steps", dir, out);
+  expect_refused_command("drop --set paper.wetness=1 -o " + out, "no parameter 'wetness'", dir,
+                         out);
+  expect_refused_command("drop --ink lumpy -o " + out, "fine or coarse", dir, out);
+}
+
+TEST(Render, DiffusionRunsOnEveryFrameConservesCarbonAndCanBeTurnedOff) {
+  auto dir = testing::temp_folder();
+  const std::string small =
+      " -f 1 --set render.width=320 --set render.height=180"
+      " --set output.preview= --progress none";
+  Result on = run("render " + sample_scene() + small + " -o " + (dir / "on.exr").string() +
+                      " --stats " + (dir / "on.json").string(),
+                  dir);
+  Result off = run("render " + sample_scene() + small + " --set diffusion.enabled=false -o " +
+                       (dir / "off.exr").string(),
+                   dir);
+  ASSERT_EQ(on.status, 0) << on.err;
+  ASSERT_EQ(off.status, 0) << off.err;
+  EXPECT_NE(read_exr(dir / "on.exr").pixels, read_exr(dir / "off.exr").pixels);
+  const auto stats = nlohmann::json::parse(testing::read_bytes(dir / "on.json"));
+  const auto& d = stats["frames"][0]["diffusion"];
+  EXPECT_GT(d["steps"].get<int>(), 0);
+  const double in = d["carbon_in"], out = d["carbon_out"];
+  EXPECT_GT(in, 0);
+  EXPECT_LT(std::abs(out - in) / in, 1e-4);
 }
 
 }  // namespace
