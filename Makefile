@@ -20,6 +20,8 @@ demo: build
 	build/bin/tsun render samples/li_river/li_river.yaml --progress percent --stats out/li_river.stats.json
 	build/bin/tsun stroke samples/strokes/fig5_10_slanted.yaml -o out/fig5_10_slanted.exr --preview out/fig5_10_slanted.png
 	build/bin/tsun stroke samples/strokes/fig5_6_vertical.yaml -o out/fig5_6_vertical.exr --preview out/fig5_6_vertical.png
+	build/bin/tsun stroke samples/strokes/fig4_7_wet_in_wet.yaml -o out/fig4_7_wet_in_wet.exr --preview out/fig4_7_wet_in_wet.png
+	for paper in hsuan silk sized; do build/bin/tsun drop --paper $$paper -o out/drop_$$paper.exr --preview out/drop_$$paper.png; done
 
 test: build
 	ctest --preset release -j $(JOBS)
@@ -31,6 +33,7 @@ install: build
 # (installs Blender).
 bench: build
 	build/bin/tsun_bench_brush --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+	build/bin/tsun_bench_diffusion
 	@tools/install-deps.sh blender
 	bench/freestyle/compare.sh
 

@@ -5,6 +5,7 @@
 # eq. 5.5 shows where they cross.
 #   build/bin/tsun stroke samples/strokes/fig5_10_slanted.yaml -o out/fig5_10.exr --preview out/fig5_10.png
 paper: {width: 1420, height: 600, preset: hsuan}
+diffusion: {enabled: false}   # the brush alone (chapter 5); true lets the ink diffuse (chapter 4)
 seed: 510
 layers: [r1, r2]
 brush:

@@ -4,6 +4,7 @@
 # width 2B. The contour is a Cardinal spline with t = 0.2 (Fig 5.5a, hard rock).
 #   build/bin/tsun stroke samples/strokes/fig5_6_vertical.yaml -o out/fig5_6.exr --preview out/fig5_6.png
 paper: {width: 1100, height: 400, preset: hsuan}
+diffusion: {enabled: false}   # the brush alone (chapter 5); true lets the ink diffuse (chapter 4)
 seed: 56
 brush: {preset: mixed, ink_decreasing: 0.25, dry_out: 20}
 strokes:
