@@ -72,7 +72,8 @@ target_link_libraries(tsun_core PUBLIC
 add_subdirectory(plugins/styles)
 
 add_executable(tsun src/cmd/main.cpp src/cmd/info.cpp src/cmd/progress.cpp src/cmd/output_paths.cpp
-  src/cmd/stroke.cpp src/cmd/drop.cpp)
+  src/cmd/stroke.cpp src/cmd/drop.cpp
+  src/cmd/stats_json.cpp)
 target_compile_options(tsun PRIVATE -Wall -Wextra)
 target_link_libraries(tsun PRIVATE tsun_styles tsun_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 

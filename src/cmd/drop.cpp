@@ -23,11 +23,7 @@ namespace fs = std::filesystem;
 namespace tsun {
 
 int run_drop(const DropOptions& o) {
-  if (fs::path(o.output).extension() != ".exr")
-    throw InputError(fmt::format("output '{}' must end in .exr", o.output));
-  check_folder(o.output, "output");
-  if (!o.preview.empty()) check_folder(o.preview, "preview");
-  if (!o.stats.empty()) check_folder(o.stats, "stats");
+  check_image_outputs(o.output, o.preview, o.stats, {});
   if (o.ink != "fine" && o.ink != "coarse")
     throw InputError(fmt::format("--ink '{}' must be fine or coarse", o.ink));
 
@@ -82,13 +78,8 @@ int run_drop(const DropOptions& o) {
   const V3f paper = colour.picked_to_working(setup.params().color);
   const V3f ink_rgb = colour.picked_to_working({0.06, 0.055, 0.05});
   Painting painting = compose(std::move(canvas), paper, ink_rgb);
-  ExrHeader h;
-  h.colour_space = colour.working_space();
-  h.paper_rgb = paper, h.ink_rgb = ink_rgb;
-  h.chromaticities = colour.chromaticities();
-  h.has_camera = false;
-  h.scene_hash = ContentHash().add(fmt::format("{}", fmt::join(o.sets, " "))).add(o.paper).hex();
-  h.scene_file = "tsun drop";
+  const ExrHeader h = sheet_header(colour, paper, ink_rgb, "tsun drop",
+                                   fmt::format("{} {}", o.paper, fmt::join(o.sets, " ")));
   write_painting(painting, {}, h, o.output, o.preview, colour);
   fmt::print("wrote {}: {} steps in {:.3f} s, spread radius {:.1f} papels, aspect {:.2f}\n",
              o.output, stats.steps, seconds, ink.radius, ink.aspect);
@@ -107,11 +98,7 @@ int run_drop(const DropOptions& o) {
     j["carbon_in"] = stats.carbon_in;
     j["carbon_out"] = stats.carbon_out;
     j["diffusion"] = diffusion_json(stats);
-    write_atomically(o.stats, [&](const std::string& tmp) {
-      std::ofstream out(tmp);
-      out << j.dump(2) << "\n";
-      if (!out) throw Failure(fmt::format("{}: cannot write", o.stats));
-    });
+    write_stats(o.stats, j);
   }
   return 0;
 }

@@ -161,11 +161,7 @@ int run_render(const RenderOptions& o) {
   }
   progress.finish();
   if (!o.stats.empty()) {
-    write_atomically(o.stats, [&](const std::string& tmp) {
-      std::ofstream out(tmp);
-      out << stats.dump(2) << "\n";
-      if (!out) throw Failure(fmt::format("{}: cannot write", o.stats));
-    });
+    write_stats(o.stats, stats);
   }
   return 0;
 }

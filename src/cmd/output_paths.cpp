@@ -25,4 +25,14 @@ void refuse_to_overwrite(const std::string& output, const std::vector<std::strin
           fmt::format("output '{}' is an input of this command; refusing to overwrite it", output));
 }
 
+void check_image_outputs(const std::string& exr, const std::string& preview,
+                         const std::string& stats, const std::vector<std::string>& inputs) {
+  if (fs::path(exr).extension() != ".exr")
+    throw InputError(fmt::format("output '{}' must end in .exr", exr));
+  check_folder(exr, "output");
+  if (!preview.empty()) check_folder(preview, "preview");
+  if (!stats.empty()) check_folder(stats, "stats");
+  for (const std::string& out : {exr, preview, stats}) refuse_to_overwrite(out, inputs);
+}
+
 }  // namespace tsun

@@ -12,4 +12,9 @@ void check_folder(const std::string& path, const char* what);
 // `output` must not be one of `inputs` (the same file by any name).
 void refuse_to_overwrite(const std::string& output, const std::vector<std::string>& inputs);
 
+// The outputs of a one-image command (tsun stroke, tsun drop): an EXR, and an optional
+// preview and stats file, each in a folder that exists, none of them one of `inputs`.
+void check_image_outputs(const std::string& exr, const std::string& preview,
+                         const std::string& stats, const std::vector<std::string>& inputs);
+
 }  // namespace tsun

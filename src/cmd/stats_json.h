@@ -2,6 +2,8 @@
 #pragma once
 #include <nlohmann/json.hpp>
 
+#include <string>
+
 #include "tsun/paper/diffusion.h"
 
 namespace tsun {
@@ -15,5 +17,8 @@ inline nlohmann::json diffusion_json(const DiffusionStats& d) {
           {"water_evaporated", d.water_evaporated},
           {"papel_updates", d.papel_updates}};
 }
+
+// Writes a --stats file atomically.
+void write_stats(const std::string& path, const nlohmann::json& stats);
 
 }  // namespace tsun

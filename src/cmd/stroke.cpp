@@ -24,12 +24,7 @@ namespace fs = std::filesystem;
 namespace tsun {
 
 int run_stroke(const StrokeOptions& o) {
-  if (fs::path(o.output).extension() != ".exr")
-    throw InputError(fmt::format("output '{}' must end in .exr", o.output));
-  check_folder(o.output, "output");
-  if (!o.preview.empty()) check_folder(o.preview, "preview");
-  if (!o.stats.empty()) check_folder(o.stats, "stats");
-  for (const std::string& out : {o.output, o.preview, o.stats}) refuse_to_overwrite(out, {o.file});
+  check_image_outputs(o.output, o.preview, o.stats, {o.file});
   const StrokeSheet sheet = load_strokes_file(o.file);
   const ColourManager colour(find_ocio_config(o.ocio));
 
@@ -42,14 +37,7 @@ int run_stroke(const StrokeOptions& o) {
   const V3f paper = colour.picked_to_working(sheet.paper.params().color);
   const V3f ink = colour.picked_to_working(sheet.ink_color);
   Painting painting = compose(std::move(canvas), paper, ink);
-  ExrHeader h;
-  h.colour_space = colour.working_space();
-  h.paper_rgb = paper;
-  h.ink_rgb = ink;
-  h.chromaticities = colour.chromaticities();
-  h.has_camera = false;
-  h.scene_hash = ContentHash().add(sheet.canonical_text).hex();
-  h.scene_file = sheet.file;
+  const ExrHeader h = sheet_header(colour, paper, ink, sheet.file, sheet.canonical_text);
   write_painting(painting, {}, h, o.output, o.preview, colour);
   fmt::print("wrote {}: {} strokes, {} bristle deposits in {:.3f} s\n", o.output, stats.strokes,
              stats.bristle_deposits, seconds);
@@ -70,11 +58,7 @@ int run_stroke(const StrokeOptions& o) {
       for (size_t p = 0; p < l.size(); ++p) sum += l.data()[p];
       j["coverage"][sheet.layers[i]] = sum / double(l.size());
     }
-    write_atomically(o.stats, [&](const std::string& tmp) {
-      std::ofstream out(tmp);
-      out << j.dump(2) << "\n";
-      if (!out) throw Failure(fmt::format("{}: cannot write", o.stats));
-    });
+    write_stats(o.stats, j);
   }
   return 0;
 }

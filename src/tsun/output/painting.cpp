@@ -4,6 +4,9 @@
 
 #include <algorithm>
 
+#include "tsun/core/hash.h"
+#include "tsun/output/colour.h"
+
 namespace tsun {
 
 Painting compose(Canvas canvas, V3f paper, V3f ink_rgb) {
@@ -19,6 +22,18 @@ Painting compose(Canvas canvas, V3f paper, V3f ink_rgb) {
     }
   });
   return p;
+}
+
+ExrHeader sheet_header(const ColourManager& colour, V3f paper_rgb, V3f ink_rgb,
+                       const std::string& source, const std::string& source_text) {
+  ExrHeader h;
+  h.colour_space = colour.working_space();
+  h.paper_rgb = paper_rgb, h.ink_rgb = ink_rgb;
+  h.chromaticities = colour.chromaticities();
+  h.has_camera = false;
+  h.scene_hash = ContentHash().add(source_text).hex();
+  h.scene_file = source;
+  return h;
 }
 
 void write_painting(const Painting& p, const std::vector<ExrChannel>& extra,

@@ -28,4 +28,9 @@ void write_painting(const Painting& painting, const std::vector<ExrChannel>& ext
                     const ExrHeader& header, const std::string& path,
                     const std::string& preview_path, const ColourManager& colour);
 
+// The header of a painting on a sheet with no camera (the playgrounds): colours in the
+// working space, `source` and the hash of what it was made from.
+ExrHeader sheet_header(const ColourManager& colour, V3f paper_rgb, V3f ink_rgb,
+                       const std::string& source, const std::string& source_text);
+
 }  // namespace tsun
