@@ -37,6 +37,8 @@ add_library(tsun_core STATIC
   src/tsun/terrain/registry.cpp
   src/tsun/terrain/subdivision.cpp
   src/tsun/terrain/terrain.cpp
+  src/tsun/surface/topology.cpp
+  src/tsun/surface/analysis.cpp
   src/tsun/view/view_buffers.cpp
   src/tsun/view/outline_paths.cpp
   src/tsun/brush/cardinal_spline.cpp

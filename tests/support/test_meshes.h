@@ -55,4 +55,23 @@ inline TriangleMesh bumpy_grid(int n, float cell, float amplitude, uint64_t seed
   return triangulate(m);
 }
 
+// A height field y = height(x, z) on an n x n grid of the given cell size, centred on the origin.
+template <typename Height>
+TriangleMesh height_field(int n, float cell, Height&& height) {
+  PolygonMesh m;
+  const float half = 0.5f * cell * float(n - 1);
+  for (int r = 0; r < n; ++r)
+    for (int c = 0; c < n; ++c) {
+      const float x = c * cell - half, z = r * cell - half;
+      m.positions.emplace_back(x, float(height(x, z)), z);
+    }
+  for (int r = 0; r + 1 < n; ++r)
+    for (int c = 0; c + 1 < n; ++c) {
+      m.face_sizes.push_back(4);
+      m.face_indices.insert(m.face_indices.end(),
+                            {r * n + c, (r + 1) * n + c, (r + 1) * n + c + 1, r * n + c + 1});
+    }
+  return triangulate(m);
+}
+
 }  // namespace tsun::testing

@@ -43,6 +43,9 @@ class ViewCamera {
     return V2d(width_ * 0.5 * (1 + c.x / (-c.z * tan_x_)),
                height_ * 0.5 * (1 - c.y / (-c.z * tan_y_)));
   }
+  // tan of half the vertical field of view: a length L at distance d spans
+  // L / (2 d tan) of the image's height.
+  double tan_half_fov_y() const { return tan_y_; }
   // World-space direction of the ray through a pixel position (unit length).
   V3d ray_direction(double px, double py) const;
 

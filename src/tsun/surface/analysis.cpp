@@ -1,0 +1,434 @@
+#include "tsun/surface/analysis.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+#include "tsun/core/random.h"
+#include "tsun/scene/camera.h"
+#include "tsun/surface/topology.h"
+
+namespace tsun {
+
+const std::vector<ParamDecl>& surface_param_decls() {
+  static const std::vector<ParamDecl> decls{
+      ParamDecl::real("alpha", 0.5, 0, 1,
+                      "weight of gravity in the face field t(F) against the curvature directions"),
+      ParamDecl::integer("smoothing", -1, -1, 1000,
+                         "passes of the vertex direction averaging (-1: AVG(S), the thesis's)"),
+      ParamDecl::integer("max_segments", 400, 1, 100000, "faces a streamline crosses at most"),
+      ParamDecl::integer("ridge_threshold", 1, 0, 1000000,
+                         "S_threshold: a face is a ridge face when at most this many streamlines "
+                         "cross it"),
+  };
+  return decls;
+}
+
+SurfaceParams surface_params_from(const ParamSet& p) {
+  SurfaceParams s;
+  s.alpha = float(p.real("alpha"));
+  s.smoothing = int(p.integer("smoothing"));
+  s.max_segments = int(p.integer("max_segments"));
+  s.ridge_threshold = int(p.integer("ridge_threshold"));
+  return s;
+}
+
+namespace {
+
+const V3f kGravity(0, -1, 0);
+
+V3f on_plane(const V3f& v, const V3f& n) { return v - n * v.dot(n); }
+V3f unit_or_zero(const V3f& v) {
+  const float l = v.length();
+  return l > 1e-12f ? v / l : V3f(0, 0, 0);
+}
+
+// A symmetric 3x3 matrix, the six entries xx, xy, xz, yy, yz, zz.
+using Sym3 = std::array<float, 6>;
+
+// Per face, the second fundamental form from how the vertex normals turn along its edges
+// (least squares over the three edges, in the face's own frame), as a 3D tensor.
+Sym3 face_tensor(const TriangleMesh& m, size_t f) {
+  const auto& t = m.triangles[f];
+  const V3f p[3] = {m.positions[t[0]], m.positions[t[1]], m.positions[t[2]]};
+  const V3f n[3] = {m.vertex_normals[t[0]], m.vertex_normals[t[1]], m.vertex_normals[t[2]]};
+  const V3f N = m.face_normals[f];
+  const V3f u = unit_or_zero(p[1] - p[0]), v = N.cross(u);
+  double A[3][3] = {}, b[3] = {};
+  for (int k = 0; k < 3; ++k) {
+    const V3f e = p[(k + 1) % 3] - p[k], dn = n[(k + 1) % 3] - n[k];
+    const double eu = e.dot(u), ev = e.dot(v), du = dn.dot(u), dv = dn.dot(v);
+    // [eu ev 0; 0 eu ev] [a b c]' = [du dv]'
+    const double r0[3] = {eu, ev, 0}, r1[3] = {0, eu, ev};
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) A[i][j] += r0[i] * r0[j] + r1[i] * r1[j];
+      b[i] += r0[i] * du + r1[i] * dv;
+    }
+  }
+  // Solve the 3x3 normal equations (Cramer's rule; a singular face gives no tensor).
+  auto det3 = [](double M[3][3]) {
+    return M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
+           M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+           M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
+  };
+  const double D = det3(A);
+  if (std::abs(D) < 1e-20) return {};
+  double x[3];
+  for (int c = 0; c < 3; ++c) {
+    double M[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) M[i][j] = j == c ? b[i] : A[i][j];
+    x[c] = det3(M) / D;
+  }
+  const float a = float(x[0]), bb = float(x[1]), c = float(x[2]);
+  auto entry = [&](int i, int j) {
+    return a * u[i] * u[j] + bb * (u[i] * v[j] + v[i] * u[j]) + c * v[i] * v[j];
+  };
+  return {entry(0, 0), entry(0, 1), entry(0, 2), entry(1, 1), entry(1, 2), entry(2, 2)};
+}
+
+// The faces around each vertex: faces[first[v] .. first[v + 1]), in face order.
+struct VertexFaces {
+  std::vector<uint32_t> first, faces;
+};
+VertexFaces vertex_faces(const TriangleMesh& m) {
+  const size_t V = m.positions.size(), F = m.triangles.size();
+  VertexFaces out;
+  out.first.assign(V + 1, 0);
+  out.faces.resize(3 * F);
+  for (const auto& t : m.triangles)
+    for (int v : t) ++out.first[v + 1];
+  for (size_t v = 0; v < V; ++v) out.first[v + 1] += out.first[v];
+  std::vector<uint32_t> fill(out.first.begin(), out.first.end() - 1);
+  for (size_t f = 0; f < F; ++f)
+    for (int v : m.triangles[f]) out.faces[fill[v]++] = uint32_t(f);
+  return out;
+}
+
+// Per vertex, the direction of least curvature: face tensors averaged by area over the faces
+// around the vertex, projected on its tangent plane. Zero where the surface bends the same
+// way in every direction (a plane, a sphere's cap): there is no direction to follow.
+std::vector<V3f> principal_directions(const TriangleMesh& m, const VertexFaces& around) {
+  const size_t V = m.positions.size(), F = m.triangles.size();
+  // Curvatures below this (in 1 / the typical edge length) are rounding, not shape.
+  const float edge = (m.bounds.max - m.bounds.min).length() / std::sqrt(float(std::max<size_t>(F, 1)));
+  const float flat = 1e-4f / std::max(edge, 1e-12f);
+  std::vector<Sym3> tensor(F);
+  std::vector<float> area(F);
+  tbb::parallel_for(size_t(0), F, [&](size_t f) {
+    tensor[f] = face_tensor(m, f);
+    const auto& t = m.triangles[f];
+    area[f] = 0.5f * (m.positions[t[1]] - m.positions[t[0]])
+                         .cross(m.positions[t[2]] - m.positions[t[0]])
+                         .length();
+  });
+  const std::vector<uint32_t>& first = around.first;
+  const std::vector<uint32_t>& faces = around.faces;
+
+  std::vector<V3f> dir(V, V3f(0, 0, 0));
+  tbb::parallel_for(size_t(0), V, [&](size_t v) {
+    Sym3 T{};
+    float w = 0;
+    for (uint32_t i = first[v]; i < first[v + 1]; ++i) {
+      const uint32_t f = faces[i];
+      for (int k = 0; k < 6; ++k) T[k] += area[f] * tensor[f][k];
+      w += area[f];
+    }
+    if (w <= 0) return;
+    const V3f n = m.vertex_normals[v];
+    // A tangent basis and the tensor's 2x2 form in it.
+    const V3f t1 = unit_or_zero(std::abs(n.x) < 0.9f ? n.cross(V3f(1, 0, 0)) : n.cross(V3f(0, 1, 0)));
+    const V3f t2 = n.cross(t1);
+    auto apply = [&](const V3f& x) {
+      return V3f(T[0] * x.x + T[1] * x.y + T[2] * x.z, T[1] * x.x + T[3] * x.y + T[4] * x.z,
+                 T[2] * x.x + T[4] * x.y + T[5] * x.z) /
+             w;
+    };
+    const float a = t1.dot(apply(t1)), b = t1.dot(apply(t2)), c = t2.dot(apply(t2));
+    // Eigenvalues of [a b; b c].
+    const float mean = 0.5f * (a + c), half = std::sqrt(0.25f * (a - c) * (a - c) + b * b);
+    const float k1 = mean + half, k2 = mean - half;
+    // No direction where the surface is flat, or bends about equally every way.
+    if (std::max(std::abs(k1), std::abs(k2)) < flat || half < 0.05f * std::max(std::abs(k1), std::abs(k2)))
+      return;
+    const float k = std::abs(k1) < std::abs(k2) ? k1 : k2;  // the least curvature
+    // Eigenvector of [a b; b c] for k.
+    V3f e = std::abs(b) > 1e-12f ? t1 * b + t2 * (k - a) : (std::abs(a - k) < std::abs(c - k) ? t1 : t2);
+    dir[v] = unit_or_zero(e);
+  });
+  return dir;
+}
+
+}  // namespace
+
+SurfaceAnalysis analyse_surface(const TriangleMesh& m, const SurfaceParams& params) {
+  SurfaceAnalysis out;
+  const size_t V = m.positions.size(), F = m.triangles.size();
+  const MeshTopology topo = build_topology(m);
+  out.skipped_faces = topo.skipped_faces;
+
+  // Vertex directions, without sign: each turned to run with gravity on its tangent plane.
+  const VertexFaces around = vertex_faces(m);
+  std::vector<V3f> t = principal_directions(m, around);
+  tbb::parallel_for(size_t(0), V, [&](size_t v) {
+    const V3f g = on_plane(kGravity, m.vertex_normals[v]);
+    if (t[v].dot(g) < 0) t[v] = -t[v];
+  });
+
+  // G_ref per face (Fig 7.1), unit, and the face field from the vertex directions.
+  std::vector<V3f> gref(F);
+  tbb::parallel_for(size_t(0), F, [&](size_t f) {
+    gref[f] = unit_or_zero(on_plane(kGravity, m.face_normals[f]));
+  });
+  auto face_field = [&](const std::vector<V3f>& vertex_dir, std::vector<V3f>& field) {
+    field.resize(F);
+    tbb::parallel_for(size_t(0), F, [&](size_t f) {
+      V3f sum(0, 0, 0);
+      for (int v : m.triangles[f]) {
+        V3f d = vertex_dir[v];
+        if (d.dot(gref[f]) < 0) d = -d;  // no sign: run with gravity
+        sum += d;
+      }
+      const V3f mix = gref[f] * params.alpha + unit_or_zero(sum) * (1 - params.alpha);
+      field[f] = topo.face_ok[f] ? unit_or_zero(on_plane(mix, m.face_normals[f])) : V3f(0, 0, 0);
+    });
+  };
+
+  // Tracing (7.3.1): from the seed, straight across each face along t(F) to an edge, into the
+  // face beyond, until the next face's direction turns back against ours (a ravine), a border,
+  // a face without a direction, or max_segments. Where the fields of two faces both run into
+  // their shared edge (a valley line), the streamline follows the edge down to its lower end
+  // and goes on from that vertex into whichever face the field there leads.
+  auto rates = [&](int f, const V3f& d, float lambda_of[3], const V3f& S, float rate[3]) {
+    const auto& tri = m.triangles[f];
+    const V3f p[3] = {m.positions[tri[0]], m.positions[tri[1]], m.positions[tri[2]]};
+    const V3f N = m.face_normals[f];
+    const float twice_area = (p[1] - p[0]).cross(p[2] - p[0]).dot(N);
+    if (twice_area <= 0) return false;
+    for (int i = 0; i < 3; ++i) {
+      const V3f grad = N.cross(p[(i + 2) % 3] - p[(i + 1) % 3]) / twice_area;
+      lambda_of[i] = std::max(0.0f, (S - p[(i + 1) % 3]).dot(grad));
+      rate[i] = d.dot(grad);
+    }
+    return true;
+  };
+  auto trace = [&](const std::vector<V3f>& field, size_t seed, std::vector<V3f>& pts,
+                   std::vector<uint32_t>* through) {
+    const auto& t0 = m.triangles[seed];
+    V3f S = (m.positions[t0[0]] + m.positions[t0[1]] + m.positions[t0[2]]) / 3.0f;
+    pts.push_back(S);
+    if (!topo.face_ok[seed]) return;
+    int f = int(seed);
+    for (int step = 0; step < params.max_segments; ++step) {
+      if (through) through->push_back(uint32_t(f));
+      const V3f d = field[f];
+      if (d.length2() == 0) return;
+      float lambda[3], rate[3];
+      if (!rates(f, d, lambda, S, rate)) return;
+      float s = INFINITY;
+      int exit = -1;
+      for (int i = 0; i < 3; ++i)
+        if (rate[i] < -1e-12f && -lambda[i] / rate[i] < s) s = -lambda[i] / rate[i], exit = i;
+      if (exit < 0) return;
+      S = S + d * s;
+      pts.push_back(S);
+      const int edge = (exit + 1) % 3;  // lambda_exit = 0 on edge (v_exit+1, v_exit+2)
+      const int g = topo.across[f][edge];
+      if (g < 0) return;
+      if (field[g].length2() == 0 || field[g].dot(d) < 0) return;  // a ravine
+      // Does g's field lead into g from this edge, or straight back out?
+      float lg[3], rg[3];
+      if (!rates(g, field[g], lg, S, rg)) return;
+      int back = 0;
+      for (int i = 0; i < 3; ++i) back += lg[i] < 1e-5f && rg[i] < 0;
+      if (!back) {
+        f = g;
+        continue;
+      }
+      // A valley line: down the shared edge to its lower end...
+      const auto& tri = m.triangles[f];
+      const V3f a = m.positions[tri[edge]], b = m.positions[tri[(edge + 1) % 3]];
+      V3f along = unit_or_zero(d + field[g]);
+      int vertex = (b - a).dot(along) >= 0 ? tri[(edge + 1) % 3] : tri[edge];
+      // ...and from vertex to vertex along it, until some face around the vertex has a field
+      // that leads away into it (the valley opens out) or no lower neighbour lies ahead.
+      int next = -1;
+      for (; step < params.max_segments && next < 0; ++step) {
+        S = m.positions[vertex];
+        pts.push_back(S);
+        float best_dot = 0;
+        for (uint32_t i = around.first[vertex]; i < around.first[vertex + 1]; ++i) {
+          const int h = int(around.faces[i]);
+          if (!topo.face_ok[h] || field[h].length2() == 0) continue;
+          float lh[3], rh[3];
+          if (!rates(h, field[h], lh, S, rh)) continue;
+          bool inside = true;
+          for (int k = 0; k < 3; ++k) inside = inside && !(lh[k] < 1e-5f && rh[k] < 0);
+          const float ahead = field[h].dot(along);
+          if (inside && ahead > best_dot) next = h, best_dot = ahead;
+        }
+        if (next >= 0) break;
+        int lower = -1;
+        float best = 0.5f;  // within 60 degrees of the valley's direction
+        for (uint32_t i = topo.ring_start[vertex]; i < topo.ring_start[vertex + 1]; ++i) {
+          const int q = topo.ring[i];
+          const V3f e = m.positions[q] - S;
+          const float c = unit_or_zero(e).dot(along);
+          if (m.positions[q].y < S.y && c > best) lower = q, best = c;
+        }
+        if (lower < 0) return;  // the valley ends here: a pit
+        along = unit_or_zero(m.positions[lower] - S);
+        vertex = lower;
+      }
+      if (next < 0) return;
+      f = next;
+    }
+  };
+
+  // AVG(S), estimated with the unsmoothed field on every 61st face, sets the passes.
+  std::vector<V3f> field;
+  face_field(t, field);
+  int passes = params.smoothing;
+  if (passes < 0) {
+    double sum = 0;
+    size_t n = 0;
+    std::vector<V3f> pts;
+    std::vector<uint32_t> through;
+    for (size_t f = 0; f < F; f += 61, ++n) {
+      pts.clear(), through.clear();
+      trace(field, f, pts, &through);
+      sum += double(through.size());
+    }
+    passes = n ? std::clamp(int(std::lround(sum / double(n))), 1, 50) : 1;
+  }
+  out.smoothing_passes = passes;
+
+  // Smoothing (7.3.1): t(P) = (t(P) + sum W_i t(Q_i)) / (1 + sum W_i), W_i by distance.
+  std::vector<V3f> next(V);
+  for (int pass = 0; pass < passes; ++pass) {
+    tbb::parallel_for(size_t(0), V, [&](size_t v) {
+      const uint32_t a = topo.ring_start[v], b = topo.ring_start[v + 1];
+      float total = 0;
+      for (uint32_t i = a; i < b; ++i) total += (m.positions[topo.ring[i]] - m.positions[v]).length();
+      V3f sum = t[v];
+      float weight = 1;
+      for (uint32_t i = a; i < b && total > 0; ++i) {
+        const int q = topo.ring[i];
+        const float w = (m.positions[q] - m.positions[v]).length() / total;
+        V3f d = t[q];
+        if (d.dot(t[v]) < 0) d = -d;  // no sign: with ours
+        sum += d * w, weight += w;
+      }
+      next[v] = unit_or_zero(on_plane(sum / weight, m.vertex_normals[v]));
+    });
+    std::swap(t, next);
+  }
+  face_field(t, field);
+  out.field = field;
+
+  // One streamline per face, in blocks traced in parallel and joined in face order.
+  constexpr size_t kBlock = 4096;
+  const size_t blocks = (F + kBlock - 1) / kBlock;
+  std::vector<std::vector<V3f>> block_points(blocks);
+  std::vector<std::vector<uint32_t>> block_counts(blocks), block_crossed(blocks);
+  std::vector<std::atomic<uint32_t>> crossings(F);
+  tbb::parallel_for(size_t(0), blocks, [&](size_t b) {
+    std::vector<uint32_t> through;
+    for (size_t f = b * kBlock; f < std::min(F, (b + 1) * kBlock); ++f) {
+      const size_t before = block_points[b].size();
+      through.clear();
+      trace(field, f, block_points[b], &through);
+      block_counts[b].push_back(uint32_t(block_points[b].size() - before));
+      block_crossed[b].push_back(uint32_t(through.size()));
+      // S_total counts a streamline once per face it passes; integer sums are exact in any
+      // order.
+      for (uint32_t g : through) crossings[g].fetch_add(1, std::memory_order_relaxed);
+    }
+  });
+  out.start.assign(F + 1, 0);
+  size_t total_points = 0;
+  for (const auto& p : block_points) total_points += p.size();
+  out.points.reserve(total_points);
+  size_t f = 0;
+  double segments = 0;
+  for (size_t b = 0; b < blocks; ++b) {
+    out.points.insert(out.points.end(), block_points[b].begin(), block_points[b].end());
+    for (size_t i = 0; i < block_counts[b].size(); ++i) {
+      out.start[f + 1] = out.start[f] + block_counts[b][i];
+      out.crossed.push_back(block_crossed[b][i]);
+      segments += block_crossed[b][i];
+      ++f;
+    }
+    std::vector<V3f>().swap(block_points[b]);
+  }
+  out.average_segments = F ? segments / double(F) : 0;
+
+  // Ridge faces (7.3.2): crossed by at most S_threshold streamlines.
+  out.crossings.resize(F);
+  out.ridge.resize(F);
+  for (size_t g = 0; g < F; ++g) {
+    out.crossings[g] = crossings[g].load();
+    out.ridge[g] = topo.face_ok[g] && out.crossings[g] <= uint32_t(params.ridge_threshold);
+  }
+
+  // Level of detail (7.3.3): a quadtree over the ground plane. In each cell of each level the
+  // streamline whose seed hashes lowest represents it; a streamline's level is the coarsest
+  // level it represents. Representatives of a cell also represent its sub-cell, so the levels
+  // nest: showing levels up to k shows everything levels up to k - 1 did.
+  const Box3f& box = m.bounds;
+  out.lod_min = V2f(box.min.x, box.min.z);
+  out.lod_size = std::max({box.max.x - box.min.x, box.max.z - box.min.z, 1e-6f});
+  int levels = 0;
+  while (levels < 12 && (size_t(1) << (2 * levels)) < F) ++levels;
+  out.lod_levels = levels;
+  out.level.assign(F, uint8_t(levels));
+  auto seed_of = [&](size_t s) { return out.points[out.start[s]]; };
+  auto cell = [&](size_t s, int k) {
+    const V3f p = seed_of(s);
+    const int n = 1 << k;
+    const int cx = std::clamp(int((p.x - out.lod_min.x) / out.lod_size * float(n)), 0, n - 1);
+    const int cz = std::clamp(int((p.z - out.lod_min.y) / out.lod_size * float(n)), 0, n - 1);
+    return size_t(cz) * size_t(n) + size_t(cx);
+  };
+  std::vector<std::vector<uint64_t>> lowest(size_t(levels) + 1);
+  for (int k = 0; k <= levels; ++k) lowest[k].assign(size_t(1) << (2 * k), UINT64_MAX);
+  for (size_t s = 0; s < F; ++s) {
+    const uint64_t h = mix64(s);
+    uint64_t& slot = lowest[levels][cell(s, levels)];
+    slot = std::min(slot, h);
+  }
+  for (int k = levels - 1; k >= 0; --k) {
+    const int n = 1 << k;
+    for (int z = 0; z < n; ++z)
+      for (int x = 0; x < n; ++x) {
+        const auto& fine = lowest[k + 1];
+        const size_t i = size_t(2 * z) * size_t(2 * n) + size_t(2 * x);
+        lowest[k][size_t(z) * n + x] =
+            std::min({fine[i], fine[i + 1], fine[i + 2 * n], fine[i + 2 * n + 1]});
+      }
+  }
+  tbb::parallel_for(size_t(0), F, [&](size_t s) {
+    const uint64_t h = mix64(s);
+    for (int k = 0; k <= levels; ++k)
+      if (lowest[k][cell(s, k)] == h) {
+        out.level[s] = uint8_t(k);
+        return;
+      }
+  });
+  return out;
+}
+
+bool lod_selects(const SurfaceAnalysis& a, size_t s, const ViewCamera& camera,
+                 double spacing_pixels) {
+  const V3f seed = a.points[a.start[s]];
+  const double distance = (to_d(seed) - camera.position()).length();
+  // World size of `spacing_pixels` at that distance, and the level whose cells are that big.
+  const double world = spacing_pixels * distance * 2 * camera.tan_half_fov_y() / camera.height();
+  if (world <= 0) return true;
+  const double level = std::log2(double(a.lod_size) / world);
+  return double(a.level[s]) <= level;
+}
+
+}  // namespace tsun

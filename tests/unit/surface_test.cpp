@@ -1,0 +1,143 @@
+// The surface analysis (thesis 7.3) on analytic shapes: streamlines down a cone, parallel on a
+// plane, ending in a bowl; ridge faces on a roof; determinism; degenerate meshes.
+#include <gtest/gtest.h>
+#include <tbb/task_arena.h>
+
+#include <cmath>
+
+#include "test_meshes.h"
+#include "tsun/surface/analysis.h"
+
+namespace tsun {
+namespace {
+
+using testing::height_field;
+
+// Angle in degrees between a streamline's first segment and the downhill direction of the
+// shape at its seed (given as a horizontal direction).
+template <typename Downhill>
+double worst_angle(const SurfaceAnalysis& a, Downhill&& downhill, double skip_radius = 0) {
+  double worst = 0;
+  for (size_t s = 0; s < a.streamline_count(); ++s) {
+    if (a.segments(s) == 0) continue;
+    const V3f p0 = a.points[a.start[s]], p1 = a.points[a.start[s] + 1];
+    if (std::hypot(p0.x, p0.z) < skip_radius) continue;
+    const V3f d = p1 - p0;
+    const V2f want = downhill(p0.x, p0.z), got(d.x, d.z);
+    if (got.length() < 1e-6f) continue;
+    const double c = std::clamp(double(got.dot(want) / (got.length() * want.length())), -1.0, 1.0);
+    worst = std::max(worst, std::acos(c) * 180 / M_PI);
+  }
+  return worst;
+}
+
+TEST(Surface, ConeStreamlinesRunStraightDownItsSlope) {
+  // A cone: height falls linearly with the distance from its axis.
+  TriangleMesh cone = height_field(81, 1, [](float x, float z) { return 40 - std::hypot(x, z); });
+  SurfaceParams p;
+  p.alpha = 1;  // gravity alone
+  SurfaceAnalysis a = analyse_surface(cone, p);
+  auto outwards = [](float x, float z) { return V2f(x, z); };
+  EXPECT_LT(worst_angle(a, outwards, 3), 5.0);
+  // With the curvature directions mixed in (the cone's least curvature runs down its
+  // generators too), still down the slope.
+  p.alpha = 0.5f;
+  SurfaceAnalysis b = analyse_surface(cone, p);
+  EXPECT_LT(worst_angle(b, outwards, 3), 10.0);
+  EXPECT_GT(b.average_segments, 3);
+}
+
+TEST(Surface, PlaneStreamlinesAreParallel) {
+  TriangleMesh plane = height_field(41, 1, [](float x, float z) { return 0.3f * x + 0.1f * z; });
+  SurfaceAnalysis a = analyse_surface(plane, SurfaceParams{});
+  auto downhill = [](float, float) { return V2f(-0.3f, -0.1f); };
+  EXPECT_LT(worst_angle(a, downhill), 1.0);
+  // Every streamline ends at the border: nothing on a plane stops it.
+  for (size_t s = 0; s < a.streamline_count(); s += 37) {
+    const V3f end = a.points[a.start[s + 1] - 1];
+    EXPECT_TRUE(std::abs(std::abs(end.x) - 20) < 1e-3 || std::abs(std::abs(end.z) - 20) < 1e-3)
+        << end.x << "," << end.z;
+  }
+}
+
+TEST(Surface, RoofRidgeFacesAreThoseAlongTheCrest) {
+  // Two planes meeting at x = 0: the crest. Streamlines run away from it on both sides, so
+  // only the faces with an edge on the crest are crossed by their own streamline alone; every
+  // other face has some streamline coming down into it.
+  const int n = 41;
+  TriangleMesh roof = height_field(n, 1, [](float x, float) { return 20 - std::abs(x); });
+  SurfaceParams p;
+  p.alpha = 1;
+  SurfaceAnalysis a = analyse_surface(roof, p);
+  size_t ridge = 0;
+  for (size_t f = 0; f < roof.triangles.size(); ++f) {
+    float xmin = 1e9f, xmax = -1e9f;
+    int on_line = 0;
+    for (int v : roof.triangles[f]) {
+      xmin = std::min(xmin, roof.positions[v].x), xmax = std::max(xmax, roof.positions[v].x);
+      on_line += std::abs(roof.positions[v].x) < 1e-3f;
+    }
+    const bool on_crest = on_line == 2;  // an edge along the crest
+    // Faces beside the crest with their outer vertex on the edge of the roof count too.
+    const bool at_border = std::abs(xmin + 20) < 1e-3 || std::abs(xmax - 20) < 1e-3;
+    if (!at_border) EXPECT_EQ(bool(a.ridge[f]), on_crest) << "face " << f << " x " << xmin << ".." << xmax;
+    ridge += a.ridge[f];
+  }
+  EXPECT_GE(ridge, size_t(2 * (n - 1)));
+}
+
+TEST(Surface, BowlStreamlinesEndAtTheBottom) {
+  TriangleMesh bowl = height_field(61, 1, [](float x, float z) { return 0.02f * (x * x + z * z); });
+  SurfaceParams p;
+  p.alpha = 1;
+  SurfaceAnalysis a = analyse_surface(bowl, p);
+  size_t checked = 0;
+  for (size_t s = 0; s < a.streamline_count(); s += 13) {
+    const V3f seed = a.points[a.start[s]], end = a.points[a.start[s + 1] - 1];
+    if (std::hypot(seed.x, seed.z) < 8 || std::hypot(seed.x, seed.z) > 28) continue;
+    EXPECT_LT(std::hypot(end.x, end.z), 3.0) << "from " << seed.x << "," << seed.z;
+    ++checked;
+  }
+  EXPECT_GT(checked, 50u);
+}
+
+TEST(Surface, SameAnalysisForOneAndTwoThreads) {
+  TriangleMesh terrain = testing::bumpy_grid(60, 1, 6, 3);
+  auto analyse = [&](int threads) {
+    SurfaceAnalysis a;
+    tbb::task_arena(threads).execute([&] { a = analyse_surface(terrain, SurfaceParams{}); });
+    return a;
+  };
+  SurfaceAnalysis one = analyse(1), two = analyse(2);
+  EXPECT_EQ(one.points.size(), two.points.size());
+  EXPECT_TRUE(one.points == two.points);
+  EXPECT_EQ(one.start, two.start);
+  EXPECT_EQ(one.ridge, two.ridge);
+  EXPECT_EQ(one.level, two.level);
+  EXPECT_TRUE(one.field == two.field);
+}
+
+TEST(Surface, DegenerateNonManifoldAndFlatMeshesFinish) {
+  // Flat: no direction anywhere, every streamline is its seed alone, in its own face.
+  TriangleMesh flat = height_field(20, 1, [](float, float) { return 0.0f; });
+  SurfaceAnalysis a = analyse_surface(flat, SurfaceParams{});
+  EXPECT_EQ(a.average_segments, 1);
+  EXPECT_EQ(a.points.size(), flat.triangles.size());
+  // Non-manifold: a third face on an edge that already has two.
+  TriangleMesh m = height_field(10, 1, [](float x, float z) { return 0.1f * x * z; });
+  m.positions.push_back(V3f(0, 5, 0));
+  m.triangles.push_back({m.triangles[0][0], m.triangles[0][1], int(m.positions.size() - 1)});
+  m.face_normals.push_back(V3f(0, 0, 1));
+  m.vertex_normals.push_back(V3f(0, 1, 0));
+  SurfaceAnalysis b = analyse_surface(m, SurfaceParams{});
+  EXPECT_EQ(b.skipped_faces, 1u);
+  EXPECT_EQ(b.streamline_count(), m.triangles.size());
+  // A field that turns round and round (a saddle with a tiny step limit) stops at the limit.
+  SurfaceParams p;
+  p.max_segments = 3;
+  SurfaceAnalysis c = analyse_surface(testing::bumpy_grid(30, 1, 4, 9), p);
+  for (size_t s = 0; s < c.streamline_count(); ++s) EXPECT_LE(c.segments(s), 3u);
+}
+
+}  // namespace
+}  // namespace tsun
