@@ -39,8 +39,10 @@ add_library(tsun_core STATIC
   src/tsun/terrain/terrain.cpp
   src/tsun/surface/topology.cpp
   src/tsun/surface/analysis.cpp
+  src/tsun/surface/surface_cache.cpp
   src/tsun/view/view_buffers.cpp
   src/tsun/view/outline_paths.cpp
+  src/tsun/view/surface_layers.cpp
   src/tsun/brush/cardinal_spline.cpp
   src/tsun/brush/brush_params.cpp
   src/tsun/brush/bristles.cpp

@@ -25,6 +25,8 @@
 #include "tsun/render/frame.h"
 #include "tsun/scene/frames.h"
 #include "tsun/style/registry.h"
+#include "tsun/surface/analysis.h"
+#include "tsun/surface/surface_cache.h"
 #include "tsun/terrain/registry.h"
 #include "tsun/version.h"
 
@@ -42,6 +44,7 @@ struct RenderOptions {
   std::string progress = "auto";
   std::string stats;
   std::string ocio;
+  std::string cache;
   std::vector<std::string> sets;
 };
 
@@ -112,7 +115,14 @@ int run_render(const RenderOptions& o) {
   const Terrain terrain = load_terrain(readers, scene.terrain, log);
   double terrain_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const Shot shot(scene, terrain, styles, colour);
+  Shot shot(scene, terrain, styles, colour);
+  SurfaceAnalysis surface;
+  if (shot.needs_surface()) {
+    const SurfaceParams sp = surface_params_from(scene.surface);
+    surface = cached_surface_analysis(
+        terrain.mesh, sp, surface_cache_path(o.cache, surface_cache_key(terrain.mesh, sp)), log);
+    shot.set_surface(&surface);
+  }
 
   nlohmann::json stats;
   stats["tsun_version"] = TSUN_VERSION;
@@ -182,6 +192,68 @@ int run_styles(const std::string& name) {
   return 0;
 }
 
+// `tsun prepare`: the surface analysis of a scene's terrain, into its cache.
+int run_prepare(const RenderOptions& o) {
+  const Log log = make_log();
+  const StyleRegistry styles = builtin_styles();
+  const TerrainReaderRegistry readers = builtin_terrain_readers();
+  std::vector<Override> overrides;
+  for (const std::string& s : o.sets) overrides.push_back(parse_override(s));
+  const Scene scene = load_scene(o.scene, overrides, styles, readers);
+  if (!o.stats.empty()) check_folder(o.stats, "stats");
+  if (!o.cache.empty()) {
+    check_folder(o.cache, "cache");
+    refuse_to_overwrite(o.cache, {scene.file, scene.terrain.source});
+  }
+  auto t0 = std::chrono::steady_clock::now();
+  const Terrain terrain = load_terrain(readers, scene.terrain, log);
+  const double terrain_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const SurfaceParams params = surface_params_from(scene.surface);
+  const uint64_t key = surface_cache_key(terrain.mesh, params);
+  const std::string path = surface_cache_path(o.cache, key);
+  t0 = std::chrono::steady_clock::now();
+  const SurfaceAnalysis a = analyse_surface(terrain.mesh, params);
+  const double analysis_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  t0 = std::chrono::steady_clock::now();
+  write_surface_cache(path, key, a);
+  const double write_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  size_t ridges = 0;
+  for (uint8_t r : a.ridge) ridges += r;
+  const double bytes = double(a.field.size()) * (sizeof(V3f) + 4 + 1 + 4 + 4 + 1) +
+                       double(a.points.size()) * sizeof(V3f);
+  const double per_triangle = a.field.empty() ? 0 : bytes / double(a.field.size());
+  fmt::print(
+      "wrote {}: {} streamlines (AVG(S) {:.1f} faces, {} smoothing passes), {} ridge faces,"
+      " {} faces skipped; {:.2f} s, {:.0f} bytes a triangle\n",
+      path, a.streamline_count(), a.average_segments, a.smoothing_passes, ridges, a.skipped_faces,
+      analysis_seconds, per_triangle);
+  if (!o.stats.empty()) {
+    nlohmann::json j;
+    j["tsun_version"] = TSUN_VERSION;
+    j["scene"] = scene.file;
+    j["cache"] = path;
+    j["terrain"] = {{"vertices", terrain.mesh.positions.size()},
+                    {"triangles", terrain.mesh.triangles.size()},
+                    {"seconds", terrain_seconds}};
+    j["surface"] = {{"streamlines", a.streamline_count()},
+                    {"points", a.points.size()},
+                    {"average_segments", a.average_segments},
+                    {"smoothing_passes", a.smoothing_passes},
+                    {"ridge_faces", ridges},
+                    {"skipped_faces", a.skipped_faces},
+                    {"lod_levels", a.lod_levels},
+                    {"bytes_per_triangle", per_triangle},
+                    {"seconds", analysis_seconds},
+                    {"write_seconds", write_seconds},
+                    {"peak_memory_mb", peak_memory_mb()}};
+    write_stats(o.stats, j);
+  }
+  return 0;
+}
+
 // `tsun brushes` and `tsun papers`: a kind's presets and its parameters.
 int run_presets(const PresetKind& kind, const std::string& name, const std::string& how_named) {
   if (!name.empty()) {
@@ -240,6 +312,18 @@ int main(int argc, char** argv) {
   render->add_option("--stats", ro.stats, "write figures per frame to this JSON file");
   render->add_option("--ocio", ro.ocio, "OpenColorIO config (default: $OCIO, else tsun's own)");
   render->add_option("--set", ro.sets, "override a scene value: key.path=value")->take_all();
+  render->add_option("--cache", ro.cache,
+                     "surface analysis cache (default: $TSUN_CACHE_DIR or ~/.cache/tsun)");
+
+  RenderOptions po;
+  CLI::App* prepare =
+      app.add_subcommand("prepare", "analyse a scene's terrain surface once, into its cache");
+  prepare->add_option("SCENE", po.scene, "scene file (.yaml) or terrain file")->required();
+  prepare->add_option("--cache", po.cache,
+                      "cache file to write (default: $TSUN_CACHE_DIR or ~/.cache/tsun)");
+  prepare->add_option("--stats", po.stats, "write figures to this JSON file");
+  prepare->add_option("--set", po.sets, "override a scene value: key.path=value")->take_all();
+  add_threads(prepare);
 
   StrokeOptions so;
   CLI::App* stroke =
@@ -309,6 +393,7 @@ int main(int argc, char** argv) {
     // Refuse absurd images before a decoder allocates them (OpenEXR 3.1 has heap CVEs).
     OIIO::attribute("limits:imagesize_MB", 8192);
     if (*render) return run_render(ro);
+    if (*prepare) return run_prepare(po);
     if (*info) return run_info(info_file);
     if (*stroke) return run_stroke(so);
     if (*drop) return run_drop(dopt);

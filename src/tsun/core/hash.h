@@ -1,6 +1,7 @@
 // Content hashes for naming caches and stamping outputs (FNV-1a, 64-bit: stable across
 // machines and versions, which is all these hashes need; not for security).
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -22,5 +23,9 @@ class ContentHash {
  private:
   uint64_t value_ = 0xcbf29ce484222325ull;
 };
+
+// A fast checksum of a block of bytes, eight at a time (for cache files: it catches flipped
+// and lost bytes; it is not a content name).
+uint64_t checksum64(const void* data, size_t size, uint64_t seed = 0);
 
 }  // namespace tsun

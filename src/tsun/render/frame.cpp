@@ -12,6 +12,7 @@
 #include "tsun/core/hash.h"
 #include "tsun/output/exr_writer.h"
 #include "tsun/render/ink.h"
+#include "tsun/view/surface_layers.h"
 
 namespace tsun {
 namespace {
@@ -66,6 +67,12 @@ Shot::Shot(const Scene& scene, const Terrain& terrain, const StyleRegistry& regi
   scene_hash_ = ContentHash().add(scene.canonical_text).hex();
 }
 
+bool Shot::needs_surface() const {
+  for (const ShotStyle& s : styles_)
+    if (s.info->needs_surface) return true;
+  return !scene_.render.debug_layers.empty();
+}
+
 CameraPose Shot::camera_pose(int frame) const {
   if (!scene_.camera.keys.empty()) return interpolate_camera(scene_.camera.keys, frame);
   return default_camera(terrain_.mesh.bounds, double(scene_.render.width) / scene_.render.height);
@@ -90,7 +97,8 @@ RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
   for (const ShotStyle& s : shot.styles()) layers.push_back(s.info->layer);
   std::vector<Stroke> strokes;
   for (size_t i = 0; i < shot.styles().size(); ++i) {
-    FrameView fv{shot.terrain(), camera, view, scene.seed, frame, int(i), shot.styles()[i].brush};
+    FrameView fv{shot.terrain(),         camera,        view, scene.seed, frame, int(i),
+                 shot.styles()[i].brush, shot.surface()};
     std::vector<Stroke> s = shot.styles()[i].style->strokes(fv);
     stats.strokes[shot.styles()[i].info->name] = int(s.size());
     for (Stroke& st : s) strokes.push_back(std::move(st));
@@ -111,6 +119,12 @@ RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
     for (size_t p = 0; p < l.size(); ++p) sum += l.data()[p];
     stats.coverage[layers[i]] = sum / double(l.size());
   }
+  for (const std::string& layer : scene.render.debug_layers) {
+    if (!shot.surface()) break;
+    if (layer == "streamline")
+      out.debug.emplace_back("streamline.Y", draw_streamlines(*shot.surface(), camera, out.view));
+    if (layer == "ridge") out.debug.emplace_back("ridge.Y", ridge_map(*shot.surface(), out.view));
+  }
   out.world_to_camera = camera.camera_from_world();
   out.world_to_ndc = camera.camera_from_world() * camera.ndc_from_camera();
   timer.done("compose");
@@ -130,9 +144,10 @@ void write_frame(const Shot& shot, const RenderedFrame& f, int frame, const std:
   h.scene_hash = shot.scene_hash();
   h.scene_file = shot.scene().file;
   h.compression = shot.scene().output.compression;
-  write_painting(f.painting,
-                 {{"luminance.Y", f.view.luminance.data()}, {"depth.Z", f.view.depth.data()}}, h,
-                 path, preview_path, shot.colour());
+  std::vector<ExrChannel> extra{{"luminance.Y", f.view.luminance.data()},
+                                {"depth.Z", f.view.depth.data()}};
+  for (const auto& [name, grid] : f.debug) extra.push_back({name, grid.data()});
+  write_painting(f.painting, extra, h, path, preview_path, shot.colour());
 }
 
 }  // namespace tsun

@@ -14,6 +14,7 @@
 #include "tsun/scene/camera.h"
 #include "tsun/scene/scene.h"
 #include "tsun/style/registry.h"
+#include "tsun/surface/analysis.h"
 #include "tsun/terrain/terrain.h"
 #include "tsun/view/view_buffers.h"
 
@@ -42,6 +43,11 @@ class Shot {
   V3f ink_rgb() const { return ink_rgb_; }
   const std::string& scene_hash() const { return scene_hash_; }
   const PaperSheet& sheet() const { return sheet_; }  // made once: the same on every frame
+  // Whether the styles or the debug layers need the surface analysis; the caller makes it
+  // (from the cache) and hands it over.
+  bool needs_surface() const;
+  void set_surface(const SurfaceAnalysis* surface) { surface_ = surface; }
+  const SurfaceAnalysis* surface() const { return surface_; }
 
  private:
   const Scene& scene_;
@@ -53,6 +59,7 @@ class Shot {
   V3f paper_rgb_, ink_rgb_;
   std::string scene_hash_;
   PaperSheet sheet_;
+  const SurfaceAnalysis* surface_ = nullptr;
 };
 
 struct FrameStats {
@@ -68,6 +75,7 @@ struct FrameStats {
 struct RenderedFrame {
   ViewBuffers view;
   Painting painting;
+  std::vector<std::pair<std::string, Grid<float>>> debug;  // streamline.Y, ridge.Y
   M44d world_to_camera, world_to_ndc;
 };
 

@@ -70,6 +70,7 @@ struct RenderSettings {
   int height = 540;
   std::vector<int> frames{1};
   double max_memory_mb = 16384;  // refuse frame buffers bigger than this
+  std::vector<std::string> debug_layers;  // "streamline" (streamline.Y), "ridge" (ridge.Y)
 };
 
 struct OutputSettings {
@@ -94,6 +95,7 @@ struct Scene {
   LightSettings light;
   FogSettings fog;
   PaperSetup paper;  // paper: and diffusion:
+  ParamSet surface;  // surface: the analysis of thesis 7.3 (surface_param_decls)
   BrushSettings brush;
   std::vector<StyleInstance> styles;
   RenderSettings render;

@@ -14,6 +14,7 @@
 #include "tsun/scene/frames.h"
 #include "tsun/scene/scene.h"
 #include "tsun/style/registry.h"
+#include "tsun/surface/analysis.h"
 #include "tsun/terrain/registry.h"
 
 namespace tsun {
@@ -135,7 +136,13 @@ void read_rest(const YamlReader& r, const YAML::Node& root, Scene& s) {
     if (n["ink_color"]) s.brush.ink_color = r.triple(n["ink_color"], "brush.ink_color", 0, 1);
   }
   if (const YAML::Node n = root["render"]) {
-    r.keys(n, "render", {"width", "height", "frames", "max_memory_mb"});
+    r.keys(n, "render", {"width", "height", "frames", "max_memory_mb", "debug_layers"});
+    if (const YAML::Node d = n["debug_layers"]) {
+      if (!d.IsSequence()) r.fail(d, "render.debug_layers", "render.debug_layers must be a list");
+      for (size_t i = 0; i < d.size(); ++i)
+        s.render.debug_layers.push_back(
+            r.choice(d[i], fmt::format("render.debug_layers[{}]", i), {"streamline", "ridge"}));
+    }
     if (n["width"]) s.render.width = int(r.integer(n["width"], "render.width", 1, 65536));
     if (n["height"]) s.render.height = int(r.integer(n["height"], "render.height", 1, 65536));
     if (n["max_memory_mb"])
@@ -199,14 +206,16 @@ Scene load_scene(const std::string& path, const std::vector<Override>& overrides
 
   YamlReader r(path, overrides);
   r.keys(root, "",
-         {"terrain", "camera", "light", "fog", "paper", "diffusion", "brush", "styles", "render",
-          "output",
-          "seed"});
+         {"terrain", "camera", "light", "fog", "paper", "diffusion", "surface", "brush", "styles",
+          "render", "output", "seed"});
   if (!root["terrain"]) r.fail(root, "terrain", "the scene has no terrain");
   read_terrain(r, root["terrain"], base, s);
   if (root["camera"]) read_camera(r, root["camera"], s);
   read_rest(r, root, s);
   s.paper = read_paper_setup(r, root, base, {});
+  s.surface = defaults_of(surface_param_decls());
+  if (const YAML::Node n = root["surface"])
+    r.params(n, "surface", surface_param_decls(), "surface", s.surface);
   const YAML::Node brush = root["brush"] ? root["brush"] : YAML::Node(YAML::NodeType::Map);
   s.brush.params =
       read_preset_map(r, brush, "brush", brush_presets(), base,

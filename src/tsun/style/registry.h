@@ -16,6 +16,7 @@ struct StyleInfo {
   std::string summary;  // one line for `tsun styles`
   std::vector<ParamDecl> params;
   std::function<std::unique_ptr<Style>(const ParamSet&)> create;
+  bool needs_surface = false;  // reads FrameView::surface (streamlines, ridges)
 
   // Every declared parameter at its default: where a scene's own values start from.
   ParamSet defaults() const;

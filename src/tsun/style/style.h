@@ -7,6 +7,7 @@
 #include "tsun/brush/stroke.h"
 #include "tsun/core/params.h"
 #include "tsun/scene/camera.h"
+#include "tsun/surface/analysis.h"
 #include "tsun/terrain/terrain.h"
 #include "tsun/view/view_buffers.h"
 
@@ -21,6 +22,7 @@ struct FrameView {
   int frame = 0;
   int layer = 0;             // the canvas layer this style's strokes go to
   const BrushParams& brush;  // the brush the scene gives this style; strokes start from it
+  const SurfaceAnalysis* surface = nullptr;  // streamlines and ridges, for styles that need them
 };
 
 class Style {

@@ -39,7 +39,9 @@ namespace {
 
 const V3f kGravity(0, -1, 0);
 
-V3f on_plane(const V3f& v, const V3f& n) { return v - n * v.dot(n); }
+V3f on_plane(const V3f& v, const V3f& n) {
+  return v - n * v.dot(n);
+}
 V3f unit_or_zero(const V3f& v) {
   const float l = v.length();
   return l > 1e-12f ? v / l : V3f(0, 0, 0);
@@ -113,7 +115,8 @@ VertexFaces vertex_faces(const TriangleMesh& m) {
 std::vector<V3f> principal_directions(const TriangleMesh& m, const VertexFaces& around) {
   const size_t V = m.positions.size(), F = m.triangles.size();
   // Curvatures below this (in 1 / the typical edge length) are rounding, not shape.
-  const float edge = (m.bounds.max - m.bounds.min).length() / std::sqrt(float(std::max<size_t>(F, 1)));
+  const float edge =
+      (m.bounds.max - m.bounds.min).length() / std::sqrt(float(std::max<size_t>(F, 1)));
   const float flat = 1e-4f / std::max(edge, 1e-12f);
   std::vector<Sym3> tensor(F);
   std::vector<float> area(F);
@@ -139,7 +142,8 @@ std::vector<V3f> principal_directions(const TriangleMesh& m, const VertexFaces& 
     if (w <= 0) return;
     const V3f n = m.vertex_normals[v];
     // A tangent basis and the tensor's 2x2 form in it.
-    const V3f t1 = unit_or_zero(std::abs(n.x) < 0.9f ? n.cross(V3f(1, 0, 0)) : n.cross(V3f(0, 1, 0)));
+    const V3f t1 =
+        unit_or_zero(std::abs(n.x) < 0.9f ? n.cross(V3f(1, 0, 0)) : n.cross(V3f(0, 1, 0)));
     const V3f t2 = n.cross(t1);
     auto apply = [&](const V3f& x) {
       return V3f(T[0] * x.x + T[1] * x.y + T[2] * x.z, T[1] * x.x + T[3] * x.y + T[4] * x.z,
@@ -151,11 +155,13 @@ std::vector<V3f> principal_directions(const TriangleMesh& m, const VertexFaces& 
     const float mean = 0.5f * (a + c), half = std::sqrt(0.25f * (a - c) * (a - c) + b * b);
     const float k1 = mean + half, k2 = mean - half;
     // No direction where the surface is flat, or bends about equally every way.
-    if (std::max(std::abs(k1), std::abs(k2)) < flat || half < 0.05f * std::max(std::abs(k1), std::abs(k2)))
+    if (std::max(std::abs(k1), std::abs(k2)) < flat ||
+        half < 0.05f * std::max(std::abs(k1), std::abs(k2)))
       return;
     const float k = std::abs(k1) < std::abs(k2) ? k1 : k2;  // the least curvature
     // Eigenvector of [a b; b c] for k.
-    V3f e = std::abs(b) > 1e-12f ? t1 * b + t2 * (k - a) : (std::abs(a - k) < std::abs(c - k) ? t1 : t2);
+    V3f e = std::abs(b) > 1e-12f ? t1 * b + t2 * (k - a)
+                                 : (std::abs(a - k) < std::abs(c - k) ? t1 : t2);
     dir[v] = unit_or_zero(e);
   });
   return dir;
@@ -311,7 +317,8 @@ SurfaceAnalysis analyse_surface(const TriangleMesh& m, const SurfaceParams& para
     tbb::parallel_for(size_t(0), V, [&](size_t v) {
       const uint32_t a = topo.ring_start[v], b = topo.ring_start[v + 1];
       float total = 0;
-      for (uint32_t i = a; i < b; ++i) total += (m.positions[topo.ring[i]] - m.positions[v]).length();
+      for (uint32_t i = a; i < b; ++i)
+        total += (m.positions[topo.ring[i]] - m.positions[v]).length();
       V3f sum = t[v];
       float weight = 1;
       for (uint32_t i = a; i < b && total > 0; ++i) {

@@ -15,10 +15,10 @@ namespace tsun {
 class ViewCamera;
 
 struct SurfaceParams {
-  float alpha = 0.5f;        // t(F) = alpha G_ref + (1 - alpha)(t(P1) + t(P2) + t(P3))
-  int smoothing = -1;        // passes of the vertex averaging; -1: AVG(S), as the thesis says
-  int max_segments = 400;    // a streamline stops after crossing this many faces
-  int ridge_threshold = 1;   // S_threshold: F is a ridge face when S_total(F) <= this
+  float alpha = 0.5f;       // t(F) = alpha G_ref + (1 - alpha)(t(P1) + t(P2) + t(P3))
+  int smoothing = -1;       // passes of the vertex averaging; -1: AVG(S), as the thesis says
+  int max_segments = 400;   // a streamline stops after crossing this many faces
+  int ridge_threshold = 1;  // S_threshold: F is a ridge face when S_total(F) <= this
 };
 
 const std::vector<ParamDecl>& surface_param_decls();
@@ -26,13 +26,13 @@ SurfaceParams surface_params_from(const ParamSet& set);
 
 struct SurfaceAnalysis {
   // Per face.
-  std::vector<V3f> field;         // t(F), unit, in the face's plane; zero where undefined
+  std::vector<V3f> field;           // t(F), unit, in the face's plane; zero where undefined
   std::vector<uint32_t> crossings;  // S_total(F): streamlines passing through the face
-  std::vector<uint8_t> ridge;     // 1 for ridge faces
+  std::vector<uint8_t> ridge;       // 1 for ridge faces
   // One streamline per face, seeded at its centroid: points[start[f] .. start[f + 1]).
   std::vector<uint32_t> start;
   std::vector<V3f> points;
-  std::vector<uint8_t> level;     // level of detail: drawn when level <= the camera's level
+  std::vector<uint8_t> level;  // level of detail: drawn when level <= the camera's level
   // The level-of-detail grid: level k has 2^k x 2^k cells over [lod_min, lod_min + lod_size]
   // in x and z.
   V2f lod_min;
@@ -40,7 +40,7 @@ struct SurfaceAnalysis {
   int lod_levels = 0;
   double average_segments = 0;  // AVG(S)
   int smoothing_passes = 0;
-  size_t skipped_faces = 0;     // left out by the topology (non-manifold, degenerate)
+  size_t skipped_faces = 0;  // left out by the topology (non-manifold, degenerate)
   size_t streamline_count() const { return start.empty() ? 0 : start.size() - 1; }
   std::vector<uint32_t> crossed;  // segment(S): faces each streamline passes through
   uint32_t segments(size_t s) const { return crossed[s]; }

@@ -1,0 +1,37 @@
+// The surface analysis on disk: one binary file per terrain and analysis parameters, which
+// `tsun prepare` writes and `tsun render` reads, so a farm analyses a terrain once. The file
+// is versioned, keyed (terrain content + parameters) and checksummed: a stale one is rebuilt,
+// a corrupt or truncated one is never trusted.
+#pragma once
+#include <cstdint>
+#include <string>
+
+#include "tsun/core/log.h"
+#include "tsun/surface/analysis.h"
+
+namespace tsun {
+
+// What a cache must match: the refined mesh's content, the parameters, the format version.
+uint64_t surface_cache_key(const TriangleMesh& mesh, const SurfaceParams& params);
+
+// --cache FILE if given; else $TSUN_CACHE_DIR, else ~/.cache/tsun, with a name from the key.
+std::string surface_cache_path(const std::string& from_command_line, uint64_t key);
+
+enum class CacheState { Valid, Missing, Stale, Corrupt };
+
+struct CacheRead {
+  CacheState state = CacheState::Missing;
+  std::string why;  // for Stale and Corrupt
+  SurfaceAnalysis analysis;
+};
+
+CacheRead read_surface_cache(const std::string& path, uint64_t key);
+
+// Written under a temporary name and renamed into place; the folder is made if missing.
+void write_surface_cache(const std::string& path, uint64_t key, const SurfaceAnalysis& analysis);
+
+// The analysis from a valid cache, or made afresh and cached (saying why on the log).
+SurfaceAnalysis cached_surface_analysis(const TriangleMesh& mesh, const SurfaceParams& params,
+                                        const std::string& path, const Log& log);
+
+}  // namespace tsun
