@@ -16,3 +16,8 @@ target_link_libraries(tsun_bench_brush PRIVATE tsun_core benchmark::benchmark)
 add_executable(tsun_bench_diffusion diffusion_bench.cpp)
 target_compile_definitions(tsun_bench_diffusion PRIVATE TSUN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(tsun_bench_diffusion PRIVATE tsun_styles tsun_core benchmark::benchmark)
+
+# The surface analysis of the sample DEM refined once, about 3.3 million triangles (issue 5).
+add_executable(tsun_bench_prepare prepare_bench.cpp)
+target_compile_definitions(tsun_bench_prepare PRIVATE TSUN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(tsun_bench_prepare PRIVATE tsun_styles tsun_core benchmark::benchmark)

@@ -161,3 +161,47 @@ TEST(Styles, ListsTheOutlineAndItsParameters) {
 
 }  // namespace
 }  // namespace tsun::e2e
+
+namespace tsun::e2e {
+namespace {
+
+TEST(Prepare, RenderUsesTheCacheRebuildsAStaleOneAndDistrustsACorruptOne) {
+  auto dir = testing::temp_folder();
+  const std::string cache = (dir / "li.tsurf").string();
+  const std::string scene = sample_scene();
+  Result p =
+      run("prepare " + scene + " --cache " + cache + " --stats " + (dir / "p.json").string(), dir);
+  ASSERT_EQ(p.status, 0) << p.err;
+  ASSERT_TRUE(fs::exists(cache));
+  EXPECT_NE(testing::read_bytes(dir / "p.json").find("bytes_per_triangle"), std::string::npos);
+  const std::string render = "render " + scene +
+                             " -f 1 --set render.width=160 --set render.height=90"
+                             " --set output.preview= --progress none"
+                             " --set 'render.debug_layers=[streamline, ridge]' --cache " +
+                             cache;
+  Result valid = run(render + " -o " + (dir / "a.exr").string(), dir);
+  ASSERT_EQ(valid.status, 0) << valid.err;
+  EXPECT_NE(valid.err.find("surface analysis from " + cache), std::string::npos) << valid.err;
+  Exr e = read_exr(dir / "a.exr");
+  const int streamline = e.channel("streamline.Y"), ridge = e.channel("ridge.Y");
+  ASSERT_GE(streamline, 0);
+  ASSERT_GE(ridge, 0);
+  double drawn = 0;
+  for (size_t i = 0; i < size_t(e.spec.width) * e.spec.height; ++i) drawn += e.at(i, streamline);
+  EXPECT_GT(drawn, 100);
+  // Other analysis parameters: the cache is stale, rebuilt, and the user is told.
+  Result stale = run(render + " --set surface.alpha=0.8 -o " + (dir / "b.exr").string(), dir);
+  ASSERT_EQ(stale.status, 0) << stale.err;
+  EXPECT_NE(stale.err.find("is stale"), std::string::npos) << stale.err;
+  // A flipped byte: corrupt, not trusted, rebuilt; the frame is the same as from a good cache.
+  std::string bytes = testing::read_bytes(cache);
+  bytes[bytes.size() / 2] = char(bytes[bytes.size() / 2] ^ 1);
+  testing::write_text(cache, bytes);
+  Result corrupt = run(render + " --set surface.alpha=0.8 -o " + (dir / "c.exr").string(), dir);
+  ASSERT_EQ(corrupt.status, 0) << corrupt.err;
+  EXPECT_NE(corrupt.err.find("is corrupt"), std::string::npos) << corrupt.err;
+  EXPECT_EQ(read_exr(dir / "b.exr").pixels, read_exr(dir / "c.exr").pixels);
+}
+
+}  // namespace
+}  // namespace tsun::e2e

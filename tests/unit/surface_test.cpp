@@ -80,7 +80,8 @@ TEST(Surface, RoofRidgeFacesAreThoseAlongTheCrest) {
     const bool on_crest = on_line == 2;  // an edge along the crest
     // Faces beside the crest with their outer vertex on the edge of the roof count too.
     const bool at_border = std::abs(xmin + 20) < 1e-3 || std::abs(xmax - 20) < 1e-3;
-    if (!at_border) EXPECT_EQ(bool(a.ridge[f]), on_crest) << "face " << f << " x " << xmin << ".." << xmax;
+    if (!at_border)
+      EXPECT_EQ(bool(a.ridge[f]), on_crest) << "face " << f << " x " << xmin << ".." << xmax;
     ridge += a.ridge[f];
   }
   EXPECT_GE(ridge, size_t(2 * (n - 1)));
@@ -137,6 +138,100 @@ TEST(Surface, DegenerateNonManifoldAndFlatMeshesFinish) {
   p.max_segments = 3;
   SurfaceAnalysis c = analyse_surface(testing::bumpy_grid(30, 1, 4, 9), p);
   for (size_t s = 0; s < c.streamline_count(); ++s) EXPECT_LE(c.segments(s), 3u);
+}
+
+}  // namespace
+}  // namespace tsun
+
+#include <filesystem>
+#include <fstream>
+
+#include "test_files.h"
+#include "tsun/scene/camera.h"
+#include "tsun/surface/surface_cache.h"
+
+namespace tsun {
+namespace {
+
+TEST(SurfaceCache, RoundTripsExactlyAndCatchesAFlippedByte) {
+  auto dir = testing::temp_folder();
+  TriangleMesh terrain = testing::bumpy_grid(40, 1, 5, 2);
+  const SurfaceParams params;
+  const SurfaceAnalysis a = analyse_surface(terrain, params);
+  const uint64_t key = surface_cache_key(terrain, params);
+  const std::string path = (dir / "s.tsurf").string();
+  write_surface_cache(path, key, a);
+  CacheRead r = read_surface_cache(path, key);
+  ASSERT_EQ(r.state, CacheState::Valid) << r.why;
+  EXPECT_TRUE(r.analysis.field == a.field);
+  EXPECT_TRUE(r.analysis.points == a.points);
+  EXPECT_EQ(r.analysis.start, a.start);
+  EXPECT_EQ(r.analysis.crossings, a.crossings);
+  EXPECT_EQ(r.analysis.crossed, a.crossed);
+  EXPECT_EQ(r.analysis.ridge, a.ridge);
+  EXPECT_EQ(r.analysis.level, a.level);
+  EXPECT_EQ(r.analysis.average_segments, a.average_segments);
+  EXPECT_EQ(r.analysis.lod_levels, a.lod_levels);
+  // Another terrain or other parameters: stale, not corrupt.
+  SurfaceParams other = params;
+  other.alpha = 0.7f;
+  EXPECT_EQ(read_surface_cache(path, surface_cache_key(terrain, other)).state, CacheState::Stale);
+  // One flipped byte anywhere past the header, or a missing tail: corrupt.
+  std::string bytes = testing::read_bytes(path);
+  for (size_t at : {size_t(200), bytes.size() / 2, bytes.size() - 3}) {
+    std::string bad = bytes;
+    bad[at] = char(bad[at] ^ 0x10);
+    testing::write_text(dir / "bad.tsurf", bad);
+    CacheRead c = read_surface_cache((dir / "bad.tsurf").string(), key);
+    EXPECT_EQ(c.state, CacheState::Corrupt) << "byte " << at;
+  }
+  testing::write_text(dir / "short.tsurf", bytes.substr(0, bytes.size() - 100));
+  EXPECT_EQ(read_surface_cache((dir / "short.tsurf").string(), key).state, CacheState::Corrupt);
+  testing::write_text(dir / "junk.tsurf", "not a cache");
+  EXPECT_EQ(read_surface_cache((dir / "junk.tsurf").string(), key).state, CacheState::Corrupt);
+  EXPECT_EQ(read_surface_cache((dir / "none.tsurf").string(), key).state, CacheState::Missing);
+}
+
+TEST(SurfaceLod, ComingCloserOnlyAddsStreamlinesAndKeepsScreenDensityEven) {
+  TriangleMesh terrain = testing::bumpy_grid(200, 1, 6, 5);
+  const SurfaceAnalysis a = analyse_surface(terrain, SurfaceParams{});
+  std::vector<uint8_t> chosen_before;
+  size_t last = 0;
+  for (double back : {400.0, 250.0, 150.0, 90.0}) {
+    // Dolly in along the view direction: every seed gets closer.
+    CameraPose pose;
+    pose.position = V3d(100, 60 + back * 0.5, 100 + back);
+    pose.look_at = V3d(100, 0, 100);
+    pose.fov = 40;
+    ViewCamera camera(pose, 640, 360, 0.01);
+    std::vector<uint8_t> chosen(a.streamline_count());
+    size_t count = 0;
+    for (size_t s = 0; s < chosen.size(); ++s) count += chosen[s] = lod_selects(a, s, camera, 12);
+    for (size_t s = 0; s < chosen_before.size(); ++s)
+      if (chosen_before[s]) EXPECT_TRUE(chosen[s]) << "streamline " << s << " popped out";
+    EXPECT_GT(count, last);
+    last = count;
+    chosen_before = chosen;
+  }
+  // From one camera, far seeds are chosen more sparsely than near ones: compare the share
+  // chosen among the nearest and the farthest fifth of the seeds.
+  CameraPose pose;
+  pose.position = V3d(100, 40, 260);
+  pose.look_at = V3d(100, 0, 100);
+  ViewCamera camera(pose, 640, 360, 0.01);
+  std::vector<std::pair<double, bool>> by_distance;
+  for (size_t s = 0; s < a.streamline_count(); ++s)
+    by_distance.emplace_back((to_d(a.points[a.start[s]]) - camera.position()).length(),
+                             lod_selects(a, s, camera, 12));
+  std::sort(by_distance.begin(), by_distance.end());
+  const size_t fifth = by_distance.size() / 5;
+  double near = 0, far = 0;
+  for (size_t i = 0; i < fifth; ++i)
+    near += by_distance[i].second, far += by_distance[by_distance.size() - 1 - i].second;
+  EXPECT_GT(near, 1.5 * far);
+  // Deterministic: the same choice twice.
+  for (size_t s = 0; s < a.streamline_count(); s += 17)
+    EXPECT_EQ(lod_selects(a, s, camera, 12), lod_selects(a, s, camera, 12));
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "tsun/surface/analysis.h"
 
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -220,6 +221,17 @@ SurfaceAnalysis analyse_surface(const TriangleMesh& m, const SurfaceParams& para
     }
     return true;
   };
+  // How each barycentric coordinate changes per unit of travel along the face's field, worked
+  // out once per face for a field: a step across a face is then a few multiplications.
+  std::vector<std::array<float, 3>> face_rates;
+  auto prepare_rates = [&](const std::vector<V3f>& field) {
+    face_rates.resize(F);
+    tbb::parallel_for(size_t(0), F, [&](size_t f) {
+      float lambda[3];
+      const V3f& p0 = m.positions[m.triangles[f][0]];
+      if (!rates(int(f), field[f], lambda, p0, face_rates[f].data())) face_rates[f] = {0, 0, 0};
+    });
+  };
   auto trace = [&](const std::vector<V3f>& field, size_t seed, std::vector<V3f>& pts,
                    std::vector<uint32_t>* through) {
     const auto& t0 = m.triangles[seed];
@@ -227,37 +239,44 @@ SurfaceAnalysis analyse_surface(const TriangleMesh& m, const SurfaceParams& para
     pts.push_back(S);
     if (!topo.face_ok[seed]) return;
     int f = int(seed);
+    float lambda[3] = {1.0f / 3, 1.0f / 3, 1.0f / 3};  // S in f, by vertex
     for (int step = 0; step < params.max_segments; ++step) {
       if (through) through->push_back(uint32_t(f));
       const V3f d = field[f];
       if (d.length2() == 0) return;
-      float lambda[3], rate[3];
-      if (!rates(f, d, lambda, S, rate)) return;
+      const float* rate = face_rates[f].data();
       float s = INFINITY;
       int exit = -1;
       for (int i = 0; i < 3; ++i)
         if (rate[i] < -1e-12f && -lambda[i] / rate[i] < s) s = -lambda[i] / rate[i], exit = i;
       if (exit < 0) return;
-      S = S + d * s;
+      const auto& tri = m.triangles[f];
+      // Where it leaves: on edge (v_exit+1, v_exit+2), a share tau of the way along it.
+      const int edge = (exit + 1) % 3;
+      const float la = std::max(0.0f, lambda[edge] + s * rate[edge]);
+      const float lb = std::max(0.0f, lambda[(edge + 1) % 3] + s * rate[(edge + 1) % 3]);
+      const float tau = la + lb > 0 ? lb / (la + lb) : 0.5f;
+      const int va = tri[edge], vb = tri[(edge + 1) % 3];
+      S = m.positions[va] * (1 - tau) + m.positions[vb] * tau;
       pts.push_back(S);
-      const int edge = (exit + 1) % 3;  // lambda_exit = 0 on edge (v_exit+1, v_exit+2)
       const int g = topo.across[f][edge];
       if (g < 0) return;
       if (field[g].length2() == 0 || field[g].dot(d) < 0) return;  // a ravine
-      // Does g's field lead into g from this edge, or straight back out?
-      float lg[3], rg[3];
-      if (!rates(g, field[g], lg, S, rg)) return;
-      int back = 0;
-      for (int i = 0; i < 3; ++i) back += lg[i] < 1e-5f && rg[i] < 0;
-      if (!back) {
+      // The same point in g's coordinates: on g's edge between va and vb.
+      const auto& tg = m.triangles[g];
+      float lg[3];
+      for (int i = 0; i < 3; ++i) lg[i] = tg[i] == va ? 1 - tau : tg[i] == vb ? tau : 0.0f;
+      int opposite = 0;
+      while (opposite < 3 && (tg[opposite] == va || tg[opposite] == vb)) ++opposite;
+      // Does g's field lead into g from this edge, or straight back out of it?
+      if (face_rates[g][opposite] >= 0 || opposite == 3) {
         f = g;
+        for (int i = 0; i < 3; ++i) lambda[i] = lg[i];
         continue;
       }
       // A valley line: down the shared edge to its lower end...
-      const auto& tri = m.triangles[f];
-      const V3f a = m.positions[tri[edge]], b = m.positions[tri[(edge + 1) % 3]];
       V3f along = unit_or_zero(d + field[g]);
-      int vertex = (b - a).dot(along) >= 0 ? tri[(edge + 1) % 3] : tri[edge];
+      int vertex = (m.positions[vb] - m.positions[va]).dot(along) >= 0 ? vb : va;
       // ...and from vertex to vertex along it, until some face around the vertex has a field
       // that leads away into it (the valley opens out) or no lower neighbour lies ahead.
       int next = -1;
@@ -290,12 +309,14 @@ SurfaceAnalysis analyse_surface(const TriangleMesh& m, const SurfaceParams& para
       }
       if (next < 0) return;
       f = next;
+      for (int i = 0; i < 3; ++i) lambda[i] = m.triangles[f][i] == vertex ? 1.0f : 0.0f;
     }
   };
 
   // AVG(S), estimated with the unsmoothed field on every 61st face, sets the passes.
   std::vector<V3f> field;
   face_field(t, field);
+  prepare_rates(field);
   int passes = params.smoothing;
   if (passes < 0) {
     double sum = 0;
@@ -311,28 +332,31 @@ SurfaceAnalysis analyse_surface(const TriangleMesh& m, const SurfaceParams& para
   }
   out.smoothing_passes = passes;
 
-  // Smoothing (7.3.1): t(P) = (t(P) + sum W_i t(Q_i)) / (1 + sum W_i), W_i by distance.
+  // Smoothing (7.3.1): t(P) = (t(P) + sum W_i t(Q_i)) / (1 + sum W_i), W_i = |PQ_i| / sum |PQ_j|.
+  std::vector<float> weight(topo.ring.size());
+  tbb::parallel_for(size_t(0), V, [&](size_t v) {
+    const uint32_t a = topo.ring_start[v], b = topo.ring_start[v + 1];
+    float total = 0;
+    for (uint32_t i = a; i < b; ++i)
+      total += weight[i] = (m.positions[topo.ring[i]] - m.positions[v]).length();
+    for (uint32_t i = a; i < b; ++i) weight[i] = total > 0 ? weight[i] / total : 0;
+  });
   std::vector<V3f> next(V);
   for (int pass = 0; pass < passes; ++pass) {
     tbb::parallel_for(size_t(0), V, [&](size_t v) {
-      const uint32_t a = topo.ring_start[v], b = topo.ring_start[v + 1];
-      float total = 0;
-      for (uint32_t i = a; i < b; ++i)
-        total += (m.positions[topo.ring[i]] - m.positions[v]).length();
       V3f sum = t[v];
-      float weight = 1;
-      for (uint32_t i = a; i < b && total > 0; ++i) {
-        const int q = topo.ring[i];
-        const float w = (m.positions[q] - m.positions[v]).length() / total;
-        V3f d = t[q];
+      float total = 1;
+      for (uint32_t i = topo.ring_start[v]; i < topo.ring_start[v + 1]; ++i) {
+        V3f d = t[topo.ring[i]];
         if (d.dot(t[v]) < 0) d = -d;  // no sign: with ours
-        sum += d * w, weight += w;
+        sum += d * weight[i], total += weight[i];
       }
-      next[v] = unit_or_zero(on_plane(sum / weight, m.vertex_normals[v]));
+      next[v] = unit_or_zero(on_plane(sum / total, m.vertex_normals[v]));
     });
     std::swap(t, next);
   }
   face_field(t, field);
+  prepare_rates(field);
   out.field = field;
 
   // One streamline per face, in blocks traced in parallel and joined in face order.
@@ -340,43 +364,51 @@ SurfaceAnalysis analyse_surface(const TriangleMesh& m, const SurfaceParams& para
   const size_t blocks = (F + kBlock - 1) / kBlock;
   std::vector<std::vector<V3f>> block_points(blocks);
   std::vector<std::vector<uint32_t>> block_counts(blocks), block_crossed(blocks);
-  std::vector<std::atomic<uint32_t>> crossings(F);
+  tbb::enumerable_thread_specific<std::vector<uint32_t>> crossings_per_thread(
+      [&] { return std::vector<uint32_t>(F, 0); });
   tbb::parallel_for(size_t(0), blocks, [&](size_t b) {
     std::vector<uint32_t> through;
+    // Room for streamlines of about AVG(S) faces, so the block seldom grows.
+    block_points[b].reserve(kBlock * size_t(passes + 3));
     for (size_t f = b * kBlock; f < std::min(F, (b + 1) * kBlock); ++f) {
       const size_t before = block_points[b].size();
       through.clear();
       trace(field, f, block_points[b], &through);
       block_counts[b].push_back(uint32_t(block_points[b].size() - before));
       block_crossed[b].push_back(uint32_t(through.size()));
-      // S_total counts a streamline once per face it passes; integer sums are exact in any
-      // order.
-      for (uint32_t g : through) crossings[g].fetch_add(1, std::memory_order_relaxed);
+      // S_total counts a streamline once per face it passes; per thread, then summed (integer
+      // sums are exact in any order).
+      std::vector<uint32_t>& crossings = crossings_per_thread.local();
+      for (uint32_t g : through) ++crossings[g];
     }
   });
   out.start.assign(F + 1, 0);
-  size_t total_points = 0;
-  for (const auto& p : block_points) total_points += p.size();
-  out.points.reserve(total_points);
+  out.crossed.resize(F);
+  std::vector<size_t> block_start(blocks + 1, 0);
   size_t f = 0;
   double segments = 0;
   for (size_t b = 0; b < blocks; ++b) {
-    out.points.insert(out.points.end(), block_points[b].begin(), block_points[b].end());
+    block_start[b + 1] = block_start[b] + block_points[b].size();
     for (size_t i = 0; i < block_counts[b].size(); ++i) {
       out.start[f + 1] = out.start[f] + block_counts[b][i];
-      out.crossed.push_back(block_crossed[b][i]);
+      out.crossed[f] = block_crossed[b][i];
       segments += block_crossed[b][i];
       ++f;
     }
-    std::vector<V3f>().swap(block_points[b]);
   }
+  out.points.resize(block_start[blocks]);
+  tbb::parallel_for(size_t(0), blocks, [&](size_t b) {
+    std::copy(block_points[b].begin(), block_points[b].end(), out.points.begin() + block_start[b]);
+    std::vector<V3f>().swap(block_points[b]);
+  });
   out.average_segments = F ? segments / double(F) : 0;
 
   // Ridge faces (7.3.2): crossed by at most S_threshold streamlines.
-  out.crossings.resize(F);
+  out.crossings.assign(F, 0);
   out.ridge.resize(F);
+  for (const std::vector<uint32_t>& c : crossings_per_thread)
+    for (size_t g = 0; g < F; ++g) out.crossings[g] += c[g];
   for (size_t g = 0; g < F; ++g) {
-    out.crossings[g] = crossings[g].load();
     out.ridge[g] = topo.face_ok[g] && out.crossings[g] <= uint32_t(params.ridge_threshold);
   }
 

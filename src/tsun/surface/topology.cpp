@@ -1,5 +1,7 @@
 #include "tsun/surface/topology.h"
 
+#include <tbb/parallel_for.h>
+
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
 namespace tsun {
@@ -30,8 +32,10 @@ MeshTopology build_topology(const TriangleMesh& mesh) {
     t.face_ok[f] = 1;
     ours.push_back(int32_t(f));
   }
-  for (OMesh::FaceHandle fh : om.faces()) {
-    const int32_t f = ours[fh.idx()];
+  // Reading the finished topology is safe from many threads.
+  tbb::parallel_for(size_t(0), ours.size(), [&](size_t i) {
+    const OMesh::FaceHandle fh{int(i)};
+    const int32_t f = ours[i];
     const auto& tri = mesh.triangles[f];
     for (OMesh::HalfedgeHandle h : om.fh_range(fh)) {
       // The halfedge from v_k to v_k+1 names edge k.
@@ -42,18 +46,19 @@ MeshTopology build_topology(const TriangleMesh& mesh) {
       OMesh::FaceHandle other = om.opposite_face_handle(h);
       t.across[f][k] = other.is_valid() ? ours[other.idx()] : -1;
     }
-  }
+  });
   t.ring_start.assign(V + 1, 0);
-  for (size_t v = 0; v < V; ++v) {
+  tbb::parallel_for(size_t(0), V, [&](size_t v) {
     uint32_t n = 0;
     for (OMesh::VertexHandle w : om.vv_range(vh[v])) n += w.is_valid();
-    t.ring_start[v + 1] = t.ring_start[v] + n;
-  }
+    t.ring_start[v + 1] = n;
+  });
+  for (size_t v = 0; v < V; ++v) t.ring_start[v + 1] += t.ring_start[v];
   t.ring.resize(t.ring_start[V]);
-  for (size_t v = 0; v < V; ++v) {
+  tbb::parallel_for(size_t(0), V, [&](size_t v) {
     uint32_t i = t.ring_start[v];
     for (OMesh::VertexHandle w : om.vv_range(vh[v])) t.ring[i++] = w.idx();
-  }
+  });
   return t;
 }
 
