@@ -9,6 +9,7 @@
 #include "tsun/core/path.h"
 #include "tsun/scene/scene.h"
 #include "tsun/style/registry.h"
+#include "tsun/surface/surface_cache.h"
 #include "tsun/terrain/registry.h"
 #include "tsun/terrain/terrain.h"
 
@@ -56,6 +57,21 @@ int run_info(const std::string& path) {
   if (!fs::exists(path)) throw InputError({path, 0, 0}, "no such file");
   const std::string ext = lower_extension(path);
   const TerrainReaderRegistry readers = builtin_terrain_readers();
+  if (ext == ".tsurf") {
+    const CacheRead r = read_surface_cache(path, surface_cache_file_key(path));
+    if (r.state != CacheState::Valid)
+      throw InputError({path, 0, 0}, fmt::format("not a usable surface cache: {}", r.why));
+    const SurfaceAnalysis& a = r.analysis;
+    size_t ridges = 0;
+    for (uint8_t x : a.ridge) ridges += x;
+    fmt::print("surface cache {} (checksum good, key {:016x})\n", path,
+               surface_cache_file_key(path));
+    fmt::print("faces       {} ({} skipped by the topology)\n", a.field.size(), a.skipped_faces);
+    fmt::print("streamlines {} ({} points, AVG(S) {:.1f} faces, {} smoothing passes)\n",
+               a.streamline_count(), a.points.size(), a.average_segments, a.smoothing_passes);
+    fmt::print("ridge faces {}\nLOD levels  {}\n", ridges, a.lod_levels);
+    return 0;
+  }
   if (ext == ".exr") {
     // An EXR may be a height map too; a tsun frame says so in its header.
     auto in = OIIO::ImageInput::open(path);

@@ -174,6 +174,9 @@ TEST(Prepare, RenderUsesTheCacheRebuildsAStaleOneAndDistrustsACorruptOne) {
   ASSERT_EQ(p.status, 0) << p.err;
   ASSERT_TRUE(fs::exists(cache));
   EXPECT_NE(testing::read_bytes(dir / "p.json").find("bytes_per_triangle"), std::string::npos);
+  Result info = run("info " + cache, dir);
+  EXPECT_EQ(info.status, 0) << info.err;
+  EXPECT_NE(info.out.find("checksum good"), std::string::npos) << info.out;
   const std::string render = "render " + scene +
                              " -f 1 --set render.width=160 --set render.height=90"
                              " --set output.preview= --progress none"

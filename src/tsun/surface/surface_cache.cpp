@@ -158,6 +158,14 @@ CacheRead read_surface_cache(const std::string& path, uint64_t key) {
   return r;
 }
 
+uint64_t surface_cache_file_key(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  Header h{};
+  if (!in.read(reinterpret_cast<char*>(&h), sizeof h) || std::memcmp(h.magic, kMagic, 8) != 0)
+    return 0;
+  return h.key;
+}
+
 SurfaceAnalysis cached_surface_analysis(const TriangleMesh& mesh, const SurfaceParams& params,
                                         const std::string& path, const Log& log) {
   const uint64_t key = surface_cache_key(mesh, params);

@@ -27,6 +27,10 @@ struct CacheRead {
 
 CacheRead read_surface_cache(const std::string& path, uint64_t key);
 
+// The cache's own key (from its header), to read a cache without knowing its terrain; 0 when
+// it is not a tsun surface cache.
+uint64_t surface_cache_file_key(const std::string& path);
+
 // Written under a temporary name and renamed into place; the folder is made if missing.
 void write_surface_cache(const std::string& path, uint64_t key, const SurfaceAnalysis& analysis);
 
