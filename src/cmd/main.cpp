@@ -359,8 +359,8 @@ int main(int argc, char** argv) {
   papers->add_option("NAME", paper_name, "one preset (or a preset .yaml file) in full");
 
   std::string info_file;
-  CLI::App* info = app.add_subcommand("info", "describe a scene, a terrain or an output EXR");
-  info->add_option("FILE", info_file, "scene, terrain or EXR file")->required();
+  CLI::App* info = app.add_subcommand("info", "describe a scene, a terrain, a surface cache or an output EXR");
+  info->add_option("FILE", info_file, "scene, terrain, .tsurf cache or EXR file")->required();
   add_threads(info);
 
   std::string style_name;
