@@ -26,6 +26,8 @@ add_library(tsun_core STATIC
   src/tsun/core/config_path.cpp
   src/tsun/core/presets.cpp
   src/tsun/style/registry.cpp
+  src/tsun/style/streamline_strokes.cpp
+  src/tsun/style/texture_style.cpp
   src/tsun/scene/frames.cpp
   src/tsun/scene/scene_file.cpp
   src/tsun/scene/camera.cpp

@@ -6,7 +6,9 @@
 
 namespace tsun {
 
-ParamSet StyleInfo::defaults() const { return defaults_of(params); }
+ParamSet StyleInfo::defaults() const {
+  return defaults_of(params);
+}
 
 void StyleRegistry::add(StyleInfo info) {
   for (const StyleInfo& s : styles_)

@@ -1,0 +1,1 @@
+tsun_add_style(axe_cut axe_cut.cpp)

@@ -1,0 +1,1 @@
+tsun_add_style(hemp_fiber hemp_fiber.cpp)

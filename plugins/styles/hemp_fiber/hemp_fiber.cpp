@@ -1,0 +1,38 @@
+// hemp-fiber (pi-ma ts'un): long, soft, roughly parallel strokes down the rock, the visible
+// streamlines the level of detail chooses, painted with the vertical brush (thesis 7.4.2,
+// Fig 7.4e). Parameters: `tsun styles hemp_fiber`.
+#include "tsun/style/registry.h"
+#include "tsun/style/texture_style.h"
+
+namespace tsun {
+namespace {
+
+class HempFiber : public Style {
+ public:
+  explicit HempFiber(const ParamSet& p) : p_(texture_params_from(p)) {}
+  std::vector<Stroke> strokes(const FrameView& f) const override {
+    RunOptions o;
+    o.lod_spacing = p_.lod_spacing, o.point_step = p_.point_step, o.min_length = p_.min_length;
+    const DepthRange depths = depth_range(f.view);
+    std::vector<Stroke> out;
+    for (const ScreenRun& run : visible_runs(f, p_.region, o))
+      if (keep_run(f, p_, run)) out.push_back(run_stroke(f, p_, run, Technique::Vertical, depths));
+    return out;
+  }
+
+ private:
+  TextureParams p_;
+};
+
+}  // namespace
+
+StyleInfo tsun_style_hemp_fiber() {
+  StyleInfo info{
+      "hemp_fiber", "hemp_fiber",
+      "hemp-fiber ts'un: long soft strokes along the streamlines, vertical brush (7.4.2)",
+      texture_params(1.6, 12, 0), [](const ParamSet& p) { return std::make_unique<HempFiber>(p); }};
+  info.needs_surface = true;
+  return info;
+}
+
+}  // namespace tsun

@@ -1,0 +1,1 @@
+tsun_add_style(lotus_leaf lotus_leaf.cpp)

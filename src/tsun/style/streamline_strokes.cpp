@@ -1,0 +1,109 @@
+#include "tsun/style/streamline_strokes.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tsun {
+
+std::vector<ParamDecl> region_params() {
+  return {
+      ParamDecl::real("min_height", -1e9, -1e9, 1e9,
+                      "region: paint where the terrain is at least this high (m)"),
+      ParamDecl::real("max_height", 1e9, -1e9, 1e9,
+                      "region: paint where the terrain is at most this high (m)"),
+      ParamDecl::real("min_slope", 0, 0, 90,
+                      "region: paint where the slope is at least this (degrees)"),
+      ParamDecl::real("max_slope", 90, 0, 90,
+                      "region: paint where the slope is at most this (degrees)"),
+      ParamDecl::boolean("ridges_only", false, "region: paint on ridge faces only (7.3.2)"),
+  };
+}
+
+Region region_from(const ParamSet& p) {
+  Region r;
+  r.min_height = p.real("min_height"), r.max_height = p.real("max_height");
+  r.min_slope = p.real("min_slope"), r.max_slope = p.real("max_slope");
+  r.ridges_only = p.boolean("ridges_only");
+  return r;
+}
+
+bool Region::contains(const SurfaceAnalysis& a, const TriangleMesh& mesh, size_t face) const {
+  if (ridges_only && !a.ridge[face]) return false;
+  const auto& t = mesh.triangles[face];
+  const double h = (mesh.positions[t[0]].y + mesh.positions[t[1]].y + mesh.positions[t[2]].y) / 3;
+  if (h < min_height || h > max_height) return false;
+  const double slope =
+      std::acos(std::clamp(double(mesh.face_normals[face].y), -1.0, 1.0)) * 180 / M_PI;
+  return slope >= min_slope && slope <= max_slope;
+}
+
+DepthRange depth_range(const ViewBuffers& view) {
+  DepthRange r{INFINITY, 0};
+  for (size_t i = 0; i < view.depth.size(); ++i) {
+    const float d = view.depth.data()[i];
+    if (std::isfinite(d)) r.nearest = std::min(r.nearest, d), r.farthest = std::max(r.farthest, d);
+  }
+  if (!std::isfinite(r.nearest)) r = {0, 1};
+  return r;
+}
+
+std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region, const RunOptions& o) {
+  std::vector<ScreenRun> out;
+  if (!f.surface) return out;
+  const SurfaceAnalysis& a = *f.surface;
+  const ViewCamera& cam = f.camera;
+  const int W = cam.width(), H = cam.height();
+  for (size_t s = 0; s < a.streamline_count(); ++s) {
+    if (a.start[s + 1] - a.start[s] < 2) continue;
+    if (o.ridges_only && !a.ridge[s]) continue;
+    if (!region.contains(a, f.terrain.mesh, s)) continue;
+    if (!lod_selects(a, s, cam, o.lod_spacing)) continue;
+    // Project, keeping the visible stretches.
+    ScreenRun run{uint64_t(s) * 64, s, {}, {}, 0};
+    int runs = 0;
+    double lum = 0;
+    auto flush = [&] {
+      double length = 0;
+      for (size_t i = 1; i < run.points.size(); ++i)
+        length += (run.points[i] - run.points[i - 1]).length();
+      if (run.points.size() >= 2 && length >= o.min_length && runs < 64) {
+        run.luminance = float(lum / double(run.points.size()));
+        out.push_back(run);
+        ++runs;
+      }
+      run.points.clear(), run.depth.clear(), lum = 0;
+      run.id = uint64_t(s) * 64 + uint64_t(runs);
+    };
+    const uint32_t end = a.start[s + 1];
+    for (uint32_t i = a.start[s]; i < end; i += uint32_t(std::max(1, o.point_step))) {
+      const uint32_t k = std::min(i, end - 1);
+      const V3d p = to_d(a.points[k]);
+      const V3d c = cam.to_camera(p);
+      bool seen = c.z < -cam.near_clip();
+      V2d q(0, 0);
+      float depth = 0;
+      if (seen) {
+        q = cam.camera_to_pixel(c);
+        const int x = int(std::floor(q.x)), y = int(std::floor(q.y));
+        seen = x >= 0 && y >= 0 && x < W && y < H;
+        if (seen) {
+          depth = float((p - cam.position()).length());
+          const float d = f.view.depth.at(x, y);
+          seen = std::isfinite(d) && depth <= d * (1 + o.visibility_tolerance) + 1e-6f;
+          if (seen) lum += f.view.luminance.at(x, y);
+        }
+      }
+      if (seen) {
+        run.points.push_back(V2f(float(q.x), float(q.y)));
+        run.depth.push_back(depth);
+      } else {
+        flush();
+      }
+      if (k == end - 1) break;
+    }
+    flush();
+  }
+  return out;
+}
+
+}  // namespace tsun

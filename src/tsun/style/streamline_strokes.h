@@ -1,0 +1,65 @@
+// What the texture styles share (thesis 7.4.2): the streamlines a camera shows (LOD, region,
+// visibility), projected to the image as runs of points, and the ink tone the luminance map
+// gives them (dark rock, dense dark strokes; lit rock, sparse light ones: 6.2, 7.1).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "tsun/core/params.h"
+#include "tsun/style/style.h"
+
+namespace tsun {
+
+// A visible stretch of one streamline, in pixels.
+struct ScreenRun {
+  uint64_t id;  // seed face * 64 + run index: stable while the run is seen the same way
+  size_t streamline;
+  std::vector<V2f> points;
+  std::vector<float> depth;  // camera distance at each point
+  float luminance = 1;       // mean over the run
+};
+
+// The region a style paints (every style has these parameters, declared by region_params()).
+struct Region {
+  double min_height = -1e9, max_height = 1e9;  // metres
+  double min_slope = 0, max_slope = 90;        // degrees
+  bool ridges_only = false;
+  bool contains(const SurfaceAnalysis& a, const TriangleMesh& mesh, size_t face) const;
+};
+std::vector<ParamDecl> region_params();
+Region region_from(const ParamSet& p);
+
+struct RunOptions {
+  double lod_spacing = 14;  // pixels between streamlines on screen
+  int point_step = 1;       // keep every n-th streamline point
+  double min_length = 6;    // pixels; shorter runs are dropped
+  double visibility_tolerance = 0.01;
+  bool ridges_only = false;  // seeds on ridge faces only (lotus-leaf, Mi-dot)
+};
+
+std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region,
+                                    const RunOptions& options);
+
+// Ink tone at a luminance: `ink` where the rock is black, `ink * light_ink` where it is white.
+inline float tone(float ink, float luminance, float light_ink = 0.3f) {
+  return ink * (light_ink + (1 - light_ink) * (1 - luminance));
+}
+
+// Widths are given for a 1080-line frame: this scales them to the camera's.
+inline double width_scale(const FrameView& f) {
+  return f.camera.height() / 1080.0;
+}
+
+// The width at a depth between the frame's nearest and farthest terrain: `near` there, falling
+// to near * far_fraction at the far end (thesis 7.3.3: depth sets the stroke's width).
+struct DepthRange {
+  float nearest = 0, farthest = 1;
+};
+DepthRange depth_range(const ViewBuffers& view);
+inline double depth_width(const DepthRange& r, double depth, double near, double far_fraction) {
+  const double t =
+      std::clamp((depth - r.nearest) / std::max(1e-9, double(r.farthest - r.nearest)), 0.0, 1.0);
+  return near * (1 + (far_fraction - 1) * t);
+}
+
+}  // namespace tsun

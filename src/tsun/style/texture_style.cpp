@@ -1,0 +1,63 @@
+#include "tsun/style/texture_style.h"
+
+#include <algorithm>
+
+namespace tsun {
+
+std::vector<ParamDecl> texture_params(double width, double lod_spacing, double tension) {
+  std::vector<ParamDecl> d{
+      ParamDecl::real("width", width, 0, 100, "stroke width in pixels at 1080 lines, nearest"),
+      ParamDecl::real("far_width", 0.4, 0, 1, "width at the farthest terrain, as a fraction"),
+      ParamDecl::real("ink", 0.9, 0, 1, "ink tone on black rock"),
+      ParamDecl::real("light_ink", 0.3, 0, 1, "ink tone on white rock, as a fraction of ink"),
+      ParamDecl::real("lit_density", 0.35, 0, 1,
+                      "share of the strokes kept where the rock is lit (all where it is dark)"),
+      ParamDecl::real("tension", tension, -1, 1, "Cardinal spline tension"),
+      ParamDecl::real("lod_spacing", lod_spacing, 1, 1000,
+                      "pixels between strokes on screen (the level of detail, 7.3.3)"),
+      ParamDecl::real("perturb", 1.5, 0, 100,
+                      "control points move up to this many pixels (Fig 7.5)"),
+      ParamDecl::integer("point_step", 2, 1, 100, "use every n-th streamline point"),
+      ParamDecl::real("min_length", 6, 0, 1e6, "strokes shorter than this (pixels) are dropped"),
+  };
+  for (ParamDecl& r : region_params()) d.push_back(std::move(r));
+  return d;
+}
+
+TextureParams texture_params_from(const ParamSet& p) {
+  TextureParams t;
+  t.width = p.real("width"), t.far_width = p.real("far_width"), t.ink = p.real("ink");
+  t.light_ink = p.real("light_ink"), t.lit_density = p.real("lit_density");
+  t.tension = p.real("tension"), t.lod_spacing = p.real("lod_spacing");
+  t.perturb = p.real("perturb"), t.point_step = int(p.integer("point_step"));
+  t.min_length = p.real("min_length");
+  t.region = region_from(p);
+  return t;
+}
+
+bool keep_run(const FrameView& f, const TextureParams& p, const ScreenRun& run) {
+  const double keep = p.lit_density + (1 - p.lit_density) * (1 - run.luminance);
+  return random_uniform({f.seed, run.id, uint64_t(f.layer), 0x6b656570}) < keep;
+}
+
+Stroke run_stroke(const FrameView& f, const TextureParams& p, const ScreenRun& run,
+                  Technique technique, const DepthRange& depths) {
+  Stroke s;
+  s.id = run.id;
+  s.layer = f.layer;
+  s.technique = technique;
+  s.tension = float(p.tension);
+  s.brush = f.brush;
+  const double scale = width_scale(f);
+  const float ink = tone(float(p.ink), run.luminance, float(p.light_ink));
+  for (size_t i = 0; i < run.points.size(); ++i) {
+    // Fig 7.5: the control points wander a little, the same way on every frame.
+    const double dx = (random_uniform({f.seed, run.id, i, 1}) - 0.5) * 2 * p.perturb * scale;
+    const double dy = (random_uniform({f.seed, run.id, i, 2}) - 0.5) * 2 * p.perturb * scale;
+    const float b = float(0.5 * depth_width(depths, run.depth[i], p.width * scale, p.far_width));
+    s.points.push_back({run.points[i] + V2f(float(dx), float(dy)), b * 0.6f, b, 1, ink});
+  }
+  return s;
+}
+
+}  // namespace tsun
