@@ -1,0 +1,1 @@
+tsun_add_style(boneless boneless.cpp)

@@ -1,0 +1,1 @@
+tsun_add_style(mi_dot mi_dot.cpp)
