@@ -26,6 +26,7 @@ add_library(tsun_core STATIC
   src/tsun/core/config_path.cpp
   src/tsun/core/presets.cpp
   src/tsun/style/registry.cpp
+  src/tsun/style/plugin.cpp
   src/tsun/style/streamline_strokes.cpp
   src/tsun/style/texture_style.cpp
   src/tsun/scene/frames.cpp
@@ -81,7 +82,12 @@ add_executable(tsun src/cmd/main.cpp src/cmd/info.cpp src/cmd/progress.cpp src/c
   src/cmd/stroke.cpp src/cmd/drop.cpp
   src/cmd/stats_json.cpp)
 target_compile_options(tsun PRIVATE -Wall -Wextra)
-target_link_libraries(tsun PRIVATE tsun_styles tsun_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(tsun PRIVATE tsun_styles tsun_core CLI11::CLI11 nlohmann_json::nlohmann_json
+  ${CMAKE_DL_LIBS})
+# Plugins (plugins/loadable) take tsun's symbols from the executable.
+set_target_properties(tsun PROPERTIES ENABLE_EXPORTS ON)
+target_link_options(tsun PRIVATE -Wl,--whole-archive $<TARGET_FILE:tsun_core> -Wl,--no-whole-archive)
+add_subdirectory(plugins/loadable)
 
 install(TARGETS tsun RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tsun/config)

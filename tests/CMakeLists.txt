@@ -7,7 +7,8 @@ target_link_libraries(tsun_unit_tests PRIVATE tsun_styles tsun_core GTest::gtest
 gtest_discover_tests(tsun_unit_tests DISCOVERY_TIMEOUT 60)
 
 # End to end: the tsun command on the sample and on bad input.
-add_executable(tsun_e2e_tests e2e/render_test.cpp e2e/bad_input_test.cpp e2e/stroke_test.cpp)
+add_executable(tsun_e2e_tests e2e/render_test.cpp e2e/bad_input_test.cpp e2e/stroke_test.cpp
+  e2e/styles_test.cpp)
 target_compile_definitions(tsun_e2e_tests PRIVATE
   TSUN_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TSUN_BINARY="$<TARGET_FILE:tsun>")
 target_include_directories(tsun_e2e_tests PRIVATE support)
@@ -20,3 +21,16 @@ gtest_discover_tests(tsun_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 add_test(NAME ocio_config_passes_ociocheck
          COMMAND ociocheck --iconfig ${CMAKE_SOURCE_DIR}/config/ocio/config.ocio)
 set_tests_properties(ocio_config_passes_ociocheck PROPERTIES PASS_REGULAR_EXPRESSION "Validation[^\n]*\n[ ]*passed")
+
+# Broken plugins for the bad-input tests, each in a folder of its own.
+foreach(_bad bad_abi no_entry)
+  add_library(test_plugin_${_bad} MODULE plugins/${_bad}.cpp)
+  set_target_properties(test_plugin_${_bad} PROPERTIES PREFIX "" OUTPUT_NAME ${_bad}
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test_plugins/${_bad})
+  target_include_directories(test_plugin_${_bad} PRIVATE
+    $<TARGET_PROPERTY:tsun_core,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_link_libraries(test_plugin_${_bad} PRIVATE Imath::Imath)
+  add_dependencies(tsun_e2e_tests test_plugin_${_bad})
+endforeach()
+add_dependencies(tsun_e2e_tests ox_hair)
+target_compile_definitions(tsun_e2e_tests PRIVATE TSUN_BUILD_DIR="${CMAKE_BINARY_DIR}")

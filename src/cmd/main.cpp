@@ -24,6 +24,7 @@
 #include "tsun/paper/paper_params.h"
 #include "tsun/render/frame.h"
 #include "tsun/scene/frames.h"
+#include "tsun/style/plugin.h"
 #include "tsun/style/registry.h"
 #include "tsun/surface/analysis.h"
 #include "tsun/surface/surface_cache.h"
@@ -46,7 +47,15 @@ struct RenderOptions {
   std::string ocio;
   std::string cache;
   std::vector<std::string> sets;
+  std::vector<std::string> plugin_paths;
 };
+
+// The compiled-in styles and those of the plugins on the path.
+StyleRegistry all_styles(const std::vector<std::string>& plugin_paths) {
+  StyleRegistry styles = builtin_styles();
+  load_style_plugins(plugin_folders(plugin_paths), styles);
+  return styles;
+}
 
 Log make_log() {
   return Log([](Log::Level level, const std::string& m) {
@@ -72,7 +81,7 @@ bool complete_exr(const std::string& path) {
 
 int run_render(const RenderOptions& o) {
   const Log log = make_log();
-  const StyleRegistry styles = builtin_styles();
+  const StyleRegistry styles = all_styles(o.plugin_paths);
   const TerrainReaderRegistry readers = builtin_terrain_readers();
   std::vector<Override> overrides;
   for (const std::string& s : o.sets) overrides.push_back(parse_override(s));
@@ -176,8 +185,8 @@ int run_render(const RenderOptions& o) {
   return 0;
 }
 
-int run_styles(const std::string& name) {
-  const StyleRegistry styles = builtin_styles();
+int run_styles(const std::string& name, const std::vector<std::string>& plugin_paths) {
+  const StyleRegistry styles = all_styles(plugin_paths);
   for (const StyleInfo& s : styles.styles()) {
     if (!name.empty() && s.name != name) continue;
     fmt::print("{}  (layer {}.Y)\n  {}\n", s.name, s.layer, s.summary);
@@ -195,7 +204,7 @@ int run_styles(const std::string& name) {
 // `tsun prepare`: the surface analysis of a scene's terrain, into its cache.
 int run_prepare(const RenderOptions& o) {
   const Log log = make_log();
-  const StyleRegistry styles = builtin_styles();
+  const StyleRegistry styles = all_styles(o.plugin_paths);
   const TerrainReaderRegistry readers = builtin_terrain_readers();
   std::vector<Override> overrides;
   for (const std::string& s : o.sets) overrides.push_back(parse_override(s));
@@ -312,6 +321,8 @@ int main(int argc, char** argv) {
   render->add_option("--stats", ro.stats, "write figures per frame to this JSON file");
   render->add_option("--ocio", ro.ocio, "OpenColorIO config (default: $OCIO, else tsun's own)");
   render->add_option("--set", ro.sets, "override a scene value: key.path=value")->take_all();
+  render->add_option("--plugin-path", ro.plugin_paths,
+                     "also load the style plugins (*.so) in this folder");
   render->add_option("--cache", ro.cache,
                      "surface analysis cache (default: $TSUN_CACHE_DIR or ~/.cache/tsun)");
 
@@ -322,6 +333,8 @@ int main(int argc, char** argv) {
   prepare->add_option("--cache", po.cache,
                       "cache file to write (default: $TSUN_CACHE_DIR or ~/.cache/tsun)");
   prepare->add_option("--stats", po.stats, "write figures to this JSON file");
+  prepare->add_option("--plugin-path", po.plugin_paths,
+                      "also load the style plugins (*.so) in this folder");
   prepare->add_option("--set", po.sets, "override a scene value: key.path=value")->take_all();
   add_threads(prepare);
 
@@ -359,7 +372,8 @@ int main(int argc, char** argv) {
   papers->add_option("NAME", paper_name, "one preset (or a preset .yaml file) in full");
 
   std::string info_file;
-  CLI::App* info = app.add_subcommand("info", "describe a scene, a terrain, a surface cache or an output EXR");
+  CLI::App* info =
+      app.add_subcommand("info", "describe a scene, a terrain, a surface cache or an output EXR");
   info->add_option("FILE", info_file, "scene, terrain, .tsurf cache or EXR file")->required();
   add_threads(info);
 
@@ -367,6 +381,8 @@ int main(int argc, char** argv) {
   CLI::App* styles =
       app.add_subcommand("styles", "list the registered styles and their parameters");
   styles->add_option("NAME", style_name, "one style only");
+  std::vector<std::string> style_plugins;
+  styles->add_option("--plugin-path", style_plugins, "also load the style plugins in this folder");
 
   std::string brush_name;
   CLI::App* brushes =
@@ -404,7 +420,7 @@ int main(int argc, char** argv) {
       return run_presets(
           brush_presets(), brush_name,
           "brush.preset in a scene, brush: {preset: NAME} in a style or strokes file");
-    if (*styles) return run_styles(style_name);
+    if (*styles) return run_styles(style_name, style_plugins);
   } catch (const InputError& e) {
     return fail(2, e.what());
   } catch (const std::exception& e) {
