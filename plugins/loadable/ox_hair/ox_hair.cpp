@@ -20,11 +20,12 @@ class OxHair : public Style {
       if (!keep_run(f, p_, run)) continue;
       // Only the first hair_length of each run: short hairs.
       ScreenRun hair = run;
-      hair.points.clear(), hair.depth.clear();
+      hair.points.clear(), hair.depth.clear(), hair.index.clear();
       double along = 0;
       for (size_t i = 0; i < run.points.size() && along <= cut; ++i) {
         if (i > 0) along += (run.points[i] - run.points[i - 1]).length();
         hair.points.push_back(run.points[i]), hair.depth.push_back(run.depth[i]);
+        hair.index.push_back(run.index[i]);
       }
       if (hair.points.size() >= 2)
         out.push_back(run_stroke(f, p_, hair, Technique::Vertical, depths));

@@ -20,16 +20,17 @@ class AxeCut : public Style {
       if (!keep_run(f, p_, run)) continue;
       // Cut the run into strokes about stroke_length long.
       ScreenRun piece = run;
-      piece.points.clear(), piece.depth.clear();
+      piece.points.clear(), piece.depth.clear(), piece.index.clear();
       double along = 0;
-      uint64_t part = 0;
       for (size_t i = 0; i < run.points.size(); ++i) {
         if (i > 0) along += (run.points[i] - run.points[i - 1]).length();
         piece.points.push_back(run.points[i]), piece.depth.push_back(run.depth[i]);
+        piece.index.push_back(run.index[i]);
         if ((along >= cut || i + 1 == run.points.size()) && piece.points.size() >= 2) {
-          piece.id = run.id * 256 + part++;
+          piece.id = (uint64_t(run.streamline) << 20) + piece.index.front();
           out.push_back(run_stroke(f, p_, piece, Technique::Slanted, depths));
-          piece.points = {run.points[i]}, piece.depth = {run.depth[i]};
+          piece.points = {run.points[i]}, piece.depth = {run.depth[i]},
+          piece.index = {run.index[i]};
           along = 0;
         }
       }

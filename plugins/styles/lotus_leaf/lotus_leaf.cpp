@@ -1,5 +1,5 @@
 // lotus-leaf (he-ye ts'un): the veins of a lotus leaf: only the streamlines that start on ridge
-// faces, running down from the crests, vertical brush (thesis 7.4.2, Fig 7.6).
+// faces, as far as they run over ridge faces, vertical brush (thesis 7.4.2, Fig 7.6).
 #include "tsun/style/registry.h"
 #include "tsun/style/texture_style.h"
 
@@ -13,6 +13,7 @@ class LotusLeaf : public Style {
     RunOptions o;
     o.lod_spacing = p_.lod_spacing, o.point_step = p_.point_step, o.min_length = p_.min_length;
     o.ridges_only = true;
+    o.on_ridges = true;
     const DepthRange depths = depth_range(f.view);
     std::vector<Stroke> out;
     for (const ScreenRun& run : visible_runs(f, p_.region, o))

@@ -20,6 +20,7 @@ class MiDot : public Style {
     RunOptions o;
     o.lod_spacing = p_.lod_spacing, o.point_step = p_.point_step, o.min_length = 0;
     o.ridges_only = true;
+    o.on_ridges = true;
     const DepthRange depths = depth_range(f.view);
     const double scale = width_scale(f);
     // The top ridge: in each column, the first row with terrain.
@@ -34,8 +35,10 @@ class MiDot : public Style {
     std::vector<Stroke> out;
     for (const ScreenRun& run : visible_runs(f, p_.region, o)) {
       if (!keep_run(f, p_, run)) continue;
-      for (size_t i = 0; i < run.points.size(); i += size_t(every_)) {
-        const uint64_t id = run.id * 1024 + i;
+      for (size_t i = 0; i < run.points.size(); ++i) {
+        // Dots at every n-th point of the streamline itself, so they stay put as runs change.
+        if (run.index[i] % uint32_t(every_ * p_.point_step) != 0) continue;
+        const uint64_t id = (uint64_t(run.streamline) << 20) + run.index[i];
         auto u = [&](uint64_t k) { return random_uniform({f.seed, id, k}); };
         const V2f at = run.points[i];
         const int x = std::clamp(int(at.x), 0, W - 1);

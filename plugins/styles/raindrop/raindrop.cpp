@@ -20,8 +20,10 @@ class Raindrop : public Style {
     std::vector<Stroke> out;
     for (const ScreenRun& run : visible_runs(f, p_.region, o)) {
       if (!keep_run(f, p_, run)) continue;
-      for (size_t i = 0; i < run.points.size(); i += size_t(every_)) {
-        const uint64_t id = run.id * 1024 + i;
+      for (size_t i = 0; i < run.points.size(); ++i) {
+        // Dots at every n-th point of the streamline itself, so they stay put as runs change.
+        if (run.index[i] % uint32_t(every_ * p_.point_step) != 0) continue;
+        const uint64_t id = (uint64_t(run.streamline) << 20) + run.index[i];
         auto u = [&](uint64_t k) { return random_uniform({f.seed, id, k}); };
         // Size: the depth's width, and chance (0.6 to 1.4 of it).
         const double size =

@@ -59,20 +59,21 @@ std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region, co
     if (!region.contains(a, f.terrain.mesh, s)) continue;
     if (!lod_selects(a, s, cam, o.lod_spacing)) continue;
     // Project, keeping the visible stretches.
-    ScreenRun run{uint64_t(s) * 64, s, {}, {}, 0};
+    ScreenRun run{0, s, {}, {}, {}, 0};
     int runs = 0;
+    (void)runs;
     double lum = 0;
     auto flush = [&] {
       double length = 0;
       for (size_t i = 1; i < run.points.size(); ++i)
         length += (run.points[i] - run.points[i - 1]).length();
-      if (run.points.size() >= 2 && length >= o.min_length && runs < 64) {
+      if (run.points.size() >= 2 && length >= o.min_length) {
         run.luminance = float(lum / double(run.points.size()));
+        run.id = (uint64_t(s) << 20) + run.index.front();
         out.push_back(run);
         ++runs;
       }
-      run.points.clear(), run.depth.clear(), lum = 0;
-      run.id = uint64_t(s) * 64 + uint64_t(runs);
+      run.points.clear(), run.depth.clear(), run.index.clear(), lum = 0;
     };
     const uint32_t end = a.start[s + 1];
     for (uint32_t i = a.start[s]; i < end; i += uint32_t(std::max(1, o.point_step))) {
@@ -90,12 +91,17 @@ std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region, co
           depth = float((p - cam.position()).length());
           const float d = f.view.depth.at(x, y);
           seen = std::isfinite(d) && depth <= d * (1 + o.visibility_tolerance) + 1e-6f;
+          if (seen && o.on_ridges) {
+            const int32_t face = f.view.face.at(x, y);
+            seen = face >= 0 && size_t(face) < a.ridge.size() && a.ridge[face];
+          }
           if (seen) lum += f.view.luminance.at(x, y);
         }
       }
       if (seen) {
         run.points.push_back(V2f(float(q.x), float(q.y)));
         run.depth.push_back(depth);
+        run.index.push_back(k - a.start[s]);
       } else {
         flush();
       }

@@ -12,11 +12,13 @@ namespace tsun {
 
 // A visible stretch of one streamline, in pixels.
 struct ScreenRun {
-  uint64_t id;  // seed face * 64 + run index: stable while the run is seen the same way
+  uint64_t id;  // streamline * 2^20 + the index of its first point: the same on every frame
+                // the same stretch is seen
   size_t streamline;
   std::vector<V2f> points;
-  std::vector<float> depth;  // camera distance at each point
-  float luminance = 1;       // mean over the run
+  std::vector<uint32_t> index;  // each point's index along its streamline
+  std::vector<float> depth;     // camera distance at each point
+  float luminance = 1;          // mean over the run
 };
 
 // The region a style paints (every style has these parameters, declared by region_params()).
@@ -35,6 +37,7 @@ struct RunOptions {
   double min_length = 6;    // pixels; shorter runs are dropped
   double visibility_tolerance = 0.01;
   bool ridges_only = false;  // seeds on ridge faces only (lotus-leaf, Mi-dot)
+  bool on_ridges = false;    // and keep only the points that lie over ridge faces
 };
 
 std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region,

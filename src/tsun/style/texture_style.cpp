@@ -37,7 +37,8 @@ TextureParams texture_params_from(const ParamSet& p) {
 
 bool keep_run(const FrameView& f, const TextureParams& p, const ScreenRun& run) {
   const double keep = p.lit_density + (1 - p.lit_density) * (1 - run.luminance);
-  return random_uniform({f.seed, run.id, uint64_t(f.layer), 0x6b656570}) < keep;
+  // Decided per streamline, so all its stretches and every frame agree.
+  return random_uniform({f.seed, uint64_t(run.streamline), uint64_t(f.layer), 0x6b656570}) < keep;
 }
 
 Stroke run_stroke(const FrameView& f, const TextureParams& p, const ScreenRun& run,
@@ -52,8 +53,11 @@ Stroke run_stroke(const FrameView& f, const TextureParams& p, const ScreenRun& r
   const float ink = tone(float(p.ink), run.luminance, float(p.light_ink));
   for (size_t i = 0; i < run.points.size(); ++i) {
     // Fig 7.5: the control points wander a little, the same way on every frame.
-    const double dx = (random_uniform({f.seed, run.id, i, 1}) - 0.5) * 2 * p.perturb * scale;
-    const double dy = (random_uniform({f.seed, run.id, i, 2}) - 0.5) * 2 * p.perturb * scale;
+    const uint64_t at = run.index[i];
+    const double dx =
+        (random_uniform({f.seed, run.streamline, at, 1}) - 0.5) * 2 * p.perturb * scale;
+    const double dy =
+        (random_uniform({f.seed, run.streamline, at, 2}) - 0.5) * 2 * p.perturb * scale;
     const float b = float(0.5 * depth_width(depths, run.depth[i], p.width * scale, p.far_width));
     s.points.push_back({run.points[i] + V2f(float(dx), float(dy)), b * 0.6f, b, 1, ink});
   }
