@@ -185,8 +185,25 @@ int run_render(const RenderOptions& o) {
   return 0;
 }
 
-int run_styles(const std::string& name, const std::vector<std::string>& plugin_paths) {
+// The README's style reference, from the same declarations the scene reader checks.
+void print_style_markdown(const StyleRegistry& styles) {
+  for (const StyleInfo& s : styles.styles()) {
+    fmt::print("### `{}` (layer `{}.Y`)\n\n{}\n\n", s.name, s.layer, s.summary);
+    fmt::print("| parameter | type | default | range | meaning |\n|---|---|---|---|---|\n");
+    for (const ParamDecl& p : s.params)
+      fmt::print("| `{}` | {} | {} | {} | {} |\n", p.name, to_string(p.type),
+                 to_string(p.default_value), range_of(p), p.doc);
+    fmt::print("\n");
+  }
+}
+
+int run_styles(const std::string& name, const std::vector<std::string>& plugin_paths,
+               bool markdown) {
   const StyleRegistry styles = all_styles(plugin_paths);
+  if (markdown) {
+    print_style_markdown(styles);
+    return 0;
+  }
   for (const StyleInfo& s : styles.styles()) {
     if (!name.empty() && s.name != name) continue;
     fmt::print("{}  (layer {}.Y)\n  {}\n", s.name, s.layer, s.summary);
@@ -382,6 +399,8 @@ int main(int argc, char** argv) {
       app.add_subcommand("styles", "list the registered styles and their parameters");
   styles->add_option("NAME", style_name, "one style only");
   std::vector<std::string> style_plugins;
+  bool style_markdown = false;
+  styles->add_flag("--markdown", style_markdown, "print the README's style reference");
   styles->add_option("--plugin-path", style_plugins, "also load the style plugins in this folder");
 
   std::string brush_name;
@@ -420,7 +439,7 @@ int main(int argc, char** argv) {
       return run_presets(
           brush_presets(), brush_name,
           "brush.preset in a scene, brush: {preset: NAME} in a style or strokes file");
-    if (*styles) return run_styles(style_name, style_plugins);
+    if (*styles) return run_styles(style_name, style_plugins, style_markdown);
   } catch (const InputError& e) {
     return fail(2, e.what());
   } catch (const std::exception& e) {

@@ -17,6 +17,9 @@ const std::vector<ParamDecl>& diffusion_param_decls() {
                       "stop once the paper holds less than this share of the water laid"),
       ParamDecl::real("segment_pixels", 16, 0.1, 1e6,
                       "stroke segmentation: pixels of a stroke laid down per step"),
+      ParamDecl::integer("style_delay", 0, 0, 100000,
+                         "steps between one style's strokes and the next's, in the order the "
+                         "styles are listed (a wash can dry before the texture goes on)"),
   };
   return decls;
 }
@@ -28,6 +31,7 @@ DiffusionSettings diffusion_settings_from(const ParamSet& p) {
   s.max_steps = int(p.integer("max_steps"));
   s.stop_water = float(p.real("stop_water"));
   s.segment_pixels = float(p.real("segment_pixels"));
+  s.style_delay = int(p.integer("style_delay"));
   return s;
 }
 

@@ -101,7 +101,11 @@ RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
                  shot.styles()[i].brush, shot.surface()};
     std::vector<Stroke> s = shot.styles()[i].style->strokes(fv);
     stats.strokes[shot.styles()[i].info->name] = int(s.size());
-    for (Stroke& st : s) strokes.push_back(std::move(st));
+    const uint32_t delay = uint32_t(scene.paper.diffusion_settings().style_delay) * uint32_t(i);
+    for (Stroke& st : s) {
+      st.start += delay;
+      strokes.push_back(std::move(st));
+    }
   }
   timer.done("strokes");
 

@@ -1,0 +1,27 @@
+# The Li River shot painted with four ts'un together, as in thesis Fig 7.11b: hemp-fiber,
+# lotus-leaf, axe-cut and boneless, with the outline; each style writes its own layer.
+# `make demo` renders frame 1 of it. The styles draw on the surface analysis, which
+# `tsun prepare` caches (the first render makes the cache if there is none).
+#   build/bin/tsun render samples/li_river/li_river_tsun.yaml
+terrain:
+  source: yangshuo_li_river_648x648_u16_feet.png
+  cell_size: 90
+  height_scale: 0.3048
+camera:
+  keys:
+    - {frame: 1,  position: [27000, 700, 20700], look_at: [28800, 150, 29700], fov: 50}
+    - {frame: 25, position: [27450, 690, 22050], look_at: [29250, 150, 31050], fov: 50}
+    - {frame: 49, position: [27900, 680, 23400], look_at: [29700, 150, 32400], fov: 50}
+light: {direction: [-0.5, 0.8, 0.6], intensity: 0.75, ambient: 0.3}
+fog: {start: 500, half_distance: 9000}
+paper: {preset: hsuan}
+diffusion: {humidity: 0.4, style_delay: 40}   # the wash first; each later style 40 steps on
+styles:
+  - {style: boneless, ink: 0.3, wetness: 200}
+  - {style: outline, width: 2.5, brush: {preset: wolf, wetness: 70}}
+  - {style: hemp_fiber, lit_density: 0.25}
+  - {style: lotus_leaf, min_slope: 20}
+  - {style: axe_cut, min_slope: 35, lod_spacing: 22}
+render: {width: 960, height: 540, frames: "1-49x24"}
+output: {path: out/li_river_tsun.####.exr, preview: out/li_river_tsun.####.jpg}
+seed: 1

@@ -1,0 +1,22 @@
+# The Li River shot with the outline and one ts'un: lotus_leaf (thesis 7.4.2). Every other key comes
+# from ../li_river.yaml's values, repeated here so the file stands alone.
+#   build/bin/tsun render samples/li_river/styles/lotus_leaf.yaml
+terrain:
+  source: ../yangshuo_li_river_648x648_u16_feet.png
+  cell_size: 90
+  height_scale: 0.3048
+camera:
+  keys:
+    - {frame: 1,  position: [27000, 700, 20700], look_at: [28800, 150, 29700], fov: 50}
+    - {frame: 25, position: [27450, 690, 22050], look_at: [29250, 150, 31050], fov: 50}
+    - {frame: 49, position: [27900, 680, 23400], look_at: [29700, 150, 32400], fov: 50}
+light: {direction: [-0.5, 0.8, 0.6], intensity: 0.75, ambient: 0.3}
+fog: {start: 500, half_distance: 9000}
+paper: {preset: hsuan}
+diffusion: {humidity: 0.4}
+styles:
+  - {style: outline, width: 2.5, brush: {preset: wolf, wetness: 70}}
+  - {style: lotus_leaf}
+render: {width: 960, height: 540, frames: "1"}
+output: {path: out/lotus_leaf.####.exr, preview: out/lotus_leaf.####.jpg}
+seed: 1
