@@ -49,8 +49,9 @@ Frame frame(int number) {
   const ViewCamera camera = shot.camera(number);
   Frame f{render_view(s.terrain.mesh, camera, shot.shading()), {}};
   for (size_t i = 0; i < shot.styles().size(); ++i) {
-    FrameView fv{s.terrain, camera, f.view, s.scene.seed, number, int(i), shot.styles()[i].brush,
-                 &s.surface};
+    FrameView fv{
+        s.terrain,  camera,         f.view, s.scene.seed, number, int(i), shot.styles()[i].brush,
+        &s.surface, &shot.shading()};
     f.strokes.push_back(shot.styles()[i].style->strokes(fv));
   }
   return f;
@@ -167,9 +168,9 @@ TEST(Styles, StrokesKeepTheirIdsAndParametersBetweenFrames) {
     ASSERT_FALSE(ids_a.empty());
     size_t shared = 0;
     for (uint64_t id : ids_a) shared += ids_b.count(id);
-    // Issue 6 asks for 95%; the styles keep about 80-90% between these frames today (strokes
-    // whose visible stretch starts at another point, or whose luminance-driven keep flips).
-    // This holds the line where it is; see the issue's note.
+    // Issue 6 asks for 95%; between these frames the styles keep 82-94% today (hemp-fiber
+    // 94%; strokes whose second visible stretch or cut starts elsewhere, dots whose point is
+    // newly hidden or off the frame). This holds the line where it is; see the issue's note.
     const size_t least = style == kLotus || style == kMiDot ? 4 : 80;  // few, so coarse
     if (ids_a.size() >= 20) EXPECT_GE(100 * shared, least * ids_a.size()) << "style " << style;
     // The same stroke keeps its brush.

@@ -97,8 +97,8 @@ RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
   for (const ShotStyle& s : shot.styles()) layers.push_back(s.info->layer);
   std::vector<Stroke> strokes;
   for (size_t i = 0; i < shot.styles().size(); ++i) {
-    FrameView fv{shot.terrain(),         camera,        view, scene.seed, frame, int(i),
-                 shot.styles()[i].brush, shot.surface()};
+    FrameView fv{shot.terrain(),         camera,         view,           scene.seed, frame, int(i),
+                 shot.styles()[i].brush, shot.surface(), &shot.shading()};
     std::vector<Stroke> s = shot.styles()[i].style->strokes(fv);
     stats.strokes[shot.styles()[i].info->name] = int(s.size());
     const uint32_t delay = uint32_t(scene.paper.diffusion_settings().style_delay) * uint32_t(i);

@@ -69,7 +69,9 @@ std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region, co
         length += (run.points[i] - run.points[i - 1]).length();
       if (run.points.size() >= 2 && length >= o.min_length) {
         run.luminance = float(lum / double(run.points.size()));
-        run.id = (uint64_t(s) << 20) + run.index.front();
+        // The first stretch is named by its streamline alone, so it keeps its id however far
+        // up the streamline it starts to be seen; later stretches by their first point.
+        run.id = (uint64_t(s) << 20) + (runs == 0 ? 0 : run.index.front());
         out.push_back(run);
         ++runs;
       }

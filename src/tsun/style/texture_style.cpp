@@ -36,7 +36,16 @@ TextureParams texture_params_from(const ParamSet& p) {
 }
 
 bool keep_run(const FrameView& f, const TextureParams& p, const ScreenRun& run) {
-  const double keep = p.lit_density + (1 - p.lit_density) * (1 - run.luminance);
+  // The light on the seed face (no fog, no view): the same on every frame, so a stroke does
+  // not come and go as the camera moves.
+  double lit = run.luminance;
+  if (f.shading && f.surface) {
+    const Shading& sh = *f.shading;
+    const V3d n = to_d(f.terrain.mesh.face_normals[run.streamline]);
+    const V3d l = sh.light_direction.normalized();
+    lit = std::clamp(sh.ambient + sh.intensity * std::max(0.0, n.dot(l)), 0.0, 1.0);
+  }
+  const double keep = p.lit_density + (1 - p.lit_density) * (1 - lit);
   // Decided per streamline, so all its stretches and every frame agree.
   return random_uniform({f.seed, uint64_t(run.streamline), uint64_t(f.layer), 0x6b656570}) < keep;
 }
