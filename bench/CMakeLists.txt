@@ -21,3 +21,8 @@ target_link_libraries(tsun_bench_diffusion PRIVATE tsun_styles tsun_core benchma
 add_executable(tsun_bench_prepare prepare_bench.cpp)
 target_compile_definitions(tsun_bench_prepare PRIVATE TSUN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(tsun_bench_prepare PRIVATE tsun_styles tsun_core benchmark::benchmark)
+
+# The four-style painting at 1080p, beside Freestyle's outlines (issue 6).
+add_executable(tsun_bench_painting painting_bench.cpp)
+target_compile_definitions(tsun_bench_painting PRIVATE TSUN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(tsun_bench_painting PRIVATE tsun_styles tsun_core benchmark::benchmark)

@@ -79,9 +79,9 @@ void BM_CopySameArrays(benchmark::State& state) {
     std::memcpy(to.data(), from.data(), from.size());
     benchmark::DoNotOptimize(to.data());
   }
-  state.counters["bytes_per_s"] = benchmark::Counter(
-      double(from.size()) * 2 * state.iterations(), benchmark::Counter::kIsRate,
-      benchmark::Counter::kIs1024);
+  state.counters["bytes_per_s"] =
+      benchmark::Counter(double(from.size()) * 2 * state.iterations(), benchmark::Counter::kIsRate,
+                         benchmark::Counter::kIs1024);
 }
 BENCHMARK(BM_CopySameArrays)->Unit(benchmark::kMillisecond)->UseRealTime();
 

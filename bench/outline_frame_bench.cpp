@@ -7,7 +7,7 @@ namespace tsun::bench {
 namespace {
 
 BenchShot& shot() {
-  static BenchShot s;  // loaded once; benchmarks only read it
+  static BenchShot s(std::vector<Override>{{"diffusion.enabled", "false"}});  // loaded once
   return s;
 }
 

@@ -82,6 +82,13 @@ class InkFlow {
     if (c.empty()) c.assign(size_t(S_) * (H_ + 2), 0.0f);
     return c;
   }
+  // Per carbon plane and tile: whether the tile has ever held that carbon. A tile whose
+  // neighbourhood never has needs no work on that plane.
+  std::vector<uint8_t>& inked(int plane) {
+    if (inked_.size() <= size_t(plane)) inked_.resize(size_t(plane) + 1);
+    if (inked_[plane].empty()) inked_[plane].assign(wet_.size(), 0);
+    return inked_[plane];
+  }
   std::vector<float>& surface_carbon(int plane) {
     auto& c = surface_carbon_[plane];
     if (c.empty()) c.assign(size_t(S_) * (H_ + 2), 0.0f);
@@ -102,6 +109,7 @@ class InkFlow {
       carbon(cur_, plane)[i] += amount[c] * now;
       surface_carbon(plane)[i] += amount[c] * later;
       carbon(1 - cur_, plane);  // both buffers exist from now on
+      inked(plane)[tile_of(x, y)] = 1;
     }
     const size_t t = tile_of(x, y);
     wet_[t] = 1, surface_[t] = 1;
@@ -162,6 +170,8 @@ class InkFlow {
         flow_dirty_[t] = 0;
       }
     });
+    inked_next_.assign(carbon_[cur_].size() * wet_.size(), 0);
+    for (size_t plane = 0; plane < carbon_[cur_].size(); ++plane) inked(int(plane));
     tbb::parallel_for(size_t(0), ran_.size(), [&](size_t t) {
       if (ran_[t]) {
         gather(t);
@@ -170,6 +180,9 @@ class InkFlow {
       }
     });
     cur_ = 1 - cur_;
+    for (size_t plane = 0; plane < carbon_[cur_].size(); ++plane)
+      for (size_t t = 0; t < wet_.size(); ++t)
+        inked_[plane][t] |= inked_next_[plane * wet_.size() + t];
     for (size_t t = 0; t < wet_.size(); ++t)
       if (ran_[t]) wet_[t] = tile_water_[t] > 0 || surface_[t];
   }
@@ -346,6 +359,19 @@ class InkFlow {
                                             1, 0.70710678f, 1, 0.70710678f};
     double tile_water = 0, tile_evaporated = 0;
     float sent[kTile];
+    // The carbon planes that can be non-zero here: held by this tile or a neighbour.
+    std::vector<uint8_t> planes(carbon_[cur_].size(), 0);
+    const int tx = int(t % tiles_x_), ty = int(t / tiles_x_);
+    for (size_t plane = 0; plane < planes.size(); ++plane) {
+      if (plane >= inked_.size() || inked_[plane].empty()) continue;
+      for (int dy = -1; dy <= 1 && !planes[plane]; ++dy)
+        for (int dx = -1; dx <= 1 && !planes[plane]; ++dx) {
+          const int x = tx + dx, y = ty + dy;
+          planes[plane] = x >= 0 && y >= 0 && x < tiles_x_ && y < tiles_y_ &&
+                          inked_[plane][size_t(y) * tiles_x_ + x];
+        }
+      if (planes[plane]) inked_next_[plane * wet_.size() + t] = 1;
+    }
     for (int y = y0; y < y0 + tile_height(t); ++y) {
       const size_t row = paper_.index(x0, y);
       for (int x = 0; x < w; ++x) {
@@ -373,7 +399,7 @@ class InkFlow {
       }
       for (size_t plane = 0; plane < carbon_[cur_].size(); ++plane) {
         const std::vector<float>& c = carbon_[cur_][plane];
-        if (c.empty()) continue;
+        if (c.empty() || !planes[plane]) continue;
         const std::vector<float>& mobile = mobile_[plane % kClasses];
         float* c_next = carbon_[next][plane].data();
         for (int x = 0; x < w; ++x) {
@@ -402,7 +428,9 @@ class InkFlow {
     copy(mx_[cur_], mx_[next]);
     copy(my_[cur_], my_[next]);
     for (size_t plane = 0; plane < carbon_[cur_].size(); ++plane)
-      if (!carbon_[cur_][plane].empty()) copy(carbon_[cur_][plane], carbon_[next][plane]);
+      if (!carbon_[cur_][plane].empty() && plane < inked_.size() && !inked_[plane].empty() &&
+          inked_[plane][t])
+        copy(carbon_[cur_][plane], carbon_[next][plane]);
   }
 
   template <typename F>
@@ -424,6 +452,8 @@ class InkFlow {
   std::array<std::vector<float>, kClasses> mobile_;  // 1 where that carbon size can leave
   std::vector<uint8_t> wet_, surface_, flow_dirty_, flowing_, ran_, ran_before_;
   std::vector<double> tile_water_, tile_evaporated_;
+  std::vector<std::vector<uint8_t>> inked_;  // [plane][tile]
+  std::vector<uint8_t> inked_next_;          // [plane * tiles + tile], this step's
 };
 
 }  // namespace
