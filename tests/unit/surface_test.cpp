@@ -236,3 +236,52 @@ TEST(SurfaceLod, ComingCloserOnlyAddsStreamlinesAndKeepsScreenDensityEven) {
 
 }  // namespace
 }  // namespace tsun
+
+#include "tsun/style/streamline_strokes.h"
+
+namespace tsun {
+namespace {
+
+TEST(StyleRegion, HeightSlopeRidgeAndMaskLimitWhereAStylePaints) {
+  TriangleMesh m =
+      testing::height_field(41, 1, [](float x, float z) { return 20 - std::abs(x) + 0 * z; });
+  SurfaceParams p;
+  p.alpha = 1;
+  SurfaceAnalysis a = analyse_surface(m, p);
+  auto count = [&](const Region& r) {
+    size_t n = 0;
+    for (size_t f = 0; f < m.triangles.size(); ++f) n += r.contains(a, m, f);
+    return n;
+  };
+  const size_t all = count(Region{});
+  EXPECT_EQ(all, m.triangles.size());
+  Region high;
+  high.min_height = 10;  // |x| <= 10: the middle half
+  EXPECT_NEAR(double(count(high)) / all, 0.5, 0.06);
+  Region steep;
+  steep.min_slope = 50;  // the roof is 45 degrees everywhere
+  EXPECT_EQ(count(steep), 0u);
+  Region ridges;
+  ridges.ridges_only = true;
+  size_t ridge_faces = 0;
+  for (uint8_t r : a.ridge) ridge_faces += r;
+  EXPECT_EQ(count(ridges), ridge_faces);
+  // A mask white on the western half (u < 0.5) only.
+  auto mask = std::make_shared<Grid<float>>(8, 8, 0.0f);
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 4; ++x) mask->at(x, y) = 1;
+  Region west;
+  west.mask = mask;
+  size_t west_faces = 0;
+  for (size_t f = 0; f < m.triangles.size(); ++f) {
+    const bool in = west.contains(a, m, f);
+    west_faces += in;
+    const auto& t = m.triangles[f];
+    const float cx = (m.positions[t[0]].x + m.positions[t[1]].x + m.positions[t[2]].x) / 3;
+    EXPECT_EQ(in, cx < 0) << "face at x " << cx;
+  }
+  EXPECT_NEAR(double(west_faces) / all, 0.5, 0.01);
+}
+
+}  // namespace
+}  // namespace tsun

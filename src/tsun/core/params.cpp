@@ -26,6 +26,10 @@ ParamDecl ParamDecl::color(std::string name, Rgb def, std::string doc) {
   return {std::move(name), ParamType::Color, def, 0, 1, std::move(doc), {}};
 }
 
+ParamDecl ParamDecl::path(std::string name, std::string doc) {
+  return {std::move(name), ParamType::Path, std::string(), 0, 0, std::move(doc), {}};
+}
+
 std::string to_string(ParamType type) {
   switch (type) {
     case ParamType::Float:
@@ -38,6 +42,8 @@ std::string to_string(ParamType type) {
       return "choice";
     case ParamType::Color:
       return "color";
+    case ParamType::Path:
+      return "path";
   }
   return "?";
 }
@@ -86,6 +92,9 @@ const std::string& ParamSet::choice(const std::string& name) const {
 }
 Rgb ParamSet::color(const std::string& name) const {
   return std::get<Rgb>(get(name));
+}
+const std::string& ParamSet::path(const std::string& name) const {
+  return std::get<std::string>(get(name));
 }
 
 ParamSet defaults_of(const std::vector<ParamDecl>& decls) {

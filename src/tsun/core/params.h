@@ -10,7 +10,7 @@
 
 namespace tsun {
 
-enum class ParamType { Float, Int, Bool, Choice, Color };
+enum class ParamType { Float, Int, Bool, Choice, Color, Path };
 
 using Rgb = std::array<double, 3>;  // a colour as the artist picks it (sRGB-encoded), 0..1
 using ParamValue = std::variant<double, int64_t, bool, std::string, Rgb>;
@@ -31,6 +31,8 @@ struct ParamDecl {
   static ParamDecl choice(std::string name, std::string def, std::vector<std::string> choices,
                           std::string doc);
   static ParamDecl color(std::string name, Rgb def, std::string doc);
+  // A file, given relative to the file that names it; empty for none.
+  static ParamDecl path(std::string name, std::string doc);
 };
 
 std::string to_string(ParamType type);
@@ -47,6 +49,7 @@ class ParamSet {
   bool boolean(const std::string& name) const;
   const std::string& choice(const std::string& name) const;
   Rgb color(const std::string& name) const;
+  const std::string& path(const std::string& name) const;
   const std::map<std::string, ParamValue>& values() const { return values_; }
 
  private:

@@ -207,6 +207,17 @@ ParamValue YamlReader::param(const YAML::Node& n, const std::string& path,
       return choice(n, path, decl.choices);
     case ParamType::Color:
       return triple(n, path, 0, 1);
+    case ParamType::Path: {
+      // Relative to the file that names it (or the current folder for a --set).
+      const std::string value = string(n, path);
+      const SourceLocation at = where(n, path);
+      std::filesystem::path p(value);
+      if (!value.empty() && p.is_relative() && at.file == file_)
+        p = std::filesystem::path(file_).parent_path() / p;
+      if (!value.empty() && !std::filesystem::exists(p))
+        fail(n, path, fmt::format("{}: no such file '{}'", path, p.string()));
+      return p.lexically_normal().string();
+    }
   }
   return {};
 }

@@ -1,7 +1,12 @@
 #include "tsun/style/streamline_strokes.h"
 
+#include <OpenImageIO/imageio.h>
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
+
+#include "tsun/core/error.h"
 
 namespace tsun {
 
@@ -16,6 +21,7 @@ std::vector<ParamDecl> region_params() {
       ParamDecl::real("max_slope", 90, 0, 90,
                       "region: paint where the slope is at most this (degrees)"),
       ParamDecl::boolean("ridges_only", false, "region: paint on ridge faces only (7.3.2)"),
+      ParamDecl::path("mask", "region: a grey image over the terrain's (u, v); paint where >= 0.5"),
   };
 }
 
@@ -24,6 +30,18 @@ Region region_from(const ParamSet& p) {
   r.min_height = p.real("min_height"), r.max_height = p.real("max_height");
   r.min_slope = p.real("min_slope"), r.max_slope = p.real("max_slope");
   r.ridges_only = p.boolean("ridges_only");
+  if (const std::string& file = p.path("mask"); !file.empty()) {
+    auto in = OIIO::ImageInput::open(file);
+    if (!in)
+      throw InputError({file, 0, 0}, fmt::format("cannot read the mask: {}", OIIO::geterror()));
+    const OIIO::ImageSpec& spec = in->spec();
+    std::vector<float> pixels(size_t(spec.width) * spec.height * spec.nchannels);
+    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data()))
+      throw InputError({file, 0, 0}, fmt::format("cannot read the mask: {}", in->geterror()));
+    auto mask = std::make_shared<Grid<float>>(spec.width, spec.height, 0.0f);
+    for (size_t i = 0; i < mask->size(); ++i) mask->data()[i] = pixels[i * spec.nchannels];
+    r.mask = std::move(mask);
+  }
   return r;
 }
 
@@ -34,7 +52,17 @@ bool Region::contains(const SurfaceAnalysis& a, const TriangleMesh& mesh, size_t
   if (h < min_height || h > max_height) return false;
   const double slope =
       std::acos(std::clamp(double(mesh.face_normals[face].y), -1.0, 1.0)) * 180 / M_PI;
-  return slope >= min_slope && slope <= max_slope;
+  if (slope < min_slope || slope > max_slope) return false;
+  if (mask) {
+    const V3f c = (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0f;
+    const Box3f& b = mesh.bounds;
+    const float u = (c.x - b.min.x) / std::max(1e-9f, b.max.x - b.min.x);
+    const float v = (c.z - b.min.z) / std::max(1e-9f, b.max.z - b.min.z);
+    const int x = std::clamp(int(u * float(mask->width())), 0, mask->width() - 1);
+    const int y = std::clamp(int(v * float(mask->height())), 0, mask->height() - 1);
+    if (mask->at(x, y) < 0.5f) return false;
+  }
+  return true;
 }
 
 DepthRange depth_range(const ViewBuffers& view) {

@@ -3,8 +3,10 @@
 // gives them (dark rock, dense dark strokes; lit rock, sparse light ones: 6.2, 7.1).
 #pragma once
 #include <cstdint>
+#include <memory>
 #include <vector>
 
+#include "tsun/core/grid.h"
 #include "tsun/core/params.h"
 #include "tsun/style/style.h"
 
@@ -26,6 +28,9 @@ struct Region {
   double min_height = -1e9, max_height = 1e9;  // metres
   double min_slope = 0, max_slope = 90;        // degrees
   bool ridges_only = false;
+  // A grey image over the terrain's ground, u along x and v along z (row 0 at the smallest z,
+  // like a height map's north): the style paints where it is at least one half.
+  std::shared_ptr<const Grid<float>> mask;
   bool contains(const SurfaceAnalysis& a, const TriangleMesh& mesh, size_t face) const;
 };
 std::vector<ParamDecl> region_params();
