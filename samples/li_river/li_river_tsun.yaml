@@ -15,7 +15,7 @@ camera:
 light: {direction: [-0.5, 0.8, 0.6], intensity: 0.75, ambient: 0.3}
 fog: {start: 500, half_distance: 9000}
 paper: {preset: hsuan}
-diffusion: {humidity: 0.4, style_delay: 20}   # the wash first; each later style 20 steps on
+diffusion: {humidity: 0.3, style_delay: 15, max_steps: 100}   # the wash first; each later style 15 steps on
 styles:
   - {style: boneless, ink: 0.3, wetness: 200}
   - {style: outline, width: 2.5, brush: {preset: wolf, wetness: 70}}

@@ -397,19 +397,35 @@ class InkFlow {
         water_next[i] = wn, mx_next[i] = mx, my_next[i] = my;
         tile_water += wn, tile_evaporated += e;
       }
+      // Per particle size, the share of each neighbour's carbon that flows in (its flow
+      // towards us times its mobility), worked out once for all the layers.
+      float share[kClasses][8][kTile], keep[kClasses][kTile];
+      bool used[kClasses] = {};
+      for (size_t plane = 0; plane < planes.size(); ++plane)
+        used[plane % kClasses] =
+            used[plane % kClasses] || (planes[plane] && !carbon_[cur_][plane].empty());
+      for (int cls = 0; cls < kClasses; ++cls) {
+        if (!used[cls]) continue;
+        const float* mobile = mobile_[cls].data();
+        for (int k = 0; k < 8; ++k) {
+          const float* flow = flow_[(k + 4) & 7].data();
+          for (int x = 0; x < w; ++x) {
+            const size_t q = size_t(long(row) + x + offset[k]);
+            share[cls][k][x] = mobile[q] * flow[q];
+          }
+        }
+        for (int x = 0; x < w; ++x) keep[cls][x] = 1 - sent[x] * mobile[row + size_t(x)];
+      }
       for (size_t plane = 0; plane < carbon_[cur_].size(); ++plane) {
         const std::vector<float>& c = carbon_[cur_][plane];
         if (c.empty() || !planes[plane]) continue;
-        const std::vector<float>& mobile = mobile_[plane % kClasses];
+        const int cls = int(plane % kClasses);
         float* c_next = carbon_[next][plane].data();
         for (int x = 0; x < w; ++x) {
           const size_t i = row + size_t(x);
           float in = 0;
-          for (int k = 0; k < 8; ++k) {
-            const size_t q = size_t(long(i) + offset[k]);
-            in += c[q] * mobile[q] * flow_[(k + 4) & 7][q];
-          }
-          c_next[i] = c[i] * (1 - sent[x] * mobile[i]) + in;
+          for (int k = 0; k < 8; ++k) in += c[size_t(long(i) + offset[k])] * share[cls][k][x];
+          c_next[i] = c[i] * keep[cls][x] + in;
         }
       }
     }
