@@ -26,7 +26,8 @@ class AxeCut : public Style {
         piece.index.push_back(run.index[i]);
         const bool cut = run.index[i] % uint32_t(points_ * p_.point_step) == 0;
         if ((cut || i + 1 == run.points.size()) && piece.points.size() >= 2) {
-          piece.id = (uint64_t(run.streamline) << 20) + piece.index.front();
+          piece.id = (uint64_t(run.streamline) << 20) +
+                     piece.index.front() / uint32_t(points_ * p_.point_step);  // which cut
           out.push_back(run_stroke(f, p_, piece, Technique::Slanted, depths));
           piece.points = {run.points[i]}, piece.depth = {run.depth[i]},
           piece.index = {run.index[i]};

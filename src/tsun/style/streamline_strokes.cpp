@@ -97,9 +97,10 @@ std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region, co
         length += (run.points[i] - run.points[i - 1]).length();
       if (run.points.size() >= 2 && length >= o.min_length) {
         run.luminance = float(lum / double(run.points.size()));
-        // The first stretch is named by its streamline alone, so it keeps its id however far
-        // up the streamline it starts to be seen; later stretches by their first point.
-        run.id = (uint64_t(s) << 20) + (runs == 0 ? 0 : run.index.front());
+        // Named by its streamline alone: however much of it is seen, and from where, it is
+        // the same stroke on every frame (a streamline seen in two stretches gives both the
+        // name; ties keep their order, so painting stays deterministic).
+        run.id = uint64_t(s) << 20;
         out.push_back(run);
         ++runs;
       }

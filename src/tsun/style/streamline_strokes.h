@@ -14,8 +14,7 @@ namespace tsun {
 
 // A visible stretch of one streamline, in pixels.
 struct ScreenRun {
-  uint64_t id;  // streamline * 2^20 + the index of its first point: the same on every frame
-                // the same stretch is seen
+  uint64_t id;  // streamline * 2^20: the same on every frame it is seen
   size_t streamline;
   std::vector<V2f> points;
   std::vector<uint32_t> index;  // each point's index along its streamline
