@@ -9,3 +9,5 @@ function(tsun_add_plugin name)
   add_dependencies(${name} tsun)
 endfunction()
 tsun_add_plugin(ox_hair ox_hair/ox_hair.cpp)
+# Installed beside the command's libraries; still loaded only through the plugin path.
+install(TARGETS ox_hair LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/tsun/plugins)
