@@ -21,7 +21,11 @@ struct Result {
 
 inline Result run(const std::string& args, const std::filesystem::path& dir) {
   auto out = dir / "stdout.txt", err = dir / "stderr.txt";
-  std::string cmd = std::string(TSUN_BINARY) + " " + args + " >" + out.string() + " 2>" +
+  // Surface caches go to the test's folder, not the user's ~/.cache (unless a test says).
+  const std::string cache = args.find("--cache") == std::string::npos
+                                ? "TSUN_CACHE_DIR=" + (dir / "cache").string() + " "
+                                : std::string();
+  std::string cmd = cache + std::string(TSUN_BINARY) + " " + args + " >" + out.string() + " 2>" +
                     err.string() + " </dev/null";
   int raw = std::system(cmd.c_str());
   Result r;
