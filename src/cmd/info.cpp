@@ -99,6 +99,19 @@ int run_info(const std::string& path) {
   std::string names;
   for (const StyleInstance& st : s.styles) names += (names.empty() ? "" : ", ") + st.style;
   fmt::print("styles    {}\n", names.empty() ? "(none)" : names);
+  const DiffusionSettings d = s.paper.diffusion_settings();
+  fmt::print("paper     {} (seed {}); ink {}\n", s.paper.preset, s.paper.seed,
+             d.enabled
+                 ? fmt::format("diffuses, humidity {:g}, at most {} steps", d.humidity, d.max_steps)
+                 : std::string("as laid (diffusion off)"));
+  fmt::print("brush     {}\n", s.brush.preset);
+  bool surface = !s.render.debug_layers.empty();
+  for (const StyleInstance& st : s.styles)
+    if (const StyleInfo* info = styles.find(st.style)) surface = surface || info->needs_surface;
+  if (surface) {
+    const SurfaceParams sp = surface_params_from(s.surface);
+    fmt::print("surface   analysis needed (alpha {:g}); cache: tsun prepare {}\n", sp.alpha, path);
+  }
   fmt::print("output    {}\n", s.output.path.empty() ? s.name + ".####.exr" : s.output.path);
   print_terrain(s.terrain, readers);
   return 0;
