@@ -158,6 +158,7 @@ class InkFlow {
         }
       ran_[t] = near;
     }
+    for (auto& m : mobile_tile_) m.assign(wet_.size(), 0);
     tbb::parallel_for(size_t(0), ran_.size(), [&](size_t t) {
       flowing_[t] = 0;
       if (wet_[t]) {
@@ -275,6 +276,7 @@ class InkFlow {
   // neighbour, as fractions of its water, and which carbon sizes go with it.
   void out_flow(size_t t) {
     bool flowing = false;
+    bool any_mobile[kClasses] = {};
     const std::vector<float>& water = water_[cur_];
     const std::vector<float>& mx = mx_[cur_];
     const std::vector<float>& my = my_[cur_];
@@ -336,12 +338,15 @@ class InkFlow {
         const float threshold = mass_filter * out / (hole * hole);
         // What moves of the carbon that may: the fibres catch some on the way (4.1).
         const float carry = 1 - params_.stickiness * paper_.absorbency[i];
-        for (int c = 0; c < kClasses; ++c)
+        for (int c = 0; c < kClasses; ++c) {
           mobile_[c][i] = kDiameter[c] <= hole && kMass[c] <= threshold ? carry : 0.0f;
+          any_mobile[c] = any_mobile[c] || mobile_[c][i] > 0;
+        }
       }
     }
     flow_dirty_[t] = 1;
     flowing_[t] = flowing;
+    for (int c = 0; c < kClasses; ++c) mobile_tile_[c][t] = any_mobile[c];
   }
 
   // Pass 2: every papel gathers from its eight neighbours, loses what it sent, evaporates.
@@ -401,11 +406,20 @@ class InkFlow {
       // towards us times its mobility), worked out once for all the layers.
       float share[kClasses][8][kTile], keep[kClasses][kTile];
       bool used[kClasses] = {};
+      // A particle size that cannot move anywhere around this tile just stays: copy it.
+      bool moves[kClasses] = {};
+      for (int cls = 0; cls < kClasses; ++cls)
+        for (int dy = -1; dy <= 1 && !moves[cls]; ++dy)
+          for (int dx = -1; dx <= 1 && !moves[cls]; ++dx) {
+            const int x = tx + dx, y = ty + dy;
+            moves[cls] = x >= 0 && y >= 0 && x < tiles_x_ && y < tiles_y_ &&
+                         mobile_tile_[cls][size_t(y) * tiles_x_ + x];
+          }
       for (size_t plane = 0; plane < planes.size(); ++plane)
         used[plane % kClasses] =
             used[plane % kClasses] || (planes[plane] && !carbon_[cur_][plane].empty());
       for (int cls = 0; cls < kClasses; ++cls) {
-        if (!used[cls]) continue;
+        if (!used[cls] || !moves[cls]) continue;
         const float* mobile = mobile_[cls].data();
         for (int k = 0; k < 8; ++k) {
           const float* flow = flow_[(k + 4) & 7].data();
@@ -421,6 +435,10 @@ class InkFlow {
         if (c.empty() || !planes[plane]) continue;
         const int cls = int(plane % kClasses);
         float* c_next = carbon_[next][plane].data();
+        if (!moves[cls]) {
+          std::memcpy(c_next + row, c.data() + row, sizeof(float) * size_t(w));
+          continue;
+        }
         for (int x = 0; x < w; ++x) {
           const size_t i = row + size_t(x);
           float in = 0;
@@ -468,8 +486,9 @@ class InkFlow {
   std::array<std::vector<float>, kClasses> mobile_;  // 1 where that carbon size can leave
   std::vector<uint8_t> wet_, surface_, flow_dirty_, flowing_, ran_, ran_before_;
   std::vector<double> tile_water_, tile_evaporated_;
-  std::vector<std::vector<uint8_t>> inked_;  // [plane][tile]
-  std::vector<uint8_t> inked_next_;          // [plane * tiles + tile], this step's
+  std::vector<std::vector<uint8_t>> inked_;                 // [plane][tile]
+  std::array<std::vector<uint8_t>, kClasses> mobile_tile_;  // any papel of the tile can move it
+  std::vector<uint8_t> inked_next_;                         // [plane * tiles + tile], this step's
 };
 
 }  // namespace
