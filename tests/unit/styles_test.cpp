@@ -168,11 +168,11 @@ TEST(Styles, StrokesKeepTheirIdsAndParametersBetweenFrames) {
     ASSERT_FALSE(ids_a.empty());
     size_t shared = 0;
     for (uint64_t id : ids_a) shared += ids_b.count(id);
-    // Issue 6 asks for 95%; between these frames the styles keep 84-94% today (hemp-fiber 93%,
-    // axe-cut 86%, raindrop 84%: streamlines and dots newly hidden, off the frame or past the
+    // Issue 6 asks for 95%; between these frames the styles keep 89-94% today (hemp-fiber 94%,
+    // axe-cut 91%, raindrop 89%: streamlines and dots newly hidden, off the frame or past the
     // level of detail as the camera moves some 60 m a frame). This holds the line where it is;
     // see the issue's note.
-    const size_t least = style == kLotus || style == kMiDot ? 4 : 80;  // few, so coarse
+    const size_t least = style == kLotus || style == kMiDot ? 4 : 85;  // few, so coarse
     if (ids_a.size() >= 20) EXPECT_GE(100 * shared, least * ids_a.size()) << "style " << style;
     // The same stroke keeps its brush.
     for (const Stroke& s : a.strokes[style])

@@ -36,12 +36,12 @@ std::vector<ParamDecl> region_params();
 Region region_from(const ParamSet& p);
 
 struct RunOptions {
-  double lod_spacing = 14;  // pixels between streamlines on screen
-  int point_step = 1;       // keep every n-th streamline point
-  double min_length = 6;    // pixels; shorter runs are dropped
-  double visibility_tolerance = 0.01;
-  bool ridges_only = false;  // seeds on ridge faces only (lotus-leaf, Mi-dot)
-  bool on_ridges = false;    // and keep only the points that lie over ridge faces
+  double lod_spacing = 14;             // pixels between streamlines on screen
+  int point_step = 1;                  // keep every n-th streamline point
+  double min_length = 6;               // pixels; shorter runs are dropped
+  double visibility_tolerance = 0.03;  // relative depth slack: streamlines lie on the surface
+  bool ridges_only = false;            // seeds on ridge faces only (lotus-leaf, Mi-dot)
+  bool on_ridges = false;              // and keep only the points that lie over ridge faces
 };
 
 std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region,
