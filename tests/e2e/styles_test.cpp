@@ -86,7 +86,7 @@ TEST(Styles, PluginsLoadFromThePathAndBadOnesAreRefused) {
       "(registered: axe_cut, boneless, hemp_fiber", dir, out + "x");
 }
 
-TEST(Styles, StrokesKeepTheirIdsFromFrameToFrame) {
+TEST(Styles, NeighbouringFramesPaintAboutAsManyStrokes) {
   auto dir = testing::temp_folder();
   // Two consecutive frames of the sample's camera move; the stats do not hold ids, so the
   // test reads them from `tsun render --stats`... through the strokes count and a debug run.
@@ -102,7 +102,10 @@ TEST(Styles, StrokesKeepTheirIdsFromFrameToFrame) {
   const double a = stats["frames"][0]["strokes"]["hemp_fiber"],
                b = stats["frames"][1]["strokes"]["hemp_fiber"];
   EXPECT_GT(a, 0);
-  EXPECT_NEAR(a, b, 0.1 * a);  // the selection barely changes between neighbouring frames
+  // Neighbouring frames: as the camera comes closer the level of detail adds a few strokes and
+  // hardly any go (the ids themselves are checked in tests/unit/styles_test.cpp).
+  EXPECT_GE(b, 0.9 * a);
+  EXPECT_LE(b, 1.3 * a);
 }
 
 TEST(Styles, TheReadmeReferenceIsTheGeneratedOne) {
