@@ -11,8 +11,7 @@ class OxHair : public Style {
  public:
   explicit OxHair(const ParamSet& p) : p_(texture_params_from(p)), length_(p.real("hair_length")) {}
   std::vector<Stroke> strokes(const FrameView& f) const override {
-    RunOptions o;
-    o.lod_spacing = p_.lod_spacing, o.point_step = p_.point_step, o.min_length = p_.min_length;
+    const RunOptions o = run_options(p_);
     const DepthRange depths = depth_range(f.view);
     const double cut = length_ * width_scale(f);
     std::vector<Stroke> out;

@@ -11,8 +11,7 @@ class AxeCut : public Style {
   explicit AxeCut(const ParamSet& p)
       : p_(texture_params_from(p)), points_(int(p.integer("stroke_points"))) {}
   std::vector<Stroke> strokes(const FrameView& f) const override {
-    RunOptions o;
-    o.lod_spacing = p_.lod_spacing, o.point_step = p_.point_step, o.min_length = p_.min_length;
+    const RunOptions o = run_options(p_);
     const DepthRange depths = depth_range(f.view);
     std::vector<Stroke> out;
     for (const ScreenRun& run : visible_runs(f, p_.region, o)) {

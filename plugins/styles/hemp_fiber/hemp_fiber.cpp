@@ -11,13 +11,8 @@ class HempFiber : public Style {
  public:
   explicit HempFiber(const ParamSet& p) : p_(texture_params_from(p)) {}
   std::vector<Stroke> strokes(const FrameView& f) const override {
-    RunOptions o;
-    o.lod_spacing = p_.lod_spacing, o.point_step = p_.point_step, o.min_length = p_.min_length;
-    const DepthRange depths = depth_range(f.view);
-    std::vector<Stroke> out;
-    for (const ScreenRun& run : visible_runs(f, p_.region, o))
-      if (keep_run(f, p_, run)) out.push_back(run_stroke(f, p_, run, Technique::Vertical, depths));
-    return out;
+    RunOptions o = run_options(p_);
+    return strokes_along_runs(f, p_, o, Technique::Vertical);
   }
 
  private:

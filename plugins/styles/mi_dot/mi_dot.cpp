@@ -17,8 +17,8 @@ class MiDot : public Style {
         wetness_(p.real("wetness")),
         length_(p.real("length")) {}
   std::vector<Stroke> strokes(const FrameView& f) const override {
-    RunOptions o;
-    o.lod_spacing = p_.lod_spacing, o.point_step = p_.point_step, o.min_length = 0;
+    RunOptions o = run_options(p_);
+    o.min_length = 0;
     o.ridges_only = true;
     o.on_ridges = true;
     const DepthRange depths = depth_range(f.view);
@@ -32,34 +32,27 @@ class MiDot : public Style {
           top[size_t(x)] = y;
           break;
         }
+    const std::vector<ScreenRun> runs = visible_runs(f, p_.region, o);
     std::vector<Stroke> out;
-    for (const ScreenRun& run : visible_runs(f, p_.region, o)) {
-      if (!keep_run(f, p_, run)) continue;
-      for (size_t i = 0; i < run.points.size(); ++i) {
-        // Dots at every n-th point of the streamline itself, so they stay put as runs change.
-        if (run.index[i] % uint32_t(every_ * p_.point_step) != 0) continue;
-        const uint64_t id = (uint64_t(run.streamline) << 20) + run.index[i];
-        auto u = [&](uint64_t k) { return random_uniform({f.seed, id, k}); };
-        const V2f at = run.points[i];
-        const int x = std::clamp(int(at.x), 0, W - 1);
-        const double below_top = std::max(0.0, double(at.y) - top[size_t(x)]) / (0.1 * H);
-        const double width = depth_width(depths, run.depth[i], p_.width * scale, p_.far_width);
-        // Longer near the camera and near the top ridge.
-        const double len = length_ * width * (0.6 + 0.8 * u(1)) / (1 + below_top);
-        Stroke s;
-        s.id = id;
-        s.layer = f.layer;
-        s.brush = f.brush;
-        s.brush.wetness = float(wetness_);
-        const float ink = tone(float(p_.ink), run.luminance, float(p_.light_ink));
-        const float b = float(0.5 * width);
-        const V2f half(float(0.5 * len), float((u(2) - 0.5) * 0.1 * len));  // nearly level
-        const V2f c = at + V2f(float((u(3) - 0.5) * 2 * p_.perturb * scale), 0);
-        s.points = {{c - half, b * 0.6f, b, 0.8f, ink},
-                    {c, b * 0.6f, b, 1, ink},
-                    {c + half, b * 0.6f, b, 0.8f, ink}};
-        out.push_back(std::move(s));
-      }
+    for (const DotSite& dot : dot_sites(f, p_, runs, every_)) {
+      const ScreenRun& run = *dot.run;
+      const size_t i = dot.point;
+      auto u = [&](uint64_t k) { return random_uniform({f.seed, dot.id, k}); };
+      const V2f at = run.points[i];
+      const int x = std::clamp(int(at.x), 0, W - 1);
+      const double below_top = std::max(0.0, double(at.y) - top[size_t(x)]) / (0.1 * H);
+      const double width = depth_width(depths, run.depth[i], p_.width * scale, p_.far_width);
+      // Longer near the camera and near the top ridge.
+      const double len = length_ * width * (0.6 + 0.8 * u(1)) / (1 + below_top);
+      Stroke s = dot_stroke(f, dot.id, wetness_);
+      const float ink = tone(float(p_.ink), run.luminance, float(p_.light_ink));
+      const float b = float(0.5 * width);
+      const V2f half(float(0.5 * len), float((u(2) - 0.5) * 0.1 * len));  // nearly level
+      const V2f c = at + V2f(float((u(3) - 0.5) * 2 * p_.perturb * scale), 0);
+      s.points = {{c - half, b * 0.6f, b, 0.8f, ink},
+                  {c, b * 0.6f, b, 1, ink},
+                  {c + half, b * 0.6f, b, 0.8f, ink}};
+      out.push_back(std::move(s));
     }
     return out;
   }

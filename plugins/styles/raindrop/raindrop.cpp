@@ -13,35 +13,28 @@ class Raindrop : public Style {
   explicit Raindrop(const ParamSet& p)
       : p_(texture_params_from(p)), every_(int(p.integer("every"))), wetness_(p.real("wetness")) {}
   std::vector<Stroke> strokes(const FrameView& f) const override {
-    RunOptions o;
-    o.lod_spacing = p_.lod_spacing, o.point_step = p_.point_step, o.min_length = 0;
+    RunOptions o = run_options(p_);
+    o.min_length = 0;
     const DepthRange depths = depth_range(f.view);
     const double scale = width_scale(f);
+    const std::vector<ScreenRun> runs = visible_runs(f, p_.region, o);
     std::vector<Stroke> out;
-    for (const ScreenRun& run : visible_runs(f, p_.region, o)) {
-      if (!keep_run(f, p_, run)) continue;
-      for (size_t i = 0; i < run.points.size(); ++i) {
-        // Dots at every n-th point of the streamline itself, so they stay put as runs change.
-        if (run.index[i] % uint32_t(every_ * p_.point_step) != 0) continue;
-        const uint64_t id = (uint64_t(run.streamline) << 20) + run.index[i];
-        auto u = [&](uint64_t k) { return random_uniform({f.seed, id, k}); };
-        // Size: the depth's width, and chance (0.6 to 1.4 of it).
-        const double size =
-            depth_width(depths, run.depth[i], p_.width * scale, p_.far_width) * (0.6 + 0.8 * u(1));
-        const V2f at = run.points[i] + V2f(float((u(2) - 0.5) * 2 * p_.perturb * scale),
-                                           float((u(3) - 0.5) * 2 * p_.perturb * scale));
-        const double angle = 2 * M_PI * u(4);
-        const V2f step(float(0.25 * size * std::cos(angle)), float(0.25 * size * std::sin(angle)));
-        Stroke s;
-        s.id = id;
-        s.layer = f.layer;
-        s.brush = f.brush;
-        s.brush.wetness = float(wetness_);
-        const float ink = tone(float(p_.ink), run.luminance, float(p_.light_ink));
-        const float b = float(0.5 * size);
-        s.points = {{at - step, b * 0.8f, b, 0.9f, ink}, {at + step, b * 0.8f, b, 0.9f, ink}};
-        out.push_back(std::move(s));
-      }
+    for (const DotSite& dot : dot_sites(f, p_, runs, every_)) {
+      const ScreenRun& run = *dot.run;
+      const size_t i = dot.point;
+      auto u = [&](uint64_t k) { return random_uniform({f.seed, dot.id, k}); };
+      // Size: the depth's width, and chance (0.6 to 1.4 of it).
+      const double size =
+          depth_width(depths, run.depth[i], p_.width * scale, p_.far_width) * (0.6 + 0.8 * u(1));
+      const V2f at = run.points[i] + V2f(float((u(2) - 0.5) * 2 * p_.perturb * scale),
+                                         float((u(3) - 0.5) * 2 * p_.perturb * scale));
+      const double angle = 2 * M_PI * u(4);
+      const V2f step(float(0.25 * size * std::cos(angle)), float(0.25 * size * std::sin(angle)));
+      Stroke s = dot_stroke(f, dot.id, wetness_);
+      const float ink = tone(float(p_.ink), run.luminance, float(p_.light_ink));
+      const float b = float(0.5 * size);
+      s.points = {{at - step, b * 0.8f, b, 0.9f, ink}, {at + step, b * 0.8f, b, 0.9f, ink}};
+      out.push_back(std::move(s));
     }
     return out;
   }

@@ -73,4 +73,41 @@ Stroke run_stroke(const FrameView& f, const TextureParams& p, const ScreenRun& r
   return s;
 }
 
+RunOptions run_options(const TextureParams& p) {
+  RunOptions o;
+  o.lod_spacing = p.lod_spacing, o.point_step = p.point_step, o.min_length = p.min_length;
+  return o;
+}
+
+std::vector<Stroke> strokes_along_runs(const FrameView& f, const TextureParams& p,
+                                       const RunOptions& options, Technique technique) {
+  const DepthRange depths = depth_range(f.view);
+  std::vector<Stroke> out;
+  for (const ScreenRun& run : visible_runs(f, p.region, options))
+    if (keep_run(f, p, run)) out.push_back(run_stroke(f, p, run, technique, depths));
+  return out;
+}
+
+std::vector<DotSite> dot_sites(const FrameView& f, const TextureParams& p,
+                               const std::vector<ScreenRun>& runs, int every) {
+  std::vector<DotSite> out;
+  const uint32_t spacing = uint32_t(every * p.point_step);
+  for (const ScreenRun& run : runs) {
+    if (!keep_run(f, p, run)) continue;
+    for (size_t i = 0; i < run.points.size(); ++i)
+      if (run.index[i] % spacing == 0)
+        out.push_back({&run, i, (uint64_t(run.streamline) << 20) + run.index[i]});
+  }
+  return out;
+}
+
+Stroke dot_stroke(const FrameView& f, uint64_t id, double wetness) {
+  Stroke s;
+  s.id = id;
+  s.layer = f.layer;
+  s.brush = f.brush;
+  s.brush.wetness = float(wetness);
+  return s;
+}
+
 }  // namespace tsun

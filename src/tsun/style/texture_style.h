@@ -26,4 +26,24 @@ bool keep_run(const FrameView& f, const TextureParams& p, const ScreenRun& run);
 Stroke run_stroke(const FrameView& f, const TextureParams& p, const ScreenRun& run,
                   Technique technique, const DepthRange& depths);
 
+// The run options the parameters give (level of detail, point step, shortest run).
+RunOptions run_options(const TextureParams& p);
+
+// One stroke along each kept run (hemp-fiber, lotus-leaf).
+std::vector<Stroke> strokes_along_runs(const FrameView& f, const TextureParams& p,
+                                       const RunOptions& options, Technique technique);
+
+// Where a dot style puts its dots: at every n-th point of each kept run's streamline (counted
+// along the streamline itself, so a dot stays put as the visible stretch changes).
+struct DotSite {
+  const ScreenRun* run;
+  size_t point;  // index into run->points
+  uint64_t id;   // streamline and point: the same on every frame
+};
+std::vector<DotSite> dot_sites(const FrameView& f, const TextureParams& p,
+                               const std::vector<ScreenRun>& runs, int every);
+
+// A dot's stroke before its points: its id, the style's layer, the brush at `wetness`.
+Stroke dot_stroke(const FrameView& f, uint64_t id, double wetness);
+
 }  // namespace tsun
