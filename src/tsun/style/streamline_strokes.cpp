@@ -86,10 +86,11 @@ std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region, co
     if (o.ridges_only && !a.ridge[s]) continue;
     if (!region.contains(a, f.terrain.mesh, s)) continue;
     if (!lod_selects(a, s, cam, o.lod_spacing)) continue;
-    // Project, keeping the visible stretches.
-    ScreenRun run{0, s, {}, {}, {}, 0};
-    int runs = 0;
-    (void)runs;
+    // Project, keeping the visible stretches. Each is named by its streamline alone: however
+    // much of it is seen, and from where, it is the same stroke on every frame (a streamline
+    // seen in two stretches gives both the name; ties keep their order, so painting stays
+    // deterministic).
+    ScreenRun run{uint64_t(s) << 20, s, {}, {}, {}, 0};
     double lum = 0;
     auto flush = [&] {
       double length = 0;
@@ -97,12 +98,7 @@ std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region, co
         length += (run.points[i] - run.points[i - 1]).length();
       if (run.points.size() >= 2 && length >= o.min_length) {
         run.luminance = float(lum / double(run.points.size()));
-        // Named by its streamline alone: however much of it is seen, and from where, it is
-        // the same stroke on every frame (a streamline seen in two stretches gives both the
-        // name; ties keep their order, so painting stays deterministic).
-        run.id = uint64_t(s) << 20;
         out.push_back(run);
-        ++runs;
       }
       run.points.clear(), run.depth.clear(), run.index.clear(), lum = 0;
     };
