@@ -44,6 +44,8 @@ constexpr float kDiameter[kClasses] = {1.0f, 2.5f};
 constexpr float kMass[kClasses] = {1.0f, 6.0f};
 constexpr int kTile = 32;
 constexpr float kDry = 1e-7f;  // water below this is gone
+// 1 / the length of each neighbour direction (diagonals are sqrt 2 long).
+constexpr float kInvLength[8] = {1, 0.70710678f, 1, 0.70710678f, 1, 0.70710678f, 1, 0.70710678f};
 
 // The simulation's state: double-buffered water, inflow momentum and carbon (per layer and
 // particle size), the ink still on the surface, and each step's flow fractions.
@@ -74,6 +76,7 @@ class InkFlow {
     ran_.assign(tiles, 0), ran_before_.assign(tiles, 0);
     tile_water_.assign(tiles, 0), tile_evaporated_.assign(tiles, 0);
     evaporation_ = params.evaporation * (1 - settings.humidity);
+    for (int k = 0; k < 8; ++k) offset_[k] = long(kNeighbourDy[k]) * S_ + kNeighbourDx[k];
   }
 
   // Carbon planes are made when ink of that layer and size first arrives.
@@ -283,10 +286,6 @@ class InkFlow {
     const int x0 = int(t % tiles_x_) * kTile, y0 = int(t / tiles_x_) * kTile;
     const float a1 = params_.gradient_weight, a4 = params_.inertia_weight;
     const float mass_filter = params_.mass_filter;
-    static constexpr float kInvLength[8] = {1, 0.70710678f, 1, 0.70710678f,
-                                            1, 0.70710678f, 1, 0.70710678f};
-    long offset[8];
-    for (int k = 0; k < 8; ++k) offset[k] = long(kNeighbourDy[k]) * S_ + kNeighbourDx[k];
     for (int y = y0; y < y0 + tile_height(t); ++y) {
       for (int x = x0; x < x0 + tile_width(t); ++x) {
         const size_t i = paper_.index(x, y);
@@ -301,7 +300,7 @@ class InkFlow {
         float g[8], in[8], gsum = 0, isum = 0;
         const bool edge = x == 0 || y == 0 || x == W_ - 1 || y == H_ - 1;
         for (int k = 0; k < 8; ++k) {
-          g[k] = std::max(0.0f, w - water[i + offset[k]]);  // eq. 4.4, u(W_c - W_k)
+          g[k] = std::max(0.0f, w - water[i + offset_[k]]);  // eq. 4.4, u(W_c - W_k)
           in[k] =
               std::max(0.0f, (mx[i] * kNeighbourDx[k] + my[i] * kNeighbourDy[k]) * kInvLength[k]);
           if (edge) {
@@ -358,10 +357,6 @@ class InkFlow {
     float* my_next = my_[next].data();
     const int x0 = int(t % tiles_x_) * kTile, y0 = int(t / tiles_x_) * kTile;
     const int w = tile_width(t);
-    long offset[8];
-    for (int k = 0; k < 8; ++k) offset[k] = long(kNeighbourDy[k]) * S_ + kNeighbourDx[k];
-    static constexpr float kInvLength[8] = {1, 0.70710678f, 1, 0.70710678f,
-                                            1, 0.70710678f, 1, 0.70710678f};
     double tile_water = 0, tile_evaporated = 0;
     float sent[kTile];
     // The carbon planes that can be non-zero here: held by this tile or a neighbour.
@@ -389,7 +384,7 @@ class InkFlow {
         // From the neighbour in direction k, its flow in the opposite direction, (k + 4) % 8.
         float in = 0, mx = 0, my = 0;
         for (int k = 0; k < 8; ++k) {
-          const size_t q = size_t(long(i) + offset[k]);
+          const size_t q = size_t(long(i) + offset_[k]);
           const float flow = water[q] * flow_[(k + 4) & 7][q];
           in += flow;
           mx -= flow * kNeighbourDx[k] * kInvLength[k];
@@ -424,7 +419,7 @@ class InkFlow {
         for (int k = 0; k < 8; ++k) {
           const float* flow = flow_[(k + 4) & 7].data();
           for (int x = 0; x < w; ++x) {
-            const size_t q = size_t(long(row) + x + offset[k]);
+            const size_t q = size_t(long(row) + x + offset_[k]);
             share[cls][k][x] = mobile[q] * flow[q];
           }
         }
@@ -442,7 +437,7 @@ class InkFlow {
         for (int x = 0; x < w; ++x) {
           const size_t i = row + size_t(x);
           float in = 0;
-          for (int k = 0; k < 8; ++k) in += c[size_t(long(i) + offset[k])] * share[cls][k][x];
+          for (int k = 0; k < 8; ++k) in += c[size_t(long(i) + offset_[k])] * share[cls][k][x];
           c_next[i] = c[i] * keep[cls][x] + in;
         }
       }
@@ -477,6 +472,7 @@ class InkFlow {
   const PaperParams& params_;
   const int W_, H_, S_, layers_, tiles_x_, tiles_y_;
   float evaporation_ = 0;
+  long offset_[8];  // index step to each neighbour in the bordered grids
   int cur_ = 0;
   std::vector<float> water_[2], mx_[2], my_[2];
   std::vector<std::vector<float>> carbon_[2];  // [buffer][layer * kClasses + size]
