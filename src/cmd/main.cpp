@@ -79,13 +79,17 @@ bool complete_exr(const std::string& path) {
   return in && in->spec().width > 0;
 }
 
+std::vector<Override> overrides_of(const RenderOptions& o) {
+  std::vector<Override> overrides;
+  for (const std::string& s : o.sets) overrides.push_back(parse_override(s));
+  return overrides;
+}
+
 int run_render(const RenderOptions& o) {
   const Log log = make_log();
   const StyleRegistry styles = all_styles(o.plugin_paths);
   const TerrainReaderRegistry readers = builtin_terrain_readers();
-  std::vector<Override> overrides;
-  for (const std::string& s : o.sets) overrides.push_back(parse_override(s));
-  const Scene scene = load_scene(o.scene, overrides, styles, readers);
+  const Scene scene = load_scene(o.scene, overrides_of(o), styles, readers);
 
   std::vector<int> frames = scene.render.frames;
   if (!o.frames.empty()) {
@@ -223,9 +227,7 @@ int run_prepare(const RenderOptions& o) {
   const Log log = make_log();
   const StyleRegistry styles = all_styles(o.plugin_paths);
   const TerrainReaderRegistry readers = builtin_terrain_readers();
-  std::vector<Override> overrides;
-  for (const std::string& s : o.sets) overrides.push_back(parse_override(s));
-  const Scene scene = load_scene(o.scene, overrides, styles, readers);
+  const Scene scene = load_scene(o.scene, overrides_of(o), styles, readers);
   if (!o.stats.empty()) check_folder(o.stats, "stats");
   if (!o.cache.empty()) {
     check_folder(o.cache, "cache");

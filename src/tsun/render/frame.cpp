@@ -96,12 +96,13 @@ RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
   std::vector<std::string> layers;
   for (const ShotStyle& s : shot.styles()) layers.push_back(s.info->layer);
   std::vector<Stroke> strokes;
+  const uint32_t style_delay = uint32_t(scene.paper.diffusion_settings().style_delay);
   for (size_t i = 0; i < shot.styles().size(); ++i) {
     FrameView fv{shot.terrain(),         camera,         view,           scene.seed, frame, int(i),
                  shot.styles()[i].brush, shot.surface(), &shot.shading()};
     std::vector<Stroke> s = shot.styles()[i].style->strokes(fv);
     stats.strokes[shot.styles()[i].info->name] = int(s.size());
-    const uint32_t delay = uint32_t(scene.paper.diffusion_settings().style_delay) * uint32_t(i);
+    const uint32_t delay = style_delay * uint32_t(i);
     for (Stroke& st : s) {
       st.start += delay;
       strokes.push_back(std::move(st));
