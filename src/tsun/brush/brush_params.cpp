@@ -46,7 +46,7 @@ const std::vector<ParamDecl>& brush_param_decls() {
 }
 
 PresetKind brush_presets() {
-  return {"brushes", "brush preset", brush_param_decls()};
+  return {"brushes", "brush preset", brush_param_decls(), "mixed"};
 }
 
 BrushParams brush_params_from(const ParamSet& p) {

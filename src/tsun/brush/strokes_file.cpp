@@ -44,9 +44,9 @@ StrokeSheet load_strokes_file(const std::string& path) {
   }
   if (root["ink_color"]) sheet.ink_color = r.triple(root["ink_color"], "ink_color", 0, 1);
   if (root["seed"]) sheet.seed = uint64_t(r.integer(root["seed"], "seed", 0, INT64_MAX));
-  ParamSet brush = find_preset(brush_presets(), "mixed", folder, {}).params;
-  if (root["brush"])
-    brush = read_preset_map(r, root["brush"], "brush", brush_presets(), folder, brush);
+  const ParamSet brush =
+      read_preset_map(r, root["brush"] ? root["brush"] : YAML::Node(YAML::NodeType::Map), "brush",
+                      brush_presets(), folder);
   if (const YAML::Node n = root["layers"]) {
     if (!n.IsSequence() || n.size() == 0)
       r.fail(n, "layers", "layers must be a list of layer names");

@@ -54,19 +54,35 @@ Preset find_preset(const PresetKind& kind, const std::string& name, const std::s
   return load_preset(kind, file);
 }
 
-ParamSet read_preset_map(const YamlReader& r, const YAML::Node& n, const std::string& path,
-                         const PresetKind& kind, const std::string& folder, const ParamSet& base,
-                         const std::vector<std::string>& also) {
+namespace {
+
+ParamSet read_map(const YamlReader& r, const YAML::Node& n, const std::string& path,
+                  const PresetKind& kind, const std::string& folder, const ParamSet* base,
+                  const std::vector<std::string>& also) {
   if (!n.IsMap()) r.fail(n, path, fmt::format("{} must be a map", path));
-  ParamSet params = base;
-  if (n["preset"])
-    params = find_preset(kind, r.string(n["preset"], path + ".preset"), folder,
-                         r.where(n["preset"], path + ".preset"))
-                 .params;
+  ParamSet params = n["preset"] ? find_preset(kind, r.string(n["preset"], path + ".preset"), folder,
+                                              r.where(n["preset"], path + ".preset"))
+                                      .params
+                    : base ? *base
+                           : find_preset(kind, kind.fallback, folder, {}).params;
   std::vector<std::string> skip = also;
   skip.push_back("preset");
   r.params(n, path, kind.decls, path, params, skip);
   return params;
+}
+
+}  // namespace
+
+ParamSet read_preset_map(const YamlReader& r, const YAML::Node& n, const std::string& path,
+                         const PresetKind& kind, const std::string& folder, const ParamSet& base,
+                         const std::vector<std::string>& also) {
+  return read_map(r, n, path, kind, folder, &base, also);
+}
+
+ParamSet read_preset_map(const YamlReader& r, const YAML::Node& n, const std::string& path,
+                         const PresetKind& kind, const std::string& folder,
+                         const std::vector<std::string>& also) {
+  return read_map(r, n, path, kind, folder, nullptr, also);
 }
 
 }  // namespace tsun

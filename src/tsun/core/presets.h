@@ -17,6 +17,7 @@ struct PresetKind {
   std::string folder;  // "brushes"
   std::string what;    // "brush preset", for messages
   const std::vector<ParamDecl>& decls;
+  std::string fallback;  // the preset used where a file names none ("mixed")
 };
 
 struct Preset {
@@ -45,5 +46,10 @@ class YamlReader;
 ParamSet read_preset_map(const YamlReader& reader, const YAML::Node& map, const std::string& path,
                          const PresetKind& kind, const std::string& base_folder,
                          const ParamSet& base, const std::vector<std::string>& also = {});
+
+// The same with the kind's fallback preset as the base, read only when the map names none.
+ParamSet read_preset_map(const YamlReader& reader, const YAML::Node& map, const std::string& path,
+                         const PresetKind& kind, const std::string& base_folder,
+                         const std::vector<std::string>& also = {});
 
 }  // namespace tsun

@@ -80,7 +80,7 @@ PaperParams paper_params_from(const ParamSet& p) {
 }
 
 PresetKind paper_presets() {
-  return {"papers", "paper preset", paper_param_decls()};
+  return {"papers", "paper preset", paper_param_decls(), "hsuan"};
 }
 
 }  // namespace tsun

@@ -8,10 +8,9 @@ PaperSetup read_paper_setup(const YamlReader& r, const YAML::Node& root, const s
   const YAML::Node paper = root["paper"] ? root["paper"] : YAML::Node(YAML::NodeType::Map);
   std::vector<std::string> allowed = also;
   allowed.push_back("seed");
-  setup.paper =
-      read_preset_map(r, paper, "paper", paper_presets(), folder,
-                      find_preset(paper_presets(), setup.preset, folder, {}).params, allowed);
-  if (paper["preset"]) setup.preset = r.string(paper["preset"], "paper.preset");
+  setup.paper = read_preset_map(r, paper, "paper", paper_presets(), folder, allowed);
+  setup.preset =
+      paper["preset"] ? r.string(paper["preset"], "paper.preset") : paper_presets().fallback;
   if (paper["seed"]) setup.seed = uint64_t(r.integer(paper["seed"], "paper.seed", 0, INT64_MAX));
   setup.diffusion = defaults_of(diffusion_param_decls());
   if (const YAML::Node d = root["diffusion"])

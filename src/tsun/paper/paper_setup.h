@@ -12,7 +12,7 @@
 namespace tsun {
 
 struct PaperSetup {
-  std::string preset = "hsuan";
+  std::string preset;  // the preset's name or file
   ParamSet paper;      // every paper parameter: the preset's, then the file's own
   uint64_t seed = 1;   // the sheet's fibres, absorbency and holes
   ParamSet diffusion;  // every diffusion parameter

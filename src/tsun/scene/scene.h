@@ -58,9 +58,8 @@ struct FogSettings {
   double luminance = 1.0;               // the fog's tone: 1 = bare paper
 };
 
-
 struct BrushSettings {
-  std::string preset = "mixed";  // a shipped preset (config/brushes/) or a .yaml file
+  std::string preset;  // a shipped preset (config/brushes/) or a .yaml file
   std::array<double, 3> ink_color{0.06, 0.055, 0.05};  // sRGB-encoded
   ParamSet params;  // every brush parameter: the preset's, then the scene's own values
 };
@@ -69,7 +68,7 @@ struct RenderSettings {
   int width = 960;
   int height = 540;
   std::vector<int> frames{1};
-  double max_memory_mb = 16384;  // refuse frame buffers bigger than this
+  double max_memory_mb = 16384;           // refuse frame buffers bigger than this
   std::vector<std::string> debug_layers;  // "streamline" (streamline.Y), "ridge" (ridge.Y)
 };
 

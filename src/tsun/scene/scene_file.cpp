@@ -217,10 +217,9 @@ Scene load_scene(const std::string& path, const std::vector<Override>& overrides
   if (const YAML::Node n = root["surface"])
     r.params(n, "surface", surface_param_decls(), "surface", s.surface);
   const YAML::Node brush = root["brush"] ? root["brush"] : YAML::Node(YAML::NodeType::Map);
-  s.brush.params =
-      read_preset_map(r, brush, "brush", brush_presets(), base,
-                      find_preset(brush_presets(), s.brush.preset, base, {}).params, {"ink_color"});
-  if (brush["preset"]) s.brush.preset = r.string(brush["preset"], "brush.preset");
+  s.brush.params = read_preset_map(r, brush, "brush", brush_presets(), base, {"ink_color"});
+  s.brush.preset =
+      brush["preset"] ? r.string(brush["preset"], "brush.preset") : brush_presets().fallback;
   if (root["styles"]) {
     read_styles(r, root["styles"], styles, base, s);
   } else {
