@@ -1,5 +1,7 @@
 #include "tsun/brush/bristle_sums.h"
 
+#include "tsun/core/lanes.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -45,32 +47,17 @@ BristleSums sum_bristles_reference(const BristleArrays& b, size_t i0, size_t i1,
 }
 
 namespace {
-
-// Four lanes in GCC's portable vector extension (SSE on x86-64, NEON on arm64).
-using f4 = float __attribute__((vector_size(16)));
-using i4 = int32_t __attribute__((vector_size(16)));
+using lanes::clamp01;
+using lanes::f4;
+using lanes::i4;
+using lanes::select;
+using lanes::vabs;
+using lanes::vmax;
+using lanes::vmin;
 
 f4 load(const std::vector<float>& v, size_t i) {
-  f4 out;
-  std::memcpy(&out, v.data() + i, sizeof out);
-  return out;
+  return lanes::load(v.data() + i);
 }
-f4 vmax(f4 a, f4 b) {
-  return a > b ? a : b;
-}
-f4 vmin(f4 a, f4 b) {
-  return a < b ? a : b;
-}
-f4 vabs(f4 a) {
-  return a < 0 ? -a : a;
-}
-f4 clamp01(f4 a) {
-  return vmin(vmax(a, f4{} + 0.0f), f4{} + 1.0f);
-}
-f4 select(i4 mask, f4 a, f4 b) {
-  return mask ? a : b;
-}
-
 }  // namespace
 
 BristleSums sum_bristles(const BristleArrays& b, size_t i0, size_t i1, const PixelBrush& px) {

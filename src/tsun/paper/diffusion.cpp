@@ -1,5 +1,7 @@
 #include "tsun/paper/diffusion.h"
 
+#include "tsun/core/lanes.h"
+
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -48,7 +50,7 @@ constexpr float kDry = 1e-7f;  // water below this is gone
 constexpr float kInvLength[8] = {1, 0.70710678f, 1, 0.70710678f, 1, 0.70710678f, 1, 0.70710678f};
 
 // The simulation's state: double-buffered water, inflow momentum and carbon (per layer and
-// particle size), the ink still on the surface, and each step's flow fractions.
+// particle size) and the ink still on the surface.
 class InkFlow {
  public:
   InkFlow(const PaperSheet& paper, const PaperParams& params, const DiffusionSettings& settings,
@@ -61,17 +63,15 @@ class InkFlow {
         layers_(layers),
         tiles_x_((W_ + kTile - 1) / kTile),
         tiles_y_((H_ + kTile - 1) / kTile) {
-    const size_t n = size_t(S_) * (H_ + 2);
+    const size_t n = paper.grid_size();
     for (int b = 0; b < 2; ++b) {
       water_[b].assign(n, 0.0f), mx_[b].assign(n, 0.0f), my_[b].assign(n, 0.0f);
       carbon_[b].assign(size_t(layers) * kClasses, {});
     }
     surface_water_.assign(n, 0.0f);
     surface_carbon_.assign(size_t(layers) * kClasses, {});
-    for (auto& f : flow_) f.assign(n, 0.0f);
-    for (auto& m : mobile_) m.assign(n, 0.0f);
     const size_t tiles = size_t(tiles_x_) * tiles_y_;
-    wet_.assign(tiles, 0), surface_.assign(tiles, 0), flow_dirty_.assign(tiles, 0);
+    wet_.assign(tiles, 0), surface_.assign(tiles, 0);
     flowing_.assign(tiles, 0);
     ran_.assign(tiles, 0), ran_before_.assign(tiles, 0);
     tile_water_.assign(tiles, 0), tile_evaporated_.assign(tiles, 0);
@@ -82,7 +82,7 @@ class InkFlow {
   // Carbon planes are made when ink of that layer and size first arrives.
   std::vector<float>& carbon(int buffer, int plane) {
     auto& c = carbon_[buffer][plane];
-    if (c.empty()) c.assign(size_t(S_) * (H_ + 2), 0.0f);
+    if (c.empty()) c.assign(paper_.grid_size(), 0.0f);
     return c;
   }
   // Per carbon plane and tile: whether the tile has ever held that carbon. A tile whose
@@ -94,7 +94,7 @@ class InkFlow {
   }
   std::vector<float>& surface_carbon(int plane) {
     auto& c = surface_carbon_[plane];
-    if (c.empty()) c.assign(size_t(S_) * (H_ + 2), 0.0f);
+    if (c.empty()) c.assign(paper_.grid_size(), 0.0f);
     return c;
   }
 
@@ -124,30 +124,40 @@ class InkFlow {
     tbb::parallel_for(size_t(0), surface_.size(), [&](size_t t) {
       if (!surface_[t]) return;
       bool left = false;
-      for_papels(t, [&](size_t i) {
-        const float w = surface_water_[i];
-        bool any = w > 0;
-        for (auto& c : surface_carbon_) any = any || (!c.empty() && c[i] > 0);
-        if (!any) return;
-        const float share = w < 1e-4f ? 1.0f : params_.refill;
-        water_[cur_][i] += w * share;
-        surface_water_[i] = w * (1 - share);
-        for (size_t plane = 0; plane < surface_carbon_.size(); ++plane) {
-          auto& sc = surface_carbon_[plane];
-          if (sc.empty() || sc[i] <= 0) continue;
-          const float c = share == 1.0f ? sc[i] : sc[i] * share;
-          carbon_[cur_][plane][i] += c;
-          sc[i] -= c;
+      for_rows(t, [&](size_t row, int w) {
+        float* water = water_[cur_].data() + row;
+        float* surface_water = surface_water_.data() + row;
+        float share[kTile];
+        int wet = 0;
+        for (int x = 0; x < w; ++x) {
+          const float sw = surface_water[x];
+          share[x] = sw < 1e-4f ? 1.0f : params_.refill;
+          water[x] += sw * share[x];
+          surface_water[x] = sw * (1 - share[x]);
+          wet += surface_water[x] > 0;
         }
-        left = left || surface_water_[i] > 0;
-        for (auto& c : surface_carbon_) left = left || (!c.empty() && c[i] > 0);
+        left = left || wet > 0;
+        // Surface carbon lies only in tiles its layer has inked.
+        for (size_t plane = 0; plane < surface_carbon_.size(); ++plane) {
+          if (surface_carbon_[plane].empty() || !inked_[plane][t]) continue;
+          float* surface = surface_carbon_[plane].data() + row;
+          float* carbon = carbon_[cur_][plane].data() + row;
+          int inked = 0;
+          for (int x = 0; x < w; ++x) {
+            const float c = surface[x] * share[x];
+            carbon[x] += c;
+            surface[x] -= c;
+            inked += surface[x] > 0;
+          }
+          left = left || inked > 0;
+        }
       });
       surface_[t] = left;
       wet_[t] = 1;
     });
   }
 
-  // One step: out-flow fractions, then every papel gathers what flows in.
+  // One step: per tile, the out-flow fractions, then every papel gathers what flows in.
   void step() {
     // The tiles to run: the wet ones and their neighbours (which may receive water).
     for (size_t t = 0; t < ran_.size(); ++t) {
@@ -161,24 +171,12 @@ class InkFlow {
         }
       ran_[t] = near;
     }
-    for (auto& m : mobile_tile_) m.assign(wet_.size(), 0);
-    tbb::parallel_for(size_t(0), ran_.size(), [&](size_t t) {
-      flowing_[t] = 0;
-      if (wet_[t]) {
-        out_flow(t);
-      } else if (flow_dirty_[t]) {  // a dry tile's neighbours must read no flow from it
-        for_papels(t, [&](size_t i) {
-          for (auto& f : flow_) f[i] = 0;
-          for (auto& m : mobile_) m[i] = 0;
-        });
-        flow_dirty_[t] = 0;
-      }
-    });
     inked_next_.assign(carbon_[cur_].size() * wet_.size(), 0);
     for (size_t plane = 0; plane < carbon_[cur_].size(); ++plane) inked(int(plane));
     tbb::parallel_for(size_t(0), ran_.size(), [&](size_t t) {
+      flowing_[t] = 0;
       if (ran_[t]) {
-        gather(t);
+        flow_tile(t);
       } else if (ran_before_[t]) {
         copy_tile(t);  // the other buffer of a tile that stopped running is a step behind
       }
@@ -275,81 +273,130 @@ class InkFlow {
     }
   }
 
-  // Pass 1, eqs. 4.2-4.4, 4.6 and R_k: how much of each papel's water leaves towards each
-  // neighbour, as fractions of its water, and which carbon sizes go with it.
-  void out_flow(size_t t) {
-    bool flowing = false;
-    bool any_mobile[kClasses] = {};
-    const std::vector<float>& water = water_[cur_];
-    const std::vector<float>& mx = mx_[cur_];
-    const std::vector<float>& my = my_[cur_];
+  // The flow fractions of one tile and the papels around it, worked out where they are used
+  // so they never travel through memory: [direction][local papel]. Local column lx is paper
+  // column x0 - 1 + lx: a one-papel halo, and rows as wide as a whole number of lanes.
+  static constexpr int kLocal = kTile + 4;
+  static_assert(kLocal % lanes::kWidth == 0 && kLocal >= kTile + 2);
+  struct TileFlows {
+    float flow[8][kLocal * kLocal];           // fraction of the water leaving towards k
+    float mobile[kClasses][kLocal * kLocal];  // the carbon share of that size that goes along
+    bool any_mobile[kClasses];                // anywhere in the tile or its halo
+    bool flowing;                             // any of the tile's own papels sends water
+  };
+
+  // Eqs. 4.2-4.4, 4.6 and R_k for tile t's papels and the ring around them: how much of each
+  // papel's water leaves towards each neighbour, as fractions of its water, and which carbon
+  // sizes go with it. Papels off the paper send nothing. Worked a row at a time, four papels
+  // at once, every quantity for every papel and then chosen, with no branches; what a
+  // condition rules out is never used. (Lanes past the paper's edge read the grids' slack.)
+  void tile_flows(size_t t, TileFlows& f) const {
+    using lanes::f4, lanes::i4, lanes::load, lanes::select, lanes::splat;
     const int x0 = int(t % tiles_x_) * kTile, y0 = int(t / tiles_x_) * kTile;
+    const int w = tile_width(t), h = tile_height(t);
+    const float* water = water_[cur_].data();
+    const float* mxs = mx_[cur_].data();
+    const float* mys = my_[cur_].data();
+    const f4 zero = splat(0);
     const float a1 = params_.gradient_weight, a4 = params_.inertia_weight;
-    const float mass_filter = params_.mass_filter;
-    for (int y = y0; y < y0 + tile_height(t); ++y) {
-      for (int x = x0; x < x0 + tile_width(t); ++x) {
-        const size_t i = paper_.index(x, y);
-        const float w = water[i];
-        const float free = w - paper_.holds[i];
-        if (free <= 0) {
-          for (auto& f : flow_) f[i] = 0;
-          mobile_[0][i] = mobile_[1][i] = 0;
-          continue;
-        }
-        // The four factors, per neighbour.
-        float g[8], in[8], gsum = 0, isum = 0;
-        const bool edge = x == 0 || y == 0 || x == W_ - 1 || y == H_ - 1;
-        for (int k = 0; k < 8; ++k) {
-          g[k] = std::max(0.0f, w - water[i + offset_[k]]);  // eq. 4.4, u(W_c - W_k)
-          in[k] =
-              std::max(0.0f, (mx[i] * kNeighbourDx[k] + my[i] * kNeighbourDy[k]) * kInvLength[k]);
-          if (edge) {
-            const int nx = x + kNeighbourDx[k], ny = y + kNeighbourDy[k];
-            if (nx < 0 || ny < 0 || nx >= W_ || ny >= H_) g[k] = in[k] = 0;
-          }
-          gsum += g[k], isum += in[k];
-        }
-        // Eq. 4.2's share K of the water that can go, split by R_k's weights between two
-        // flows. The gradient's (alpha1 G_k) goes downhill, and no more of it than would level
-        // the papel with its drier neighbours (Fig 4.4: between equally wet papels it stops),
-        // or it overshoots and the water rings from papel to papel. The rest (alpha2 A_k +
-        // alpha3 m_k + alpha4 I_k: capillary pull along the fibres, towards absorbent papels,
-        // and inertia) draws on all the free water, so the paper's grain shapes the spread.
-        const float pull_sum = paper_.pull_sum[i] + (isum > 0 ? a4 : 0);
-        const float total = a1 + pull_sum;
-        if (total <= 0 || (gsum <= 0 && pull_sum <= 0)) {
-          for (auto& f : flow_) f[i] = 0;
-          mobile_[0][i] = mobile_[1][i] = 0;
-          continue;
-        }
-        const float K = paper_.out_rate[i];
-        flowing = true;
-        const float down = gsum > 0 ? K * (a1 / total) * std::min(free, gsum / 4) : 0;
-        const float drawn = K * (pull_sum / total) * free;
-        const float out = down + drawn;
-        const float gs = gsum > 0 ? down / (gsum * w) : 0;
-        const float ps = pull_sum > 0 ? drawn / (pull_sum * w) : 0;
-        const float is = isum > 0 ? a4 / isum : 0;
-        for (int k = 0; k < 8; ++k) flow_[k][i] = gs * g[k] + ps * (paper_.pull[k][i] + is * in[k]);
-        // The filters of 4.2.2: a particle larger than the holes stays; one heavier than
-        // T_p = mass_filter * out-flow / hole^2 (eq. 4.3) stays.
-        const float hole = paper_.hole[i];
-        const float threshold = mass_filter * out / (hole * hole);
-        // What moves of the carbon that may: the fibres catch some on the way (4.1).
-        const float carry = 1 - params_.stickiness * paper_.absorbency[i];
-        for (int c = 0; c < kClasses; ++c) {
-          mobile_[c][i] = kDiameter[c] <= hole && kMass[c] <= threshold ? carry : 0.0f;
-          any_mobile[c] = any_mobile[c] || mobile_[c][i] > 0;
+    const float mass_filter = params_.mass_filter, stickiness = params_.stickiness;
+    // The local columns on the paper: lo..hi-1.
+    const int lo = x0 == 0 ? 1 : 0, hi = std::min(w + 2, W_ - x0 + 1);
+    f.flowing = false;
+    for (int c = 0; c < kClasses; ++c) f.any_mobile[c] = false;
+    for (int ly = 0; ly < h + 2; ++ly) {
+      const int y = y0 - 1 + ly;
+      const size_t j0 = size_t(ly) * kLocal;
+      if (y < 0 || y >= H_) {
+        for (auto& plane : f.flow) std::fill_n(plane + j0, kLocal, 0.0f);
+        for (auto& plane : f.mobile) std::fill_n(plane + j0, kLocal, 0.0f);
+        continue;
+      }
+      const size_t i0 = paper_.index(x0 - 1, y);
+      // The four factors, per neighbour: eq. 4.4's u(W_c - W_k), and the inertia.
+      float g[8][kLocal], in[8][kLocal];
+      for (int k = 0; k < 8; ++k) {
+        const float* wk = water + long(i0) + offset_[k];
+        const float dx = float(kNeighbourDx[k]), dy = float(kNeighbourDy[k]);
+        for (int m = 0; m < kLocal; ++m) {
+          g[k][m] = std::max(0.0f, water[i0 + m] - wk[m]);
+          in[k][m] = std::max(0.0f, (mxs[i0 + m] * dx + mys[i0 + m] * dy) * kInvLength[k]);
         }
       }
+      // Nothing leaves the paper.
+      auto off_paper = [&](int lx) {
+        const int x = x0 - 1 + lx;
+        for (int k = 0; k < 8; ++k) {
+          const int nx = x + kNeighbourDx[k], ny = y + kNeighbourDy[k];
+          if (nx < 0 || ny < 0 || nx >= W_ || ny >= H_) g[k][lx] = in[k][lx] = 0;
+        }
+      };
+      if (y == 0 || y == H_ - 1) {
+        for (int lx = lo; lx < hi; ++lx) off_paper(lx);
+      } else {
+        if (x0 == 0) off_paper(1);
+        if (x0 - 1 + hi == W_) off_paper(hi - 1);
+      }
+      float gsum[kLocal], isum[kLocal];
+      for (int m = 0; m < kLocal; ++m) {
+        float gs = 0, is = 0;
+        for (int k = 0; k < 8; ++k) gs += g[k][m], is += in[k][m];
+        gsum[m] = gs, isum[m] = is;
+      }
+      // Eq. 4.2's share K of the water that can go, split by R_k's weights between two
+      // flows. The gradient's (alpha1 G_k) goes downhill, and no more of it than would level
+      // the papel with its drier neighbours (Fig 4.4: between equally wet papels it stops),
+      // or it overshoots and the water rings from papel to papel. The rest (alpha2 A_k +
+      // alpha3 m_k + alpha4 I_k: capillary pull along the fibres, towards absorbent papels,
+      // and inertia) draws on all the free water, so the paper's grain shapes the spread.
+      i4 sending = {};
+      for (int m = 0; m < kLocal; m += lanes::kWidth) {
+        const size_t i = i0 + size_t(m);
+        const i4 lane = lanes::lane_index(m);
+        const i4 on_paper = (lane >= lo) & (lane < hi);
+        const f4 wc = load(water + i), free = wc - load(paper_.holds.data() + i);
+        const f4 gs = load(gsum + m), is = load(isum + m);
+        const f4 pull_sum = load(paper_.pull_sum.data() + i) + select(is > 0, splat(a4), zero);
+        const f4 total = a1 + pull_sum;
+        const i4 downhill = gs > 0, pulled = pull_sum > 0;
+        const i4 sends = on_paper & (free > 0) & (total > 0) & (downhill | pulled);
+        const f4 K = load(paper_.out_rate.data() + i);
+        const f4 down =
+            select(sends & downhill, K * (a1 / total) * lanes::vmin(free, gs / 4), zero);
+        const f4 drawn = select(sends, K * (pull_sum / total) * free, zero);
+        const f4 gshare = select(downhill, down / (gs * wc), zero);
+        const f4 pshare = select(sends & pulled, drawn / (pull_sum * wc), zero);
+        const f4 ishare = select(is > 0, a4 / is, zero);
+        for (int k = 0; k < 8; ++k) {
+          const f4 pull = load(paper_.pull[k].data() + i);
+          lanes::store(
+              f.flow[k] + j0 + m,
+              select(sends, gshare * load(g[k] + m) + pshare * (pull + ishare * load(in[k] + m)),
+                     zero));
+        }
+        // The filters of 4.2.2: a particle larger than the holes stays; one heavier than
+        // T_p = mass_filter * out-flow / hole^2 (eq. 4.3) stays. What moves of the carbon
+        // that may: the fibres catch some on the way (4.1).
+        const f4 hole = load(paper_.hole.data() + i);
+        const f4 threshold = mass_filter * (down + drawn) / (hole * hole);
+        const f4 carry = 1 - stickiness * load(paper_.absorbency.data() + i);
+        for (int c = 0; c < kClasses; ++c) {
+          const i4 moves = sends & (kDiameter[c] <= hole) & (kMass[c] <= threshold);
+          lanes::store(f.mobile[c] + j0 + m, select(moves, carry, zero));
+          f.any_mobile[c] = f.any_mobile[c] || lanes::any(moves);
+        }
+        sending |= sends & (lane >= 1) & (lane <= w);
+      }
+      f.flowing = f.flowing || (ly >= 1 && ly <= h && lanes::any(sending));
     }
-    flow_dirty_[t] = 1;
-    flowing_[t] = flowing;
-    for (int c = 0; c < kClasses; ++c) mobile_tile_[c][t] = any_mobile[c];
   }
 
-  // Pass 2: every papel gathers from its eight neighbours, loses what it sent, evaporates.
-  void gather(size_t t) {
+  // One step of tile t: the flows, then every papel gathers from its eight neighbours, loses
+  // what it sent, evaporates; the carbon goes with the water.
+  void flow_tile(size_t t) {
+    TileFlows f;
+    tile_flows(t, f);
+    flowing_[t] = f.flowing;
     const int next = 1 - cur_;
     const std::vector<float>& water = water_[cur_];
     float* water_next = water_[next].data();
@@ -357,6 +404,8 @@ class InkFlow {
     float* my_next = my_[next].data();
     const int x0 = int(t % tiles_x_) * kTile, y0 = int(t / tiles_x_) * kTile;
     const int w = tile_width(t);
+    long local_offset[8];
+    for (int k = 0; k < 8; ++k) local_offset[k] = long(kNeighbourDy[k]) * kLocal + kNeighbourDx[k];
     double tile_water = 0, tile_evaporated = 0;
     float sent[kTile];
     // The carbon planes that can be non-zero here: held by this tile or a neighbour.
@@ -372,74 +421,75 @@ class InkFlow {
         }
       if (planes[plane]) inked_next_[plane * wet_.size() + t] = 1;
     }
+    bool used[kClasses] = {};
+    for (size_t plane = 0; plane < planes.size(); ++plane)
+      used[plane % kClasses] =
+          used[plane % kClasses] || (planes[plane] && !carbon_[cur_][plane].empty());
     for (int y = y0; y < y0 + tile_height(t); ++y) {
       const size_t row = paper_.index(x0, y);
+      const size_t local_row = size_t(y - y0 + 1) * kLocal + 1;
       for (int x = 0; x < w; ++x) {
         float s = 0;
-        for (int k = 0; k < 8; ++k) s += flow_[k][row + x];
+        for (int k = 0; k < 8; ++k) s += f.flow[k][local_row + x];
         sent[x] = s;
       }
+      // From the neighbour in direction k, its flow in the opposite direction, (k + 4) % 8,
+      // summed in the order of k for every papel.
+      float in[kTile] = {}, mx[kTile] = {}, my[kTile] = {};
+      for (int k = 0; k < 8; ++k) {
+        const float* wk = water.data() + long(row) + offset_[k];
+        const float* fk = f.flow[(k + 4) & 7] + long(local_row) + local_offset[k];
+        const float dx = float(kNeighbourDx[k]), dy = float(kNeighbourDy[k]);
+        for (int x = 0; x < w; ++x) {
+          const float flow = wk[x] * fk[x];
+          in[x] += flow;
+          mx[x] -= flow * dx * kInvLength[k];
+          my[x] -= flow * dy * kInvLength[k];
+        }
+      }
+      float evaporated[kTile];
       for (int x = 0; x < w; ++x) {
         const size_t i = row + size_t(x);
-        // From the neighbour in direction k, its flow in the opposite direction, (k + 4) % 8.
-        float in = 0, mx = 0, my = 0;
-        for (int k = 0; k < 8; ++k) {
-          const size_t q = size_t(long(i) + offset_[k]);
-          const float flow = water[q] * flow_[(k + 4) & 7][q];
-          in += flow;
-          mx -= flow * kNeighbourDx[k] * kInvLength[k];
-          my -= flow * kNeighbourDy[k] * kInvLength[k];
-        }
-        float wn = water[i] * (1 - sent[x]) + in;
+        float wn = water[i] * (1 - sent[x]) + in[x];
         float e = evaporation_ * wn;
         wn -= e;
         if (wn < kDry) e += wn, wn = 0;
-        water_next[i] = wn, mx_next[i] = mx, my_next[i] = my;
-        tile_water += wn, tile_evaporated += e;
+        water_next[i] = wn, mx_next[i] = mx[x], my_next[i] = my[x];
+        evaporated[x] = e;
       }
+      for (int x = 0; x < w; ++x)
+        tile_water += water_next[row + size_t(x)], tile_evaporated += evaporated[x];
       // Per particle size, the share of each neighbour's carbon that flows in (its flow
       // towards us times its mobility), worked out once for all the layers.
       float share[kClasses][8][kTile], keep[kClasses][kTile];
-      bool used[kClasses] = {};
-      // A particle size that cannot move anywhere around this tile just stays: copy it.
-      bool moves[kClasses] = {};
-      for (int cls = 0; cls < kClasses; ++cls)
-        for (int dy = -1; dy <= 1 && !moves[cls]; ++dy)
-          for (int dx = -1; dx <= 1 && !moves[cls]; ++dx) {
-            const int x = tx + dx, y = ty + dy;
-            moves[cls] = x >= 0 && y >= 0 && x < tiles_x_ && y < tiles_y_ &&
-                         mobile_tile_[cls][size_t(y) * tiles_x_ + x];
-          }
-      for (size_t plane = 0; plane < planes.size(); ++plane)
-        used[plane % kClasses] =
-            used[plane % kClasses] || (planes[plane] && !carbon_[cur_][plane].empty());
       for (int cls = 0; cls < kClasses; ++cls) {
-        if (!used[cls] || !moves[cls]) continue;
-        const float* mobile = mobile_[cls].data();
+        if (!used[cls] || !f.any_mobile[cls]) continue;
+        const float* mobile = f.mobile[cls];
         for (int k = 0; k < 8; ++k) {
-          const float* flow = flow_[(k + 4) & 7].data();
+          const float* flow = f.flow[(k + 4) & 7];
           for (int x = 0; x < w; ++x) {
-            const size_t q = size_t(long(row) + x + offset_[k]);
+            const size_t q = size_t(long(local_row) + x + local_offset[k]);
             share[cls][k][x] = mobile[q] * flow[q];
           }
         }
-        for (int x = 0; x < w; ++x) keep[cls][x] = 1 - sent[x] * mobile[row + size_t(x)];
+        for (int x = 0; x < w; ++x) keep[cls][x] = 1 - sent[x] * mobile[local_row + size_t(x)];
       }
       for (size_t plane = 0; plane < carbon_[cur_].size(); ++plane) {
         const std::vector<float>& c = carbon_[cur_][plane];
         if (c.empty() || !planes[plane]) continue;
         const int cls = int(plane % kClasses);
         float* c_next = carbon_[next][plane].data();
-        if (!moves[cls]) {
+        // A particle size that cannot move anywhere around this tile just stays.
+        if (!f.any_mobile[cls]) {
           std::memcpy(c_next + row, c.data() + row, sizeof(float) * size_t(w));
           continue;
         }
-        for (int x = 0; x < w; ++x) {
-          const size_t i = row + size_t(x);
-          float in = 0;
-          for (int k = 0; k < 8; ++k) in += c[size_t(long(i) + offset_[k])] * share[cls][k][x];
-          c_next[i] = c[i] * keep[cls][x] + in;
+        float in[kTile] = {};
+        for (int k = 0; k < 8; ++k) {
+          const float* ck = c.data() + long(row) + offset_[k];
+          for (int x = 0; x < w; ++x) in[x] += ck[x] * share[cls][k][x];
         }
+        for (int x = 0; x < w; ++x) c_next[row + x] = c[row + x] * keep[cls][x] + in[x];
       }
     }
     tile_water_[t] = tile_water;
@@ -478,13 +528,10 @@ class InkFlow {
   std::vector<std::vector<float>> carbon_[2];  // [buffer][layer * kClasses + size]
   std::vector<float> surface_water_;
   std::vector<std::vector<float>> surface_carbon_;
-  std::array<std::vector<float>, 8> flow_;           // fraction of the water leaving towards k
-  std::array<std::vector<float>, kClasses> mobile_;  // 1 where that carbon size can leave
-  std::vector<uint8_t> wet_, surface_, flow_dirty_, flowing_, ran_, ran_before_;
+  std::vector<uint8_t> wet_, surface_, flowing_, ran_, ran_before_;
   std::vector<double> tile_water_, tile_evaporated_;
-  std::vector<std::vector<uint8_t>> inked_;                 // [plane][tile]
-  std::array<std::vector<uint8_t>, kClasses> mobile_tile_;  // any papel of the tile can move it
-  std::vector<uint8_t> inked_next_;                         // [plane * tiles + tile], this step's
+  std::vector<std::vector<uint8_t>> inked_;  // [plane][tile]
+  std::vector<uint8_t> inked_next_;          // [plane * tiles + tile], this step's
 };
 
 }  // namespace

@@ -63,7 +63,7 @@ FibreHit nearest_fibre(uint64_t seed, int x, int y, float cell, int count, float
 PaperSheet make_paper(const PaperParams& pp, int W, int H, uint64_t seed) {
   PaperSheet p;
   p.width = W, p.height = H, p.stride = W + 2;
-  const size_t n = size_t(W + 2) * (H + 2);
+  const size_t n = p.grid_size();
   p.absorbency.assign(n, 0.0f);
   p.hole.assign(n, 0.0f);
   p.holds.assign(n, 0.0f);
