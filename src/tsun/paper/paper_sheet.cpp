@@ -28,33 +28,65 @@ float value_noise(uint64_t seed, uint64_t stream, float x, float y, float scale)
   return (a + (b - a) * tx) + ((c + (d - c) * tx) - (a + (b - a) * tx)) * ty;
 }
 
-// Random fibres (Hsuan paper): straight segments scattered over the sheet, found per papel by
-// looking at the cells around it. Each cell of `cell` papels holds `count` fibres.
+// Random fibres (Hsuan paper): straight segments scattered over the sheet, each cell of
+// `cell` papels holding `count` of them, made once per cell and then found per papel by
+// looking at the cells around it.
+struct Fibre {
+  float fx, fy, angle, half, dx, dy;  // centre, direction, half length
+};
+struct FibreCells {
+  float cell = 0, length = 0;
+  int count = 0, reach = 0;  // fibres per cell; cells a fibre can reach across
+  int x0 = 0, y0 = 0, columns = 0, rows = 0;
+  std::vector<Fibre> fibres;  // [row][column][count]
+
+  FibreCells(uint64_t seed, int W, int H, float cell_, int count_, float length_)
+      : cell(cell_), length(length_), count(count_), reach(int(std::ceil(length_ / cell_))) {
+    x0 = -reach, y0 = -reach;
+    columns = int(std::floor(float(W - 1) / cell)) + 2 * reach + 1;
+    rows = int(std::floor(float(H - 1) / cell)) + 2 * reach + 1;
+    fibres.resize(size_t(columns) * rows * count);
+    tbb::parallel_for(0, rows, [&](int r) {
+      const int j = y0 + r;
+      for (int c = 0; c < columns; ++c) {
+        const int i = x0 + c;
+        for (int f = 0; f < count; ++f) {
+          auto u = [&](uint64_t k) {
+            return float(random_uniform(
+                {seed, kFibreLine, uint64_t(uint32_t(i)), uint64_t(uint32_t(j)), uint64_t(f), k}));
+          };
+          Fibre& fib = fibres[(size_t(r) * columns + c) * count + f];
+          fib.fx = (i + u(0)) * cell, fib.fy = (j + u(1)) * cell;
+          fib.angle = std::numbers::pi_v<float> * u(2);
+          fib.half = 0.5f * length * (0.5f + u(3));
+          fib.dx = std::cos(fib.angle), fib.dy = std::sin(fib.angle);
+        }
+      }
+    });
+  }
+};
+
 struct FibreHit {
   float strength = 0;  // 1 on the fibre's axis, 0 from 0.75 papel away
   float angle = 0;
 };
-FibreHit nearest_fibre(uint64_t seed, int x, int y, float cell, int count, float length) {
+FibreHit nearest_fibre(const FibreCells& cells, int x, int y) {
   FibreHit best;
-  const int cx = int(std::floor(x / cell)), cy = int(std::floor(y / cell));
-  const int reach = int(std::ceil(length / cell));
+  const int cx = int(std::floor(x / cells.cell)), cy = int(std::floor(y / cells.cell));
   const float px = x + 0.5f, py = y + 0.5f;
-  for (int j = cy - reach; j <= cy + reach; ++j)
-    for (int i = cx - reach; i <= cx + reach; ++i)
-      for (int f = 0; f < count; ++f) {
-        auto u = [&](uint64_t k) {
-          return float(random_uniform(
-              {seed, kFibreLine, uint64_t(uint32_t(i)), uint64_t(uint32_t(j)), uint64_t(f), k}));
-        };
-        const float fx = (i + u(0)) * cell, fy = (j + u(1)) * cell;
-        const float angle = std::numbers::pi_v<float> * u(2);
-        const float half = 0.5f * length * (0.5f + u(3));
-        const float dx = std::cos(angle), dy = std::sin(angle);
-        const float along = std::clamp((px - fx) * dx + (py - fy) * dy, -half, half);
-        const float ex = px - (fx + along * dx), ey = py - (fy + along * dy);
+  for (int j = cy - cells.reach; j <= cy + cells.reach; ++j)
+    for (int i = cx - cells.reach; i <= cx + cells.reach; ++i) {
+      const Fibre* fib =
+          &cells
+               .fibres[(size_t(j - cells.y0) * cells.columns + size_t(i - cells.x0)) * cells.count];
+      for (int f = 0; f < cells.count; ++f, ++fib) {
+        const float along =
+            std::clamp((px - fib->fx) * fib->dx + (py - fib->fy) * fib->dy, -fib->half, fib->half);
+        const float ex = px - (fib->fx + along * fib->dx), ey = py - (fib->fy + along * fib->dy);
         const float strength = 1 - std::sqrt(ex * ex + ey * ey) / 0.75f;
-        if (strength > best.strength) best = {strength, angle};
+        if (strength > best.strength) best = {strength, fib->angle};
       }
+    }
   return best;
 }
 
@@ -76,11 +108,12 @@ PaperSheet make_paper(const PaperParams& pp, int W, int H, uint64_t seed) {
   const float cell = std::max(8.0f, pp.fibre_length);
   const int per_cell = std::max(1, int(std::lround(pp.fibre_density * cell * cell / 100)));
   std::vector<FibreHit> fibre(lines ? size_t(W) * H : 0);
-  if (lines)
+  if (lines) {
+    const FibreCells cells(seed, W, H, cell, per_cell, pp.fibre_length);
     tbb::parallel_for(0, H, [&](int y) {
-      for (int x = 0; x < W; ++x)
-        fibre[size_t(y) * W + x] = nearest_fibre(seed, x, y, cell, per_cell, pp.fibre_length);
+      for (int x = 0; x < W; ++x) fibre[size_t(y) * W + x] = nearest_fibre(cells, x, y);
     });
+  }
 
   tbb::parallel_for(0, H, [&](int y) {
     for (int x = 0; x < W; ++x) {
