@@ -19,10 +19,10 @@ void BM_OutlineFrame1080p(benchmark::State& state) {
     RenderedFrame f = render_frame(s.shot, 1, stats);
     benchmark::DoNotOptimize(f.painting.ink.data());
     for (auto& [stage, sec] : stats.seconds) state.counters[stage] += sec;
-    state.counters["strokes"] = stats.strokes["outline"];
+    state.counters["stroke_count"] = stats.strokes["outline"];
   }
   for (auto& [name, c] : state.counters)
-    if (name != "strokes") c = benchmark::Counter(c.value / state.iterations());
+    if (name != "stroke_count") c = benchmark::Counter(c.value / state.iterations());
   state.counters["triangles"] = double(s.terrain.mesh.triangles.size());
 }
 BENCHMARK(BM_OutlineFrame1080p)->Unit(benchmark::kMillisecond)->UseRealTime();

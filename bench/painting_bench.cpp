@@ -34,10 +34,11 @@ void BM_FourStylePainting1080p(benchmark::State& state) {
     for (auto& [stage, sec] : stats.seconds) state.counters[stage] += sec;
     int strokes = 0;
     for (auto& [style, n] : stats.strokes) strokes += n;
-    state.counters["strokes"] = strokes;
+    state.counters["stroke_count"] = strokes;
   }
+  // Seconds per stage (the "strokes" stage makes them), averaged over the iterations.
   for (auto& [name, c] : state.counters)
-    if (name != "strokes") c = benchmark::Counter(c.value / double(state.iterations()));
+    if (name != "stroke_count") c = benchmark::Counter(c.value / double(state.iterations()));
 }
 BENCHMARK(BM_FourStylePainting1080p)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -1,5 +1,6 @@
 # The Li River between Guilin and Yangshuo: tower karst on both banks, seen from a camera that
-# drifts slowly downstream (south) above the water. `make demo` renders frames 1, 25 and 49.
+# drifts slowly downstream (south) above the water: about 6 m a frame, 2.8 km in 480 frames
+# (20 s at 24 fps). `make demo` renders frames 1, 241 and 481.
 #
 # Terrain: yangshuo_li_river_648x648_u16_feet.png, 648 x 648 samples about 90 m apart, heights
 # in feet (see CREDITS.md).
@@ -11,8 +12,8 @@ terrain:
 camera:
   keys:
     - {frame: 1,  position: [27000, 700, 20700], look_at: [28800, 150, 29700], fov: 50}
-    - {frame: 25, position: [27450, 690, 22050], look_at: [29250, 150, 31050], fov: 50}
-    - {frame: 49, position: [27900, 680, 23400], look_at: [29700, 150, 32400], fov: 50}
+    - {frame: 241, position: [27450, 690, 22050], look_at: [29250, 150, 31050], fov: 50}
+    - {frame: 481, position: [27900, 680, 23400], look_at: [29700, 150, 32400], fov: 50}
 
 light:
   direction: [-0.5, 0.8, 0.6]   # towards the light: high in the north-west... of the picture
@@ -37,7 +38,7 @@ styles:
 render:
   width: 960
   height: 540
-  frames: "1-49x24"
+  frames: "1-481x240"
 
 output:
   path: out/li_river.####.exr

@@ -160,29 +160,31 @@ TEST(Styles, DarkerRockGetsMoreInkPerStroke) {
 }
 
 TEST(Styles, StrokesKeepTheirIdsAndParametersBetweenFrames) {
-  Frame a = frame(10), b = frame(11);
-  for (int style : {kHemp, kLotus, kAxe, kRaindrop, kMiDot}) {
-    std::set<uint64_t> ids_a, ids_b;
-    for (const Stroke& s : a.strokes[style]) ids_a.insert(s.id);
-    for (const Stroke& s : b.strokes[style]) ids_b.insert(s.id);
-    ASSERT_FALSE(ids_a.empty());
-    size_t shared = 0;
-    for (uint64_t id : ids_a) shared += ids_b.count(id);
-    // Issue 6 asks for 95%; between these frames the styles keep 89-94% today (hemp-fiber 94%,
-    // axe-cut 91%, raindrop 89%: streamlines and dots newly hidden, off the frame or past the
-    // level of detail as the camera moves some 60 m a frame). This holds the line where it is;
-    // see the issue's note.
-    const size_t least = style == kLotus || style == kMiDot ? 4 : 85;  // few, so coarse
-    if (ids_a.size() >= 20) EXPECT_GE(100 * shared, least * ids_a.size()) << "style " << style;
-    // The same stroke keeps its brush.
-    for (const Stroke& s : a.strokes[style])
-      for (const Stroke& t : b.strokes[style])
-        if (s.id == t.id) {
-          EXPECT_EQ(s.brush.wetness, t.brush.wetness);
-          EXPECT_EQ(s.brush.bristles_per_radius, t.brush.bristles_per_radius);
-          EXPECT_EQ(s.technique, t.technique);
-          break;
-        }
+  // The sample's camera drifts about 6 m a frame. Issue 6: at least 95% of the stroke ids are
+  // the same from one frame to the next (either way: few vanish, few appear).
+  for (int first : {10, 200}) {
+    Frame a = frame(first), b = frame(first + 1);
+    for (int style : {kHemp, kLotus, kAxe, kRaindrop, kMiDot}) {
+      std::set<uint64_t> ids_a, ids_b;
+      for (const Stroke& s : a.strokes[style]) ids_a.insert(s.id);
+      for (const Stroke& s : b.strokes[style]) ids_b.insert(s.id);
+      ASSERT_GE(ids_a.size(), 50u) << "style " << style;
+      size_t shared = 0;
+      for (uint64_t id : ids_a) shared += ids_b.count(id);
+      EXPECT_GE(100 * shared, 95 * ids_a.size()) << "style " << style << " frame " << first;
+      EXPECT_GE(100 * shared, 95 * ids_b.size()) << "style " << style << " frame " << first;
+      // The same stroke keeps its brush and technique.
+      for (const Stroke& s : a.strokes[style])
+        for (const Stroke& t : b.strokes[style])
+          if (s.id == t.id) {
+            EXPECT_EQ(s.brush.wetness, t.brush.wetness);
+            EXPECT_EQ(s.brush.bristles_per_radius, t.brush.bristles_per_radius);
+            EXPECT_EQ(s.technique, t.technique);
+            EXPECT_EQ(s.tension, t.tension);
+            EXPECT_EQ(s.layer, t.layer);
+            break;
+          }
+    }
   }
 }
 

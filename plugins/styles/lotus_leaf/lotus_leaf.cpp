@@ -1,5 +1,6 @@
 // lotus-leaf (he-ye ts'un): the veins of a lotus leaf: only the streamlines that start on ridge
-// faces, as far as they run over ridge faces, vertical brush (thesis 7.4.2, Fig 7.6).
+// faces, `reach` metres down from the ridge, vertical brush (thesis 7.4.2, Fig 7.6). The reach
+// is measured on the surface, so a stroke is the same from every camera.
 #include "tsun/style/registry.h"
 #include "tsun/style/texture_style.h"
 
@@ -8,26 +9,28 @@ namespace {
 
 class LotusLeaf : public Style {
  public:
-  explicit LotusLeaf(const ParamSet& p) : p_(texture_params_from(p)) {}
+  explicit LotusLeaf(const ParamSet& p) : p_(texture_params_from(p)), reach_(p.real("reach")) {}
   std::vector<Stroke> strokes(const FrameView& f) const override {
     RunOptions o = run_options(p_);
     o.ridges_only = true;
-    o.on_ridges = true;
+    o.reach = reach_;
     return strokes_along_runs(f, p_, o, Technique::Vertical);
   }
 
  private:
   TextureParams p_;
+  double reach_;
 };
 
 }  // namespace
 
 StyleInfo tsun_style_lotus_leaf() {
+  std::vector<ParamDecl> params = texture_params(2.0, 6, 0.2);
+  params.push_back(reach_param(300));
   StyleInfo info{
       "lotus_leaf", "lotus_leaf",
       "lotus-leaf ts'un: vein-like strokes down from the ridge faces, vertical brush (7.4.2)",
-      texture_params(2.0, 6, 0.2),
-      [](const ParamSet& p) { return std::make_unique<LotusLeaf>(p); }};
+      params, [](const ParamSet& p) { return std::make_unique<LotusLeaf>(p); }};
   info.needs_surface = true;
   return info;
 }

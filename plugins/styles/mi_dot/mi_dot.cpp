@@ -1,6 +1,6 @@
 // Mi-dot (Mi-dian, after Mi Fu): short horizontal dabs at the vertices of the ridge
-// streamlines, longer near the camera and near the top ridge, wet brush (thesis 7.4.2,
-// Fig 7.8c).
+// streamlines within `reach` of the ridge, longer near the camera and near the top ridge, wet
+// brush (thesis 7.4.2, Fig 7.8c).
 #include <cmath>
 
 #include "tsun/style/registry.h"
@@ -15,12 +15,13 @@ class MiDot : public Style {
       : p_(texture_params_from(p)),
         every_(int(p.integer("every"))),
         wetness_(p.real("wetness")),
-        length_(p.real("length")) {}
+        length_(p.real("length")),
+        reach_(p.real("reach")) {}
   std::vector<Stroke> strokes(const FrameView& f) const override {
     RunOptions o = run_options(p_);
     o.min_length = 0;
     o.ridges_only = true;
-    o.on_ridges = true;
+    o.reach = reach_;
     const DepthRange depths = depth_range(f.view);
     const double scale = width_scale(f);
     // The top ridge: in each column, the first row with terrain.
@@ -60,7 +61,7 @@ class MiDot : public Style {
  private:
   TextureParams p_;
   int every_;
-  double wetness_, length_;
+  double wetness_, length_, reach_;
 };
 
 }  // namespace
@@ -73,6 +74,7 @@ StyleInfo tsun_style_mi_dot() {
       ParamDecl::real("wetness", 170, 0, 255, "the dots' brush wetness (mu, grey levels)"));
   params.push_back(
       ParamDecl::real("length", 3, 0.5, 100, "dot length, in stroke widths, near the top"));
+  params.push_back(reach_param(300));
   StyleInfo info{
       "mi_dot", "mi_dot",
       "Mi-dot ts'un: short level dabs along the ridges, larger near the top ridge (7.4.2)", params,

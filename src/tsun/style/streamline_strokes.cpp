@@ -25,6 +25,11 @@ std::vector<ParamDecl> region_params() {
   };
 }
 
+ParamDecl reach_param(double metres) {
+  return ParamDecl::real("reach", metres, 0, 1e6,
+                         "metres along the streamline from the ridge a stroke runs (0: all of it)");
+}
+
 Region region_from(const ParamSet& p) {
   Region r;
   r.min_height = p.real("min_height"), r.max_height = p.real("max_height");
@@ -102,7 +107,20 @@ std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region, co
       }
       run.points.clear(), run.depth.clear(), run.index.clear(), lum = 0;
     };
-    const uint32_t end = a.start[s + 1];
+    // A reach: only the stretch that far along the streamline from its seed, measured on the
+    // surface, so it is the same from every camera.
+    uint32_t end = a.start[s + 1];
+    if (o.reach > 0) {
+      double along = 0;
+      for (uint32_t i = a.start[s] + 1; i < end; ++i) {
+        along += double((a.points[i] - a.points[i - 1]).length());
+        if (along > o.reach) {
+          end = i;
+          break;
+        }
+      }
+    }
+    if (end - a.start[s] < 2) continue;
     for (uint32_t i = a.start[s]; i < end; i += uint32_t(std::max(1, o.point_step))) {
       const uint32_t k = std::min(i, end - 1);
       const V3d p = to_d(a.points[k]);
@@ -116,12 +134,18 @@ std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region, co
         seen = x >= 0 && y >= 0 && x < W && y < H;
         if (seen) {
           depth = float((p - cam.position()).length());
-          const float d = f.view.depth.at(x, y);
+          // Against the farthest surface around the pixel: a point on a slope seen edge-on
+          // lies deeper than the pixel's centre, and one pixel's sample would make it flicker.
+          float d = f.view.depth.at(x, y);
+          if (std::isfinite(d))
+            for (int dy = -1; dy <= 1; ++dy)
+              for (int dx = -1; dx <= 1; ++dx) {
+                const int nx = x + dx, ny = y + dy;
+                if (nx < 0 || ny < 0 || nx >= W || ny >= H) continue;
+                const float n = f.view.depth.at(nx, ny);
+                if (std::isfinite(n)) d = std::max(d, n);
+              }
           seen = std::isfinite(d) && depth <= d * (1 + o.visibility_tolerance) + 1e-6f;
-          if (seen && o.on_ridges) {
-            const int32_t face = f.view.face.at(x, y);
-            seen = face >= 0 && size_t(face) < a.ridge.size() && a.ridge[face];
-          }
           if (seen) lum += f.view.luminance.at(x, y);
         }
       }

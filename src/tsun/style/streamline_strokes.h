@@ -33,6 +33,8 @@ struct Region {
   bool contains(const SurfaceAnalysis& a, const TriangleMesh& mesh, size_t face) const;
 };
 std::vector<ParamDecl> region_params();
+// The ridge styles' `reach`: how far down its streamline from the ridge a stroke runs.
+ParamDecl reach_param(double metres);
 Region region_from(const ParamSet& p);
 
 struct RunOptions {
@@ -41,7 +43,7 @@ struct RunOptions {
   double min_length = 6;               // pixels; shorter runs are dropped
   double visibility_tolerance = 0.03;  // relative depth slack: streamlines lie on the surface
   bool ridges_only = false;            // seeds on ridge faces only (lotus-leaf, Mi-dot)
-  bool on_ridges = false;              // and keep only the points that lie over ridge faces
+  double reach = 0;                    // metres along the streamline from its seed; 0: all
 };
 
 std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region,

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Regenerates the README's pictures of the Li River sample (docs/images/style_*.jpg,
+# li_river_tsun.jpg, li_river_0241.jpg) from the built tsun. Run from the project root after a
+# change that alters how the styles look: tools/make-previews.sh
+# (The brush and paper sheets, fig*.jpg and drops.jpg, come from `make demo`'s out/ folder.)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+tsun=build/bin/tsun
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+export TSUN_CACHE_DIR="$work/cache"
+
+# A style's frame 1 at 640x360, the band from the skyline down (640x220).
+for style in hemp_fiber lotus_leaf axe_cut raindrop mi_dot boneless; do
+  "$tsun" render "samples/li_river/styles/$style.yaml" -f 1 --set render.width=640 \
+    --set render.height=360 -o "$work/$style.####.exr" --preview "$work/$style.####.png" >/dev/null
+  oiiotool "$work/$style.0001.png" --cut 640x220+0+140 -o "docs/images/style_$style.jpg"
+done
+# The four styles together at 960x540, the same band (960x330).
+"$tsun" render samples/li_river/li_river_tsun.yaml -f 1 -o "$work/tsun.####.exr" \
+  --preview "$work/tsun.####.png" >/dev/null
+oiiotool "$work/tsun.0001.png" --cut 960x330+0+210 -o docs/images/li_river_tsun.jpg
+# The outline sample halfway through the shot, whole.
+"$tsun" render samples/li_river/li_river.yaml -f 241 -o "$work/outline.####.exr" \
+  --preview "$work/outline.####.png" >/dev/null
+oiiotool "$work/outline.0241.png" -o docs/images/li_river_0241.jpg
+echo "wrote docs/images/style_*.jpg, li_river_tsun.jpg, li_river_0241.jpg"
