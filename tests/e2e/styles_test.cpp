@@ -46,6 +46,52 @@ TEST(Styles, AllSixPaintTheirOwnLayersAndTheLayersAddUp) {
   for (const auto& l : layers) EXPECT_GT(stats["frames"][0]["strokes"][l].get<int>(), 0) << l;
 }
 
+TEST(Styles, DarkerRockGetsMoreInkPerArea) {
+  // Thesis 6.2 and 7.1: dense, dark strokes where the rock is dark, sparse where it is lit. Each
+  // texture style on its own (no wash, no diffusion, so the layer is the brush's ink), as the
+  // sample lights it and with a dimmer sun: mean density over the terrain pixels.
+  auto dir = testing::temp_folder();
+  struct Mean {
+    double all = 0, dark = 0, lit = 0;  // over all terrain pixels, luminance < 0.5, > 0.7
+  };
+  auto render = [&](const std::string& style, const std::string& light) {
+    const fs::path out = dir / (style + (light.empty() ? "" : "_dim") + ".exr");
+    Result r = run("render " + sample_scene() + kSmall + " --set diffusion.enabled=false" +
+                       " --set 'styles=[{style: " + style + "}]'" + light + " -o " + out.string(),
+                   dir);
+    EXPECT_EQ(r.status, 0) << r.err;
+    Exr e = read_exr(out);
+    const int layer = e.channel(style + ".Y"), lum = e.channel("luminance.Y"),
+              depth = e.channel("depth.Z");
+    EXPECT_GE(layer, 0);
+    EXPECT_GE(lum, 0);
+    EXPECT_GE(depth, 0);
+    Mean m;
+    size_t n = 0, n_dark = 0, n_lit = 0;
+    for (size_t p = 0; p < size_t(e.spec.width) * e.spec.height; ++p) {
+      if (layer < 0 || lum < 0 || depth < 0 || !std::isfinite(e.at(p, depth))) continue;
+      const float l = e.at(p, lum), ink = e.at(p, layer);
+      m.all += ink, ++n;
+      if (l < 0.5f) m.dark += ink, ++n_dark;
+      if (l > 0.7f) m.lit += ink, ++n_lit;
+    }
+    EXPECT_GT(n_dark, 100u);
+    EXPECT_GT(n_lit, 100u);
+    m.all /= std::max<size_t>(n, 1), m.dark /= std::max<size_t>(n_dark, 1);
+    m.lit /= std::max<size_t>(n_lit, 1);
+    return m;
+  };
+  for (const std::string style : {"hemp_fiber", "lotus_leaf", "axe_cut", "raindrop", "mi_dot"}) {
+    const Mean as_lit = render(style, "");
+    const Mean dimmed = render(style, " --set light.intensity=0.35 --set light.ambient=0.1");
+    // The same rock, darker: more ink.
+    EXPECT_GT(dimmed.all, 1.3 * as_lit.all) << style;
+    // In one frame, the dark rock against the lit (its fogged distance included). Mi-dot is
+    // left out: it paints the ridges, and on this view they are the lit crests.
+    if (style != "mi_dot") EXPECT_GT(as_lit.dark, 1.5 * as_lit.lit) << style;
+  }
+}
+
 TEST(Styles, SamePixelsForOneAndTwoThreads) {
   auto dir = testing::temp_folder();
   const std::string styles = " --set 'styles=[{style: hemp_fiber}, {style: raindrop}]'";

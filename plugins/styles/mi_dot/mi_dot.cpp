@@ -1,6 +1,7 @@
 // Mi-dot (Mi-dian, after Mi Fu): short horizontal dabs at the vertices of the ridge
-// streamlines within `reach` of the ridge, longer near the camera and near the top ridge, wet
-// brush (thesis 7.4.2, Fig 7.8c).
+// streamlines within `reach` of the ridge, longer near the camera and near the ridge top (the
+// thesis's "distance from the top ridge", read as the dot's distance down from its own ridge
+// along the surface), wet brush (thesis 7.4.2, Fig 7.8c).
 #include <cmath>
 
 #include "tsun/style/registry.h"
@@ -13,7 +14,7 @@ class MiDot : public Style {
  public:
   explicit MiDot(const ParamSet& p)
       : p_(texture_params_from(p)),
-        every_(int(p.integer("every"))),
+        spacing_(p.real("dot_spacing")),
         wetness_(p.real("wetness")),
         length_(p.real("length")),
         reach_(p.real("reach")) {}
@@ -24,27 +25,24 @@ class MiDot : public Style {
     o.reach = reach_;
     const DepthRange depths = depth_range(f.view);
     const double scale = width_scale(f);
-    // The top ridge: in each column, the first row with terrain.
-    const int W = f.camera.width(), H = f.camera.height();
-    std::vector<int> top(size_t(W), H);
-    for (int x = 0; x < W; ++x)
-      for (int y = 0; y < H; ++y)
-        if (f.view.face.at(x, y) >= 0) {
-          top[size_t(x)] = y;
-          break;
-        }
     const std::vector<ScreenRun> runs = visible_runs(f, p_.region, o);
     std::vector<Stroke> out;
-    for (const DotSite& dot : dot_sites(f, p_, runs, every_)) {
+    for (const DotSite& dot : dot_sites(f, p_, runs, spacing_)) {
       const ScreenRun& run = *dot.run;
       const size_t i = dot.point;
       auto u = [&](uint64_t k) { return random_uniform({f.seed, dot.id, k}); };
       const V2f at = run.points[i];
-      const int x = std::clamp(int(at.x), 0, W - 1);
-      const double below_top = std::max(0.0, double(at.y) - top[size_t(x)]) / (0.1 * H);
+      // How far down from its ridge the dot is, along the streamline on the surface (the same
+      // from every camera): the dots are longest on the crest of each hill.
+      const SurfaceAnalysis& a = *f.surface;
+      const uint32_t s0 = a.start[run.streamline];
+      double below_ridge = 0;
+      for (uint32_t k = s0 + 1; k <= s0 + run.index[i]; ++k)
+        below_ridge += double((a.points[k] - a.points[k - 1]).length());
       const double width = depth_width(depths, run.depth[i], p_.width * scale, p_.far_width);
-      // Longer near the camera and near the top ridge.
-      const double len = length_ * width * (0.6 + 0.8 * u(1)) / (1 + below_top);
+      // Longer near the camera and near the ridge top.
+      const double len =
+          length_ * width * (0.6 + 0.8 * u(1)) / (1 + 2 * below_ridge / std::max(1.0, reach_));
       Stroke s = dot_stroke(f, dot.id, wetness_);
       const float ink = tone(float(p_.ink), run.luminance, float(p_.light_ink));
       const float b = float(0.5 * width);
@@ -60,7 +58,7 @@ class MiDot : public Style {
 
  private:
   TextureParams p_;
-  int every_;
+  double spacing_;
   double wetness_, length_, reach_;
 };
 
@@ -68,16 +66,16 @@ class MiDot : public Style {
 
 StyleInfo tsun_style_mi_dot() {
   std::vector<ParamDecl> params = texture_params(7, 10, 0);
-  params.push_back(
-      ParamDecl::integer("every", 2, 1, 1000, "a dot every n-th kept streamline point"));
+  params.push_back(ParamDecl::real("dot_spacing", 12, 1, 1000,
+                                   "pixels between dots along a streamline (at 1080 lines)"));
   params.push_back(
       ParamDecl::real("wetness", 170, 0, 255, "the dots' brush wetness (mu, grey levels)"));
   params.push_back(
-      ParamDecl::real("length", 3, 0.5, 100, "dot length, in stroke widths, near the top"));
+      ParamDecl::real("length", 3, 0.5, 100, "dot length, in stroke widths, on the crest"));
   params.push_back(reach_param(300));
   StyleInfo info{
       "mi_dot", "mi_dot",
-      "Mi-dot ts'un: short level dabs along the ridges, larger near the top ridge (7.4.2)", params,
+      "Mi-dot ts'un: short level dabs down from the ridges, longest on the crests (7.4.2)", params,
       [](const ParamSet& p) { return std::make_unique<MiDot>(p); }};
   info.needs_surface = true;
   return info;

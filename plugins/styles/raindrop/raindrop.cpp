@@ -11,7 +11,7 @@ namespace {
 class Raindrop : public Style {
  public:
   explicit Raindrop(const ParamSet& p)
-      : p_(texture_params_from(p)), every_(int(p.integer("every"))), wetness_(p.real("wetness")) {}
+      : p_(texture_params_from(p)), spacing_(p.real("dot_spacing")), wetness_(p.real("wetness")) {}
   std::vector<Stroke> strokes(const FrameView& f) const override {
     RunOptions o = run_options(p_);
     o.min_length = 0;
@@ -19,7 +19,7 @@ class Raindrop : public Style {
     const double scale = width_scale(f);
     const std::vector<ScreenRun> runs = visible_runs(f, p_.region, o);
     std::vector<Stroke> out;
-    for (const DotSite& dot : dot_sites(f, p_, runs, every_)) {
+    for (const DotSite& dot : dot_sites(f, p_, runs, spacing_)) {
       const ScreenRun& run = *dot.run;
       const size_t i = dot.point;
       auto u = [&](uint64_t k) { return random_uniform({f.seed, dot.id, k}); };
@@ -41,7 +41,7 @@ class Raindrop : public Style {
 
  private:
   TextureParams p_;
-  int every_;
+  double spacing_;
   double wetness_;
 };
 
@@ -49,8 +49,8 @@ class Raindrop : public Style {
 
 StyleInfo tsun_style_raindrop() {
   std::vector<ParamDecl> params = texture_params(9, 12, 0);
-  params.push_back(
-      ParamDecl::integer("every", 3, 1, 1000, "a dot every n-th kept streamline point"));
+  params.push_back(ParamDecl::real("dot_spacing", 14, 1, 1000,
+                                   "pixels between dots along a streamline (at 1080 lines)"));
   params.push_back(
       ParamDecl::real("wetness", 160, 0, 255, "the dots' brush wetness (mu, grey levels)"));
   StyleInfo info{"raindrop", "raindrop",

@@ -80,6 +80,13 @@ DepthRange depth_range(const ViewBuffers& view) {
   return r;
 }
 
+double seed_luminance(const FrameView& f, size_t s) {
+  if (!f.shading || !f.surface) return 0.5;
+  const V3d seed = to_d(f.surface->points[f.surface->start[s]]);
+  return shaded_luminance(*f.shading, to_d(f.terrain.mesh.face_normals[s]),
+                          (seed - f.camera.position()).length());
+}
+
 std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region, const RunOptions& o) {
   std::vector<ScreenRun> out;
   if (!f.surface) return out;
@@ -90,7 +97,9 @@ std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region, co
     if (a.start[s + 1] - a.start[s] < 2) continue;
     if (o.ridges_only && !a.ridge[s]) continue;
     if (!region.contains(a, f.terrain.mesh, s)) continue;
-    if (!lod_selects(a, s, cam, o.lod_spacing)) continue;
+    // Thesis 6.2: dense strokes where the rock is dark, so finer levels there.
+    const double extra = o.dark_levels > 0 ? o.dark_levels * (1 - seed_luminance(f, s)) : 0;
+    if (!lod_selects(a, s, f.terrain.mesh.face_normals[s], cam, o.lod_spacing, extra)) continue;
     // Project, keeping the visible stretches. Each is named by its streamline alone: however
     // much of it is seen, and from where, it is the same stroke on every frame (a streamline
     // seen in two stretches gives both the name; ties keep their order, so painting stays

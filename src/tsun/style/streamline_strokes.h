@@ -39,6 +39,7 @@ Region region_from(const ParamSet& p);
 
 struct RunOptions {
   double lod_spacing = 14;             // pixels between streamlines on screen
+  double dark_levels = 0;              // finer levels of detail where the seed is black
   int point_step = 1;                  // keep every n-th streamline point
   double min_length = 6;               // pixels; shorter runs are dropped
   double visibility_tolerance = 0.03;  // relative depth slack: streamlines lie on the surface
@@ -48,6 +49,11 @@ struct RunOptions {
 
 std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region,
                                     const RunOptions& options);
+
+// The luminance map's value at a streamline's seed, from its face and distance rather than a
+// pixel: it changes smoothly as the camera moves, so decisions made from it against a fixed
+// random threshold per streamline (how dense, whether kept) flip for few streamlines.
+double seed_luminance(const FrameView& f, size_t streamline);
 
 // Ink tone at a luminance: `ink` where the rock is black, `ink * light_ink` where it is white.
 inline float tone(float ink, float luminance, float light_ink = 0.3f) {

@@ -23,7 +23,7 @@ struct FrameView {
   int layer = 0;             // the canvas layer this style's strokes go to
   const BrushParams& brush;  // the brush the scene gives this style; strokes start from it
   const SurfaceAnalysis* surface = nullptr;  // streamlines and ridges, for styles that need them
-  const Shading* shading = nullptr;          // the light, for tones that must not change per frame
+  const Shading* shading = nullptr;          // the light and fog, for decisions made off-pixel
 };
 
 class Style {

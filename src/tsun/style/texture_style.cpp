@@ -15,6 +15,9 @@ std::vector<ParamDecl> texture_params(double width, double lod_spacing, double t
       ParamDecl::real("tension", tension, -1, 1, "Cardinal spline tension"),
       ParamDecl::real("lod_spacing", lod_spacing, 1, 1000,
                       "pixels between strokes on screen (the level of detail, 7.3.3)"),
+      ParamDecl::real("dark_detail", 1, 0, 4,
+                      "finer levels of detail on black rock, none on white (each level up to "
+                      "four times the strokes)"),
       ParamDecl::real("perturb", 1.5, 0, 100,
                       "control points move up to this many pixels (Fig 7.5)"),
       ParamDecl::integer("point_step", 2, 1, 100, "use every n-th streamline point"),
@@ -29,6 +32,7 @@ TextureParams texture_params_from(const ParamSet& p) {
   t.width = p.real("width"), t.far_width = p.real("far_width"), t.ink = p.real("ink");
   t.light_ink = p.real("light_ink"), t.lit_density = p.real("lit_density");
   t.tension = p.real("tension"), t.lod_spacing = p.real("lod_spacing");
+  t.dark_detail = p.real("dark_detail");
   t.perturb = p.real("perturb"), t.point_step = int(p.integer("point_step"));
   t.min_length = p.real("min_length");
   t.region = region_from(p);
@@ -36,17 +40,9 @@ TextureParams texture_params_from(const ParamSet& p) {
 }
 
 bool keep_run(const FrameView& f, const TextureParams& p, const ScreenRun& run) {
-  // The light on the seed face (no fog, no view): the same on every frame, so a stroke does
-  // not come and go as the camera moves.
-  double lit = run.luminance;
-  if (f.shading && f.surface) {
-    const Shading& sh = *f.shading;
-    const V3d n = to_d(f.terrain.mesh.face_normals[run.streamline]);
-    const V3d l = sh.light_direction.normalized();
-    lit = std::clamp(sh.ambient + sh.intensity * std::max(0.0, n.dot(l)), 0.0, 1.0);
-  }
+  const double lit = f.shading && f.surface ? seed_luminance(f, run.streamline) : run.luminance;
   const double keep = p.lit_density + (1 - p.lit_density) * (1 - lit);
-  // Decided per streamline, so all its stretches and every frame agree.
+  // Decided per streamline, so all its stretches agree.
   return random_uniform({f.seed, uint64_t(run.streamline), uint64_t(f.layer), 0x6b656570}) < keep;
 }
 
@@ -76,6 +72,7 @@ Stroke run_stroke(const FrameView& f, const TextureParams& p, const ScreenRun& r
 RunOptions run_options(const TextureParams& p) {
   RunOptions o;
   o.lod_spacing = p.lod_spacing, o.point_step = p.point_step, o.min_length = p.min_length;
+  o.dark_levels = p.dark_detail;
   return o;
 }
 
@@ -89,14 +86,26 @@ std::vector<Stroke> strokes_along_runs(const FrameView& f, const TextureParams& 
 }
 
 std::vector<DotSite> dot_sites(const FrameView& f, const TextureParams& p,
-                               const std::vector<ScreenRun>& runs, int every) {
+                               const std::vector<ScreenRun>& runs, double spacing_pixels) {
   std::vector<DotSite> out;
-  const uint32_t spacing = uint32_t(every * p.point_step);
+  const double spacing = spacing_pixels * width_scale(f);
+  const uint32_t first = uint32_t(std::max(1, p.point_step));
   for (const ScreenRun& run : runs) {
     if (!keep_run(f, p, run)) continue;
-    for (size_t i = 0; i < run.points.size(); ++i)
-      if (run.index[i] % spacing == 0)
+    const size_t n = run.points.size();
+    for (size_t i = 0; i < n; ++i) {
+      // Pixels per streamline point here, from the neighbouring run point.
+      const size_t j = i + 1 < n ? i + 1 : i, k = i + 1 < n ? i : (i > 0 ? i - 1 : i);
+      const double pixels = (run.points[j] - run.points[k]).length();
+      const double per_point = pixels / std::max(1.0, double(run.index[j]) - run.index[k]);
+      // Every m-th streamline point, m the smallest power-of-two multiple of point_step that
+      // puts dots `spacing` apart. Halving m as the camera comes closer keeps every dot there
+      // was and adds one between each pair.
+      uint32_t m = first;
+      while (m < (1u << 20) && double(m) * per_point < spacing) m *= 2;
+      if (run.index[i] % m == 0)
         out.push_back({&run, i, (uint64_t(run.streamline) << 20) + run.index[i]});
+    }
   }
   return out;
 }

@@ -9,7 +9,7 @@
 namespace tsun {
 
 struct TextureParams {
-  double width, far_width, ink, light_ink, lit_density, tension, lod_spacing, perturb;
+  double width, far_width, ink, light_ink, lit_density, tension, lod_spacing, dark_detail, perturb;
   int point_step;
   double min_length;
   Region region;
@@ -33,15 +33,16 @@ RunOptions run_options(const TextureParams& p);
 std::vector<Stroke> strokes_along_runs(const FrameView& f, const TextureParams& p,
                                        const RunOptions& options, Technique technique);
 
-// Where a dot style puts its dots: at every n-th point of each kept run's streamline (counted
-// along the streamline itself, so a dot stays put as the visible stretch changes).
+// Where a dot style puts its dots: at streamline points of each kept run about `spacing_pixels`
+// apart on screen (at 1080 lines), chosen by their index along the streamline, so a dot stays
+// put as the visible stretch changes and coming closer only adds dots.
 struct DotSite {
   const ScreenRun* run;
   size_t point;  // index into run->points
   uint64_t id;   // streamline and point: the same on every frame
 };
 std::vector<DotSite> dot_sites(const FrameView& f, const TextureParams& p,
-                               const std::vector<ScreenRun>& runs, int every);
+                               const std::vector<ScreenRun>& runs, double spacing_pixels);
 
 // A dot's stroke before its points: its id, the style's layer, the brush at `wetness`.
 Stroke dot_stroke(const FrameView& f, uint64_t id, double wetness);

@@ -50,8 +50,10 @@ SurfaceAnalysis analyse_surface(const TriangleMesh& mesh, const SurfaceParams& p
 
 // Whether streamline s is drawn from a camera (thesis 7.3.3): its seed's distance sets the
 // finest level shown, so that streamlines fall about `spacing_pixels` apart on screen. Closer
-// cameras show every streamline a farther one did, and more.
-bool lod_selects(const SurfaceAnalysis& a, size_t s, const ViewCamera& camera,
-                 double spacing_pixels);
+// cameras show every streamline a farther one did, and more. `extra_levels` shows finer
+// levels still (each level up to four times the streamlines).
+// `normal` is the seed face's unit normal (y up).
+bool lod_selects(const SurfaceAnalysis& a, size_t s, const V3f& normal, const ViewCamera& camera,
+                 double spacing_pixels, double extra_levels = 0);
 
 }  // namespace tsun

@@ -163,6 +163,16 @@ Grid<int32_t> rasterise_faces(const TriangleMesh& mesh, const ViewCamera& camera
   return rasterise(mesh, camera).face;
 }
 
+double shaded_luminance(const Shading& s, const V3d& n, double distance) {
+  const V3d light = s.light_direction.normalized();
+  double lum = std::clamp(s.ambient + s.intensity * std::max(0.0, n.dot(light)), 0.0, 1.0);
+  if (s.fog && distance > s.fog_start) {
+    const double fog = 1 - std::exp2(-(distance - s.fog_start) / s.fog_half_distance);
+    lum = lum * (1 - fog) + s.fog_luminance * fog;
+  }
+  return lum;
+}
+
 ViewBuffers render_view(const TriangleMesh& mesh, const ViewCamera& cam, const Shading& s) {
   const int W = cam.width(), H = cam.height();
   Raster raster = rasterise(mesh, cam);
@@ -171,7 +181,6 @@ ViewBuffers render_view(const TriangleMesh& mesh, const ViewCamera& cam, const S
   v.depth = Grid<float>(W, H, std::numeric_limits<float>::infinity());
   v.normal = Grid<V3f>(W, H, V3f(0));
   v.luminance = Grid<float>(W, H, float(s.background_luminance));
-  const V3d light = s.light_direction.normalized();
   const V3d eye = cam.position();
   tbb::parallel_for(0, H, [&](int y) {
     for (int x = 0; x < W; ++x) {
@@ -195,12 +204,7 @@ ViewBuffers render_view(const TriangleMesh& mesh, const ViewCamera& cam, const S
       V3d nn = to_d(mesh.vertex_normals[t[0]]) * wa + to_d(mesh.vertex_normals[t[1]]) * wb +
                to_d(mesh.vertex_normals[t[2]]) * wc;
       nn = nn.length2() > 0 ? nn.normalized() : n.normalized();
-      double lum = s.ambient + s.intensity * std::max(0.0, nn.dot(light));
-      lum = std::clamp(lum, 0.0, 1.0);
-      if (s.fog && dist > s.fog_start) {
-        double fog = 1 - std::exp2(-(dist - s.fog_start) / s.fog_half_distance);
-        lum = lum * (1 - fog) + s.fog_luminance * fog;
-      }
+      const double lum = shaded_luminance(s, nn, dist);
       v.depth.at(x, y) = float(dist);
       v.normal.at(x, y) = V3f(float(nn.x), float(nn.y), float(nn.z));
       v.luminance.at(x, y) = float(lum);

@@ -21,6 +21,9 @@ struct Shading {
   double background_luminance = 1.0;  // where no terrain is: bare paper
 };
 
+// The luminance map's value (7.1) for a surface with normal n (unit) seen from `distance`.
+double shaded_luminance(const Shading& s, const V3d& n, double distance);
+
 struct ViewBuffers {
   Grid<int32_t> face;     // triangle index, -1 where there is no terrain
   Grid<float> depth;      // distance from the camera, +inf where there is no terrain
