@@ -132,6 +132,31 @@ TEST(Styles, PluginsLoadFromThePathAndBadOnesAreRefused) {
       "(registered: axe_cut, boneless, hemp_fiber", dir, out + "x");
 }
 
+TEST(Styles, BadStyleParametersAreNamedAtTheirPlace) {
+  auto dir = testing::temp_folder();
+  const std::string dem =
+      std::string(TSUN_SOURCE_DIR) + "/samples/li_river/yangshuo_li_river_648x648_u16_feet.png";
+  const std::string head = "terrain: {source: " + dem + ", cell_size: 90}\nstyles:\n";
+  const std::string out = (dir / "o.exr").string();
+  auto scene = [&](const std::string& name, const std::string& styles) {
+    return testing::write_text(dir / name, head + styles);
+  };
+  // Out of range, unknown, wrong type: the file, line and column of the value or key.
+  expect_refused_command(
+      "render " + scene("range.yaml", "  - {style: hemp_fiber, lod_spacing: 0}\n") + " -o " + out,
+      "range.yaml:3:38: styles.0.lod_spacing = 0 is out of range", dir, out);
+  expect_refused_command(
+      "render " + scene("key.yaml", "  - style: mi_dot\n    dot_spacng: 3\n") + " -o " + out,
+      "key.yaml:4:5: style 'mi_dot' has no parameter 'dot_spacng'", dir, out);
+  expect_refused_command(
+      "render " + scene("type.yaml", "  - {style: lotus_leaf, reach: far}\n") + " -o " + out,
+      "type.yaml:3:32: styles.0.reach must be a number", dir, out);
+  // An unknown style: the message lists the ones there are.
+  expect_refused_command(
+      "render " + scene("style.yaml", "  - {style: hemp}\n") + " -o " + out,
+      "style.yaml:3:13: unknown style 'hemp' (registered: axe_cut, boneless, hemp_fiber", dir, out);
+}
+
 TEST(Styles, NeighbouringFramesPaintAboutAsManyStrokes) {
   auto dir = testing::temp_folder();
   // Two consecutive frames of the sample's camera move; the stats do not hold ids, so the

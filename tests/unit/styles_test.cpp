@@ -59,6 +59,43 @@ Frame frame(int number) {
 
 enum StyleIndex { kOutline, kHemp, kLotus, kAxe, kRaindrop, kMiDot, kBoneless };
 
+TEST(Styles, HempFiberStrokesRunAlongTheProjectedStreamlines) {
+  Sample& s = sample();
+  ColourManager colour(find_ocio_config(""));
+  Shot shot(s.scene, s.terrain, s.styles, colour);
+  const ViewCamera camera = shot.camera(1);
+  Frame f = frame(1);
+  ASSERT_GE(f.strokes[kHemp].size(), 20u);
+  // A control point lies within the perturbation (1.5 px at 1080 lines, per axis) of its own
+  // streamline's projected point, and the stroke runs the streamline's way.
+  const double slack = 1.5 * 270 / 1080.0 * std::sqrt(2.0) + 1e-3;
+  size_t points = 0, along = 0;
+  for (const Stroke& st : f.strokes[kHemp]) {
+    const size_t line = st.id >> 20;
+    const uint32_t begin = s.surface.start[line], end = s.surface.start[line + 1];
+    std::vector<V2d> projected;
+    for (uint32_t k = begin; k < end; ++k)
+      projected.push_back(camera.camera_to_pixel(camera.to_camera(to_d(s.surface.points[k]))));
+    std::vector<size_t> nearest;
+    for (const StrokePoint& p : st.points) {
+      double best = INFINITY;
+      size_t at = 0;
+      for (size_t k = 0; k < projected.size(); ++k) {
+        const double d = (projected[k] - V2d(p.position.x, p.position.y)).length();
+        if (d < best) best = d, at = k;
+      }
+      EXPECT_LE(best, slack) << "stroke " << st.id;
+      nearest.push_back(at);
+      ++points;
+    }
+    // Its points follow the streamline's order, start to end (but where the perturbation moves
+    // a point nearer the streamline's previous point, both within a pixel or so on screen).
+    for (size_t i = 1; i < nearest.size(); ++i) along += nearest[i] >= nearest[i - 1];
+    points -= 1;
+  }
+  EXPECT_GE(double(along), 0.98 * double(points));
+}
+
 TEST(Styles, LotusLeafLiesOnTheRidgeFaces) {
   Frame f = frame(1);
   ASSERT_FALSE(f.strokes[kLotus].empty());
