@@ -70,6 +70,7 @@ class InkFlow {
     }
     surface_water_.assign(n, 0.0f);
     surface_carbon_.assign(size_t(layers) * kClasses, {});
+    on_surface_.assign(size_t(layers) * kClasses, {});
     const size_t tiles = size_t(tiles_x_) * tiles_y_;
     wet_.assign(tiles, 0), surface_.assign(tiles, 0);
     flowing_.assign(tiles, 0);
@@ -94,7 +95,7 @@ class InkFlow {
   }
   std::vector<float>& surface_carbon(int plane) {
     auto& c = surface_carbon_[plane];
-    if (c.empty()) c.assign(paper_.grid_size(), 0.0f);
+    if (c.empty()) c.assign(paper_.grid_size(), 0.0f), on_surface_[plane].assign(wet_.size(), 0);
     return c;
   }
 
@@ -111,6 +112,7 @@ class InkFlow {
       const int plane = int(d.layer) * kClasses + c;
       carbon(cur_, plane)[i] += amount[c] * now;
       surface_carbon(plane)[i] += amount[c] * later;
+      on_surface_[plane][tile_of(x, y)] = 1;
       carbon(1 - cur_, plane);  // both buffers exist from now on
       inked(plane)[tile_of(x, y)] = 1;
     }
@@ -124,6 +126,7 @@ class InkFlow {
     tbb::parallel_for(size_t(0), surface_.size(), [&](size_t t) {
       if (!surface_[t]) return;
       bool left = false;
+      std::vector<uint8_t> plane_left(surface_carbon_.size(), 0);
       for_rows(t, [&](size_t row, int w) {
         float* water = water_[cur_].data() + row;
         float* surface_water = surface_water_.data() + row;
@@ -137,9 +140,8 @@ class InkFlow {
           wet += surface_water[x] > 0;
         }
         left = left || wet > 0;
-        // Surface carbon lies only in tiles its layer has inked.
         for (size_t plane = 0; plane < surface_carbon_.size(); ++plane) {
-          if (surface_carbon_[plane].empty() || !inked_[plane][t]) continue;
+          if (surface_carbon_[plane].empty() || !on_surface_[plane][t]) continue;
           float* surface = surface_carbon_[plane].data() + row;
           float* carbon = carbon_[cur_][plane].data() + row;
           int inked = 0;
@@ -149,9 +151,15 @@ class InkFlow {
             surface[x] -= c;
             inked += surface[x] > 0;
           }
-          left = left || inked > 0;
+          plane_left[plane] = plane_left[plane] || inked > 0;
         }
       });
+      // A plane with nothing left on this tile's surface is not looked at again.
+      for (size_t plane = 0; plane < surface_carbon_.size(); ++plane) {
+        if (!surface_carbon_[plane].empty() && on_surface_[plane][t] && !plane_left[plane])
+          on_surface_[plane][t] = 0;
+        left = left || plane_left[plane];
+      }
       surface_[t] = left;
       wet_[t] = 1;
     });
@@ -528,6 +536,7 @@ class InkFlow {
   std::vector<std::vector<float>> carbon_[2];  // [buffer][layer * kClasses + size]
   std::vector<float> surface_water_;
   std::vector<std::vector<float>> surface_carbon_;
+  std::vector<std::vector<uint8_t>> on_surface_;  // [plane][tile]: surface carbon may be there
   std::vector<uint8_t> wet_, surface_, flowing_, ran_, ran_before_;
   std::vector<double> tile_water_, tile_evaporated_;
   std::vector<std::vector<uint8_t>> inked_;  // [plane][tile]
