@@ -58,6 +58,13 @@ add_library(tsun_core STATIC
   src/tsun/paper/diffusion.cpp
   src/tsun/paper/paper_setup.cpp
   src/tsun/paper/blot.cpp
+  src/tsun/picture/picture.cpp
+  src/tsun/picture/contour.cpp
+  src/tsun/picture/painting_mesh.cpp
+  src/tsun/picture/texture_strokes.cpp
+  src/tsun/picture/painting_file.cpp
+  src/tsun/picture/picture_strokes.cpp
+  src/tsun/picture/mesh_guide.cpp
   src/tsun/output/colour.cpp
   src/tsun/output/atomic_file.cpp
   src/tsun/output/exr_writer.cpp
@@ -79,7 +86,7 @@ target_link_libraries(tsun_core PUBLIC
 add_subdirectory(plugins/styles)
 
 add_executable(tsun src/cmd/main.cpp src/cmd/info.cpp src/cmd/progress.cpp src/cmd/output_paths.cpp
-  src/cmd/stroke.cpp src/cmd/drop.cpp
+  src/cmd/stroke.cpp src/cmd/drop.cpp src/cmd/paint2d.cpp
   src/cmd/stats_json.cpp)
 target_compile_options(tsun PRIVATE -Wall -Wextra)
 target_link_libraries(tsun PRIVATE tsun_styles tsun_core CLI11::CLI11 nlohmann_json::nlohmann_json

@@ -15,6 +15,7 @@
 #include "drop.h"
 #include "info.h"
 #include "output_paths.h"
+#include "paint2d.h"
 #include "progress.h"
 #include "stats_json.h"
 #include "stroke.h"
@@ -193,11 +194,7 @@ int run_render(const RenderOptions& o) {
 void print_style_markdown(const StyleRegistry& styles) {
   for (const StyleInfo& s : styles.styles()) {
     fmt::print("### `{}` (layer `{}.Y`)\n\n{}\n\n", s.name, s.layer, s.summary);
-    fmt::print("| parameter | type | default | range | meaning |\n|---|---|---|---|---|\n");
-    for (const ParamDecl& p : s.params)
-      fmt::print("| `{}` | {} | {} | {} | {} |\n", p.name, to_string(p.type),
-                 to_string(p.default_value), range_of(p), p.doc);
-    fmt::print("\n");
+    fmt::print("{}\n", params_markdown_table(s.params));
   }
 }
 
@@ -367,6 +364,21 @@ int main(int argc, char** argv) {
   stroke->add_option("--ocio", so.ocio, "OpenColorIO config (default: $OCIO, else tsun's own)");
   add_threads(stroke);
 
+  Paint2dOptions p2;
+  CLI::App* paint2d =
+      app.add_subcommand("paint2d", "hemp-fiber and axe-cut ts'un on a picture (chapter 6)");
+  paint2d->add_option("PAINTING", p2.file, "painting file (.yaml): the picture and its regions");
+  paint2d->add_option("-o,--output", p2.output, "output EXR");
+  paint2d->add_option("--preview", p2.preview, "preview image (.png or .jpg)");
+  paint2d->add_option("--stats", p2.stats, "write figures to this JSON file");
+  paint2d->add_option("--mesh", p2.mesh,
+                      "also draw the contours, painting meshes, corners and knots on the picture "
+                      "(.png or .jpg), for placing regions");
+  paint2d->add_option("--ocio", p2.ocio, "OpenColorIO config (default: $OCIO, else tsun's own)");
+  paint2d->add_flag("--reference", p2.reference,
+                    "print the region parameters (the README's reference) and exit");
+  add_threads(paint2d);
+
   DropOptions dopt;
   CLI::App* drop = app.add_subcommand("drop", "diffusion playground: a drop of ink (chapter 4)");
   drop->add_option("--paper", dopt.paper, "paper preset, or a preset .yaml file");
@@ -434,6 +446,7 @@ int main(int argc, char** argv) {
     if (*info) return run_info(info_file);
     if (*stroke) return run_stroke(so);
     if (*drop) return run_drop(dopt);
+    if (*paint2d) return run_paint2d(p2);
     if (*papers)
       return run_presets(paper_presets(), paper_name,
                          "paper.preset in a scene or strokes file, --paper for tsun drop");

@@ -103,4 +103,12 @@ ParamSet defaults_of(const std::vector<ParamDecl>& decls) {
   return set;
 }
 
+std::string params_markdown_table(const std::vector<ParamDecl>& decls) {
+  std::string s = "| parameter | type | default | range | meaning |\n|---|---|---|---|---|\n";
+  for (const ParamDecl& p : decls)
+    s += fmt::format("| `{}` | {} | {} | {} | {} |\n", p.name, to_string(p.type),
+                     to_string(p.default_value), range_of(p), p.doc);
+  return s;
+}
+
 }  // namespace tsun

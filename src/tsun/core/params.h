@@ -39,6 +39,8 @@ std::string to_string(ParamType type);
 // "[min, max]" for numbers, "a|b|c" for choices, empty for booleans.
 std::string range_of(const ParamDecl& decl);
 std::string to_string(const ParamValue& value);
+// A Markdown table of the declarations: parameter, type, default, range, meaning.
+std::string params_markdown_table(const std::vector<ParamDecl>& decls);
 
 // The values one style instance was given, defaults filled in.
 class ParamSet {

@@ -63,6 +63,29 @@ void ColourManager::working_to_display(std::vector<float>& rgb) const {
   impl_->working_to_display->apply(image);
 }
 
+bool ColourManager::has_space(const std::string& name) const {
+  return bool(impl_->config->getColorSpace(name.c_str()));
+}
+
+std::vector<float> ColourManager::luminance_of(std::vector<float> rgb,
+                                               const std::string& from) const {
+  if (!impl_->config->getColorSpace("cie_xyz_d65_interchange"))
+    throw Failure(
+        fmt::format("the OCIO config {} has no cie_xyz_d65_interchange role", config_path_));
+  std::vector<float> y(rgb.size() / 3);
+  if (y.empty()) return y;
+  try {
+    auto to_xyz = impl_->config->getProcessor(from.c_str(), "cie_xyz_d65_interchange")
+                      ->getDefaultCPUProcessor();
+    OCIO::PackedImageDesc image(rgb.data(), long(y.size()), 1, 3);
+    to_xyz->apply(image);
+  } catch (const OCIO::Exception& e) {
+    throw Failure(fmt::format("OpenColorIO: {}", e.what()));
+  }
+  for (size_t i = 0; i < y.size(); ++i) y[i] = rgb[i * 3 + 1];
+  return y;
+}
+
 std::array<float, 8> ColourManager::chromaticities() const {
   // The primaries of the well-known working spaces; others are measured through XYZ (which
   // gives them as adapted to D65, the config's interchange white).

@@ -29,6 +29,12 @@ class ColourManager {
   // preview shows. The processor is made once, with the config.
   void working_to_display(std::vector<float>& rgb) const;
 
+  // Whether the config has a colour space (or role) of this name.
+  bool has_space(const std::string& name) const;
+  // The CIE Y (luminance, D65) of RGB pixels (interleaved, three floats each) in colour space
+  // `from`; needs the config's cie_xyz_d65_interchange role.
+  std::vector<float> luminance_of(std::vector<float> rgb, const std::string& from) const;
+
   // CIE xy of the working space's red, green, blue and white, for the EXR `chromaticities`.
   std::array<float, 8> chromaticities() const;
 
