@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Regenerates the README's pictures of the Li River sample (docs/images/style_*.jpg,
-# li_river_tsun.jpg, li_river_0241.jpg) from the built tsun. Run from the project root after a
+# Regenerates the README's pictures (docs/images/style_*.jpg, li_river_tsun.jpg,
+# li_river_0241.jpg, paint2d_altai*.jpg) from the built tsun. Run from the project root after a
 # change that alters how the styles look: tools/make-previews.sh
 # (The brush and paper sheets, fig*.jpg and drops.jpg, come from `make demo`'s out/ folder.)
 set -euo pipefail
@@ -24,4 +24,10 @@ oiiotool "$work/tsun.0001.png" --cut 960x330+0+210 -o docs/images/li_river_tsun.
 "$tsun" render samples/li_river/li_river.yaml -f 241 -o "$work/outline.####.exr" \
   --preview "$work/outline.####.png" >/dev/null
 oiiotool "$work/outline.0241.png" -o docs/images/li_river_0241.jpg
-echo "wrote docs/images/style_*.jpg, li_river_tsun.jpg, li_river_0241.jpg"
+# Picture mode: the picture, its painting meshes, and the painting, at half size.
+oiiotool samples/paint2d/altai_1280x720.jpg --resize 640x360 -o docs/images/paint2d_altai_input.jpg
+"$tsun" paint2d samples/paint2d/altai.yaml -o "$work/altai.exr" --preview "$work/altai.png" \
+  --mesh "$work/altai_mesh.png" >/dev/null
+oiiotool "$work/altai.png" --resize 640x360 -o docs/images/paint2d_altai.jpg
+oiiotool "$work/altai_mesh.png" --resize 640x360 -o docs/images/paint2d_altai_mesh.jpg
+echo "wrote docs/images/style_*.jpg, li_river_tsun.jpg, li_river_0241.jpg, paint2d_altai*.jpg"

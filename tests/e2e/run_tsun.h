@@ -52,6 +52,21 @@ inline void expect_refused_command(const std::string& command, const std::string
     EXPECT_NE(entry.path().extension(), ".tmp") << "temporary left behind: " << entry.path();
 }
 
+// The README's text between <!-- NAME:begin --> and <!-- NAME:end --> is what `tsun COMMAND`
+// prints: references generated from the declarations stay in step with them.
+inline void expect_readme_section(const std::string& name, const std::string& command,
+                                  const std::filesystem::path& dir) {
+  Result r = run(command, dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string readme = testing::read_bytes(std::string(TSUN_SOURCE_DIR) + "/README.md");
+  const std::string begin = "<!-- " + name + ":begin -->\n", end = "<!-- " + name + ":end -->";
+  const size_t a = readme.find(begin), b = readme.find(end);
+  ASSERT_NE(a, std::string::npos) << begin;
+  ASSERT_NE(b, std::string::npos) << end;
+  EXPECT_EQ(readme.substr(a + begin.size(), b - a - begin.size()), r.out)
+      << "regenerate the README's " << name << " section with: build/bin/tsun " << command;
+}
+
 // An EXR read whole, as floats.
 struct Exr {
   OIIO::ImageSpec spec;

@@ -180,16 +180,7 @@ TEST(Styles, NeighbouringFramesPaintAboutAsManyStrokes) {
 }
 
 TEST(Styles, TheReadmeReferenceIsTheGeneratedOne) {
-  auto dir = testing::temp_folder();
-  Result r = run("styles --markdown", dir);
-  ASSERT_EQ(r.status, 0) << r.err;
-  const std::string readme = testing::read_bytes(std::string(TSUN_SOURCE_DIR) + "/README.md");
-  const std::string begin = "<!-- styles:begin -->\n", end = "<!-- styles:end -->";
-  const size_t a = readme.find(begin), b = readme.find(end);
-  ASSERT_NE(a, std::string::npos);
-  ASSERT_NE(b, std::string::npos);
-  EXPECT_EQ(readme.substr(a + begin.size(), b - a - begin.size()), r.out)
-      << "regenerate the README's style reference with: build/bin/tsun styles --markdown";
+  expect_readme_section("styles", "styles --markdown", testing::temp_folder());
 }
 
 }  // namespace
