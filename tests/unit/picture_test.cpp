@@ -172,30 +172,43 @@ TEST(PictureStrokes, CrossingAnglesCentreOnBeta) {
   }
 }
 
-TEST(PictureStrokes, NoInkOutsideTheContourBeyondTheBrush) {
+TEST(PictureStrokes, NoInkOutsideTheContourBeyondTheBrushAndTheDiffusion) {
   auto dir = temp_folder();
-  for (const char* style : {"hemp_fiber", "axe_cut"}) {
-    Loaded l(painting(dir, "    perturb: 4\n", style));
-    const Grid<float>& pic = l.file.picture.lightness;
-    const int W = pic.width(), H = pic.height();
-    InkResult ink = lay_ink(l.strokes.strokes, l.file.seed, l.strokes.layers, W, H, l.file.paper,
-                            make_sheet(l.file.paper, W, H));
-    const PaintingRegion& r = l.file.regions[0];
-    const int layer = 1;  // after the outline
-    ASSERT_EQ(l.strokes.layers[layer], style);
-    double inside = 0, beyond = 0;
-    for (int y = 0; y < H; ++y)
-      for (int x = 0; x < W; ++x) {
-        const float v = ink.canvas.layer(layer).at(x, y);
-        const V2d p(x + 0.5, y + 0.5);
-        if (r.contour.contains(p))
-          inside += v;
-        else if (polygon_distance(r.contour.polygon(), p) > r.params.size + 1.5)
-          beyond += v;
+  for (const char* style : {"hemp_fiber", "axe_cut"})
+    for (bool diffusion : {false, true}) {
+      const std::string extra = std::string("    perturb: 4\n") +
+                                (diffusion ? "diffusion: {enabled: true, max_steps: 40}\n" : "");
+      std::string file = painting(dir, extra, style);
+      if (diffusion) {  // the painting file's own diffusion line gives way to the test's
+        std::string text = testing::read_bytes(file);
+        text.erase(text.find("diffusion: {enabled: false}\n"), 28);
+        file = write_text(dir / "p.yaml", text);
       }
-    EXPECT_GT(inside, 100) << style;
-    EXPECT_EQ(beyond, 0) << style;
-  }
+      Loaded l(file);
+      const Grid<float>& pic = l.file.picture.lightness;
+      const int W = pic.width(), H = pic.height();
+      InkResult ink = lay_ink(l.strokes.strokes, l.file.seed, l.strokes.layers, W, H, l.file.paper,
+                              make_sheet(l.file.paper, W, H));
+      const PaintingRegion& r = l.file.regions[0];
+      const int layer = 1;  // after the outline
+      ASSERT_EQ(l.strokes.layers[layer], style);
+      // The brush reaches its semi-axis B past a control point; the ink then runs a few
+      // papels further in 40 steps of diffusion.
+      const double reach = r.params.size + 1.5 + (diffusion ? 12 : 0);
+      double inside = 0, beyond = 0;
+      for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+          const float v = ink.canvas.layer(layer).at(x, y);
+          const V2d p(x + 0.5, y + 0.5);
+          if (r.contour.contains(p))
+            inside += v;
+          else if (polygon_distance(r.contour.polygon(), p) > reach)
+            beyond += v;
+        }
+      EXPECT_GT(inside, 100) << style;
+      EXPECT_EQ(ink.diffusion.steps > 0, diffusion);
+      EXPECT_LE(beyond, 1e-4 * inside) << style << (diffusion ? " with diffusion" : "");
+    }
 }
 
 }  // namespace
