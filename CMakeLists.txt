@@ -32,6 +32,7 @@ add_library(tsun_core STATIC
   src/tsun/scene/frames.cpp
   src/tsun/scene/scene_file.cpp
   src/tsun/scene/camera.cpp
+  src/tsun/scene/camera_file.cpp
   src/tsun/terrain/mesh.cpp
   src/tsun/terrain/height_grid.cpp
   src/tsun/terrain/height_map_reader.cpp

@@ -9,6 +9,7 @@ packages=(
   libosd-dev libopenmesh-dev libtbb-dev
   libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libtiff-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  blender  # the DCC tests run it headless: its exporters make the camera files tsun reads
   "$@"
 )
 missing=()

@@ -100,6 +100,14 @@ int run_render(const RenderOptions& o) {
       throw InputError(fmt::format("-f: {}", e.what()));
     }
   }
+  if (!scene.camera.track.samples.empty())
+    if (const std::string missing = missing_frames(scene.camera.track, frames); !missing.empty())
+      throw InputError(
+          scene.camera.file_where,
+          fmt::format("the camera file {} covers frames {}-{}; the render asks "
+                      "for frames it does not have: {}",
+                      scene.camera.track.file, scene.camera.track.samples.front().frame,
+                      scene.camera.track.samples.back().frame, missing));
   std::string pattern = !o.output.empty()            ? o.output
                         : !scene.output.path.empty() ? scene.output.path
                                                      : scene.name + ".####.exr";

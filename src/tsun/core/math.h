@@ -9,6 +9,7 @@ using V2f = Imath::V2f;
 using V2d = Imath::V2d;
 using V3f = Imath::V3f;
 using V3d = Imath::V3d;
+using M33d = Imath::M33d;
 using M44d = Imath::M44d;
 using Box3f = Imath::Box3f;
 

@@ -74,6 +74,13 @@ bool Shot::needs_surface() const {
 }
 
 CameraPose Shot::camera_pose(int frame) const {
+  if (!scene_.camera.track.samples.empty()) {
+    const CameraSample* c = scene_.camera.track.at(frame);
+    if (!c)  // the render checks the range first; this is for callers that did not
+      throw InputError(scene_.camera.file_where, fmt::format("the camera file {} has no frame {}",
+                                                             scene_.camera.track.file, frame));
+    return {c->position, c->position + c->forward, c->fov, c->up};
+  }
   if (!scene_.camera.keys.empty()) return interpolate_camera(scene_.camera.keys, frame);
   return default_camera(terrain_.mesh.bounds, double(scene_.render.width) / scene_.render.height);
 }

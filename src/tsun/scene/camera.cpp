@@ -89,8 +89,8 @@ ViewCamera::ViewCamera(const CameraPose& pose, int width, int height, double nea
   tan_y_ = std::tan(pose.fov * M_PI / 360);
   tan_x_ = tan_y_ * double(width) / height;
   V3d forward = (pose.look_at - pose.position).normalized();
-  V3d up(0, 1, 0);
-  // Looking straight up or down: take north (-Z) as the picture's up.
+  V3d up = pose.up.length() > 0 ? pose.up.normalized() : V3d(0, 1, 0);
+  // Looking straight along up: take north (-Z) as the picture's up.
   if (std::abs(forward.dot(up)) > 0.9999) up = V3d(0, 0, -1);
   V3d right = forward.cross(up).normalized();
   V3d true_up = right.cross(forward);

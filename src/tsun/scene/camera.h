@@ -12,6 +12,7 @@ struct CameraPose {
   V3d position;
   V3d look_at;
   double fov = 40;  // vertical, degrees
+  V3d up{0, 1, 0};  // the picture's up, as near as it can be to perpendicular to the view
 };
 
 // Cubic Hermite interpolation through the keys with tangents from the neighbouring keys

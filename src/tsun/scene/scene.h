@@ -12,6 +12,7 @@
 #include "tsun/core/params.h"
 #include "tsun/core/yaml_reader.h"
 #include "tsun/paper/paper_setup.h"
+#include "tsun/scene/camera_file.h"
 
 namespace tsun {
 
@@ -42,7 +43,9 @@ struct CameraKey {
 };
 
 struct CameraSettings {
-  std::vector<CameraKey> keys;  // empty: frame the whole terrain
+  std::vector<CameraKey> keys;  // empty: frame the whole terrain (or follow the file)
+  CameraTrack track;            // from camera.file: one pose per frame
+  SourceLocation file_where;    // where the scene names the file
 };
 
 struct LightSettings {

@@ -51,11 +51,33 @@ void read_terrain(const YamlReader& r, const YAML::Node& n, const std::string& b
   }
 }
 
-void read_camera(const YamlReader& r, const YAML::Node& n, Scene& s) {
-  r.keys(n, "camera", {"keys", "file"});
-  if (n["file"])
-    r.fail(n["file"], "camera.file",
-           "camera files are not supported by this version of tsun; give camera.keys");
+void read_camera(const YamlReader& r, const YAML::Node& n, const std::string& folder, Scene& s) {
+  r.keys(n, "camera", {"keys", "file", "rotation_order", "y_up", "fov"});
+  if (n["file"] && n["keys"])
+    r.fail(n["keys"], "camera.keys", "give camera.keys or camera.file, not both");
+  for (const char* option : {"rotation_order", "y_up", "fov"})
+    if (n[option] && !n["file"])
+      r.fail(n[option], fmt::format("camera.{}", option),
+             fmt::format("camera.{} is for camera files; this scene names none", option));
+  if (n["file"]) {
+    std::string file = r.string(n["file"], "camera.file");
+    if (fs::path(file).is_relative()) file = (fs::path(folder) / file).string();
+    if (!fs::exists(file))
+      r.fail(n["file"], "camera.file", fmt::format("no such camera file: {}", file));
+    const std::string ext = fs::path(file).extension().string();
+    if (ext != ".chan")
+      r.fail(n["file"], "camera.file",
+             fmt::format("camera files are Nuke .chan files; '{}' is not one", file));
+    ChanOptions options;
+    if (n["rotation_order"])
+      options.rotation_order = r.choice(n["rotation_order"], "camera.rotation_order",
+                                        {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"});
+    if (n["y_up"]) options.y_up = r.boolean(n["y_up"], "camera.y_up");
+    if (n["fov"]) options.fov = r.real(n["fov"], "camera.fov", 0.1, 179);
+    s.camera.track = read_chan_file(file, options);
+    s.camera.file_where = r.where(n["file"], "camera.file");
+    return;
+  }
   if (!n["keys"]) return;
   const YAML::Node keys = n["keys"];
   if (!keys.IsSequence() || keys.size() == 0)
@@ -210,7 +232,7 @@ Scene load_scene(const std::string& path, const std::vector<Override>& overrides
           "render", "output", "seed"});
   if (!root["terrain"]) r.fail(root, "terrain", "the scene has no terrain");
   read_terrain(r, root["terrain"], base, s);
-  if (root["camera"]) read_camera(r, root["camera"], s);
+  if (root["camera"]) read_camera(r, root["camera"], base, s);
   read_rest(r, root, s);
   s.paper = read_paper_setup(r, root, base, {});
   s.surface = defaults_of(surface_param_decls());
@@ -238,6 +260,11 @@ Scene load_scene(const std::string& path, const std::vector<Override>& overrides
   for (const StyleInstance& inst : s.styles)
     for (const auto& [name, value] : inst.brush.values())
       s.canonical_text += fmt::format("# {} brush {}: {}\n", inst.style, name, to_string(value));
+  // And the camera file's poses.
+  for (const CameraSample& c : s.camera.track.samples)
+    s.canonical_text += fmt::format("# camera {} {} {} {} {} {} {} {} {} {} {}\n", c.frame,
+                                    c.position.x, c.position.y, c.position.z, c.forward.x,
+                                    c.forward.y, c.forward.z, c.up.x, c.up.y, c.up.z, c.fov);
   return s;
 }
 

@@ -1,0 +1,106 @@
+// Cameras from DCCs, against the real program: Blender (headless) makes a terrain and an
+// animated camera, exports them with its own exporters, and projects known points; tsun renders
+// the shot and its projection of the same points must land within half a pixel of Blender's on
+// every frame. And bad camera files are refused at their line.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "run_tsun.h"
+
+namespace tsun::e2e {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Runs a script of tests/blender in Blender, headless, with `out` as its argument.
+void run_blender(const std::string& script, const fs::path& out) {
+  const std::string cmd = "blender -b --factory-startup -P " + std::string(TSUN_SOURCE_DIR) +
+                          "/tests/blender/" + script + " -- " + out.string() + " > " +
+                          (out / "blender.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << testing::read_bytes(out / "blender.log");
+  ASSERT_NE(testing::read_bytes(out / "blender.log").find("TSUN_BLENDER_DONE"), std::string::npos)
+      << testing::read_bytes(out / "blender.log");
+}
+
+TEST(DccCameras, TheChanCameraProjectsLikeBlenderOnEveryFrame) {
+  auto dir = testing::temp_folder();
+  run_blender("chan_camera_scene.py", dir);
+  const std::string scene = testing::write_text(dir / "scene.yaml",
+                                                "terrain: {source: terrain.obj}\n"
+                                                "camera: {file: camera.chan}\n"
+                                                "diffusion: {enabled: false}\n"
+                                                "render: {width: 320, height: 180, frames: 1-6}\n");
+  Result r = run("render " + scene + " --progress none -o " + (dir / "f.####.exr").string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto frames = nlohmann::json::parse(testing::read_bytes(dir / "points.json"));
+  ASSERT_EQ(frames.size(), 6u);
+  double worst = 0;
+  for (const auto& f : frames) {
+    const int frame = f["frame"];
+    char name[32];
+    std::snprintf(name, sizeof name, "f.%04d.exr", frame);
+    const fs::path exr = dir / name;
+    auto in = OIIO::ImageInput::open(exr.string());
+    ASSERT_TRUE(in) << exr;
+    const OIIO::ParamValue* m = in->spec().find_attribute("worldToScreen", OIIO::TypeMatrix);
+    ASSERT_NE(m, nullptr) << exr;
+    const float* w = static_cast<const float*>(m->data());
+    for (const auto& p : f["points"]) {
+      const double x = p["tsun"][0], y = p["tsun"][1], z = p["tsun"][2];
+      double h[4];
+      for (int j = 0; j < 4; ++j) h[j] = x * w[j] + y * w[4 + j] + z * w[8 + j] + w[12 + j];
+      const double px = (h[0] / h[3] + 1) / 2 * 320, py = (1 - h[1] / h[3]) / 2 * 180;
+      const double d = std::hypot(px - double(p["pixel"][0]), py - double(p["pixel"][1]));
+      worst = std::max(worst, d);
+      EXPECT_LT(d, 0.5) << "frame " << frame << ": tsun " << px << ", " << py << " Blender "
+                        << p["pixel"];
+    }
+  }
+  RecordProperty("worst_pixels", std::to_string(worst));
+}
+
+TEST(DccCameras, BadCameraFilesAreRefused) {
+  auto dir = testing::temp_folder();
+  const std::string dem =
+      std::string(TSUN_SOURCE_DIR) + "/samples/li_river/yangshuo_li_river_648x648_u16_feet.png";
+  auto scene = [&](const std::string& name, const std::string& camera) {
+    return testing::write_text(dir / name, "terrain: {source: " + dem +
+                                               ", cell_size: 90}\ncamera: " + camera +
+                                               "\nrender: {width: 64, height: 36, frames: 1-3}\n");
+  };
+  const std::string out = (dir / "o.####.exr").string();
+  testing::write_text(dir / "short.chan",
+                      "1 27000 700 20700 -10 0 0 50\n"
+                      "2 27010 700 20700 -10 0 0\n"
+                      "3 27020 700 20700 -10 0 0 50 7\n");
+  expect_refused_command("render " + scene("a.yaml", "{file: short.chan}") + " -o " + out,
+                         "short.chan:3:1: line 3 has 9 columns", dir,
+                         (dir / "o.0001.exr").string());
+  testing::write_text(dir / "word.chan", "1 27000 700 20700 -10 zero 0 50\n");
+  expect_refused_command("render " + scene("b.yaml", "{file: word.chan}") + " -o " + out,
+                         "word.chan:1:23: 'zero' is not a number", dir,
+                         (dir / "o.0001.exr").string());
+  testing::write_text(dir / "two.chan",
+                      "1 27000 700 20700 -10 0 0 50\n2 27010 700 20700 -10 0 0 50\n");
+  expect_refused_command("render " + scene("c.yaml", "{file: two.chan}") + " -f 1-5 -o " + out,
+                         "c.yaml:2:16: the camera file " + (dir / "two.chan").string() +
+                             " covers frames 1-2; the render asks for frames it does not have: 3-5",
+                         dir, (dir / "o.0001.exr").string());
+  expect_refused_command("render " +
+                             scene("d.yaml",
+                                   "{file: two.chan, keys: [{frame: 1, position: [0, 0, 0], "
+                                   "look_at: [1, 0, 0]}]}") +
+                             " -o " + out,
+                         "give camera.keys or camera.file, not both", dir,
+                         (dir / "o.0001.exr").string());
+  testing::write_text(dir / "cam.gltf", "{}");
+  expect_refused_command("render " + scene("e.yaml", "{file: cam.gltf}") + " -o " + out,
+                         "camera files are Nuke .chan files", dir, (dir / "o.0001.exr").string());
+}
+
+}  // namespace
+}  // namespace tsun::e2e
