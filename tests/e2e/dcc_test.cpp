@@ -104,3 +104,54 @@ TEST(DccCameras, BadCameraFilesAreRefused) {
 
 }  // namespace
 }  // namespace tsun::e2e
+
+namespace tsun::e2e {
+namespace {
+
+TEST(Compositing, TheOiiotoolRecipeRegradesByTheRule) {
+  auto dir = testing::temp_folder();
+  const fs::path frame = dir / "f.exr", graded = dir / "g.exr", same = dir / "s.exr";
+  Result r = run("render " + std::string(TSUN_SOURCE_DIR) + "/samples/li_river/li_river_tsun.yaml" +
+                     " -f 1 --set render.width=160 --set render.height=90 --set output.preview= "
+                     "--progress none -o " +
+                     frame.string(),
+                 dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string recipe = std::string(TSUN_SOURCE_DIR) + "/pipeline/comp/regrade.sh ";
+  const std::string log = (dir / "recipe.log").string();
+  ASSERT_EQ(std::system((recipe + frame.string() + " " + graded.string() +
+                         " hemp_fiber=0.5 boneless=0 axe_cut=2 > " + log + " 2>&1")
+                            .c_str()),
+            0)
+      << testing::read_bytes(log);
+  ASSERT_EQ(
+      std::system((recipe + frame.string() + " " + same.string() + " > " + log + " 2>&1").c_str()),
+      0)
+      << testing::read_bytes(log);
+  // The rule, computed here from the frame's own layers and header colours.
+  Exr in = read_exr(frame), g = read_exr(graded), s = read_exr(same);
+  auto in_spec = OIIO::ImageInput::open(frame.string())->spec();
+  const float* paper = static_cast<const float*>(in_spec.find_attribute("tsun:paperColor")->data());
+  const float* ink = static_cast<const float*>(in_spec.find_attribute("tsun:inkColor")->data());
+  const std::vector<std::pair<std::string, double>> weights{
+      {"outline", 1}, {"boneless", 0}, {"hemp_fiber", 0.5}, {"lotus_leaf", 1}, {"axe_cut", 2}};
+  double changed = 0;
+  for (size_t p = 0; p < size_t(in.spec.width) * in.spec.height; ++p) {
+    double sum = 0;
+    for (const auto& [layer, w] : weights) sum += w * in.at(p, in.channel(layer + ".Y"));
+    const double k = std::min(sum, 1.0);
+    for (int c = 0; c < 3; ++c) {
+      const char* name = c == 0 ? "R" : c == 1 ? "G" : "B";
+      const double want = paper[c] * (1 - k) + ink[c] * k;
+      ASSERT_NEAR(g.at(p, g.channel(name)), want, 1e-5) << "pixel " << p << " " << name;
+      // All weights 1: the beauty as rendered.
+      ASSERT_NEAR(s.at(p, s.channel(name)), in.at(p, in.channel(name)), 1e-5) << "pixel " << p;
+      changed += std::abs(want - in.at(p, in.channel(name)));
+    }
+    ASSERT_NEAR(g.at(p, g.channel("ink.Y")), sum, 1e-5);
+  }
+  EXPECT_GT(changed, 1.0);  // the weights did change the picture
+}
+
+}  // namespace
+}  // namespace tsun::e2e

@@ -56,6 +56,11 @@ void write_exr(const std::string& path, int width, int height,
     spec.attribute("worldtoscreen", OIIO::TypeMatrix, &w2n);
   }
   spec.attribute("tsun:frame", h.frame);
+  if (!h.ink_layers.empty()) {
+    std::string list;
+    for (const std::string& l : h.ink_layers) list += (list.empty() ? "" : ",") + l;
+    spec.attribute("tsun:inkLayers", list);
+  }
   spec.attribute("tsun:version", TSUN_VERSION);
   spec.attribute("tsun:sceneHash", h.scene_hash);
   spec.attribute("tsun:sceneFile", h.scene_file);

@@ -26,6 +26,7 @@ struct ExrHeader {
   std::string scene_hash;
   std::string scene_file;
   std::string compression = "zip";
+  std::vector<std::string> ink_layers;  // the layers that add up to ink.Y (tsun:inkLayers)
 };
 
 void write_exr(const std::string& path, int width, int height,

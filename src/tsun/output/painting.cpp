@@ -51,7 +51,9 @@ void write_painting(const Painting& p, const std::vector<ExrChannel>& extra,
     channels.push_back({layers[i] + ".Y", p.canvas.layer(int(i)).data()});
   channels.push_back({"water.Y", p.canvas.water().data()});
   for (const ExrChannel& c : extra) channels.push_back(c);
-  write_exr(path, p.width(), p.height(), channels, header);
+  ExrHeader h = header;
+  h.ink_layers = layers;
+  write_exr(path, p.width(), p.height(), channels, h);
   if (!preview_path.empty())
     write_preview(preview_path, p.width(), p.height(), p.r.data(), p.g.data(), p.b.data(), colour);
 }
