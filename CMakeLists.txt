@@ -33,6 +33,7 @@ add_library(tsun_core STATIC
   src/tsun/scene/scene_file.cpp
   src/tsun/scene/camera.cpp
   src/tsun/scene/camera_file.cpp
+  src/tsun/scene/gltf_file.cpp
   src/tsun/terrain/mesh.cpp
   src/tsun/terrain/height_grid.cpp
   src/tsun/terrain/height_map_reader.cpp
@@ -82,7 +83,7 @@ set_source_files_properties(src/tsun/brush/hairy_brush.cpp src/tsun/brush/bristl
                             PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 target_link_libraries(tsun_core PUBLIC
   fmt::fmt yaml-cpp TBB::tbb Imath::Imath OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO
-  tsun_opensubdiv tsun_openmesh TIFF::TIFF)
+  tsun_opensubdiv tsun_openmesh TIFF::TIFF TinyGLTF::TinyGLTF)
 
 add_subdirectory(plugins/styles)
 

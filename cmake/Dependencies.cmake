@@ -10,6 +10,8 @@ find_package(OpenEXR REQUIRED)
 find_package(nlohmann_json REQUIRED)
 # libtiff (libtiff-dev): only to check TIFF height maps are complete; OIIO reads them.
 find_package(TIFF REQUIRED)
+# glTF 2.0 cameras and meshes: Debian builds tinygltf as a shared library (README.Debian).
+find_package(TinyGLTF REQUIRED)
 
 # Drops include directories a Debian target names but that do not exist; CMake's generate
 # step fails on them.

@@ -7,9 +7,9 @@ packages=(
   libopenimageio-dev openimageio-tools libopenexr-dev
   libopencolorio-dev opencolorio-tools
   libosd-dev libopenmesh-dev libtbb-dev
-  libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libtiff-dev
+  libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libtiff-dev libtinygltf-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  blender  # the DCC tests run it headless: its exporters make the camera files tsun reads
+  blender python3-numpy  # the DCC tests run Blender headless; its glTF exporter needs numpy
   "$@"
 )
 missing=()

@@ -26,41 +26,51 @@ void run_blender(const std::string& script, const fs::path& out) {
       << testing::read_bytes(out / "blender.log");
 }
 
-TEST(DccCameras, TheChanCameraProjectsLikeBlenderOnEveryFrame) {
+// Blender makes the shot with `script`; tsun renders `scene` (its files, in the same folder);
+// on every frame tsun's projection (the EXR's worldToScreen) of the known points must land within
+// half a pixel of Blender's.
+void expect_projects_like_blender(const std::string& script, const std::string& scene_text) {
   auto dir = testing::temp_folder();
-  run_blender("chan_camera_scene.py", dir);
-  const std::string scene = testing::write_text(dir / "scene.yaml",
-                                                "terrain: {source: terrain.obj}\n"
-                                                "camera: {file: camera.chan}\n"
-                                                "diffusion: {enabled: false}\n"
-                                                "render: {width: 320, height: 180, frames: 1-6}\n");
+  run_blender(script, dir);
+  const std::string scene = testing::write_text(dir / "scene.yaml", scene_text);
   Result r = run("render " + scene + " --progress none -o " + (dir / "f.####.exr").string(), dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto frames = nlohmann::json::parse(testing::read_bytes(dir / "points.json"));
   ASSERT_EQ(frames.size(), 6u);
-  double worst = 0;
   for (const auto& f : frames) {
     const int frame = f["frame"];
     char name[32];
     std::snprintf(name, sizeof name, "f.%04d.exr", frame);
-    const fs::path exr = dir / name;
-    auto in = OIIO::ImageInput::open(exr.string());
-    ASSERT_TRUE(in) << exr;
+    auto in = OIIO::ImageInput::open((dir / name).string());
+    ASSERT_TRUE(in) << name;
     const OIIO::ParamValue* m = in->spec().find_attribute("worldToScreen", OIIO::TypeMatrix);
-    ASSERT_NE(m, nullptr) << exr;
+    ASSERT_NE(m, nullptr) << name;
     const float* w = static_cast<const float*>(m->data());
     for (const auto& p : f["points"]) {
       const double x = p["tsun"][0], y = p["tsun"][1], z = p["tsun"][2];
       double h[4];
       for (int j = 0; j < 4; ++j) h[j] = x * w[j] + y * w[4 + j] + z * w[8 + j] + w[12 + j];
       const double px = (h[0] / h[3] + 1) / 2 * 320, py = (1 - h[1] / h[3]) / 2 * 180;
-      const double d = std::hypot(px - double(p["pixel"][0]), py - double(p["pixel"][1]));
-      worst = std::max(worst, d);
-      EXPECT_LT(d, 0.5) << "frame " << frame << ": tsun " << px << ", " << py << " Blender "
-                        << p["pixel"];
+      EXPECT_LT(std::hypot(px - double(p["pixel"][0]), py - double(p["pixel"][1])), 0.5)
+          << "frame " << frame << ": tsun " << px << ", " << py << " Blender " << p["pixel"];
     }
   }
-  RecordProperty("worst_pixels", std::to_string(worst));
+}
+
+TEST(DccCameras, TheChanCameraProjectsLikeBlenderOnEveryFrame) {
+  expect_projects_like_blender("chan_camera_scene.py",
+                               "terrain: {source: terrain.obj}\n"
+                               "camera: {file: camera.chan}\n"
+                               "diffusion: {enabled: false}\n"
+                               "render: {width: 320, height: 180, frames: 1-6}\n");
+}
+
+TEST(DccCameras, TheGltfCameraAndMeshProjectLikeBlenderOnEveryFrame) {
+  expect_projects_like_blender("gltf_camera_scene.py",
+                               "terrain: {source: shot.glb}\n"
+                               "camera: {file: shot.glb}\n"
+                               "diffusion: {enabled: false}\n"
+                               "render: {width: 320, height: 180, frames: 1-6}\n");
 }
 
 TEST(DccCameras, BadCameraFilesAreRefused) {
@@ -97,9 +107,17 @@ TEST(DccCameras, BadCameraFilesAreRefused) {
                              " -o " + out,
                          "give camera.keys or camera.file, not both", dir,
                          (dir / "o.0001.exr").string());
-  testing::write_text(dir / "cam.gltf", "{}");
-  expect_refused_command("render " + scene("e.yaml", "{file: cam.gltf}") + " -o " + out,
-                         "camera files are Nuke .chan files", dir, (dir / "o.0001.exr").string());
+  testing::write_text(dir / "empty.gltf",
+                      R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": []}], "scene": 0})");
+  expect_refused_command("render " + scene("e.yaml", "{file: empty.gltf}") + " -o " + out,
+                         "empty.gltf: the glTF file has no perspective camera", dir,
+                         (dir / "o.0001.exr").string());
+  expect_refused_command(
+      "render " + scene("f.yaml", "{file: empty.gltf, rotation_order: ZXY}") + " -o " + out,
+      "camera.rotation_order is for .chan files", dir, (dir / "o.0001.exr").string());
+  testing::write_text(dir / "cam.fbx", "");
+  expect_refused_command("render " + scene("g.yaml", "{file: cam.fbx}") + " -o " + out,
+                         "camera files are Nuke .chan or glTF", dir, (dir / "o.0001.exr").string());
 }
 
 }  // namespace

@@ -40,6 +40,7 @@ M33d compose(const M33d& a, const M33d& b) {  // a then... the matrix a * b (b a
 }  // namespace
 
 const CameraSample* CameraTrack::at(int frame) const {
+  if (still && !samples.empty()) return &samples.front();
   auto it = std::lower_bound(samples.begin(), samples.end(), frame,
                              [](const CameraSample& s, int f) { return s.frame < f; });
   return it != samples.end() && it->frame == frame ? &*it : nullptr;

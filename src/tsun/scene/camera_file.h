@@ -1,5 +1,5 @@
 // Cameras from the files DCCs write: Nuke .chan, as Nuke and Blender's io_anim_nuke_chan write
-// them. A track holds one pose per frame it covers.
+// them (glTF cameras: gltf_file.h). A track holds one pose per frame it covers.
 #pragma once
 #include <string>
 #include <vector>
@@ -18,6 +18,7 @@ struct CameraSample {
 struct CameraTrack {
   std::string file;
   std::vector<CameraSample> samples;  // by frame, no frame twice
+  bool still = false;                 // one pose for every frame (a camera that does not move)
   const CameraSample* at(int frame) const;
 };
 

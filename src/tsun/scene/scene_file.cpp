@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +14,7 @@
 #include "tsun/brush/brush_params.h"
 #include "tsun/core/yaml_reader.h"
 #include "tsun/scene/frames.h"
+#include "tsun/scene/gltf_file.h"
 #include "tsun/scene/scene.h"
 #include "tsun/style/registry.h"
 #include "tsun/surface/analysis.h"
@@ -52,10 +55,10 @@ void read_terrain(const YamlReader& r, const YAML::Node& n, const std::string& b
 }
 
 void read_camera(const YamlReader& r, const YAML::Node& n, const std::string& folder, Scene& s) {
-  r.keys(n, "camera", {"keys", "file", "rotation_order", "y_up", "fov"});
+  r.keys(n, "camera", {"keys", "file", "rotation_order", "y_up", "fov", "fps"});
   if (n["file"] && n["keys"])
     r.fail(n["keys"], "camera.keys", "give camera.keys or camera.file, not both");
-  for (const char* option : {"rotation_order", "y_up", "fov"})
+  for (const char* option : {"rotation_order", "y_up", "fov", "fps"})
     if (n[option] && !n["file"])
       r.fail(n[option], fmt::format("camera.{}", option),
              fmt::format("camera.{} is for camera files; this scene names none", option));
@@ -64,10 +67,26 @@ void read_camera(const YamlReader& r, const YAML::Node& n, const std::string& fo
     if (fs::path(file).is_relative()) file = (fs::path(folder) / file).string();
     if (!fs::exists(file))
       r.fail(n["file"], "camera.file", fmt::format("no such camera file: {}", file));
-    const std::string ext = fs::path(file).extension().string();
-    if (ext != ".chan")
-      r.fail(n["file"], "camera.file",
-             fmt::format("camera files are Nuke .chan files; '{}' is not one", file));
+    std::string ext = fs::path(file).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
+    if (ext != ".chan" && ext != ".gltf" && ext != ".glb")
+      r.fail(
+          n["file"], "camera.file",
+          fmt::format("camera files are Nuke .chan or glTF (.gltf, .glb); '{}' is neither", file));
+    const bool gltf = ext != ".chan";
+    for (const char* option : {"rotation_order", "y_up", "fov"})
+      if (gltf && n[option])
+        r.fail(n[option], fmt::format("camera.{}", option),
+               fmt::format("camera.{} is for .chan files; a glTF camera carries its own", option));
+    if (!gltf && n["fps"])
+      r.fail(n["fps"], "camera.fps", "camera.fps is for glTF files, whose keys are in seconds");
+    s.camera.file_where = r.where(n["file"], "camera.file");
+    if (gltf) {
+      const double fps = n["fps"] ? r.real(n["fps"], "camera.fps", 0.001, 1e6) : 24;
+      s.camera.track = read_gltf_camera(file, fps);
+      return;
+    }
     ChanOptions options;
     if (n["rotation_order"])
       options.rotation_order = r.choice(n["rotation_order"], "camera.rotation_order",
@@ -75,7 +94,6 @@ void read_camera(const YamlReader& r, const YAML::Node& n, const std::string& fo
     if (n["y_up"]) options.y_up = r.boolean(n["y_up"], "camera.y_up");
     if (n["fov"]) options.fov = r.real(n["fov"], "camera.fov", 0.1, 179);
     s.camera.track = read_chan_file(file, options);
-    s.camera.file_where = r.where(n["file"], "camera.file");
     return;
   }
   if (!n["keys"]) return;

@@ -1,5 +1,7 @@
 #include "tsun/terrain/registry.h"
 
+#include "tsun/scene/gltf_file.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -30,11 +32,22 @@ const TerrainReader* TerrainReaderRegistry::find(const std::string& path) const 
   return find_extension(lower_extension(path));
 }
 
+namespace {
+// glTF's meshes, placed by their nodes; glTF is Y-up, so `up` does not apply.
+TerrainData read_gltf_terrain(const TerrainSettings& settings, const Log&) {
+  TerrainData d;
+  d.mesh = read_gltf_mesh(settings.source);
+  d.format = "glTF mesh";
+  return d;
+}
+}  // namespace
+
 TerrainReaderRegistry builtin_terrain_readers() {
   TerrainReaderRegistry registry;
   registry.add({"height map", {".png", ".tif", ".tiff", ".exr"}, read_height_map});
   registry.add({"ESRI ASCII grid", {".asc"}, read_ascii_grid});
   registry.add({"mesh", {".obj", ".ply", ".off", ".stl"}, read_mesh_file});
+  registry.add({"glTF", {".gltf", ".glb"}, read_gltf_terrain});
   return registry;
 }
 
