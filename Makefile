@@ -4,7 +4,7 @@
 PREFIX ?= /usr/local
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps build demo test install bench clean
+.PHONY: all deps build demo test install bench clean blender-addon
 
 all: build
 
@@ -38,6 +38,13 @@ bench: build
 	build/bin/tsun_bench_diffusion
 	@tools/install-deps.sh blender
 	bench/freestyle/compare.sh
+
+# The Blender add-on as a zip Blender installs (Edit > Preferences > Add-ons > Install...).
+blender-addon:
+	@mkdir -p out
+	rm -rf pipeline/blender/tsun_addon/__pycache__ out/tsun_addon.zip
+	cd pipeline/blender && python3 -m zipfile -c ../../out/tsun_addon.zip tsun_addon
+	@echo "wrote out/tsun_addon.zip"
 
 clean:
 	rm -rf build out

@@ -206,9 +206,41 @@ void print_style_markdown(const StyleRegistry& styles) {
   }
 }
 
-int run_styles(const std::string& name, const std::vector<std::string>& plugin_paths,
-               bool markdown) {
+// For tools (the Blender add-on): the styles with their parameters, and the paper and brush
+// presets, as JSON.
+void print_styles_json(const StyleRegistry& styles) {
+  nlohmann::json j;
+  j["tsun_version"] = TSUN_VERSION;
+  j["styles"] = nlohmann::json::array();
+  for (const StyleInfo& s : styles.styles()) {
+    nlohmann::json style{{"name", s.name}, {"layer", s.layer}, {"summary", s.summary}};
+    style["params"] = nlohmann::json::array();
+    for (const ParamDecl& p : s.params) {
+      nlohmann::json d{{"name", p.name}, {"type", to_string(p.type)}, {"doc", p.doc}};
+      std::visit([&](const auto& v) { d["default"] = v; }, p.default_value);
+      if (p.type == ParamType::Float || p.type == ParamType::Int)
+        d["min"] = p.min, d["max"] = p.max;
+      if (p.type == ParamType::Choice) d["choices"] = p.choices;
+      style["params"].push_back(d);
+    }
+    j["styles"].push_back(style);
+  }
+  for (const auto& [key, kind] :
+       {std::pair{"papers", paper_presets()}, std::pair{"brushes", brush_presets()}}) {
+    j[key] = nlohmann::json::array();
+    for (const Preset& p : shipped_presets(kind))
+      j[key].push_back({{"name", p.name}, {"summary", p.summary}});
+  }
+  fmt::print("{}\n", j.dump(1));
+}
+
+int run_styles(const std::string& name, const std::vector<std::string>& plugin_paths, bool markdown,
+               bool json) {
   const StyleRegistry styles = all_styles(plugin_paths);
+  if (json) {
+    print_styles_json(styles);
+    return 0;
+  }
   if (markdown) {
     print_style_markdown(styles);
     return 0;
@@ -423,6 +455,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> style_plugins;
   bool style_markdown = false;
   styles->add_flag("--markdown", style_markdown, "print the README's style reference");
+  bool style_json = false;
+  styles->add_flag("--json", style_json,
+                   "print the styles, their parameters and the paper and brush presets as JSON");
   styles->add_option("--plugin-path", style_plugins, "also load the style plugins in this folder");
 
   std::string brush_name;
@@ -462,7 +497,7 @@ int main(int argc, char** argv) {
       return run_presets(
           brush_presets(), brush_name,
           "brush.preset in a scene, brush: {preset: NAME} in a style or strokes file");
-    if (*styles) return run_styles(style_name, style_plugins, style_markdown);
+    if (*styles) return run_styles(style_name, style_plugins, style_markdown, style_json);
   } catch (const InputError& e) {
     return fail(2, e.what());
   } catch (const std::exception& e) {

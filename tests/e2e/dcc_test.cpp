@@ -173,3 +173,52 @@ TEST(Compositing, TheOiiotoolRecipeRegradesByTheRule) {
 
 }  // namespace
 }  // namespace tsun::e2e
+
+namespace tsun::e2e {
+namespace {
+
+TEST(BlenderAddon, RendersAndItsCompositorRegradesEachLayer) {
+  auto dir = testing::temp_folder();
+  const std::string cmd = "TSUN_BINARY=" + std::string(TSUN_BINARY) +
+                          " blender -b --factory-startup -P " + std::string(TSUN_SOURCE_DIR) +
+                          "/tests/blender/addon_test.py -- " + dir.string() + " > " +
+                          (dir / "blender.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << testing::read_bytes(dir / "blender.log");
+  ASSERT_NE(testing::read_bytes(dir / "blender.log").find("TSUN_BLENDER_DONE"), std::string::npos)
+      << testing::read_bytes(dir / "blender.log");
+  const auto result = nlohmann::json::parse(testing::read_bytes(dir / "addon_result.json"));
+  EXPECT_EQ(result["render"][0], "FINISHED");
+  // tsun's own message reaches the artist; the operator is cancelled, nothing raised.
+  EXPECT_EQ(result["bad_render"][0], "CANCELLED");
+  EXPECT_NE(std::string(result["bad_message"]).find("must end in .exr"), std::string::npos)
+      << result["bad_message"];
+  EXPECT_EQ(std::string(result["bad_message"]).find("Traceback"), std::string::npos);
+
+  Exr frame = read_exr(dir / "frame.0001.exr"), all = read_exr(dir / "comp_all_0001.exr"),
+      nohemp = read_exr(dir / "comp_nohemp_0001.exr");
+  ASSERT_EQ(all.spec.width, frame.spec.width);
+  ASSERT_EQ(all.spec.height, frame.spec.height);
+  auto spec = OIIO::ImageInput::open((dir / "frame.0001.exr").string())->spec();
+  const float* paper = static_cast<const float*>(spec.find_attribute("tsun:paperColor")->data());
+  const float* ink = static_cast<const float*>(spec.find_attribute("tsun:inkColor")->data());
+  const int hemp = frame.channel("hemp_fiber.Y"), total = frame.channel("ink.Y");
+  ASSERT_GE(hemp, 0);
+  double worst_all = 0, worst_nohemp = 0, hemp_ink = 0;
+  for (size_t p = 0; p < size_t(frame.spec.width) * frame.spec.height; ++p) {
+    const double k = std::min(1.0, double(frame.at(p, total)) - frame.at(p, hemp));
+    hemp_ink += frame.at(p, hemp);
+    for (int c = 0; c < 3; ++c) {
+      const char* name = c == 0 ? "R" : c == 1 ? "G" : "B";
+      worst_all = std::max(worst_all, std::abs(double(all.at(p, all.channel(name))) -
+                                               frame.at(p, frame.channel(name))));
+      const double want = paper[c] * (1 - k) + ink[c] * k;
+      worst_nohemp = std::max(worst_nohemp, std::abs(nohemp.at(p, nohemp.channel(name)) - want));
+    }
+  }
+  EXPECT_GT(hemp_ink, 1.0);  // hemp-fiber laid ink, so weight 0 had something to remove
+  EXPECT_LT(worst_all, 1e-3) << "all weights 1: the compositor's result against tsun's beauty";
+  EXPECT_LT(worst_nohemp, 1e-3) << "hemp_fiber at 0: against the rule without that layer";
+}
+
+}  // namespace
+}  // namespace tsun::e2e
