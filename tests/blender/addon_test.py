@@ -47,6 +47,14 @@ tree.nodes["tsun weight hemp_fiber"].outputs[0].default_value = 0.0
 files.file_slots[0].path = "comp_nohemp_"
 bpy.ops.render.render()
 
+# An animation: two frames, and the compositor follows them as a sequence.
+scene.frame_start, scene.frame_end = 1, 2
+s.output = os.path.join(out, "anim.####.exr")
+result["animation"] = list(bpy.ops.tsun.render(animation=True))
+bpy.ops.tsun.build_compositor()
+result["sequence"] = scene.node_tree.nodes["tsun frame"].image.source
+result["anim_files"] = sorted(f for f in os.listdir(out) if f.startswith("anim."))
+
 # tsun's own error, reported: an output that is not an EXR. (From a script, Blender turns an
 # operator's error report into RuntimeError; in the UI it is a report in the status bar.)
 s.output = os.path.join(out, "frame.####.png")

@@ -188,6 +188,9 @@ TEST(BlenderAddon, RendersAndItsCompositorRegradesEachLayer) {
       << testing::read_bytes(dir / "blender.log");
   const auto result = nlohmann::json::parse(testing::read_bytes(dir / "addon_result.json"));
   EXPECT_EQ(result["render"][0], "FINISHED");
+  EXPECT_EQ(result["animation"][0], "FINISHED");
+  EXPECT_EQ(result["anim_files"], nlohmann::json({"anim.0001.exr", "anim.0002.exr"}));
+  EXPECT_EQ(result["sequence"], "SEQUENCE");
   // tsun's own message reaches the artist; the operator is cancelled, nothing raised.
   EXPECT_EQ(result["bad_render"][0], "CANCELLED");
   EXPECT_NE(std::string(result["bad_message"]).find("must end in .exr"), std::string::npos)

@@ -224,6 +224,7 @@ class TSUN_OT_render(bpy.types.Operator):
             self.report({'ERROR'}, "tsun: " + s.last_message)
             return {'CANCELLED'}
         s.last_output = frame_path(self._output, self._frames[0])
+        s.last_frames = (self._frames[0], self._frames[-1])
         s.last_message = "tsun painted %d frame(s) to %s" % (len(self._frames), self._output)
         self.report({'INFO'}, s.last_message)
         return {'FINISHED'}
@@ -289,7 +290,9 @@ class TSUN_OT_build_compositor(bpy.types.Operator):
 
     def execute(self, context):
         try:
-            build_compositor(context.scene, bpy.path.abspath(self.path or context.scene.tsun.last_output))
+            s = context.scene.tsun
+            frames = None if self.path else tuple(s.last_frames)
+            build_compositor(context.scene, bpy.path.abspath(self.path or s.last_output), frames)
         except Exception as e:
             self.report({'ERROR'}, "tsun: %s" % e)
             return {'CANCELLED'}
@@ -312,7 +315,7 @@ def exr_header(path):
     return fields["tsun:inkLayers"].split(","), colour("tsun:paperColor"), colour("tsun:inkColor")
 
 
-def build_compositor(scene, path):
+def build_compositor(scene, path, frames=None):
     """The recombination rule as nodes: ink = min(sum of weight x layer, 1), then
     RGB = paper x (1 - ink) + ink colour x ink. Weights are the "tsun weight LAYER" Value nodes;
     the colours the "tsun paper" and "tsun ink" RGB nodes (the frame's own, working space)."""
@@ -332,6 +335,10 @@ def build_compositor(scene, path):
         return n
     source = node("CompositorNodeImage", "tsun frame", -900, 0)
     source.image = image
+    if frames and frames[1] > frames[0]:  # an animation: the frames follow the timeline
+        image.source = 'SEQUENCE'
+        source.frame_start, source.frame_offset = frames[0], frames[0] - 1
+        source.frame_duration = frames[1] - frames[0] + 1
     total = None
     for i, layer in enumerate(layers):
         socket = source.outputs.get(layer)
@@ -432,6 +439,7 @@ def settings_class():
                                            default="//tsun/frame.####.exr"),
         "last_message": bpy.props.StringProperty(name="Last message"),
         "last_output": bpy.props.StringProperty(name="Last frame", subtype='FILE_PATH'),
+        "last_frames": bpy.props.IntVectorProperty(name="Last frames", size=2, default=(1, 1)),
     }
     for style in catalogue.styles():
         notes["style_" + style["name"]] = bpy.props.PointerProperty(type=STYLE_GROUPS[style["name"]])
