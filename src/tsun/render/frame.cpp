@@ -124,7 +124,7 @@ RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
   Canvas& canvas = ink.canvas;
 
   RenderedFrame out{
-      std::move(view), compose(std::move(canvas), shot.paper_rgb(), shot.ink_rgb()), {}, {}};
+      std::move(view), compose(std::move(canvas), shot.paper_rgb(), shot.ink_rgb()), {}, {}, {}};
   for (size_t i = 0; i < layers.size(); ++i) {
     double sum = 0;
     const Grid<float>& l = out.painting.canvas.layer(int(i));
