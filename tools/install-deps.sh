@@ -10,7 +10,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libtiff-dev libtinygltf-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   blender python3-numpy  # the DCC tests run Blender headless; its glTF exporter needs numpy
-  slurmctld slurmd slurm-client munge  # the farm test runs a one-node Slurm
+  slurmctld slurmd slurm-client munge procps  # the farm test runs a one-node Slurm (and pkill)
   "$@"
 )
 missing=()
