@@ -93,9 +93,17 @@ int run_info(const std::string& path) {
   fmt::print("scene     {}\n", s.file);
   fmt::print("render    {} x {}, {} frames ({}..{})\n", s.render.width, s.render.height,
              s.render.frames.size(), s.render.frames.front(), s.render.frames.back());
-  fmt::print("camera    {}\n", s.camera.keys.empty()
-                                   ? std::string("default framing")
-                                   : fmt::format("{} keys", s.camera.keys.size()));
+  const CameraTrack& track = s.camera.track;
+  std::string camera = s.camera.keys.empty() ? std::string("default framing")
+                                             : fmt::format("{} keys", s.camera.keys.size());
+  if (!track.samples.empty())
+    camera = track.still ? fmt::format("{} (still)", track.file)
+                         : fmt::format("{}, frames {}..{}", track.file, track.samples.front().frame,
+                                       track.samples.back().frame);
+  fmt::print("camera    {}\n", camera);
+  if (!track.samples.empty() && !track.still)
+    if (const std::string missing = missing_frames(track, s.render.frames); !missing.empty())
+      fmt::print("warning   the camera file has no frames {} of render.frames\n", missing);
   std::string names;
   for (const StyleInstance& st : s.styles) names += (names.empty() ? "" : ", ") + st.style;
   fmt::print("styles    {}\n", names.empty() ? "(none)" : names);

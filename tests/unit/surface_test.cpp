@@ -206,7 +206,8 @@ TEST(SurfaceLod, ComingCloserAddsStreamlinesAndKeepsScreenDensityEven) {
     ViewCamera camera(pose, 640, 360, 0.01);
     std::vector<uint8_t> chosen(a.streamline_count());
     size_t count = 0;
-    for (size_t s = 0; s < chosen.size(); ++s) count += chosen[s] = lod_selects(a, s, terrain.face_normals[s], camera, 12);
+    for (size_t s = 0; s < chosen.size(); ++s)
+      count += chosen[s] = lod_selects(a, s, terrain.face_normals[s], camera, 12);
     // The nearer the more; a streamline chosen before stays, but for the few whose face is now
     // seen at a more grazing angle (the spacing allows for foreshortening). These dolly steps
     // are large (the distance shrinks by up to 40%); a frame's step is far smaller.
@@ -236,7 +237,8 @@ TEST(SurfaceLod, ComingCloserAddsStreamlinesAndKeepsScreenDensityEven) {
   EXPECT_GT(near, 1.5 * far);
   // Deterministic: the same choice twice.
   for (size_t s = 0; s < a.streamline_count(); s += 17)
-    EXPECT_EQ(lod_selects(a, s, terrain.face_normals[s], camera, 12), lod_selects(a, s, terrain.face_normals[s], camera, 12));
+    EXPECT_EQ(lod_selects(a, s, terrain.face_normals[s], camera, 12),
+              lod_selects(a, s, terrain.face_normals[s], camera, 12));
 }
 
 }  // namespace
