@@ -33,7 +33,12 @@ result = {"render": list(bpy.ops.tsun.render(animation=False)), "message": s.las
 bpy.ops.tsun.build_compositor()
 tree = scene.node_tree
 painting = tree.nodes["tsun painting"]
-scene.render.engine = 'BLENDER_WORKBENCH'
+# The compositor runs after a render of the scene itself: Cycles on the CPU with one sample,
+# which needs no OpenGL (headless machines may have none).
+scene.render.engine = 'CYCLES'
+scene.cycles.device = 'CPU'
+scene.cycles.samples = 1
+scene.cycles.use_denoising = False
 scene.render.use_compositing = True
 files = tree.nodes.new("CompositorNodeOutputFile")
 files.base_path = out
