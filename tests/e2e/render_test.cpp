@@ -118,6 +118,26 @@ TEST(Render, FarmProgressLines) {
                  dir);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("ALF_PROGRESS 100%\n"), std::string::npos) << r.out;
+  // Percent lines for Deadline-style regexes, rising to 100; and none at all by default when
+  // stdout is not a terminal (here it is a file).
+  Result percent = run("render " + sample_scene() + " -f 1-2 -o " + (dir / "q.####.exr").string() +
+                           kSmall + " --progress percent",
+                       dir);
+  ASSERT_EQ(percent.status, 0) << percent.err;
+  std::vector<int> seen;
+  for (size_t at = 0; (at = percent.out.find("% done\n", at)) != std::string::npos; ++at) {
+    const size_t start = percent.out.rfind('\n', at);
+    seen.push_back(std::stoi(percent.out.substr(start == std::string::npos ? 0 : start + 1)));
+  }
+  ASSERT_GE(seen.size(), 2u) << percent.out;
+  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end())) << percent.out;
+  EXPECT_EQ(seen.back(), 100);
+  Result quiet = run("render " + sample_scene() + " -f 1 -o " + (dir / "r.exr").string() +
+                         " --set render.width=320 --set render.height=180 --set output.preview=",
+                     dir);
+  ASSERT_EQ(quiet.status, 0) << quiet.err;
+  EXPECT_EQ(quiet.out.find("% done"), std::string::npos) << quiet.out;
+  EXPECT_EQ(quiet.out.find("ALF_PROGRESS"), std::string::npos) << quiet.out;
 }
 
 TEST(Render, BareTerrainFileWithDefaults) {
