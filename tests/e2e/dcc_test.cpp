@@ -29,22 +29,27 @@ void run_blender(const std::string& script, const fs::path& out) {
 // Blender makes the shot with `script`; tsun renders `scene` (its files, in the same folder);
 // on every frame tsun's projection (the EXR's worldToScreen) of the known points must land within
 // half a pixel of Blender's.
-void expect_projects_like_blender(const std::string& script, const std::string& scene_text) {
+// Returns the folder, for further checks.
+fs::path expect_projects_like_blender(const std::string& script, const std::string& scene_text) {
   auto dir = testing::temp_folder();
   run_blender(script, dir);
+  if (::testing::Test::HasFatalFailure()) return dir;
   const std::string scene = testing::write_text(dir / "scene.yaml", scene_text);
   Result r = run("render " + scene + " --progress none -o " + (dir / "f.####.exr").string(), dir);
-  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.status, 0) << r.err;
+  if (r.status != 0) return dir;
   const auto frames = nlohmann::json::parse(testing::read_bytes(dir / "points.json"));
-  ASSERT_EQ(frames.size(), 6u);
+  EXPECT_EQ(frames.size(), 6u);
   for (const auto& f : frames) {
     const int frame = f["frame"];
     char name[32];
     std::snprintf(name, sizeof name, "f.%04d.exr", frame);
     auto in = OIIO::ImageInput::open((dir / name).string());
-    ASSERT_TRUE(in) << name;
+    EXPECT_TRUE(in) << name;
+    if (!in) return dir;
     const OIIO::ParamValue* m = in->spec().find_attribute("worldToScreen", OIIO::TypeMatrix);
-    ASSERT_NE(m, nullptr) << name;
+    EXPECT_NE(m, nullptr) << name;
+    if (!m) return dir;
     const float* w = static_cast<const float*>(m->data());
     for (const auto& p : f["points"]) {
       const double x = p["tsun"][0], y = p["tsun"][1], z = p["tsun"][2];
@@ -55,6 +60,7 @@ void expect_projects_like_blender(const std::string& script, const std::string& 
           << "frame " << frame << ": tsun " << px << ", " << py << " Blender " << p["pixel"];
     }
   }
+  return dir;
 }
 
 TEST(DccCameras, TheChanCameraProjectsLikeBlenderOnEveryFrame) {
@@ -66,11 +72,18 @@ TEST(DccCameras, TheChanCameraProjectsLikeBlenderOnEveryFrame) {
 }
 
 TEST(DccCameras, TheGltfCameraAndMeshProjectLikeBlenderOnEveryFrame) {
-  expect_projects_like_blender("gltf_camera_scene.py",
-                               "terrain: {source: shot.glb}\n"
-                               "camera: {file: shot.glb}\n"
-                               "diffusion: {enabled: false}\n"
-                               "render: {width: 320, height: 180, frames: 1-6}\n");
+  const fs::path dir =
+      expect_projects_like_blender("gltf_camera_scene.py",
+                                   "terrain: {source: shot.glb}\n"
+                                   "camera: {file: shot.glb}\n"
+                                   "diffusion: {enabled: false}\n"
+                                   "render: {width: 320, height: 180, frames: 1-6}\n");
+  // The exporter splits vertices at flat-shaded faces; tsun welds them back into one surface:
+  // the 41 x 41 grid, with only its 160 outer edges on a border.
+  Result info = run("info " + (dir / "shot.glb").string(), dir);
+  ASSERT_EQ(info.status, 0) << info.err;
+  EXPECT_NE(info.out.find("1681 vertices, 3200 triangles"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("(160 on borders)"), std::string::npos) << info.out;
 }
 
 TEST(DccCameras, BadCameraFilesAreRefused) {

@@ -222,6 +222,7 @@ PolygonMesh read_gltf_mesh(const std::string& path) {
   const std::vector<int> order = scene_nodes(m, parent);
   std::vector<M44d> world(m.nodes.size());
   PolygonMesh out;
+  std::map<std::array<float, 3>, int> welded;
   for (int n : order) {
     const NodeRest r = rest_of(m.nodes[size_t(n)]);
     const M44d local = r.has_matrix ? r.matrix : trs(r.t, r.q, r.s);
@@ -233,11 +234,18 @@ PolygonMesh read_gltf_mesh(const std::string& path) {
       auto pos = p.attributes.find("POSITION");
       if (pos == p.attributes.end()) continue;
       const std::vector<float> xyz = floats(m, pos->second, 3, path);
-      const int base = int(out.positions.size());
+      // Exporters split a vertex wherever its normal or UV differs (Blender's does at every
+      // flat-shaded face): weld vertices at the same place, so the terrain is one surface whose
+      // edges, silhouettes and streamlines run across faces.
+      std::vector<int> index_of(xyz.size() / 3);
       for (size_t i = 0; i + 2 < xyz.size(); i += 3) {
         V3d q;
         world[size_t(n)].multVecMatrix(V3d(xyz[i], xyz[i + 1], xyz[i + 2]), q);
-        out.positions.push_back(V3f(float(q.x), float(q.y), float(q.z)));
+        const V3f p(float(q.x), float(q.y), float(q.z));
+        auto [it, added] =
+            welded.try_emplace(std::array<float, 3>{p.x, p.y, p.z}, int(out.positions.size()));
+        if (added) out.positions.push_back(p);
+        index_of[i / 3] = it->second;
       }
       std::vector<uint32_t> idx;
       if (p.indices >= 0) {
@@ -246,8 +254,10 @@ PolygonMesh read_gltf_mesh(const std::string& path) {
         for (uint32_t i = 0; i < xyz.size() / 3; ++i) idx.push_back(i);
       }
       for (size_t i = 0; i + 2 < idx.size(); i += 3) {
+        const int a = index_of.at(idx[i]), b = index_of.at(idx[i + 1]), c = index_of.at(idx[i + 2]);
+        if (a == b || b == c || a == c) continue;  // welded away to nothing
         out.face_sizes.push_back(3);
-        for (int k = 0; k < 3; ++k) out.face_indices.push_back(base + int(idx[i + size_t(k)]));
+        for (int v : {a, b, c}) out.face_indices.push_back(v);
       }
     }
   }
