@@ -13,6 +13,8 @@ submit="$src/pipeline/slurm/tsun-submit"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 # Not root (a developer's `make test`): skipped, visibly (CTest shows it as not run); CI is root.
 [ "$(id -u)" = 0 ] || { echo "SKIP: run as root: the test starts munged, slurmctld and slurmd"; exit 77; }
+# Slurm and munge, installed if missing (make test's set-up has them already; idempotent).
+"$src/tools/install-deps.sh" slurmctld slurmd slurm-client munge procps
 for c in munged slurmctld slurmd sbatch squeue idiff; do
   command -v $c >/dev/null || [ -x /usr/sbin/$c ] || fail "$c is not installed (tools/install-deps.sh)"
 done
