@@ -22,6 +22,12 @@ struct StrokePoint {
   float ink = 1;       // ink tone the brush carries there, [0, 1] (1 = full black)
 };
 
+// Ink tone at a luminance (terrain) or lightness (picture): `ink` where it is black,
+// `ink * light_ink` where it is white (thesis 6.2, 7.1).
+inline float tone(float ink, float luminance, float light_ink = 0.3f) {
+  return ink * (light_ink + (1 - light_ink) * (1 - luminance));
+}
+
 struct Stroke {
   uint64_t id = 0;  // stable across frames: keys the brush's random numbers
   int layer = 0;    // which canvas layer receives the ink

@@ -17,11 +17,6 @@ float lightness_at(const Grid<float>& l, const V2d& p) {
   return l.at(x, y);
 }
 
-// Ink tone at a lightness: `ink` on black, `ink * light_ink` on white.
-float tone_at(const TextureParams2d& p, float lightness) {
-  return float(p.ink * (p.light_ink + (1 - p.light_ink) * (1 - lightness)));
-}
-
 }  // namespace
 
 std::vector<ParamDecl> texture_param_decls_2d(PictureStyle style) {
@@ -180,7 +175,7 @@ std::vector<TextureStroke> knot_strokes(const Contour& contour, const PaintingMe
       s.tension = float(p.tension);
       s.brush = brush;
       for (size_t i = a; i <= b; ++i) {
-        const float ink = tone_at(p, lightness_at(lightness, pts[i]));
+        const float ink = tone(float(p.ink), lightness_at(lightness, pts[i]), float(p.light_ink));
         s.points.push_back({V2f(float(pts[i].x), float(pts[i].y)), float(0.6 * p.size),
                             float(p.size), float(p.pressure), ink});
       }

@@ -55,11 +55,6 @@ std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region,
 // random threshold per streamline (how dense, whether kept) flip for few streamlines.
 double seed_luminance(const FrameView& f, size_t streamline);
 
-// Ink tone at a luminance: `ink` where the rock is black, `ink * light_ink` where it is white.
-inline float tone(float ink, float luminance, float light_ink = 0.3f) {
-  return ink * (light_ink + (1 - light_ink) * (1 - luminance));
-}
-
 // Widths are given for a 1080-line frame: this scales them to the camera's.
 inline double width_scale(const FrameView& f) {
   return f.camera.height() / 1080.0;
