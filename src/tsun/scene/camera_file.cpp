@@ -21,20 +21,9 @@ M33d rotation_about(int axis, double degrees) {
   return M33d(c, -s, 0, s, c, 0, 0, 0, 1);
 }
 
-// R v for a row-major M33d used with column vectors.
-V3d apply(const M33d& m, const V3d& v) {
-  return V3d(m[0][0] * v.x + m[0][1] * v.y + m[0][2] * v.z,
-             m[1][0] * v.x + m[1][1] * v.y + m[1][2] * v.z,
-             m[2][0] * v.x + m[2][1] * v.y + m[2][2] * v.z);
-}
-M33d compose(const M33d& a, const M33d& b) {  // a then... the matrix a * b (b applied first)
-  M33d out;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      out[i][j] = 0;
-      for (int k = 0; k < 3; ++k) out[i][j] += a[i][k] * b[k][j];
-    }
-  return out;
+// R v, for R written for column vectors (Imath multiplies row vectors: v R^T is R v).
+V3d apply(const M33d& r, const V3d& v) {
+  return v * r.transposed();
 }
 
 }  // namespace
@@ -95,10 +84,10 @@ CameraTrack read_chan_file(const std::string& path, const ChanOptions& o) {
       throw InputError({path, number, columns[7].second},
                        fmt::format("field of view {} is not between 0 and 180 degrees", s.fov));
     // Euler angles in the given order, the first letter turning first: R = R3 R2 R1.
-    M33d r(1, 0, 0, 0, 1, 0, 0, 0, 1);
+    M33d r;  // identity
     for (char axis : o.rotation_order) {
       const int a = axis - 'X';
-      r = compose(rotation_about(a, v[1 + 3 + a]), r);
+      r = rotation_about(a, v[1 + 3 + a]) * r;
     }
     V3d position(v[1], v[2], v[3]);
     V3d forward = apply(r, V3d(0, 0, -1)), up = apply(r, V3d(0, 1, 0));

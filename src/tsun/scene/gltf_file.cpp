@@ -1,5 +1,6 @@
 #include "tsun/scene/gltf_file.h"
 
+#include <Imath/ImathQuat.h>
 #include <fmt/format.h>
 #include <tiny_gltf.h>
 
@@ -62,16 +63,12 @@ std::vector<uint32_t> indices(const tinygltf::Model& m, int index) {
 }
 
 // A node's local transform from translation, rotation (x, y, z, w) and scale, as a matrix for
-// row vectors (p' = p M, Imath's convention).
+// row vectors (p' = p M, Imath's convention, as Imath's quaternion gives its rotation).
 M44d trs(const std::array<double, 3>& t, const std::array<double, 4>& q,
          const std::array<double, 3>& s) {
-  const double x = q[0], y = q[1], z = q[2], w = q[3];
-  const double r[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)},
-                          {2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)},
-                          {2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)}};
-  // Column-vector R (v' = R v) transposed into rows, scaled per axis.
-  return M44d(r[0][0] * s[0], r[1][0] * s[0], r[2][0] * s[0], 0, r[0][1] * s[1], r[1][1] * s[1],
-              r[2][1] * s[1], 0, r[0][2] * s[2], r[1][2] * s[2], r[2][2] * s[2], 0, t[0], t[1],
+  const M33d r = Imath::Quatd(q[3], q[0], q[1], q[2]).toMatrix33();
+  return M44d(r[0][0] * s[0], r[0][1] * s[0], r[0][2] * s[0], 0, r[1][0] * s[1], r[1][1] * s[1],
+              r[1][2] * s[1], 0, r[2][0] * s[2], r[2][1] * s[2], r[2][2] * s[2], 0, t[0], t[1],
               t[2], 1);
 }
 
