@@ -16,9 +16,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Runs a script of tests/blender in Blender, headless, with `out` as its argument.
+// Runs a script of tests/blender in Blender, headless, with `out` as its argument and this
+// build's tsun as $TSUN_BINARY (for the add-on).
 void run_blender(const std::string& script, const fs::path& out) {
-  const std::string cmd = "blender -b --factory-startup -P " + std::string(TSUN_SOURCE_DIR) +
+  const std::string cmd = "TSUN_BINARY=" + std::string(TSUN_BINARY) +
+                          " blender -b --factory-startup -P " + std::string(TSUN_SOURCE_DIR) +
                           "/tests/blender/" + script + " -- " + out.string() + " > " +
                           (out / "blender.log").string() + " 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << testing::read_bytes(out / "blender.log");
@@ -161,19 +163,17 @@ TEST(Compositing, TheOiiotoolRecipeRegradesByTheRule) {
       << testing::read_bytes(log);
   // The rule, computed here from the frame's own layers and header colours.
   Exr in = read_exr(frame), g = read_exr(graded), s = read_exr(same);
-  auto in_spec = OIIO::ImageInput::open(frame.string())->spec();
-  const float* paper = static_cast<const float*>(in_spec.find_attribute("tsun:paperColor")->data());
-  const float* ink = static_cast<const float*>(in_spec.find_attribute("tsun:inkColor")->data());
+  const Recombination rule = recombination_of(in);
+  ASSERT_TRUE(rule.found);
   const std::vector<std::pair<std::string, double>> weights{
       {"outline", 1}, {"boneless", 0}, {"hemp_fiber", 0.5}, {"lotus_leaf", 1}, {"axe_cut", 2}};
   double changed = 0;
   for (size_t p = 0; p < size_t(in.spec.width) * in.spec.height; ++p) {
     double sum = 0;
     for (const auto& [layer, w] : weights) sum += w * in.at(p, in.channel(layer + ".Y"));
-    const double k = std::min(sum, 1.0);
     for (int c = 0; c < 3; ++c) {
       const char* name = c == 0 ? "R" : c == 1 ? "G" : "B";
-      const double want = paper[c] * (1 - k) + ink[c] * k;
+      const double want = rule.rgb(c, sum);
       ASSERT_NEAR(g.at(p, g.channel(name)), want, 1e-5) << "pixel " << p << " " << name;
       // All weights 1: the beauty as rendered.
       ASSERT_NEAR(s.at(p, s.channel(name)), in.at(p, in.channel(name)), 1e-5) << "pixel " << p;
@@ -192,13 +192,8 @@ namespace {
 
 TEST(BlenderAddon, RendersAndItsCompositorRegradesEachLayer) {
   auto dir = testing::temp_folder();
-  const std::string cmd = "TSUN_BINARY=" + std::string(TSUN_BINARY) +
-                          " blender -b --factory-startup -P " + std::string(TSUN_SOURCE_DIR) +
-                          "/tests/blender/addon_test.py -- " + dir.string() + " > " +
-                          (dir / "blender.log").string() + " 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << testing::read_bytes(dir / "blender.log");
-  ASSERT_NE(testing::read_bytes(dir / "blender.log").find("TSUN_BLENDER_DONE"), std::string::npos)
-      << testing::read_bytes(dir / "blender.log");
+  run_blender("addon_test.py", dir);
+  if (HasFatalFailure()) return;
   const auto result = nlohmann::json::parse(testing::read_bytes(dir / "addon_result.json"));
   EXPECT_EQ(result["render"][0], "FINISHED");
   EXPECT_EQ(result["animation"][0], "FINISHED");
@@ -214,20 +209,19 @@ TEST(BlenderAddon, RendersAndItsCompositorRegradesEachLayer) {
       nohemp = read_exr(dir / "comp_nohemp_0001.exr");
   ASSERT_EQ(all.spec.width, frame.spec.width);
   ASSERT_EQ(all.spec.height, frame.spec.height);
-  auto spec = OIIO::ImageInput::open((dir / "frame.0001.exr").string())->spec();
-  const float* paper = static_cast<const float*>(spec.find_attribute("tsun:paperColor")->data());
-  const float* ink = static_cast<const float*>(spec.find_attribute("tsun:inkColor")->data());
+  const Recombination rule = recombination_of(frame);
+  ASSERT_TRUE(rule.found);
   const int hemp = frame.channel("hemp_fiber.Y"), total = frame.channel("ink.Y");
   ASSERT_GE(hemp, 0);
   double worst_all = 0, worst_nohemp = 0, hemp_ink = 0;
   for (size_t p = 0; p < size_t(frame.spec.width) * frame.spec.height; ++p) {
-    const double k = std::min(1.0, double(frame.at(p, total)) - frame.at(p, hemp));
+    const double without_hemp = double(frame.at(p, total)) - frame.at(p, hemp);
     hemp_ink += frame.at(p, hemp);
     for (int c = 0; c < 3; ++c) {
       const char* name = c == 0 ? "R" : c == 1 ? "G" : "B";
       worst_all = std::max(worst_all, std::abs(double(all.at(p, all.channel(name))) -
                                                frame.at(p, frame.channel(name))));
-      const double want = paper[c] * (1 - k) + ink[c] * k;
+      const double want = rule.rgb(c, without_hemp);
       worst_nohemp = std::max(worst_nohemp, std::abs(nohemp.at(p, nohemp.channel(name)) - want));
     }
   }

@@ -32,11 +32,8 @@ TEST(Render, SampleFrameHasEveryLayerAndFollowsTheRecombinationRule) {
   EXPECT_FALSE(e.spec.get_string_attribute("tsun:sceneHash").empty());
   EXPECT_TRUE(e.spec.find_attribute("worldtocamera"));
   EXPECT_TRUE(e.spec.find_attribute("chromaticities"));
-  const OIIO::ParamValue* paper = e.spec.find_attribute("tsun:paperColor");
-  const OIIO::ParamValue* ink = e.spec.find_attribute("tsun:inkColor");
-  ASSERT_TRUE(paper && ink);
-  const float* P = static_cast<const float*>(paper->data());
-  const float* K = static_cast<const float*>(ink->data());
+  const Recombination rule = recombination_of(e);
+  ASSERT_TRUE(rule.found);
   const int R = e.channel("R"), G = e.channel("G"), B = e.channel("B"), I = e.channel("ink.Y"),
             O = e.channel("outline.Y"), L = e.channel("luminance.Y"), Z = e.channel("depth.Z");
   size_t inked = 0, terrain = 0;
@@ -44,10 +41,9 @@ TEST(Render, SampleFrameHasEveryLayerAndFollowsTheRecombinationRule) {
   for (size_t i = 0; i < n; ++i) {
     float k = e.at(i, I);
     ASSERT_NEAR(k, e.at(i, O), 1e-6);  // the only style's layer is all the ink
-    float m = std::min(k, 1.0f);
-    ASSERT_NEAR(e.at(i, R), P[0] * (1 - m) + K[0] * m, 1e-5);
-    ASSERT_NEAR(e.at(i, G), P[1] * (1 - m) + K[1] * m, 1e-5);
-    ASSERT_NEAR(e.at(i, B), P[2] * (1 - m) + K[2] * m, 1e-5);
+    ASSERT_NEAR(e.at(i, R), rule.rgb(0, k), 1e-5);
+    ASSERT_NEAR(e.at(i, G), rule.rgb(1, k), 1e-5);
+    ASSERT_NEAR(e.at(i, B), rule.rgb(2, k), 1e-5);
     ASSERT_GE(e.at(i, L), 0.0f);
     ASSERT_LE(e.at(i, L), 1.0f);
     inked += k > 0.2f;

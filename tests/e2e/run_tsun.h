@@ -90,6 +90,27 @@ inline Exr read_exr(const std::filesystem::path& p) {
   return e;
 }
 
+// The recombination rule with a frame's own header colours (tsun:paperColor, tsun:inkColor):
+// channel c of the beauty where the ink density is `ink`.
+struct Recombination {
+  float paper[3] = {0, 0, 0}, ink[3] = {0, 0, 0};
+  bool found = false;
+  double rgb(int c, double density) const {
+    const double k = std::min(density, 1.0);
+    return paper[c] * (1 - k) + ink[c] * k;
+  }
+};
+inline Recombination recombination_of(const Exr& e) {
+  Recombination r;
+  const OIIO::ParamValue* paper = e.spec.find_attribute("tsun:paperColor");
+  const OIIO::ParamValue* ink = e.spec.find_attribute("tsun:inkColor");
+  r.found = paper && ink;
+  for (int c = 0; r.found && c < 3; ++c)
+    r.paper[c] = static_cast<const float*>(paper->data())[c],
+    r.ink[c] = static_cast<const float*>(ink->data())[c];
+  return r;
+}
+
 inline std::string sample_scene() {
   return std::string(TSUN_SOURCE_DIR) + "/samples/li_river/li_river.yaml";
 }
