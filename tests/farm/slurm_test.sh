@@ -78,9 +78,7 @@ done
 echo "slurm is up (port $port)"
 
 scene="$src/samples/li_river/li_river_tsun.yaml"
-sets=(--set render.width=160 --set render.height=90 --set output.preview=)
-submit_sets=()
-for ((i = 0; i < ${#sets[@]}; i += 2)); do submit_sets+=(--set "${sets[i+1]}"); done
+submit_sets=(--set render.width=160 --set render.height=90 --set output.preview=)
 run_shot() {
   timeout 600 "$submit" "$scene" --tsun "$tsun" --logs "$work/logs" --cache-dir "$work/cache" \
     "${submit_sets[@]}" "$@" --wait

@@ -15,6 +15,7 @@ import json
 import math
 import os
 import queue
+import re
 import shutil
 import subprocess
 import threading
@@ -180,7 +181,6 @@ def write_scene(context, work, frames):
 
 def frame_path(pattern, frame):
     """tsun's frame token (a run of #) filled in, as tsun does."""
-    import re
     m = re.search(r"#+", pattern)
     return pattern if not m else pattern[:m.start()] + str(frame).zfill(len(m.group())) + pattern[m.end():]
 
