@@ -26,3 +26,8 @@ target_link_libraries(tsun_bench_prepare PRIVATE tsun_styles tsun_core benchmark
 add_executable(tsun_bench_painting painting_bench.cpp)
 target_compile_definitions(tsun_bench_painting PRIVATE TSUN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(tsun_bench_painting PRIVATE tsun_styles tsun_core benchmark::benchmark)
+
+# How a frame reads as a painting (issue 14's goals), from its EXR: build/bin/tsun_look FRAME.exr
+add_executable(tsun_look ${CMAKE_SOURCE_DIR}/tools/look/tsun_look.cpp)
+target_include_directories(tsun_look PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
+target_link_libraries(tsun_look PRIVATE OpenImageIO::OpenImageIO fmt::fmt)

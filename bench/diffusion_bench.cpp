@@ -24,6 +24,7 @@ struct Frame {
     const Scene& scene = shot.scene;
     const ViewCamera camera = shot.shot.camera(1);
     ViewBuffers view = render_view(shot.terrain.mesh, camera, shot.shot.shading());
+    shade_view(view, camera, shot.shot.shading(view));
     std::vector<Stroke> strokes;
     for (size_t i = 0; i < shot.shot.styles().size(); ++i) {
       FrameView fv{shot.terrain, camera, view, scene.seed, 1, int(i), shot.shot.styles()[i].brush};

@@ -9,6 +9,7 @@ packages=(
   libosd-dev libopenmesh-dev libtbb-dev
   libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libtiff-dev libtinygltf-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  fonts-dejavu-core  # labels on the contact sheets (tools/contact-sheet.sh)
   blender python3-numpy  # the DCC tests run Blender headless; its glTF exporter needs numpy
   slurmctld slurmd slurm-client munge procps  # the farm test runs a one-node Slurm (and pkill)
   "$@"

@@ -48,10 +48,12 @@ Frame frame(int number) {
   shot.set_surface(&s.surface);
   const ViewCamera camera = shot.camera(number);
   Frame f{render_view(s.terrain.mesh, camera, shot.shading()), {}};
+  const Shading shading = shot.shading(f.view);
+  shade_view(f.view, camera, shading);
   for (size_t i = 0; i < shot.styles().size(); ++i) {
     FrameView fv{
         s.terrain,  camera,         f.view, s.scene.seed, number, int(i), shot.styles()[i].brush,
-        &s.surface, &shot.shading()};
+        &s.surface, &shading};
     f.strokes.push_back(shot.styles()[i].style->strokes(fv));
   }
   return f;

@@ -44,7 +44,7 @@ class MiDot : public Style {
       const double len =
           length_ * width * (0.6 + 0.8 * u(1)) / (1 + 2 * below_ridge / std::max(1.0, reach_));
       Stroke s = dot_stroke(f, dot.id, wetness_);
-      const float ink = tone(float(p_.ink), run.luminance, float(p_.light_ink));
+      const float ink = mark_ink(f, p_, run.luminance, run.depth[i]);
       const float b = float(0.5 * width);
       const V2f half(float(0.5 * len), float((u(2) - 0.5) * 0.1 * len));  // nearly level
       const V2f c = at + V2f(float((u(3) - 0.5) * 2 * p_.perturb * scale), 0);

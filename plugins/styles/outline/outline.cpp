@@ -22,7 +22,14 @@ class OutlineStyle : public Style {
         ink_(p.real("ink")),
         pressure_(p.real("pressure")),
         tension_(p.real("tension")),
-        spacing_(p.real("point_spacing")) {
+        spacing_(p.real("point_spacing")),
+        far_fade_(p.real("far_fade")),
+        far_min_length_(p.real("far_min_length")),
+        merge_distance_(p.real("merge_distance")),
+        merge_share_(p.real("merge_share")),
+        overlap_jump_(p.real("overlap_jump")),
+        overlap_width_(p.real("overlap_width")),
+        fold_ink_(p.real("fold_ink")) {
     options_.borders = p.boolean("borders");
     options_.visibility_tolerance = p.real("visibility_tolerance");
   }
@@ -39,45 +46,127 @@ class OutlineStyle : public Style {
         near_depth = std::min(near_depth, d), far_depth = std::max(far_depth, d);
     }
     const double span = std::max(1e-9, double(far_depth - near_depth));
-    std::vector<Stroke> out;
+    auto fog_at = [&](double depth) { return f.shading ? fog_fraction(*f.shading, depth) : 0.0; };
+
+    // The outline's own level of detail: far lines must be longer to be drawn, and a line that
+    // mostly runs where a weightier one (longer, nearer) already is is dropped, so a far range
+    // is one silhouette, not a tangle of short overlapping pieces.
+    struct Candidate {
+      const OutlinePath* path;
+      double length, fog, weight;
+    };
+    std::vector<Candidate> candidates;
     for (const OutlinePath& path : paths) {
+      if (path.points.size() < 2) continue;
+      std::vector<float> d = path.depth;
+      std::nth_element(d.begin(), d.begin() + long(d.size() / 2), d.end());
+      const double fog = fog_at(d[d.size() / 2]);
       const double length = path.length();
-      if (length < min_length_ * scale) continue;
-      Stroke s;
-      s.id = path.id;
-      s.layer = f.layer;
-      s.tension = float(tension_);
-      s.technique = Technique::Vertical;  // outlines are drawn with the brush upright (5.2)
-      s.brush = f.brush;
-      // Thin the control points to about point_spacing pixels apart; keep both ends.
-      double along = 0, since = 1e30;
-      for (size_t i = 0; i < path.points.size(); ++i) {
-        if (i > 0) {
-          double step = (path.points[i] - path.points[i - 1]).length();
-          along += step;
-          since += step;
-        }
-        bool last = i + 1 == path.points.size();
-        if (since < spacing_ * scale && !last) continue;
-        since = 0;
-        double t = (path.depth[i] - near_depth) / span;
-        double width = width_ * scale * (1 + (far_width_ - 1) * std::clamp(t, 0.0, 1.0));
-        // Taper: the brush lands and lifts over `taper` of the length at each end, its pressure
-        // rising from a light touch, which narrows the line (eq. 5.6).
-        double end = std::min(along, length - along) / std::max(1e-9, taper_ * length);
-        double lift = taper_ > 0 ? std::sqrt(std::clamp(end, 0.0, 1.0)) : 1.0;
-        double pressure = kLanding + (pressure_ - kLanding) * lift;
-        float b = float(width / 2);
-        s.points.push_back({path.points[i], b * 0.6f, b, float(pressure), float(ink_)});
+      if (length < (min_length_ + far_min_length_ * fog) * scale) continue;
+      candidates.push_back({&path, length, fog, length * (1 - fog)});
+    }
+    std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+      return a.weight != b.weight ? a.weight > b.weight : a.path->id < b.path->id;
+    });
+    const double cell = std::max(1.0, merge_distance_ * scale);
+    const int GW = int(f.camera.width() / cell) + 1, GH = int(f.camera.height() / cell) + 1;
+    Grid<uint8_t> taken(GW, GH, 0);
+    auto cell_of = [&](V2f p) {
+      return std::pair<int, int>{std::clamp(int(p.x / cell), 0, GW - 1),
+                                 std::clamp(int(p.y / cell), 0, GH - 1)};
+    };
+    std::vector<Stroke> out;
+    for (const Candidate& c : candidates) {
+      const OutlinePath& path = *c.path;
+      // The cells the line runs through, about two samples a cell.
+      std::vector<std::pair<int, int>> cells;
+      for (size_t i = 0; i + 1 < path.points.size(); ++i) {
+        const V2f a = path.points[i], b = path.points[i + 1];
+        const int n = 1 + int((b - a).length() / (0.5 * cell));
+        for (int k = 0; k < n; ++k) cells.push_back(cell_of(a + (b - a) * (float(k) / n)));
       }
-      if (s.points.size() >= 2) out.push_back(std::move(s));
+      cells.push_back(cell_of(path.points.back()));
+      size_t covered = 0;
+      for (auto [x, y] : cells) {
+        bool near = false;
+        for (int dy = -1; dy <= 1 && !near; ++dy)
+          for (int dx = -1; dx <= 1 && !near; ++dx)
+            near = taken.contains(x + dx, y + dy) && taken.at(x + dx, y + dy);
+        covered += near;
+      }
+      if (double(covered) > merge_share_ * double(cells.size())) continue;
+      for (auto [x, y] : cells) taken.at(x, y) = 1;
+      if (Stroke s = line_stroke(f, path, c.length, scale, near_depth, span, fog_at);
+          s.points.size() >= 2)
+        out.push_back(std::move(s));
     }
     return out;
   }
 
  private:
+  template <typename FogAt>
+  Stroke line_stroke(const FrameView& f, const OutlinePath& path, double length, double scale,
+                     float near_depth, double span, const FogAt& fog_at) const {
+    Stroke s;
+    s.id = path.id;
+    s.layer = f.layer;
+    s.tension = float(tension_);
+    s.technique = Technique::Vertical;  // outlines are drawn with the brush upright (5.2)
+    s.brush = f.brush;
+    const ViewBuffers& v = f.view;
+    // Thin the control points to about point_spacing pixels apart; keep both ends.
+    double along = 0, since = 1e30;
+    for (size_t i = 0; i < path.points.size(); ++i) {
+      if (i > 0) {
+        double step = (path.points[i] - path.points[i - 1]).length();
+        along += step;
+        since += step;
+      }
+      bool last = i + 1 == path.points.size();
+      if (since < spacing_ * scale && !last) continue;
+      since = 0;
+      double t = (path.depth[i] - near_depth) / span;
+      double width = width_ * scale * (1 + (far_width_ - 1) * std::clamp(t, 0.0, 1.0));
+      // Where this form overlaps a farther one (the terrain just beside the line is much deeper
+      // than the line), the line is the weightiest; against the sky it is the skyline; a fold
+      // inside a form, with the same rock on both sides, is lighter.
+      const size_t j = std::min(i + 1, path.points.size() - 1), k = i > 0 ? i - 1 : 0;
+      V2f along_line = path.points[j] - path.points[k];
+      float ink = float(ink_);
+      if (along_line.length() > 0) {
+        along_line.normalize();
+        const V2f across(-along_line.y, along_line.x);
+        const float reach = float(width / 2 + 2 * scale + 1);
+        float behind = 0;
+        bool sky = false;
+        for (float side : {-1.0f, 1.0f}) {
+          const V2f q = path.points[i] + across * (side * reach);
+          const int x = int(std::floor(q.x)), y = int(std::floor(q.y));
+          if (!v.depth.contains(x, y)) continue;
+          const float d = v.depth.at(x, y);
+          if (!std::isfinite(d)) sky = true;
+          else behind = std::max(behind, d);
+        }
+        if (!sky && behind > path.depth[i] * (1 + overlap_jump_)) width *= overlap_width_;
+        else if (!sky) ink *= float(fold_ink_);
+      }
+      // Atmospheric perspective: the line pales with the mist at its distance.
+      ink *= float(1 - far_fade_ * fog_at(path.depth[i]));
+      // Taper: the brush lands and lifts over `taper` of the length at each end, its pressure
+      // rising from a light touch, which narrows the line (eq. 5.6).
+      double end = std::min(along, length - along) / std::max(1e-9, taper_ * length);
+      double lift = taper_ > 0 ? std::sqrt(std::clamp(end, 0.0, 1.0)) : 1.0;
+      double pressure = kLanding + (pressure_ - kLanding) * lift;
+      float b = float(width / 2);
+      s.points.push_back({path.points[i], b * 0.6f, b, float(pressure), ink});
+    }
+    return s;
+  }
+
   static constexpr double kLanding = 0.12;  // pressure where a line starts and ends
   double width_, far_width_, min_length_, taper_, ink_, pressure_, tension_, spacing_;
+  double far_fade_, far_min_length_, merge_distance_, merge_share_, overlap_jump_, overlap_width_,
+      fold_ink_;
   OutlineOptions options_;
 };
 
@@ -108,6 +197,23 @@ StyleInfo tsun_style_outline() {
                           "relative depth slack when testing a line against the depth buffer"),
           ParamDecl::boolean("borders", true,
                              "draw the terrain's border edges as well as its silhouettes"),
+          ParamDecl::real("far_fade", 0.85, 0, 1,
+                          "how much of its ink a line loses where the mist takes all the tone"),
+          ParamDecl::real("far_min_length", 80, 0, 1e6,
+                          "pixels (at 1080 lines) a line must add to min_length, times the "
+                          "mist's share of the tone, to be drawn: far lines are long or none"),
+          ParamDecl::real("merge_distance", 4, 0, 100,
+                          "pixels (at 1080 lines): a line running this close to a weightier one "
+                          "for most of its length is dropped"),
+          ParamDecl::real("merge_share", 0.5, 0, 1,
+                          "share of a line's length that may run by a weightier one"),
+          ParamDecl::real("overlap_jump", 0.15, 0, 100,
+                          "relative depth jump beside a line that makes it the outline of a "
+                          "form overlapping a farther one"),
+          ParamDecl::real("overlap_width", 1.5, 1, 10,
+                          "width of a line where a form overlaps a farther one, as a multiple"),
+          ParamDecl::real("fold_ink", 0.7, 0, 1,
+                          "ink of a line with the same rock on both sides, as a fraction"),
       },
       [](const ParamSet& p) { return std::make_unique<OutlineStyle>(p); },
   };

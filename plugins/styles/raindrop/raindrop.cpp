@@ -31,7 +31,7 @@ class Raindrop : public Style {
       const double angle = 2 * M_PI * u(4);
       const V2f step(float(0.25 * size * std::cos(angle)), float(0.25 * size * std::sin(angle)));
       Stroke s = dot_stroke(f, dot.id, wetness_);
-      const float ink = tone(float(p_.ink), run.luminance, float(p_.light_ink));
+      const float ink = mark_ink(f, p_, run.luminance, run.depth[i]);
       const float b = float(0.5 * size);
       s.points = {{at - step, b * 0.8f, b, 0.9f, ink}, {at + step, b * 0.8f, b, 0.9f, ink}};
       out.push_back(std::move(s));

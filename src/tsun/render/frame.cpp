@@ -58,7 +58,9 @@ Shot::Shot(const Scene& scene, const Terrain& terrain, const StyleRegistry& regi
   shading_.ambient = scene.light.ambient;
   shading_.fog = scene.fog.enabled;
   shading_.fog_start = scene.fog.start;
-  shading_.fog_half_distance = scene.fog.half_distance.value_or(std::max(diagonal, 1e-6));
+  if (scene.fog.half_distance) shading_.fog_half_distance = *scene.fog.half_distance;
+  if (scene.light.shadows)
+    shading_.shadow = std::make_shared<ShadowMap>(terrain.mesh, scene.light.direction);
   near_clip_ = std::max(1e-6, diagonal * 1e-5);
   shading_.fog_luminance = scene.fog.luminance;
   paper_rgb_ = colour.picked_to_working(scene.paper.params().color);
@@ -89,6 +91,23 @@ ViewCamera Shot::camera(int frame) const {
   return ViewCamera(camera_pose(frame), scene_.render.width, scene_.render.height, near_clip_);
 }
 
+Shading Shot::shading(const ViewBuffers& view) const {
+  Shading s = shading_;
+  if (!s.fog || scene_.fog.half_distance) return s;
+  // Three planes, whatever the vantage: the mist begins at the nearest tenth of the terrain in
+  // view and takes 60% of the tone at its farthest tenth. Quantiles, not the nearest and
+  // farthest pixel, so the mist moves smoothly as the camera does.
+  std::vector<float> depths;
+  for (size_t i = 0; i < view.depth.size(); i += 7)
+    if (std::isfinite(view.depth.data()[i])) depths.push_back(view.depth.data()[i]);
+  if (depths.size() < 16) return s;
+  std::sort(depths.begin(), depths.end());
+  const double near = depths[depths.size() / 10], far = depths[depths.size() * 9 / 10];
+  s.fog_start = std::max(scene_.fog.start, near);
+  s.fog_half_distance = std::max(1e-6, (far - s.fog_start) / 1.32);  // 1 - 2^-1.32 = 0.6
+  return s;
+}
+
 RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
                            const StageCallback& on_stage) {
   const Scene& scene = shot.scene();
@@ -98,6 +117,8 @@ RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
 
   const ViewCamera camera = shot.camera(frame);
   ViewBuffers view = render_view(shot.terrain().mesh, camera, shot.shading());
+  const Shading shading = shot.shading(view);
+  shade_view(view, camera, shading);
   timer.done("view");
 
   std::vector<std::string> layers;
@@ -106,7 +127,7 @@ RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
   const uint32_t style_delay = uint32_t(scene.paper.diffusion_settings().style_delay);
   for (size_t i = 0; i < shot.styles().size(); ++i) {
     FrameView fv{shot.terrain(),         camera,         view,           scene.seed, frame, int(i),
-                 shot.styles()[i].brush, shot.surface(), &shot.shading()};
+                 shot.styles()[i].brush, shot.surface(), &shading};
     std::vector<Stroke> s = shot.styles()[i].style->strokes(fv);
     stats.strokes[shot.styles()[i].info->name] = int(s.size());
     const uint32_t delay = style_delay * uint32_t(i);

@@ -49,15 +49,19 @@ struct CameraSettings {
 };
 
 struct LightSettings {
-  V3d direction{-0.5, 0.8, 0.6};  // towards the light
-  double intensity = 0.75;
-  double ambient = 0.3;
+  V3d direction{-0.7, 0.55, 0.2};  // towards the light: low, from the west, so rock turns from it
+  double intensity = 0.95;
+  double ambient = 0.12;
+  bool shadows = true;  // the terrain casts shadows on itself
 };
 
 struct FogSettings {
   bool enabled = true;
   double start = 0;                     // metres from the camera where fog begins
-  std::optional<double> half_distance;  // metres past start where half the tone is fog
+  // Metres past start where half the tone is fog. When it is not given, the mist spans the
+  // terrain in view instead: it begins at the nearest tenth of it (or at `start`, if farther)
+  // and takes 60% of the tone at its farthest tenth, so the far plane is mist from any vantage.
+  std::optional<double> half_distance;
   double luminance = 1.0;               // the fog's tone: 1 = bare paper
 };
 

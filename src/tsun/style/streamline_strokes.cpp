@@ -83,7 +83,7 @@ DepthRange depth_range(const ViewBuffers& view) {
 double seed_luminance(const FrameView& f, size_t s) {
   if (!f.shading || !f.surface) return 0.5;
   const V3d seed = to_d(f.surface->points[f.surface->start[s]]);
-  return shaded_luminance(*f.shading, to_d(f.terrain.mesh.face_normals[s]),
+  return shaded_luminance(*f.shading, seed, to_d(f.terrain.mesh.face_normals[s]),
                           (seed - f.camera.position()).length());
 }
 

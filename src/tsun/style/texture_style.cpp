@@ -21,6 +21,9 @@ std::vector<ParamDecl> texture_params(double width, double lod_spacing, double t
       ParamDecl::real("perturb", 1.5, 0, 100,
                       "control points move up to this many pixels (Fig 7.5)"),
       ParamDecl::integer("point_step", 2, 1, 100, "use every n-th streamline point"),
+      ParamDecl::real("fog_limit", 0.5, 0, 1,
+                      "no strokes where the fog takes this share of the tone; they thin out "
+                      "from half of it"),
       ParamDecl::real("min_length", 6, 0, 1e6, "strokes shorter than this (pixels) are dropped"),
   };
   for (ParamDecl& r : region_params()) d.push_back(std::move(r));
@@ -35,13 +38,20 @@ TextureParams texture_params_from(const ParamSet& p) {
   t.dark_detail = p.real("dark_detail");
   t.perturb = p.real("perturb"), t.point_step = int(p.integer("point_step"));
   t.min_length = p.real("min_length");
+  t.fog_limit = p.real("fog_limit");
   t.region = region_from(p);
   return t;
 }
 
 bool keep_run(const FrameView& f, const TextureParams& p, const ScreenRun& run) {
   const double lit = f.shading && f.surface ? seed_luminance(f, run.streamline) : run.luminance;
-  const double keep = p.lit_density + (1 - p.lit_density) * (1 - lit);
+  double keep = p.lit_density + (1 - p.lit_density) * (1 - lit);
+  if (f.shading && f.surface) {
+    // The seed's distance, not a pixel's, so the thinning moves smoothly with the camera.
+    const V3d seed = to_d(f.surface->points[f.surface->start[run.streamline]]);
+    const double fog = fog_fraction(*f.shading, (seed - f.camera.position()).length());
+    keep *= std::clamp(2 * (p.fog_limit - fog) / std::max(1e-9, p.fog_limit), 0.0, 1.0);
+  }
   // Decided per streamline, so all its stretches agree.
   return random_uniform({f.seed, uint64_t(run.streamline), uint64_t(f.layer), 0x6b656570}) < keep;
 }
@@ -55,8 +65,8 @@ Stroke run_stroke(const FrameView& f, const TextureParams& p, const ScreenRun& r
   s.tension = float(p.tension);
   s.brush = f.brush;
   const double scale = width_scale(f);
-  const float ink = tone(float(p.ink), run.luminance, float(p.light_ink));
   for (size_t i = 0; i < run.points.size(); ++i) {
+    const float ink = mark_ink(f, p, run.luminance, run.depth[i]);
     // Fig 7.5: the control points wander a little, the same way on every frame.
     const uint64_t at = run.index[i];
     const double dx =
@@ -67,6 +77,11 @@ Stroke run_stroke(const FrameView& f, const TextureParams& p, const ScreenRun& r
     s.points.push_back({run.points[i] + V2f(float(dx), float(dy)), b * 0.6f, b, 1, ink});
   }
   return s;
+}
+
+float mark_ink(const FrameView& f, const TextureParams& p, float luminance, double depth) {
+  const double fade = f.shading ? 1 - fog_fraction(*f.shading, depth) : 1;
+  return float(tone(float(p.ink), luminance, float(p.light_ink)) * fade);
 }
 
 RunOptions run_options(const TextureParams& p) {

@@ -10,6 +10,7 @@ namespace tsun {
 
 struct TextureParams {
   double width, far_width, ink, light_ink, lit_density, tension, lod_spacing, dark_detail, perturb;
+  double fog_limit;
   int point_step;
   double min_length;
   Region region;
@@ -19,8 +20,14 @@ struct TextureParams {
 std::vector<ParamDecl> texture_params(double width, double lod_spacing, double tension);
 TextureParams texture_params_from(const ParamSet& p);
 
-// Whether a run is drawn at all: always on black rock, with chance lit_density on white.
+// Whether a run is drawn at all: always on black rock, with chance lit_density on white; and
+// fewer with distance, none where the fog takes fog_limit of the tone ("distant mountains have
+// no wrinkles").
 bool keep_run(const FrameView& f, const TextureParams& p, const ScreenRun& run);
+
+// The ink a texture mark carries at a point: its tone from the luminance (6.2, 7.1), paler with
+// the fog at that distance, so a stroke fades as it runs into the distance.
+float mark_ink(const FrameView& f, const TextureParams& p, float luminance, double depth);
 
 // A stroke through a run's points (perturbed), `b` the half width at each point.
 Stroke run_stroke(const FrameView& f, const TextureParams& p, const ScreenRun& run,

@@ -163,14 +163,18 @@ Grid<int32_t> rasterise_faces(const TriangleMesh& mesh, const ViewCamera& camera
   return rasterise(mesh, camera).face;
 }
 
-double shaded_luminance(const Shading& s, const V3d& n, double distance) {
+double fog_fraction(const Shading& s, double distance) {
+  if (!s.fog || !(distance > s.fog_start)) return 0;
+  return 1 - std::exp2(-(distance - s.fog_start) / s.fog_half_distance);
+}
+
+double shaded_luminance(const Shading& s, const V3d& point, const V3d& n, double distance) {
   const V3d light = s.light_direction.normalized();
-  double lum = std::clamp(s.ambient + s.intensity * std::max(0.0, n.dot(light)), 0.0, 1.0);
-  if (s.fog && distance > s.fog_start) {
-    const double fog = 1 - std::exp2(-(distance - s.fog_start) / s.fog_half_distance);
-    lum = lum * (1 - fog) + s.fog_luminance * fog;
-  }
-  return lum;
+  double direct = std::max(0.0, n.dot(light));
+  if (direct > 0 && s.shadow) direct *= s.shadow->lit(point, n);
+  double lum = std::clamp(s.ambient + s.intensity * direct, 0.0, 1.0);
+  const double fog = fog_fraction(s, distance);
+  return lum * (1 - fog) + s.fog_luminance * fog;
 }
 
 ViewBuffers render_view(const TriangleMesh& mesh, const ViewCamera& cam, const Shading& s) {
@@ -204,13 +208,28 @@ ViewBuffers render_view(const TriangleMesh& mesh, const ViewCamera& cam, const S
       V3d nn = to_d(mesh.vertex_normals[t[0]]) * wa + to_d(mesh.vertex_normals[t[1]]) * wb +
                to_d(mesh.vertex_normals[t[2]]) * wc;
       nn = nn.length2() > 0 ? nn.normalized() : n.normalized();
-      const double lum = shaded_luminance(s, nn, dist);
       v.depth.at(x, y) = float(dist);
       v.normal.at(x, y) = V3f(float(nn.x), float(nn.y), float(nn.z));
-      v.luminance.at(x, y) = float(lum);
     }
   });
+  shade_view(v, cam, s);
   return v;
+}
+
+void shade_view(ViewBuffers& v, const ViewCamera& cam, const Shading& s) {
+  const int W = v.depth.width(), H = v.depth.height();
+  const V3d eye = cam.position();
+  tbb::parallel_for(0, H, [&](int y) {
+    for (int x = 0; x < W; ++x) {
+      const float dist = v.depth.at(x, y);
+      if (!std::isfinite(dist)) {
+        v.luminance.at(x, y) = float(s.background_luminance);
+        continue;
+      }
+      const V3d p = eye + cam.ray_direction(x + 0.5, y + 0.5) * double(dist);
+      v.luminance.at(x, y) = float(shaded_luminance(s, p, to_d(v.normal.at(x, y)), dist));
+    }
+  });
 }
 
 }  // namespace tsun

@@ -2,18 +2,21 @@
 // it faces, and the shaded, fogged luminance that sets the ink tone.
 #pragma once
 #include <cstdint>
+#include <memory>
 
 #include "tsun/core/grid.h"
 #include "tsun/core/math.h"
 #include "tsun/scene/camera.h"
 #include "tsun/terrain/mesh.h"
+#include "tsun/view/shadow_map.h"
 
 namespace tsun {
 
 struct Shading {
-  V3d light_direction{-0.5, 0.8, 0.6};  // towards the light, any length
-  double intensity = 0.75;
-  double ambient = 0.3;
+  V3d light_direction{-0.7, 0.55, 0.2};  // towards the light, any length: low, from the west
+  double intensity = 0.95;
+  double ambient = 0.12;
+  std::shared_ptr<const ShadowMap> shadow;  // cast shadows; none when null
   bool fog = true;
   double fog_start = 0;
   double fog_half_distance = 1e30;  // metres past fog_start where half the tone is fog
@@ -21,8 +24,12 @@ struct Shading {
   double background_luminance = 1.0;  // where no terrain is: bare paper
 };
 
-// The luminance map's value (7.1) for a surface with normal n (unit) seen from `distance`.
-double shaded_luminance(const Shading& s, const V3d& n, double distance);
+// The share of the tone the fog takes at a distance from the camera, in [0, 1) (0 without fog).
+double fog_fraction(const Shading& s, double distance);
+
+// The luminance map's value (7.1) at a surface point with normal n (unit) seen from `distance`:
+// ambient plus the sun where it reaches, then fogged towards the fog's tone.
+double shaded_luminance(const Shading& s, const V3d& point, const V3d& n, double distance);
 
 struct ViewBuffers {
   Grid<int32_t> face;     // triangle index, -1 where there is no terrain
@@ -35,6 +42,9 @@ struct ViewBuffers {
 // nearest triangle with ties to the lower face index, so the result is the same for any
 // thread count.
 ViewBuffers render_view(const TriangleMesh& mesh, const ViewCamera& camera, const Shading& shading);
+
+// Shades the luminance map again from the depth and normals (another light or fog).
+void shade_view(ViewBuffers& view, const ViewCamera& camera, const Shading& shading);
 
 // Only the face-id rasteriser, for tests and benchmarks of it alone.
 Grid<int32_t> rasterise_faces(const TriangleMesh& mesh, const ViewCamera& camera);
