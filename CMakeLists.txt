@@ -73,6 +73,7 @@ add_library(tsun_core STATIC
   src/tsun/output/exr_writer.cpp
   src/tsun/output/painting.cpp
   src/tsun/render/ink.cpp
+  src/tsun/render/mist.cpp
   src/tsun/render/frame.cpp
 )
 target_include_directories(tsun_core PUBLIC src ${CMAKE_BINARY_DIR}/generated)

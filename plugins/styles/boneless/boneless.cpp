@@ -18,7 +18,8 @@ class Boneless : public Style {
         band_(p.real("band")),
         wetness_(p.real("wetness")),
         falloff_(p.real("falloff")),
-        jump_(p.real("depth_jump")) {}
+        jump_(p.real("depth_jump")),
+        far_fade_(p.real("far_fade")) {}
 
   std::vector<Stroke> strokes(const FrameView& f) const override {
     const int W = f.camera.width(), H = f.camera.height();
@@ -69,7 +70,9 @@ class Boneless : public Style {
           s.brush.dry_out = 0;
         }
         const float lum = v.luminance.at(x, y);
-        const float ink = float(ink_ * std::pow(1 - d, falloff_)) *
+        // Far ranges keep a pale wash: the flat silhouettes of atmospheric perspective.
+        const double fog = f.shading ? fog_fraction(*f.shading, v.depth.at(x, y)) : 0;
+        const float ink = float(ink_ * std::pow(1 - d, falloff_) * (1 - far_fade_ * fog)) *
                           float(light_ink_ + (1 - light_ink_) * (1 - lum));
         const float b = float(0.6 * band);
         s.points.push_back({V2f(x + 0.5f, y + 0.5f), float(0.6 * step), b, 1, ink});
@@ -80,7 +83,7 @@ class Boneless : public Style {
   }
 
  private:
-  double ink_, light_ink_, band_, wetness_, falloff_, jump_;
+  double ink_, light_ink_, band_, wetness_, falloff_, jump_, far_fade_;
 };
 
 }  // namespace
@@ -98,6 +101,8 @@ StyleInfo tsun_style_boneless() {
           ParamDecl::real("falloff", 1.5, 0.1, 10, "how fast the tone fades below the silhouette"),
           ParamDecl::real("depth_jump", 0.05, 0, 10,
                           "relative depth step that counts as a silhouette inside the terrain"),
+          ParamDecl::real("far_fade", 0.6, 0, 1,
+                          "how much of its tone the wash loses where the mist takes all of it"),
       },
       [](const ParamSet& p) { return std::make_unique<Boneless>(p); }};
 }

@@ -63,7 +63,7 @@ class OutlineStyle : public Style {
       const double fog = fog_at(d[d.size() / 2]);
       const double length = path.length();
       if (length < (min_length_ + far_min_length_ * fog) * scale) continue;
-      candidates.push_back({&path, length, fog, length * (1 - fog)});
+      candidates.push_back({&path, length, fog, length * (1 - fog) * (1 - fog)});
     }
     std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
       return a.weight != b.weight ? a.weight > b.weight : a.path->id < b.path->id;
@@ -86,11 +86,13 @@ class OutlineStyle : public Style {
         for (int k = 0; k < n; ++k) cells.push_back(cell_of(a + (b - a) * (float(k) / n)));
       }
       cells.push_back(cell_of(path.points.back()));
+      // Far lines merge from farther away: the mist blurs what lies between them.
+      const int reach = 1 + int(std::lround(2 * c.fog));
       size_t covered = 0;
       for (auto [x, y] : cells) {
         bool near = false;
-        for (int dy = -1; dy <= 1 && !near; ++dy)
-          for (int dx = -1; dx <= 1 && !near; ++dx)
+        for (int dy = -reach; dy <= reach && !near; ++dy)
+          for (int dx = -reach; dx <= reach && !near; ++dx)
             near = taken.contains(x + dx, y + dy) && taken.at(x + dx, y + dy);
         covered += near;
       }
@@ -151,7 +153,9 @@ class OutlineStyle : public Style {
         else if (!sky) ink *= float(fold_ink_);
       }
       // Atmospheric perspective: the line pales with the mist at its distance.
-      ink *= float(1 - far_fade_ * fog_at(path.depth[i]));
+      // Squared: the eye reads a thin line's darkness as its ink times its width, and both fall.
+      const double pale = 1 - far_fade_ * fog_at(path.depth[i]);
+      ink *= float(pale * pale);
       // Taper: the brush lands and lifts over `taper` of the length at each end, its pressure
       // rising from a light touch, which narrows the line (eq. 5.6).
       double end = std::min(along, length - along) / std::max(1e-9, taper_ * length);
@@ -197,7 +201,7 @@ StyleInfo tsun_style_outline() {
                           "relative depth slack when testing a line against the depth buffer"),
           ParamDecl::boolean("borders", true,
                              "draw the terrain's border edges as well as its silhouettes"),
-          ParamDecl::real("far_fade", 0.85, 0, 1,
+          ParamDecl::real("far_fade", 0.95, 0, 1,
                           "how much of its ink a line loses where the mist takes all the tone"),
           ParamDecl::real("far_min_length", 80, 0, 1e6,
                           "pixels (at 1080 lines) a line must add to min_length, times the "

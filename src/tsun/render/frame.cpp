@@ -12,6 +12,7 @@
 #include "tsun/core/hash.h"
 #include "tsun/output/exr_writer.h"
 #include "tsun/render/ink.h"
+#include "tsun/render/mist.h"
 #include "tsun/view/surface_layers.h"
 
 namespace tsun {
@@ -143,6 +144,7 @@ RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
   stats.diffusion = ink.diffusion;
   timer.done({{"brush", ink.brush_seconds}, {"diffusion", ink.diffusion_seconds}});
   Canvas& canvas = ink.canvas;
+  apply_mist(scene.mist, view, camera, canvas);
 
   RenderedFrame out{
       std::move(view), compose(std::move(canvas), shot.paper_rgb(), shot.ink_rgb()), {}, {}, {}};

@@ -65,6 +65,16 @@ struct FogSettings {
   double luminance = 1.0;               // the fog's tone: 1 = bare paper
 };
 
+// A band of mist: bare paper between the planes of a painting. Ink fades out on the terrain
+// between `from` and `to` metres from the camera and below `below` metres of height, over
+// `soft` metres at each edge.
+struct MistBand {
+  double from = 0, to = 0;
+  double below = 1e30;
+  double soft = 0;
+  double density = 1;  // 1: bare paper in the band's heart
+};
+
 struct BrushSettings {
   std::string preset;  // a shipped preset (config/brushes/) or a .yaml file
   std::array<double, 3> ink_color{0.06, 0.055, 0.05};  // sRGB-encoded
@@ -100,6 +110,7 @@ struct Scene {
   CameraSettings camera;
   LightSettings light;
   FogSettings fog;
+  std::vector<MistBand> mist;
   PaperSetup paper;  // paper: and diffusion:
   ParamSet surface;  // surface: the analysis of thesis 7.3 (surface_param_decls)
   BrushSettings brush;

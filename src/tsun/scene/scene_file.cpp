@@ -173,6 +173,26 @@ void read_rest(const YamlReader& r, const YAML::Node& root, Scene& s) {
       s.fog.half_distance = r.real(n["half_distance"], "fog.half_distance", 1e-9, 1e12);
     if (n["luminance"]) s.fog.luminance = r.real(n["luminance"], "fog.luminance", 0, 1);
   }
+  if (const YAML::Node n = root["mist"]) {
+    if (!n.IsSequence())
+      r.fail(n, "mist", "mist must be a list of bands {from: M, to: M, below: M, soft: M}");
+    for (size_t i = 0; i < n.size(); ++i) {
+      const std::string path = fmt::format("mist.{}", i);
+      const YAML::Node b = n[i];
+      if (!b.IsMap()) r.fail(b, path, fmt::format("{} must be a map {{from: M, to: M}}", path));
+      r.keys(b, path, {"from", "to", "below", "soft", "density"});
+      if (!b["from"] || !b["to"]) r.fail(b, path, fmt::format("{} needs from and to", path));
+      MistBand band;
+      band.from = r.real(b["from"], path + ".from", 0, 1e12);
+      band.to = r.real(b["to"], path + ".to", 0, 1e12);
+      if (band.to <= band.from)
+        r.fail(b["to"], path + ".to", fmt::format("{}.to must be farther than from", path));
+      if (b["below"]) band.below = r.real(b["below"], path + ".below", -1e9, 1e12);
+      if (b["soft"]) band.soft = r.real(b["soft"], path + ".soft", 0, 1e12);
+      if (b["density"]) band.density = r.real(b["density"], path + ".density", 0, 1);
+      s.mist.push_back(band);
+    }
+  }
   if (const YAML::Node n = root["brush"]) {
     if (n["ink_color"]) s.brush.ink_color = r.triple(n["ink_color"], "brush.ink_color", 0, 1);
   }
@@ -247,8 +267,8 @@ Scene load_scene(const std::string& path, const std::vector<Override>& overrides
 
   YamlReader r(path, overrides);
   r.keys(root, "",
-         {"terrain", "camera", "light", "fog", "paper", "diffusion", "surface", "brush", "styles",
-          "render", "output", "seed"});
+         {"terrain", "camera", "light", "fog", "mist", "paper", "diffusion", "surface", "brush",
+          "styles", "render", "output", "seed"});
   if (!root["terrain"]) r.fail(root, "terrain", "the scene has no terrain");
   read_terrain(r, root["terrain"], base, s);
   if (root["camera"]) read_camera(r, root["camera"], base, s);
