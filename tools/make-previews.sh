@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates the README's pictures (docs/images/style_*.jpg, li_river_tsun.jpg,
+# Regenerates the pictures of README.md and docs/*.md (docs/images/style_*.jpg, li_river_tsun.jpg,
 # li_river_0241.jpg, paint2d_altai*.jpg) from the built tsun. Run from the project root after a
 # change that alters how the styles look: tools/make-previews.sh
 # (The brush and paper sheets, fig*.jpg and drops.jpg, come from `make demo`'s out/ folder.)

@@ -107,8 +107,9 @@ TEST(Paint2d, ThePictureIsNeverOverwritten) {
   EXPECT_EQ(testing::read_bytes(dir / "pic.jpg"), before);
 }
 
-TEST(Paint2d, TheReadmeReferenceIsTheGeneratedOne) {
-  expect_readme_section("paint2d", "paint2d --reference", testing::temp_folder());
+TEST(Paint2d, TheDocsReferenceIsTheGeneratedOne) {
+  expect_generated_section("docs/paint2d.md", "paint2d", "paint2d --reference",
+                           testing::temp_folder());
 }
 
 }  // namespace

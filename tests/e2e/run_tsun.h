@@ -52,19 +52,22 @@ inline void expect_refused_command(const std::string& command, const std::string
     EXPECT_NE(entry.path().extension(), ".tmp") << "temporary left behind: " << entry.path();
 }
 
-// The README's text between <!-- NAME:begin --> and <!-- NAME:end --> is what `tsun COMMAND`
-// prints: references generated from the declarations stay in step with them.
-inline void expect_readme_section(const std::string& name, const std::string& command,
-                                  const std::filesystem::path& dir) {
+// The text of `page` (README.md or a page under docs/, relative to the source folder) between
+// <!-- NAME:begin --> and <!-- NAME:end --> is what `tsun COMMAND` prints: references generated
+// from the declarations stay in step with them.
+inline void expect_generated_section(const std::string& page, const std::string& name,
+                                     const std::string& command, const std::filesystem::path& dir) {
   Result r = run(command, dir);
   ASSERT_EQ(r.status, 0) << r.err;
-  const std::string readme = testing::read_bytes(std::string(TSUN_SOURCE_DIR) + "/README.md");
+  const std::string text = testing::read_bytes(std::string(TSUN_SOURCE_DIR) + "/" + page);
+  ASSERT_FALSE(text.empty()) << page << " is missing or empty";
   const std::string begin = "<!-- " + name + ":begin -->\n", end = "<!-- " + name + ":end -->";
-  const size_t a = readme.find(begin), b = readme.find(end);
-  ASSERT_NE(a, std::string::npos) << begin;
-  ASSERT_NE(b, std::string::npos) << end;
-  EXPECT_EQ(readme.substr(a + begin.size(), b - a - begin.size()), r.out)
-      << "regenerate the README's " << name << " section with: build/bin/tsun " << command;
+  const size_t a = text.find(begin), b = text.find(end);
+  ASSERT_NE(a, std::string::npos) << page << " has no " << begin;
+  ASSERT_NE(b, std::string::npos) << page << " has no " << end;
+  ASSERT_LT(a, b) << page << ": " << end << " comes before " << begin;
+  EXPECT_EQ(text.substr(a + begin.size(), b - a - begin.size()), r.out)
+      << "regenerate the " << name << " section of " << page << " with: build/bin/tsun " << command;
 }
 
 // An EXR read whole, as floats.

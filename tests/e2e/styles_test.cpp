@@ -179,8 +179,8 @@ TEST(Styles, NeighbouringFramesPaintAboutAsManyStrokes) {
   EXPECT_LE(b, 1.3 * a);
 }
 
-TEST(Styles, TheReadmeReferenceIsTheGeneratedOne) {
-  expect_readme_section("styles", "styles --markdown", testing::temp_folder());
+TEST(Styles, TheDocsReferenceIsTheGeneratedOne) {
+  expect_generated_section("docs/styles.md", "styles", "styles --markdown", testing::temp_folder());
 }
 
 }  // namespace
