@@ -67,7 +67,8 @@ inline void expect_generated_section(const std::string& page, const std::string&
   ASSERT_NE(b, std::string::npos) << page << " has no " << end;
   ASSERT_LT(a, b) << page << ": " << end << " comes before " << begin;
   EXPECT_EQ(text.substr(a + begin.size(), b - a - begin.size()), r.out)
-      << "regenerate the " << name << " section of " << page << " with: build/bin/tsun " << command;
+      << "regenerate the " << name << " section of " << page << " (build/bin/tsun " << command
+      << ") with: tools/regen-docs.sh";
 }
 
 // An EXR read whole, as floats.

@@ -12,6 +12,29 @@
 namespace tsun {
 namespace {
 
+// What lies just beside a line's point, across it: sky (the skyline), a farther form that this
+// one overlaps, or the same rock on both sides (a fold inside a form).
+enum class Beside { Sky, Overlap, Fold };
+
+Beside beside(const ViewBuffers& v, const OutlinePath& path, size_t i, float reach,
+              double overlap_jump) {
+  const size_t j = std::min(i + 1, path.points.size() - 1), k = i > 0 ? i - 1 : 0;
+  V2f along = path.points[j] - path.points[k];
+  if (along.length() <= 0) return Beside::Fold;
+  along.normalize();
+  const V2f across(-along.y, along.x);
+  float behind = 0;
+  for (float side : {-1.0f, 1.0f}) {
+    const V2f q = path.points[i] + across * (side * reach);
+    const int x = int(std::floor(q.x)), y = int(std::floor(q.y));
+    if (!v.depth.contains(x, y)) continue;
+    const float d = v.depth.at(x, y);
+    if (!std::isfinite(d)) return Beside::Sky;
+    behind = std::max(behind, d);
+  }
+  return behind > path.depth[i] * (1 + overlap_jump) ? Beside::Overlap : Beside::Fold;
+}
+
 class OutlineStyle : public Style {
  public:
   explicit OutlineStyle(const ParamSet& p)
@@ -29,7 +52,8 @@ class OutlineStyle : public Style {
         merge_share_(p.real("merge_share")),
         overlap_jump_(p.real("overlap_jump")),
         overlap_width_(p.real("overlap_width")),
-        fold_ink_(p.real("fold_ink")) {
+        fold_ink_(p.real("fold_ink")),
+        far_folds_(p.real("far_folds")) {
     options_.borders = p.boolean("borders");
     options_.visibility_tolerance = p.real("visibility_tolerance");
   }
@@ -63,6 +87,14 @@ class OutlineStyle : public Style {
       const double fog = fog_at(d[d.size() / 2]);
       const double length = path.length();
       if (length < (min_length_ + far_min_length_ * fog) * scale) continue;
+      // "Distant mountains have no wrinkles": in the mist a range is its silhouette alone, so
+      // lines with the same rock on both sides for most of their length go.
+      if (fog > far_folds_) {
+        size_t folds = 0;
+        for (size_t i = 0; i < path.points.size(); ++i)
+          folds += beside(f.view, path, i, float(2 * scale + 2), overlap_jump_) == Beside::Fold;
+        if (2 * folds > path.points.size()) continue;
+      }
       candidates.push_back({&path, length, fog, length * (1 - fog) * (1 - fog)});
     }
     std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
@@ -129,32 +161,17 @@ class OutlineStyle : public Style {
       since = 0;
       double t = (path.depth[i] - near_depth) / span;
       double width = width_ * scale * (1 + (far_width_ - 1) * std::clamp(t, 0.0, 1.0));
-      // Where this form overlaps a farther one (the terrain just beside the line is much deeper
-      // than the line), the line is the weightiest; against the sky it is the skyline; a fold
-      // inside a form, with the same rock on both sides, is lighter.
-      const size_t j = std::min(i + 1, path.points.size() - 1), k = i > 0 ? i - 1 : 0;
-      V2f along_line = path.points[j] - path.points[k];
+      // Where this form overlaps a farther one the line is the weightiest; against the sky it
+      // is the skyline; a fold inside a form, with the same rock on both sides, is lighter.
       float ink = float(ink_);
-      if (along_line.length() > 0) {
-        along_line.normalize();
-        const V2f across(-along_line.y, along_line.x);
-        const float reach = float(width / 2 + 2 * scale + 1);
-        float behind = 0;
-        bool sky = false;
-        for (float side : {-1.0f, 1.0f}) {
-          const V2f q = path.points[i] + across * (side * reach);
-          const int x = int(std::floor(q.x)), y = int(std::floor(q.y));
-          if (!v.depth.contains(x, y)) continue;
-          const float d = v.depth.at(x, y);
-          if (!std::isfinite(d)) sky = true;
-          else behind = std::max(behind, d);
-        }
-        if (!sky && behind > path.depth[i] * (1 + overlap_jump_)) width *= overlap_width_;
-        else if (!sky) ink *= float(fold_ink_);
-      }
+      const Beside side = beside(v, path, i, float(width / 2 + 2 * scale + 1), overlap_jump_);
+      if (side == Beside::Overlap) width *= overlap_width_;
+      if (side == Beside::Fold) ink *= float(fold_ink_);
       // Atmospheric perspective: the line pales with the mist at its distance.
-      // Squared: the eye reads a thin line's darkness as its ink times its width, and both fall.
-      const double pale = 1 - far_fade_ * fog_at(path.depth[i]);
+      // The near plane keeps its black (fog^1.5 is small there); squared, as the eye reads a
+      // thin line's darkness as its ink times its width, and both fall.
+      const double fog = fog_at(path.depth[i]);
+      const double pale = 1 - far_fade_ * fog * std::sqrt(fog);
       ink *= float(pale * pale);
       // Taper: the brush lands and lifts over `taper` of the length at each end, its pressure
       // rising from a light touch, which narrows the line (eq. 5.6).
@@ -170,7 +187,7 @@ class OutlineStyle : public Style {
   static constexpr double kLanding = 0.12;  // pressure where a line starts and ends
   double width_, far_width_, min_length_, taper_, ink_, pressure_, tension_, spacing_;
   double far_fade_, far_min_length_, merge_distance_, merge_share_, overlap_jump_, overlap_width_,
-      fold_ink_;
+      fold_ink_, far_folds_;
   OutlineOptions options_;
 };
 
@@ -182,7 +199,7 @@ StyleInfo tsun_style_outline() {
       "outline",
       "silhouette and border lines of the terrain (thesis 7.2)",
       {
-          ParamDecl::real("width", 2.5, 0, 100,
+          ParamDecl::real("width", 4, 0, 100,
                           "stroke width in pixels at 1080 lines, nearest to the camera"),
           ParamDecl::real("far_width", 0.45, 0, 1,
                           "width at the farthest terrain, as a fraction of width"),
@@ -190,7 +207,7 @@ StyleInfo tsun_style_outline() {
                           "lines shorter than this many pixels (at 1080 lines) are not drawn"),
           ParamDecl::real("taper", 0.15, 0, 0.5,
                           "fraction of a line's length over which each end thins"),
-          ParamDecl::real("ink", 0.95, 0, 1, "ink density the brush lays"),
+          ParamDecl::real("ink", 1, 0, 1, "ink density the brush lays"),
           ParamDecl::real("pressure", 1, 0.12, 1,
                           "brush pressure along a line (eq. 5.6): the line is pressure x width"),
           ParamDecl::real("tension", 0.2, -1, 1,
@@ -216,8 +233,11 @@ StyleInfo tsun_style_outline() {
                           "form overlapping a farther one"),
           ParamDecl::real("overlap_width", 1.5, 1, 10,
                           "width of a line where a form overlaps a farther one, as a multiple"),
-          ParamDecl::real("fold_ink", 0.7, 0, 1,
+          ParamDecl::real("fold_ink", 0.8, 0, 1,
                           "ink of a line with the same rock on both sides, as a fraction"),
+          ParamDecl::real("far_folds", 0.4, 0, 1,
+                          "where the mist takes more than this share of the tone, only lines "
+                          "against the sky or a farther form are drawn, not folds"),
       },
       [](const ParamSet& p) { return std::make_unique<OutlineStyle>(p); },
   };
