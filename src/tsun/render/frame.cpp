@@ -85,7 +85,7 @@ CameraPose Shot::camera_pose(int frame) const {
     return {c->position, c->position + c->forward, c->fov, c->up};
   }
   if (!scene_.camera.keys.empty()) return interpolate_camera(scene_.camera.keys, frame);
-  return default_camera(terrain_.mesh.bounds, double(scene_.render.width) / scene_.render.height);
+  return default_camera(terrain_.mesh, double(scene_.render.width) / scene_.render.height);
 }
 
 ViewCamera Shot::camera(int frame) const {

@@ -8,6 +8,8 @@
 
 namespace tsun {
 
+struct TriangleMesh;
+
 struct CameraPose {
   V3d position;
   V3d look_at;
@@ -20,9 +22,15 @@ struct CameraPose {
 // velocity. Before the first key and after the last the camera holds still.
 CameraPose interpolate_camera(const std::vector<CameraKey>& keys, double frame);
 
-// A three-quarter view from the south (from +Z towards -Z, 30 degrees up, turned 30 degrees
-// to the east) that fits the whole bounding box in the frame.
-CameraPose default_camera(const Box3f& bounds, double aspect, double fov = 40);
+// The framing of a terrain no scene gives a camera for, composed as a landscape painter would
+// ("high distance"): the eye a little above the ground inside the terrain, looking level or
+// slightly up at the highest summit, which sits 30% from the top of the frame; the mountains
+// fill the frame and the sky is a strip above them. A search over the side the eye stands on
+// (the south, from +Z towards -Z, preferred), its distance and height, the field of view and
+// where across the frame the summit sits, scored on a coarse top-down copy of the terrain
+// rasterised at a few thousand pixels: coverage, no sky below the horizon (which would show the
+// terrain's bare edge), the summit in sight. Deterministic, and fast for any mesh size.
+CameraPose default_camera(const TriangleMesh& mesh, double aspect);
 
 // A perspective pinhole camera. Camera space: X right, Y up, looking down -Z.
 // Pixels: x right, y down, pixel (i, j) covers [i, i+1) x [j, j+1).
