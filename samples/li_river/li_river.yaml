@@ -10,10 +10,12 @@ terrain:
   height_scale: 0.3048   # the file stores feet
 
 camera:
+  # 600 m up, some 470 m over the water, looking 15 degrees down the valley: the towers of both
+  # banks fill the frame and the sky is a strip at the top.
   keys:
-    - {frame: 1,  position: [27000, 700, 20700], look_at: [28800, 150, 29700], fov: 50}
-    - {frame: 241, position: [27450, 690, 22050], look_at: [29250, 150, 31050], fov: 50}
-    - {frame: 481, position: [27900, 680, 23400], look_at: [29700, 150, 32400], fov: 50}
+    - {frame: 1,   position: [27300, 600, 21800], look_at: [27585, 129, 23476], fov: 48}
+    - {frame: 241, position: [27800, 600, 23200], look_at: [28085, 129, 24876], fov: 48}
+    - {frame: 481, position: [28300, 600, 24600], look_at: [28585, 129, 26276], fov: 48}
 
 light:
   direction: [-0.5, 0.8, 0.6]   # towards the light: high in the north-west... of the picture

@@ -9,9 +9,9 @@ terrain:
   height_scale: 0.3048
 camera:
   keys:
-    - {frame: 1,  position: [27000, 700, 20700], look_at: [28800, 150, 29700], fov: 50}
-    - {frame: 241, position: [27450, 690, 22050], look_at: [29250, 150, 31050], fov: 50}
-    - {frame: 481, position: [27900, 680, 23400], look_at: [29700, 150, 32400], fov: 50}
+    - {frame: 1,   position: [27300, 600, 21800], look_at: [27585, 129, 23476], fov: 48}
+    - {frame: 241, position: [27800, 600, 23200], look_at: [28085, 129, 24876], fov: 48}
+    - {frame: 481, position: [28300, 600, 24600], look_at: [28585, 129, 26276], fov: 48}
 light: {direction: [-0.5, 0.8, 0.6], intensity: 0.75, ambient: 0.3}
 fog: {start: 500, half_distance: 9000}
 paper: {preset: hsuan}
