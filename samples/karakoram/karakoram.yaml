@@ -23,8 +23,8 @@ camera:
     - {frame: 241, position: [34000, 5100, 33550], look_at: [33660, 5500, 23400], fov: 36}
     - {frame: 481, position: [34000, 5100, 32100], look_at: [33660, 5500, 23400], fov: 36}
 
-# The default light: a low sun from the west, so the east faces of the ridges are in shadow and
-# the texture gathers there; the terrain casts shadows on itself.
+# No light key: the default light and its cast shadows (docs/scene.md), so the rock has dark
+# faces for the texture to gather on.
 
 fog:
   start: 1500   # metres: the glacier and the near ridges stay clear; without half_distance the
