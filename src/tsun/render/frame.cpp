@@ -42,6 +42,16 @@ class StageTimer {
   std::chrono::steady_clock::time_point last_;
 };
 
+// Low, from the upper left of the picture and a little behind the mountains: the faces turned
+// to the viewer are half in shade, the left flanks lit.
+V3d painters_light(const CameraPose& pose) {
+  V3d forward = pose.look_at - pose.position;
+  forward.y = 0;
+  forward = forward.length() > 0 ? forward.normalized() : V3d(0, 0, -1);
+  const V3d up(0, 1, 0), right = forward.cross(up).normalized();
+  return (right * -0.75 + forward * 0.35 + up * 0.55).normalized();
+}
+
 }  // namespace
 
 Shot::Shot(const Scene& scene, const Terrain& terrain, const StyleRegistry& registry,
@@ -54,14 +64,16 @@ Shot::Shot(const Scene& scene, const Terrain& terrain, const StyleRegistry& regi
   }
   const Box3f& b = terrain.mesh.bounds;
   double diagonal = (to_d(b.max) - to_d(b.min)).length();
-  shading_.light_direction = scene.light.direction;
+  shading_.light_direction = scene.light.direction
+                                 ? *scene.light.direction
+                                 : painters_light(camera_pose(scene.render.frames.front()));
   shading_.intensity = scene.light.intensity;
   shading_.ambient = scene.light.ambient;
   shading_.fog = scene.fog.enabled;
   shading_.fog_start = scene.fog.start;
   if (scene.fog.half_distance) shading_.fog_half_distance = *scene.fog.half_distance;
   if (scene.light.shadows)
-    shading_.shadow = std::make_shared<ShadowMap>(terrain.mesh, scene.light.direction);
+    shading_.shadow = std::make_shared<ShadowMap>(terrain.mesh, shading_.light_direction);
   near_clip_ = std::max(1e-6, diagonal * 1e-5);
   shading_.fog_luminance = scene.fog.luminance;
   paper_rgb_ = colour.picked_to_working(scene.paper.params().color);
@@ -95,17 +107,17 @@ ViewCamera Shot::camera(int frame) const {
 Shading Shot::shading(const ViewBuffers& view) const {
   Shading s = shading_;
   if (!s.fog || scene_.fog.half_distance) return s;
-  // Three planes, whatever the vantage: the mist begins at the nearest tenth of the terrain in
-  // view and takes 60% of the tone at its farthest tenth. Quantiles, not the nearest and
-  // farthest pixel, so the mist moves smoothly as the camera does.
+  // Three planes, whatever the vantage: the near plane (the nearest third of the terrain in
+  // view) clear, the mist taking two thirds of the tone at the farthest tenth. Quantiles, not
+  // the nearest and farthest pixel, so the mist moves smoothly as the camera does.
   std::vector<float> depths;
   for (size_t i = 0; i < view.depth.size(); i += 7)
     if (std::isfinite(view.depth.data()[i])) depths.push_back(view.depth.data()[i]);
   if (depths.size() < 16) return s;
   std::sort(depths.begin(), depths.end());
-  const double near = depths[depths.size() / 10], far = depths[depths.size() * 9 / 10];
+  const double near = depths[depths.size() / 3], far = depths[depths.size() * 9 / 10];
   s.fog_start = std::max(scene_.fog.start, near);
-  s.fog_half_distance = std::max(1e-6, (far - s.fog_start) / 1.32);  // 1 - 2^-1.32 = 0.6
+  s.fog_half_distance = std::max(1e-6, (far - s.fog_start) / 1.585);  // 1 - 2^-1.585 = 2/3
   return s;
 }
 

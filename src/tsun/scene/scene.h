@@ -49,7 +49,10 @@ struct CameraSettings {
 };
 
 struct LightSettings {
-  V3d direction{-0.7, 0.55, 0.2};  // towards the light: low, from the west, so rock turns from it
+  // Towards the light. By default a painter's light, from the camera of the scene's first frame:
+  // low, from the upper left of the picture and a little behind the mountains, so the rock
+  // facing the viewer is half in shade and the texture has dark rock to gather on.
+  std::optional<V3d> direction;
   double intensity = 0.95;
   double ambient = 0.12;
   bool shadows = true;  // the terrain casts shadows on itself
@@ -59,8 +62,8 @@ struct FogSettings {
   bool enabled = true;
   double start = 0;                     // metres from the camera where fog begins
   // Metres past start where half the tone is fog. When it is not given, the mist spans the
-  // terrain in view instead: it begins at the nearest tenth of it (or at `start`, if farther)
-  // and takes 60% of the tone at its farthest tenth, so the far plane is mist from any vantage.
+  // terrain in view instead: it begins past the nearest third of it (or at `start`, if farther)
+  // and takes two thirds of the tone at its farthest tenth: the far plane is mist from anywhere.
   std::optional<double> half_distance;
   double luminance = 1.0;               // the fog's tone: 1 = bare paper
 };

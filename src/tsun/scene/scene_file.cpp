@@ -158,7 +158,7 @@ void read_rest(const YamlReader& r, const YAML::Node& root, Scene& s) {
     r.keys(n, "light", {"direction", "intensity", "ambient", "shadows"});
     if (n["direction"]) {
       s.light.direction = r.vec3(n["direction"], "light.direction");
-      if (s.light.direction.length() <= 0)
+      if (s.light.direction->length() <= 0)
         r.fail(n["direction"], "light.direction", "light.direction must not be zero");
     }
     if (n["intensity"]) s.light.intensity = r.real(n["intensity"], "light.intensity", 0, 10);

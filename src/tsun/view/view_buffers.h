@@ -13,7 +13,7 @@
 namespace tsun {
 
 struct Shading {
-  V3d light_direction{-0.7, 0.55, 0.2};  // towards the light, any length: low, from the west
+  V3d light_direction{-0.7, 0.55, 0.2};  // towards the light, any length
   double intensity = 0.95;
   double ambient = 0.12;
   std::shared_ptr<const ShadowMap> shadow;  // cast shadows; none when null
