@@ -17,14 +17,12 @@ camera:
     - {frame: 241, position: [27800, 600, 23200], look_at: [28085, 129, 24876], fov: 48}
     - {frame: 481, position: [28300, 600, 24600], look_at: [28585, 129, 26276], fov: 48}
 
-light:
-  direction: [-0.5, 0.8, 0.6]   # towards the light: high in the north-west... of the picture
-  intensity: 0.75
-  ambient: 0.3
+# light: the default, a painter's light from the camera: low, from the upper left of the
+# picture and a little behind the towers, so the faces turned to us are half in shade.
 
 fog:
-  start: 500            # metres: the near banks stay clear
-  half_distance: 9000   # metres past start where half the tone is mist
+  start: 500            # metres: the near banks stay clear; without half_distance the mist
+                        # spans the towers in view, so the far ones are pale silhouettes
 
 paper:
   preset: hsuan         # the ink diffuses through Hsuan rice paper (thesis chapter 4)

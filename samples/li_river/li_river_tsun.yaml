@@ -12,8 +12,8 @@ camera:
     - {frame: 1,   position: [27300, 600, 21800], look_at: [27585, 129, 23476], fov: 48}
     - {frame: 241, position: [27800, 600, 23200], look_at: [28085, 129, 24876], fov: 48}
     - {frame: 481, position: [28300, 600, 24600], look_at: [28585, 129, 26276], fov: 48}
-light: {direction: [-0.5, 0.8, 0.6], intensity: 0.75, ambient: 0.3}
-fog: {start: 500, half_distance: 9000}
+# light: the default, a painter's light from the camera (low, upper left, behind the towers)
+fog: {start: 500}   # the mist spans the view: near banks clear, far towers pale
 paper: {preset: hsuan}
 diffusion: {humidity: 0.3, style_delay: 15, max_steps: 100}   # the wash first; each later style 15 steps on
 styles:
