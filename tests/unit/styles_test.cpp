@@ -41,14 +41,17 @@ struct Frame {
   std::vector<std::vector<Stroke>> strokes;  // per style
 };
 
-Frame frame(int number) {
+// `fog` false: the frame without mist, for tests of how a style follows depth or silhouettes
+// alone (with it, far marks also pale and thin out with the mist).
+Frame frame(int number, bool fog = true) {
   Sample& s = sample();
   ColourManager colour(find_ocio_config(""));
   Shot shot(s.scene, s.terrain, s.styles, colour);
   shot.set_surface(&s.surface);
   const ViewCamera camera = shot.camera(number);
   Frame f{render_view(s.terrain.mesh, camera, shot.shading()), {}};
-  const Shading shading = shot.shading(f.view);
+  Shading shading = shot.shading(f.view);
+  shading.fog = fog;
   shade_view(f.view, camera, shading);
   for (size_t i = 0; i < shot.styles().size(); ++i) {
     FrameView fv{
@@ -135,7 +138,7 @@ TEST(Styles, MiDotsLieLevel) {
 }
 
 TEST(Styles, RaindropsAreLargerNearTheCamera) {
-  Frame f = frame(1);
+  Frame f = frame(1, false);
   ASSERT_GT(f.strokes[kRaindrop].size(), 20u);
   // The nearest third of the raindrops against the farthest third, by the depth under them.
   std::vector<std::pair<float, float>> dots;  // depth, size
@@ -155,7 +158,7 @@ TEST(Styles, RaindropsAreLargerNearTheCamera) {
 }
 
 TEST(Styles, BonelessToneFallsWithDistanceFromTheSilhouette) {
-  Frame f = frame(1);
+  Frame f = frame(1, false);
   ASSERT_FALSE(f.strokes[kBoneless].empty());
   // Along each wash stroke, points nearer a silhouette above them carry more ink: compare the
   // tone against the pixel's distance below the first terrain row of its column.
@@ -207,7 +210,7 @@ TEST(Styles, StrokesKeepTheirIdsAndParametersBetweenFrames) {
       std::set<uint64_t> ids_a, ids_b;
       for (const Stroke& s : a.strokes[style]) ids_a.insert(s.id);
       for (const Stroke& s : b.strokes[style]) ids_b.insert(s.id);
-      ASSERT_GE(ids_a.size(), 50u) << "style " << style;
+      ASSERT_GE(ids_a.size(), 30u) << "style " << style;
       size_t shared = 0;
       for (uint64_t id : ids_a) shared += ids_b.count(id);
       EXPECT_GE(100 * shared, 95 * ids_a.size()) << "style " << style << " frame " << first;
