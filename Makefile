@@ -19,6 +19,7 @@ demo: build
 	@mkdir -p out
 	build/bin/tsun render samples/li_river/li_river.yaml --progress percent --stats out/li_river.stats.json
 	build/bin/tsun render samples/li_river/li_river_tsun.yaml -f 1 --progress percent
+	build/bin/tsun render samples/karakoram/karakoram.yaml -f 1 --progress percent
 	build/bin/tsun stroke samples/strokes/fig5_10_slanted.yaml -o out/fig5_10_slanted.exr --preview out/fig5_10_slanted.png
 	build/bin/tsun stroke samples/strokes/fig5_6_vertical.yaml -o out/fig5_6_vertical.exr --preview out/fig5_6_vertical.png
 	build/bin/tsun stroke samples/strokes/fig4_7_wet_in_wet.yaml -o out/fig4_7_wet_in_wet.exr --preview out/fig4_7_wet_in_wet.png

@@ -198,7 +198,7 @@ int run_render(const RenderOptions& o) {
   return 0;
 }
 
-// The README's style reference, from the same declarations the scene reader checks.
+// The style reference of docs/styles.md, from the same declarations the scene reader checks.
 void print_style_markdown(const StyleRegistry& styles) {
   for (const StyleInfo& s : styles.styles()) {
     fmt::print("### `{}` (layer `{}.Y`)\n\n{}\n\n", s.name, s.layer, s.summary);
@@ -416,7 +416,7 @@ int main(int argc, char** argv) {
                       "(.png or .jpg), for placing regions");
   paint2d->add_option("--ocio", p2.ocio, "OpenColorIO config (default: $OCIO, else tsun's own)");
   paint2d->add_flag("--reference", p2.reference,
-                    "print the region parameters (the README's reference) and exit");
+                    "print the region parameters (the reference in docs/paint2d.md) and exit");
   add_threads(paint2d);
 
   DropOptions dopt;
@@ -454,7 +454,7 @@ int main(int argc, char** argv) {
   styles->add_option("NAME", style_name, "one style only");
   std::vector<std::string> style_plugins;
   bool style_markdown = false;
-  styles->add_flag("--markdown", style_markdown, "print the README's style reference");
+  styles->add_flag("--markdown", style_markdown, "print the style reference of docs/styles.md");
   bool style_json = false;
   styles->add_flag("--json", style_json,
                    "print the styles, their parameters and the paper and brush presets as JSON");

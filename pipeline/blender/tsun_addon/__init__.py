@@ -1,5 +1,5 @@
 # tsun for Blender: paint the scene's terrain in ink with tsun, from the Render properties, and
-# regrade the ts'un layers live in the compositor. Install: README, "The Blender add-on".
+# regrade the ts'un layers live in the compositor. Install: docs/cameras.md, "The Blender add-on".
 bl_info = {
     "name": "tsun ink painting",
     "author": "tsun",

@@ -48,7 +48,7 @@ struct PaintingFile {
 // length outside 1..10 and the like.
 PaintingFile load_painting_file(const std::string& path, const ColourManager& colour);
 
-// The parameters a region takes, for the README and `tsun paint2d --help`.
+// The parameters a region takes, for docs/paint2d.md and `tsun paint2d --help`.
 std::string painting_reference_markdown();
 
 }  // namespace tsun
