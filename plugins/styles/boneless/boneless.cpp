@@ -71,8 +71,10 @@ class Boneless : public Style {
         }
         const float lum = v.luminance.at(x, y);
         // Far ranges keep a pale wash: the flat silhouettes of atmospheric perspective.
+        // Squared, like the outline's: a far range has many silhouettes, each darkest at its top.
         const double fog = f.shading ? fog_fraction(*f.shading, v.depth.at(x, y)) : 0;
-        const float ink = float(ink_ * std::pow(1 - d, falloff_) * (1 - far_fade_ * fog)) *
+        const double pale = 1 - far_fade_ * fog;
+        const float ink = float(ink_ * std::pow(1 - d, falloff_) * pale * pale) *
                           float(light_ink_ + (1 - light_ink_) * (1 - lum));
         const float b = float(0.6 * band);
         s.points.push_back({V2f(x + 0.5f, y + 0.5f), float(0.6 * step), b, 1, ink});
@@ -101,7 +103,7 @@ StyleInfo tsun_style_boneless() {
           ParamDecl::real("falloff", 1.5, 0.1, 10, "how fast the tone fades below the silhouette"),
           ParamDecl::real("depth_jump", 0.05, 0, 10,
                           "relative depth step that counts as a silhouette inside the terrain"),
-          ParamDecl::real("far_fade", 0.6, 0, 1,
+          ParamDecl::real("far_fade", 0.8, 0, 1,
                           "how much of its tone the wash loses where the mist takes all of it"),
       },
       [](const ParamSet& p) { return std::make_unique<Boneless>(p); }};
