@@ -28,6 +28,10 @@ const Dem kDems[] = {
     {"st_helens", "st_helens/st_helens_crater_2006_303x442_f32_utm10n.tif", 10, 1, true},
 };
 
+void PrintTo(const Dem& dem, std::ostream* os) {
+  *os << dem.name;
+}
+
 constexpr const char* kStyles[] = {"outline",  "hemp_fiber", "lotus_leaf", "axe_cut",
                                    "raindrop", "mi_dot",     "boneless"};
 
