@@ -10,12 +10,12 @@ terrain:
   height_scale: 0.3048   # the file stores feet
 
 camera:
-  # 600 m up, some 470 m over the water, looking 15 degrees down the valley: the towers of both
+  # 800 m up, some 670 m over the water, looking 17 degrees down the valley: the towers of both
   # banks fill the frame and the sky is a strip at the top.
   keys:
-    - {frame: 1,   position: [27300, 600, 21800], look_at: [27585, 129, 23476], fov: 48}
-    - {frame: 241, position: [27800, 600, 23200], look_at: [28085, 129, 24876], fov: 48}
-    - {frame: 481, position: [28300, 600, 24600], look_at: [28585, 129, 26276], fov: 48}
+    - {frame: 1,   position: [27300, 800, 21800], look_at: [27668, 129, 23964], fov: 48}
+    - {frame: 241, position: [27800, 800, 23200], look_at: [28168, 129, 25364], fov: 48}
+    - {frame: 481, position: [28300, 800, 24600], look_at: [28668, 129, 26764], fov: 48}
 
 # light: the default, a painter's light from the camera: low, from the upper left of the
 # picture and a little behind the towers, so the faces turned to us are half in shade.

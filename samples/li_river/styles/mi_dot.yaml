@@ -7,9 +7,9 @@ terrain:
   height_scale: 0.3048
 camera:
   keys:
-    - {frame: 1,   position: [27300, 600, 21800], look_at: [27585, 129, 23476], fov: 48}
-    - {frame: 241, position: [27800, 600, 23200], look_at: [28085, 129, 24876], fov: 48}
-    - {frame: 481, position: [28300, 600, 24600], look_at: [28585, 129, 26276], fov: 48}
+    - {frame: 1,   position: [27300, 800, 21800], look_at: [27668, 129, 23964], fov: 48}
+    - {frame: 241, position: [27800, 800, 23200], look_at: [28168, 129, 25364], fov: 48}
+    - {frame: 481, position: [28300, 800, 24600], look_at: [28668, 129, 26764], fov: 48}
 # light: the default, a painter's light from the camera (low, upper left, behind the towers)
 fog: {start: 500}   # the mist spans the view: near banks clear, far towers pale
 paper: {preset: hsuan}
