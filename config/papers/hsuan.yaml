@@ -15,7 +15,7 @@ hole_base: 1.5
 hole_var: 2.5
 flow_base: 0.2
 flow_diff: 0.8
-retention: 0.05
+retention: 0.18
 gradient_weight: 0.2
 absorbency_weight: 4
 texture_weight: 1.5

@@ -13,7 +13,7 @@ hole_base: 1.2
 hole_var: 0.5
 flow_base: 0.2
 flow_diff: 0.7
-retention: 0.2
+retention: 0.3
 gradient_weight: 0.2
 absorbency_weight: 0.1
 texture_weight: 2.5

@@ -12,7 +12,7 @@ hole_base: 0.8
 hole_var: 0.6
 flow_base: 0.05
 flow_diff: 0.2
-retention: 0.5
+retention: 2.6
 mass_filter: 2000
 stickiness: 0.3
 evaporation: 0.04

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "tsun/core/presets.h"
@@ -109,16 +111,85 @@ TEST(Diffusion, SpreadGrowsWithStepsAndHumidity) {
 }
 
 TEST(Diffusion, SilkSpreadsAlongItsWeaveAndHsuanEdgesAreRough) {
-  // The blot where its ink is at least 0.1: its outline, holes included.
+  // The blot where its ink is at least 0.1.
   auto blot = [&](const char* paper) {
     return measure_blot(run(preset(paper), steps(150), drop(160, 8, 3, 1.5f, 0)).canvas.layer(0),
                         0.1f);
   };
-  const Blot silk = blot("silk"), hsuan = blot("hsuan");
-  EXPECT_GT(silk.aspect, 1.2);      // wider than tall: the weft pulls harder
-  EXPECT_LT(silk.roughness, 1.1);   // and smooth
-  EXPECT_GT(hsuan.roughness, 1.5);  // feathered, broken by fibres
+  const Blot silk = blot("silk"), hsuan = blot("hsuan"), sized = blot("sized");
+  EXPECT_GT(silk.aspect, 1.2);     // wider than tall: the weft pulls harder
+  EXPECT_LT(silk.roughness, 1.1);  // and smooth
   EXPECT_LT(hsuan.aspect, silk.aspect);
+  // Hsuan's fibres feather its edge, more than silk's or sized paper's; they do not break the
+  // blot inside (white fibre lines through it once were most of its "roughness").
+  EXPECT_GT(hsuan.outline_roughness, silk.outline_roughness + 0.03);
+  EXPECT_GT(hsuan.outline_roughness, sized.outline_roughness + 0.03);
+  EXPECT_LE(hsuan.holes, 0.01 * hsuan.area);
+}
+
+TEST(Diffusion, MoreAbsorbentPapelsHoldMoreWater) {
+  // Eq. 4.1: Absorbency(p) ~ N ~ Q, the water a papel keeps from the ink passing through it
+  // grows with its absorbency (its fibres), on every paper.
+  for (const char* name : {"hsuan", "silk", "sized"}) {
+    const PaperParams p = preset(name);
+    const PaperSheet sheet = make_paper(p, 96, 96, 7);
+    double covariance = 0, mean_a = 0, mean_h = 0;
+    const int n = 96 * 96;
+    int off = 0;  // papels not holding retention x absorbency
+    for (int y = 0; y < 96; ++y)
+      for (int x = 0; x < 96; ++x) {
+        const size_t i = sheet.index(x, y);
+        mean_a += sheet.absorbency[i] / n, mean_h += sheet.holds[i] / n;
+      }
+    for (int y = 0; y < 96; ++y)
+      for (int x = 0; x < 96; ++x) {
+        const size_t i = sheet.index(x, y);
+        covariance += (sheet.absorbency[i] - mean_a) * (sheet.holds[i] - mean_h) / n;
+        off += std::abs(sheet.holds[i] - p.retention * sheet.absorbency[i]) > 1e-6f;
+      }
+    EXPECT_EQ(off, 0) << name;
+    EXPECT_GT(covariance, 0) << name;
+  }
+}
+
+TEST(Diffusion, HsuanFibresKeepTheirInkAsAWetSheetDries) {
+  // A square of paper soaked evenly with ink, left to dry. The fibres (the most absorbent
+  // papels) hold the most water, so as the paper dries they keep their ink; they do not drain
+  // into the paper between them and show as white lines.
+  const int n = 128;
+  std::vector<InkDeposit> wet;
+  for (int y = 24; y < 104; ++y)
+    for (int x = 24; x < 104; ++x) wet.push_back({uint32_t(y * n + x), 0, 0, 1.0f, 0.45f, 0.05f});
+  const PaperParams hsuan = preset("hsuan");
+  const PaperSheet sheet = make_paper(hsuan, n, n, 7);
+  Canvas canvas(n, n, {"l0"});
+  DiffusionSettings s;  // the default steps and humidity
+  diffuse(sheet, hsuan, s, wet, canvas);
+  double fibre = 0, paper = 0;
+  int fibres = 0, papels = 0;
+  std::vector<float> inside;
+  for (int y = 30; y < 98; ++y)
+    for (int x = 30; x < 98; ++x) {
+      const float ink = canvas.layer(0).at(x, y);
+      inside.push_back(ink);
+      if (sheet.absorbency[sheet.index(x, y)] > hsuan.absorbency_base + hsuan.absorbency_var)
+        fibre += ink, ++fibres;
+      else
+        paper += ink, ++papels;
+    }
+  ASSERT_GT(fibres, 200);
+  ASSERT_GT(papels, 200);
+  std::nth_element(inside.begin(), inside.begin() + inside.size() / 2, inside.end());
+  const float median = inside[inside.size() / 2];
+  const double pale =
+      double(std::count_if(inside.begin(), inside.end(), [&](float v) { return v < median / 3; })) /
+      double(inside.size());
+  const double ratio = (fibre / fibres) / (paper / papels);
+  std::printf("fibres' ink over the paper's %.3f; below a third of the median %.2f%%\n", ratio,
+              100 * pale);
+  EXPECT_GT(ratio, 0.9);  // the fibres as dark as the paper around them, or darker
+  EXPECT_LT(ratio, 1.6);  // but not a dark web either
+  EXPECT_LT(pale, 0.01);
 }
 
 TEST(Diffusion, CoarseInkLeavesADarkerRimWhereItWasLaid) {

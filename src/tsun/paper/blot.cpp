@@ -1,7 +1,9 @@
 #include "tsun/paper/blot.h"
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
+#include <vector>
 
 namespace tsun {
 
@@ -26,6 +28,36 @@ Blot measure_blot(const Grid<float>& g, float threshold) {
   // A digital circle's 4-connected boundary is 8r long (its edges run along the grid), so a
   // smooth round blot has roughness 1.
   b.roughness = b.perimeter / (8 * b.radius);
+
+  // The outside: papels below the threshold reached from the sheet's border (4-connected).
+  // Whatever else is below it is a hole in the blot.
+  const int W = g.width(), H = g.height();
+  std::vector<uint8_t> outside(size_t(W) * H, 0);
+  std::vector<int> stack;
+  auto reach = [&](int x, int y) {
+    if (x < 0 || y < 0 || x >= W || y >= H || in(x, y)) return;
+    uint8_t& o = outside[size_t(y) * W + x];
+    if (!o) o = 1, stack.push_back(y * W + x);
+  };
+  for (int x = 0; x < W; ++x) reach(x, 0), reach(x, H - 1);
+  for (int y = 0; y < H; ++y) reach(0, y), reach(W - 1, y);
+  while (!stack.empty()) {
+    const int p = stack.back();
+    stack.pop_back();
+    const int x = p % W, y = p / W;
+    reach(x + 1, y), reach(x - 1, y), reach(x, y + 1), reach(x, y - 1);
+  }
+  auto filled = [&](int x, int y) { return g.contains(x, y) && !outside[size_t(y) * W + x]; };
+  double area = 0, perimeter = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      if (!filled(x, y)) continue;
+      area += 1;
+      perimeter += !filled(x + 1, y) + !filled(x - 1, y) + !filled(x, y + 1) + !filled(x, y - 1);
+    }
+  b.holes = area - b.area;
+  b.outline = perimeter;
+  b.outline_roughness = perimeter / (8 * std::sqrt(area / std::numbers::pi));
   return b;
 }
 

@@ -10,7 +10,11 @@ struct Blot {
   double aspect = 1;     // the long axis over the short (from the second moments)
   double perimeter = 0;  // papel edges between the blot and the rest
   double roughness = 1;  // perimeter over a smooth round blot's of the same area (8 r)
-  double total = 0;      // sum of the grid over the blot
+  // The blot's outline alone, its holes filled: its length and its roughness, how feathered
+  // its edge is whatever happens inside it.
+  double outline = 0, outline_roughness = 1;
+  double holes = 0;  // papels below the threshold enclosed by the blot
+  double total = 0;  // sum of the grid over the blot
 };
 
 Blot measure_blot(const Grid<float>& density, float threshold);

@@ -321,6 +321,12 @@ class InkFlow {
         continue;
       }
       const size_t i0 = paper_.index(x0 - 1, y);
+      // A row without water sends nothing (thin strokes leave most rows of a tile dry).
+      if (dry(water + i0, kLocal)) {
+        for (auto& plane : f.flow) std::fill_n(plane + j0, kLocal, 0.0f);
+        for (auto& plane : f.mobile) std::fill_n(plane + j0, kLocal, 0.0f);
+        continue;
+      }
       // The four factors, per neighbour: eq. 4.4's u(W_c - W_k), and the inertia.
       float g[8][kLocal], in[8][kLocal];
       for (int k = 0; k < 8; ++k) {
@@ -436,6 +442,20 @@ class InkFlow {
     for (int y = y0; y < y0 + tile_height(t); ++y) {
       const size_t row = paper_.index(x0, y);
       const size_t local_row = size_t(y - y0 + 1) * kLocal + 1;
+      // No water in this row or around it: no flow in or out, the carbon stays, and what the
+      // full work below would give is known.
+      if (dry(water.data() + row - S_ - 1, w + 2) && dry(water.data() + row - 1, w + 2) &&
+          dry(water.data() + row + S_ - 1, w + 2)) {
+        std::fill_n(water_next + row, w, 0.0f);
+        std::fill_n(mx_next + row, w, 0.0f);
+        std::fill_n(my_next + row, w, 0.0f);
+        for (size_t plane = 0; plane < carbon_[cur_].size(); ++plane) {
+          const std::vector<float>& c = carbon_[cur_][plane];
+          if (c.empty() || !planes[plane]) continue;
+          std::memcpy(carbon_[next][plane].data() + row, c.data() + row, sizeof(float) * size_t(w));
+        }
+        continue;
+      }
       for (int x = 0; x < w; ++x) {
         float s = 0;
         for (int k = 0; k < 8; ++k) s += f.flow[k][local_row + x];
@@ -518,6 +538,13 @@ class InkFlow {
       if (!carbon_[cur_][plane].empty() && plane < inked_.size() && !inked_[plane].empty() &&
           inked_[plane][t])
         copy(carbon_[cur_][plane], carbon_[next][plane]);
+  }
+
+  // Whether n papels from p hold no water.
+  static bool dry(const float* p, int n) {
+    int wet = 0;
+    for (int i = 0; i < n; ++i) wet += p[i] != 0;
+    return wet == 0;
   }
 
   template <typename F>

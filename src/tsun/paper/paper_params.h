@@ -26,8 +26,9 @@ struct PaperParams {
   // Holes between fibres (4.2.2), in units of a fine carbon particle's diameter.
   float hole_base = 1.5f, hole_var = 2.5f;
   // Out-flow, eq. 4.2: K = flow_base + flow_diff * absorbency^2 of the water a papel does not
-  // hold; a papel holds retention * (1.5 - absorbency) before it passes water on.
-  float flow_base = 0.2f, flow_diff = 0.8f, retention = 0.015f;
+  // hold; a papel holds retention * absorbency before it passes water on (eq. 4.1: what a
+  // papel keeps of the water passing through grows with its absorbency).
+  float flow_base = 0.2f, flow_diff = 0.8f, retention = 0.017f;
   // Direction weights alpha1..alpha4 of R_k (gradient, absorbency, texture, inertia).
   float gradient_weight = 0.2f, absorbency_weight = 1.0f, texture_weight = 1.5f;
   float inertia_weight = 0.1f;

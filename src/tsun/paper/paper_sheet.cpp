@@ -130,7 +130,10 @@ PaperSheet make_paper(const PaperParams& pp, int W, int H, uint64_t seed) {
       const float h = pp.grain > 0 ? value_noise(seed, kHole, float(x), float(y), pp.grain)
                                    : white(seed, kHole, x, y);
       p.hole[i] = pp.hole_base + pp.hole_var * h;
-      p.holds[i] = pp.retention * (1.5f - a);  // absorbent papels pass water on sooner
+      // Eq. 4.1's premise: the water a papel keeps from the ink passing through it grows with
+      // its fibres, Absorbency(p) ~ N ~ Q. So the fibres hold the most, and as the paper dries
+      // they keep their ink rather than give it up to the drier paper between them.
+      p.holds[i] = pp.retention * a;
       p.out_rate[i] = std::min(1.0f, pp.flow_base + pp.flow_diff * a * a);  // eq. 4.2
     }
   });
