@@ -23,7 +23,7 @@ struct Frame {
   Frame() {
     const Scene& scene = shot.scene;
     const ViewCamera camera = shot.shot.camera(1);
-    ViewBuffers view = render_view(shot.terrain.mesh, camera, shot.shot.shading());
+    ViewBuffers view = trace_view(shot.terrain.mesh, camera);
     shade_view(view, camera, shot.shot.shading(view));
     std::vector<Stroke> strokes;
     for (size_t i = 0; i < shot.shot.styles().size(); ++i) {

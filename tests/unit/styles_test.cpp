@@ -49,7 +49,7 @@ Frame frame(int number, bool fog = true) {
   Shot shot(s.scene, s.terrain, s.styles, colour);
   shot.set_surface(&s.surface);
   const ViewCamera camera = shot.camera(number);
-  Frame f{render_view(s.terrain.mesh, camera, shot.shading()), {}};
+  Frame f{trace_view(s.terrain.mesh, camera), {}};
   Shading shading = shot.shading(f.view);
   shading.fog = fog;
   shade_view(f.view, camera, shading);

@@ -72,8 +72,7 @@ class Boneless : public Style {
         const float lum = v.luminance.at(x, y);
         // Far ranges keep a pale wash: the flat silhouettes of atmospheric perspective.
         // Squared, like the outline's: a far range has many silhouettes, each darkest at its top.
-        const double fog = f.shading ? fog_fraction(*f.shading, v.depth.at(x, y)) : 0;
-        const double pale = 1 - far_fade_ * fog;
+        const double pale = 1 - far_fade_ * fog_at(f, v.depth.at(x, y));
         const float ink = float(ink_ * std::pow(1 - d, falloff_) * pale * pale) *
                           float(light_ink_ + (1 - light_ink_) * (1 - lum));
         const float b = float(0.6 * band);

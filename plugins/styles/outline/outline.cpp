@@ -70,7 +70,6 @@ class OutlineStyle : public Style {
         near_depth = std::min(near_depth, d), far_depth = std::max(far_depth, d);
     }
     const double span = std::max(1e-9, double(far_depth - near_depth));
-    auto fog_at = [&](double depth) { return f.shading ? fog_fraction(*f.shading, depth) : 0.0; };
 
     // The outline's own level of detail: far lines must be longer to be drawn, and a line that
     // mostly runs where a weightier one (longer, nearer) already is is dropped, so a far range
@@ -84,7 +83,7 @@ class OutlineStyle : public Style {
       if (path.points.size() < 2) continue;
       std::vector<float> d = path.depth;
       std::nth_element(d.begin(), d.begin() + long(d.size() / 2), d.end());
-      const double fog = fog_at(d[d.size() / 2]);
+      const double fog = fog_at(f, d[d.size() / 2]);
       const double length = path.length();
       if (length < (min_length_ + far_min_length_ * fog) * scale) continue;
       // "Distant mountains have no wrinkles": in the mist a range is its silhouette alone, so
@@ -130,17 +129,15 @@ class OutlineStyle : public Style {
       }
       if (double(covered) > merge_share_ * double(cells.size())) continue;
       for (auto [x, y] : cells) taken.at(x, y) = 1;
-      if (Stroke s = line_stroke(f, path, c.length, scale, near_depth, span, fog_at);
-          s.points.size() >= 2)
+      if (Stroke s = line_stroke(f, path, c.length, scale, near_depth, span); s.points.size() >= 2)
         out.push_back(std::move(s));
     }
     return out;
   }
 
  private:
-  template <typename FogAt>
   Stroke line_stroke(const FrameView& f, const OutlinePath& path, double length, double scale,
-                     float near_depth, double span, const FogAt& fog_at) const {
+                     float near_depth, double span) const {
     Stroke s;
     s.id = path.id;
     s.layer = f.layer;
@@ -170,7 +167,7 @@ class OutlineStyle : public Style {
       // Atmospheric perspective: the line pales with the mist at its distance.
       // The near plane keeps its black (fog^1.5 is small there); squared, as the eye reads a
       // thin line's darkness as its ink times its width, and both fall.
-      const double fog = fog_at(path.depth[i]);
+      const double fog = fog_at(f, path.depth[i]);
       const double pale = 1 - far_fade_ * fog * std::sqrt(fog);
       ink *= float(pale * pale);
       // Taper: the brush lands and lifts over `taper` of the length at each end, its pressure

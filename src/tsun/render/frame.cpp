@@ -129,7 +129,7 @@ RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
   StageTimer timer(stats, on_stage, 4);
 
   const ViewCamera camera = shot.camera(frame);
-  ViewBuffers view = render_view(shot.terrain().mesh, camera, shot.shading());
+  ViewBuffers view = trace_view(shot.terrain().mesh, camera);
   const Shading shading = shot.shading(view);
   shade_view(view, camera, shading);
   timer.done("view");
@@ -139,7 +139,7 @@ RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
   std::vector<Stroke> strokes;
   const uint32_t style_delay = uint32_t(scene.paper.diffusion_settings().style_delay);
   for (size_t i = 0; i < shot.styles().size(); ++i) {
-    FrameView fv{shot.terrain(),         camera,         view,           scene.seed, frame, int(i),
+    FrameView fv{shot.terrain(),         camera,         view,    scene.seed, frame, int(i),
                  shot.styles()[i].brush, shot.surface(), &shading};
     std::vector<Stroke> s = shot.styles()[i].style->strokes(fv);
     stats.strokes[shot.styles()[i].info->name] = int(s.size());

@@ -26,6 +26,11 @@ struct FrameView {
   const Shading* shading = nullptr;          // the light and fog, for decisions made off-pixel
 };
 
+// The mist's share of the tone at a distance in this frame (0 for a frame without shading).
+inline double fog_at(const FrameView& f, double depth) {
+  return f.shading ? fog_fraction(*f.shading, depth) : 0;
+}
+
 class Style {
  public:
   virtual ~Style() = default;

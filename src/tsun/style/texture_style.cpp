@@ -49,7 +49,7 @@ bool keep_run(const FrameView& f, const TextureParams& p, const ScreenRun& run) 
   if (f.shading && f.surface) {
     // The seed's distance, not a pixel's, so the thinning moves smoothly with the camera.
     const V3d seed = to_d(f.surface->points[f.surface->start[run.streamline]]);
-    const double fog = fog_fraction(*f.shading, (seed - f.camera.position()).length());
+    const double fog = fog_at(f, (seed - f.camera.position()).length());
     keep *= std::clamp(2 * (p.fog_limit - fog) / std::max(1e-9, p.fog_limit), 0.0, 1.0);
   }
   // Decided per streamline, so all its stretches agree.
@@ -80,8 +80,7 @@ Stroke run_stroke(const FrameView& f, const TextureParams& p, const ScreenRun& r
 }
 
 float mark_ink(const FrameView& f, const TextureParams& p, float luminance, double depth) {
-  const double fade = f.shading ? 1 - fog_fraction(*f.shading, depth) : 1;
-  return float(tone(float(p.ink), luminance, float(p.light_ink)) * fade);
+  return float(tone(float(p.ink), luminance, float(p.light_ink)) * (1 - fog_at(f, depth)));
 }
 
 RunOptions run_options(const TextureParams& p) {

@@ -178,13 +178,19 @@ double shaded_luminance(const Shading& s, const V3d& point, const V3d& n, double
 }
 
 ViewBuffers render_view(const TriangleMesh& mesh, const ViewCamera& cam, const Shading& s) {
+  ViewBuffers v = trace_view(mesh, cam);
+  shade_view(v, cam, s);
+  return v;
+}
+
+ViewBuffers trace_view(const TriangleMesh& mesh, const ViewCamera& cam) {
   const int W = cam.width(), H = cam.height();
   Raster raster = rasterise(mesh, cam);
   ViewBuffers v;
   v.face = std::move(raster.face);
   v.depth = Grid<float>(W, H, std::numeric_limits<float>::infinity());
   v.normal = Grid<V3f>(W, H, V3f(0));
-  v.luminance = Grid<float>(W, H, float(s.background_luminance));
+  v.luminance = Grid<float>(W, H, 1.0f);
   const V3d eye = cam.position();
   tbb::parallel_for(0, H, [&](int y) {
     for (int x = 0; x < W; ++x) {
@@ -212,7 +218,6 @@ ViewBuffers render_view(const TriangleMesh& mesh, const ViewCamera& cam, const S
       v.normal.at(x, y) = V3f(float(nn.x), float(nn.y), float(nn.z));
     }
   });
-  shade_view(v, cam, s);
   return v;
 }
 

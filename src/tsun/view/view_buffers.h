@@ -43,7 +43,9 @@ struct ViewBuffers {
 // thread count.
 ViewBuffers render_view(const TriangleMesh& mesh, const ViewCamera& camera, const Shading& shading);
 
-// Shades the luminance map again from the depth and normals (another light or fog).
+// The same in two steps, for a caller whose shading depends on the view (the default mist spans
+// the depths it shows): the faces, depths and normals, then the luminance map from them.
+ViewBuffers trace_view(const TriangleMesh& mesh, const ViewCamera& camera);
 void shade_view(ViewBuffers& view, const ViewCamera& camera, const Shading& shading);
 
 // Only the face-id rasteriser, for tests and benchmarks of it alone.
