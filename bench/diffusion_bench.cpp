@@ -24,7 +24,7 @@ struct Frame {
     const Scene& scene = shot.scene;
     const ViewCamera camera = shot.shot.camera(1);
     ViewBuffers view = trace_view(shot.terrain.mesh, camera);
-    shade_view(view, camera, shot.shot.shading(view));
+    shade_view(view, camera, shot.shot.shading(view, camera));
     std::vector<Stroke> strokes;
     for (size_t i = 0; i < shot.shot.styles().size(); ++i) {
       FrameView fv{shot.terrain, camera, view, scene.seed, 1, int(i), shot.shot.styles()[i].brush};

@@ -16,10 +16,11 @@ struct Dem {
   const char* name;
   const char* file;  // under samples/
   double cell_size, height_scale;
-  // Whether the ink-range and dark-rock goals hold here yet. Not on the bare Li River DEM: its
-  // default view is one broad lit hill (luminance 5th percentile 0.39, texture on 28% of the
-  // darkest quarter, ink 99th percentile 0.64); issue 14 stays open for it.
-  bool full_range;
+  // Whether texture covers 45% of the darkest quarter here yet. Not on the bare Li River DEM:
+  // its default view is a broad, gently sloping hill whose faces (90 m) are 20 px wide on
+  // screen, and the texture has one streamline a face, so its strokes lie too far apart (33% of
+  // the darkest quarter); issue 14 stays open for it.
+  bool dark_cover;
 };
 
 const Dem kDems[] = {
@@ -36,9 +37,9 @@ constexpr const char* kStyles[] = {"outline",  "hemp_fiber", "lotus_leaf", "axe_
                                    "raindrop", "mi_dot",     "boneless"};
 
 look::Frame render_all_styles(const Dem& dem, const std::filesystem::path& dir) {
-  std::string scene = fmt::format(
-      "terrain: {{source: {}/samples/{}, cell_size: {}, height_scale: {}}}\nstyles:\n",
-      TSUN_SOURCE_DIR, dem.file, dem.cell_size, dem.height_scale);
+  std::string scene =
+      fmt::format("terrain: {{source: {}/samples/{}, cell_size: {}, height_scale: {}}}\nstyles:\n",
+                  TSUN_SOURCE_DIR, dem.file, dem.cell_size, dem.height_scale);
   for (const char* s : kStyles) scene += fmt::format("  - {{style: {}}}\n", s);
   scene += "render: {width: 960, height: 540}\n";
   const std::string file = testing::write_text(dir / "scene.yaml", scene);
@@ -62,22 +63,22 @@ TEST_P(Look, ReadsAsAnInkPainting) {
   EXPECT_LE(all.far_dark, 0.01);
   // Texture follows the light: far more of it on dark rock than on lit.
   EXPECT_GE(all.texture_dark_to_lit, 2.0);
-  if (dem.full_range) {
-    // Ink range: near-black accents.
-    EXPECT_GE(all.ink_p99, 0.85);
-    // The light has a painter's range, and texture covers the dark rock.
-    EXPECT_LT(all.luminance_p5, 0.35);
-    EXPECT_GE(all.texture_dark_cover, 0.45);
-  }
+  // Ink range: near-black accents.
+  EXPECT_GE(all.ink_p99, 0.85);
+  // The light has a painter's range, and texture covers the dark rock.
+  EXPECT_LT(all.luminance_p5, 0.35);
+  if (dem.dark_cover) EXPECT_GE(all.texture_dark_cover, 0.45);
   // Each style alone: its own layer pales with distance too, and is never black far away.
   for (const char* style : kStyles) {
     ASSERT_TRUE(f.layers.count(style)) << style;
     const look::Metrics m = look::measure(f, &f.layers.at(style));
     EXPECT_LE(m.far_dark, 0.01) << style;
-    // Not yet for the outline: where the nearest plane is one broad face (a glacier, a plain) it
-    // has no silhouettes at all, so its mean ink there is next to nothing (0.78 to 2000 times
-    // less than the far plane's pale lines); issue 14 stays open for it.
-    if (std::string(style) != "outline") EXPECT_LE(m.far_to_near, 0.5) << style;
+    // Not yet for the outline on every DEM: where the nearest plane is one broad smooth face (a
+    // glacier, a crater floor) it has few silhouettes or ridges, so the far plane's pale lines
+    // outweigh it (far/near 1.5 on Karakoram, 0.72 on St Helens; 0.30 on the Li River, checked);
+    // issue 14 stays open for it.
+    if (std::string(style) != "outline" || std::string(dem.name) == "li_river")
+      EXPECT_LE(m.far_to_near, 0.5) << style;
   }
 }
 

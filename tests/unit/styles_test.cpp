@@ -2,6 +2,7 @@
 // how luminance sets its density, frame coherence.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -50,13 +51,12 @@ Frame frame(int number, bool fog = true) {
   shot.set_surface(&s.surface);
   const ViewCamera camera = shot.camera(number);
   Frame f{trace_view(s.terrain.mesh, camera), {}};
-  Shading shading = shot.shading(f.view);
+  Shading shading = shot.shading(f.view, camera);
   shading.fog = fog;
   shade_view(f.view, camera, shading);
   for (size_t i = 0; i < shot.styles().size(); ++i) {
-    FrameView fv{
-        s.terrain,  camera,         f.view, s.scene.seed, number, int(i), shot.styles()[i].brush,
-        &s.surface, &shading};
+    FrameView fv{s.terrain,  camera,  f.view, s.scene.seed, number, int(i), shot.styles()[i].brush,
+                 &s.surface, &shading};
     f.strokes.push_back(shot.styles()[i].style->strokes(fv));
   }
   return f;
@@ -101,27 +101,27 @@ TEST(Styles, HempFiberStrokesRunAlongTheProjectedStreamlines) {
   EXPECT_GE(double(along), 0.98 * double(points));
 }
 
-TEST(Styles, LotusLeafLiesOnTheRidgeFaces) {
+// Lotus-leaf strokes stand on the ridges: each starts on a ridge face (within its own half
+// width of one) and runs down from it. (Issue 15 makes them run on towards the ravine, so most
+// of a stroke's length lies off the ridge faces; its start does not.)
+TEST(Styles, LotusLeafStartsOnTheRidgeFaces) {
   Frame f = frame(1);
-  ASSERT_FALSE(f.strokes[kLotus].empty());
-  size_t on = 0, all = 0;
-  for (const Stroke& s : f.strokes[kLotus])
-    for (const StrokePoint& p : s.points) {
-      const int x = std::clamp(int(p.position.x), 0, 479),
-                y = std::clamp(int(p.position.y), 0, 269);
-      // Within the stroke's own half width of a ridge face's pixel.
-      bool near = false;
-      const int r = int(std::ceil(p.b)) + 2;
-      for (int dy = -r; dy <= r && !near; ++dy)
-        for (int dx = -r; dx <= r && !near; ++dx) {
-          const int xx = x + dx, yy = y + dy;
-          if (xx < 0 || yy < 0 || xx >= 480 || yy >= 270) continue;
-          const int32_t face = f.view.face.at(xx, yy);
-          near = face >= 0 && sample().surface.ridge[face];
-        }
-      on += near, ++all;
-    }
-  EXPECT_GE(double(on) / all, 0.8);
+  ASSERT_GE(f.strokes[kLotus].size(), 10u);
+  auto near_ridge = [&](const StrokePoint& p) {
+    const int x = std::clamp(int(p.position.x), 0, 479), y = std::clamp(int(p.position.y), 0, 269);
+    const int r = int(std::ceil(p.b)) + 2;
+    for (int dy = -r; dy <= r; ++dy)
+      for (int dx = -r; dx <= r; ++dx) {
+        const int xx = x + dx, yy = y + dy;
+        if (xx < 0 || yy < 0 || xx >= 480 || yy >= 270) continue;
+        const int32_t face = f.view.face.at(xx, yy);
+        if (face >= 0 && sample().surface.ridge[face]) return true;
+      }
+    return false;
+  };
+  size_t on = 0;
+  for (const Stroke& s : f.strokes[kLotus]) on += near_ridge(s.points.front());
+  EXPECT_GE(double(on) / f.strokes[kLotus].size(), 0.9);
 }
 
 TEST(Styles, MiDotsLieLevel) {
@@ -181,6 +181,33 @@ TEST(Styles, BonelessToneFallsWithDistanceFromTheSilhouette) {
   ASSERT_GT(n_near, 0);
   ASSERT_GT(n_far, 0);
   EXPECT_GT(near / n_near, far / n_far);
+}
+
+// The light's range is stretched over the terrain in view: the twentieth of it most turned
+// from the light is in full shade (the ambient alone), the most lit twentieth in full sun; with
+// `light.stretch: false` the sample's low sun leaves its darkest rock lighter.
+TEST(Light, StretchPutsTheFramesMostTurnedAwayRockInFullShade) {
+  Sample& s = sample();
+  ColourManager colour(find_ocio_config(""));
+  auto percentiles = [&](bool stretch) {
+    Scene scene = s.scene;
+    scene.light.stretch = stretch;
+    scene.fog.enabled = false;
+    Shot shot(scene, s.terrain, s.styles, colour);
+    const ViewCamera camera = shot.camera(1);
+    ViewBuffers view = trace_view(s.terrain.mesh, camera);
+    shade_view(view, camera, shot.shading(view, camera));
+    std::vector<float> lum;
+    for (size_t i = 0; i < view.depth.size(); ++i)
+      if (std::isfinite(view.depth.data()[i])) lum.push_back(view.luminance.data()[i]);
+    std::sort(lum.begin(), lum.end());
+    return std::pair<double, double>{lum[lum.size() * 3 / 100], lum[lum.size() * 97 / 100]};
+  };
+  const auto [low, high] = percentiles(true);
+  const auto [low_fixed, high_fixed] = percentiles(false);
+  EXPECT_NEAR(low, s.scene.light.ambient, 0.01);
+  EXPECT_NEAR(high, std::min(1.0, s.scene.light.ambient + s.scene.light.intensity), 0.01);
+  EXPECT_GT(low_fixed, low + 0.05);
 }
 
 TEST(Styles, DarkerRockGetsMoreInkPerStroke) {

@@ -80,6 +80,27 @@ TEST(Silhouette, SphereGivesOneClosedLoopOfTheExpectedRadius) {
   EXPECT_NEAR(loop.length(), 2 * M_PI * expected, 2 * M_PI * expected * 0.03);
 }
 
+// A sharp ridge facing the camera (a roof, 45 degrees a side) is a crease line all along its
+// top; the same shape upside down (a valley) and gentle ridges are not; crease_angle 0 is none.
+TEST(Creases, SharpConvexRidgesFacingTheCameraAreLines) {
+  auto roof = [](float sign, float slope) {
+    return testing::height_field(81, 1.0f,
+                                 [=](float x, float) { return sign * slope * (20 - std::abs(x)); });
+  };
+  const TriangleMesh ridge = roof(1, 1), valley = roof(-1, 1), gentle = roof(1, 0.2f);
+  const V3d eye(0, 60, 80);  // above and in front: both slopes face it
+  const OutlineEdges sharp = find_outline_edges(ridge, build_edges(ridge), eye, 30);
+  ASSERT_GE(sharp.crease.size(), 60u);
+  const std::vector<MeshEdge> edges = build_edges(ridge);
+  for (int e : sharp.crease) {
+    EXPECT_NEAR(ridge.positions[edges[e].v0].x, 0, 1e-4);
+    EXPECT_NEAR(ridge.positions[edges[e].v1].x, 0, 1e-4);
+  }
+  EXPECT_TRUE(find_outline_edges(ridge, edges, eye, 0).crease.empty());
+  EXPECT_TRUE(find_outline_edges(valley, build_edges(valley), eye, 30).crease.empty());
+  EXPECT_TRUE(find_outline_edges(gentle, build_edges(gentle), eye, 30).crease.empty());
+}
+
 TEST(Silhouette, HiddenBordersAreCut) {
   // A sphere in front of a plane's border: the part of the border behind the sphere is hidden.
   PolygonMesh quad;

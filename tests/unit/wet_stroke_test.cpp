@@ -144,7 +144,9 @@ TEST(WetStroke, HsuanFeathersPastTheEdgeMoreThanSilkAndSizedPaper) {
               hsuan.outside, silk.outside, sized.outside);
   std::printf("outline over the footprint's: hsuan %.3f, silk %.3f, sized %.3f\n", hsuan.outline,
               silk.outline, sized.outline);
-  EXPECT_GT(hsuan.outside, 0.1);
+  // 7% at the default 40 steps (13% at 150, which ran strokes into grey clouds on real frames):
+  // a feathered edge, not a wash.
+  EXPECT_GT(hsuan.outside, 0.05);
   EXPECT_GT(hsuan.outside, 2 * sized.outside);
   EXPECT_GT(hsuan.outline, 1.02);
   EXPECT_GT(hsuan.outline, silk.outline + 0.02);

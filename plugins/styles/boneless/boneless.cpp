@@ -1,14 +1,68 @@
-// boneless (mo-gu): no lines, only washes. In image space, D_b is a pixel's distance down from
-// the silhouette above it and D_w its distance to the boundary below (the next silhouette or
-// the terrain's edge); D = D_b / (D_b + D_w) sets the tone, darkest at the silhouette, laid in
-// level bands with a very wet brush that the diffusion spreads (thesis 7.4.2, Figs 7.9, 7.10).
+// boneless (mo-gu): no lines, only washes. In image space, D_b is a pixel's distance from the
+// nearest contour of a form (the silhouette against the sky or a farther form) and D_w its
+// distance to where a form ends below (behind a nearer one, or at the frame's edge); D = D_b / (D_b
+// + D_w) sets the tone, darkest at the silhouette, laid in level bands with a very wet brush that
+// the diffusion spreads (thesis 7.4.2, Figs 7.9, 7.10).
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "tsun/style/registry.h"
 #include "tsun/style/texture_style.h"
 
 namespace tsun {
 namespace {
+
+// Squared Euclidean distance transform of one line (Felzenszwalb and Huttenlocher): f holds 0
+// on the set and a large value off it; d gets the squared distance to the nearest set point.
+void distance_line(const std::vector<float>& f, std::vector<float>& d, std::vector<int>& v,
+                   std::vector<float>& z) {
+  const int n = int(f.size());
+  int k = 0;
+  v[0] = 0, z[0] = -1e30f, z[1] = 1e30f;
+  for (int q = 1; q < n; ++q) {
+    float s;
+    while (true) {
+      const int p = v[size_t(k)];
+      s = ((f[q] + float(q) * q) - (f[p] + float(p) * p)) / (2.0f * float(q - p));
+      if (s > z[size_t(k)] || k == 0) break;
+      --k;
+    }
+    if (s <= z[size_t(k)]) s = z[size_t(k)];
+    ++k;
+    v[size_t(k)] = q, z[size_t(k)] = s, z[size_t(k) + 1] = 1e30f;
+  }
+  k = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[size_t(k) + 1] < float(q)) ++k;
+    const float dq = float(q - v[size_t(k)]);
+    d[q] = dq * dq + f[v[size_t(k)]];
+  }
+}
+
+// Distance in pixels from every pixel to the nearest pixel of `set` (W x H, row-major).
+std::vector<float> distance_to(const std::vector<uint8_t>& set, int W, int H) {
+  constexpr float kFar = 1e12f;
+  std::vector<float> g(set.size());
+  for (size_t i = 0; i < set.size(); ++i) g[i] = set[i] ? 0 : kFar;
+  const int n = std::max(W, H);
+  std::vector<float> f(static_cast<size_t>(n)), d(static_cast<size_t>(n)),
+      z(static_cast<size_t>(n) + 1);
+  std::vector<int> v(static_cast<size_t>(n));
+  for (int x = 0; x < W; ++x) {  // columns, then rows
+    f.resize(size_t(H)), d.resize(size_t(H));
+    for (int y = 0; y < H; ++y) f[size_t(y)] = g[size_t(y) * W + x];
+    distance_line(f, d, v, z);
+    for (int y = 0; y < H; ++y) g[size_t(y) * W + x] = d[size_t(y)];
+  }
+  for (int y = 0; y < H; ++y) {
+    f.assign(g.begin() + ptrdiff_t(y) * W, g.begin() + ptrdiff_t(y + 1) * W);
+    d.resize(size_t(W));
+    distance_line(f, d, v, z);
+    for (int x = 0; x < W; ++x) g[size_t(y) * W + x] = std::sqrt(d[size_t(x)]);
+  }
+  return g;
+}
 
 class Boneless : public Style {
  public:
@@ -24,26 +78,40 @@ class Boneless : public Style {
   std::vector<Stroke> strokes(const FrameView& f) const override {
     const int W = f.camera.width(), H = f.camera.height();
     const ViewBuffers& v = f.view;
-    // Boundaries in each column: where terrain begins below the sky or an occluding ridge
-    // (the depth jumps), and where it ends.
-    Grid<float> D(W, H, -1.0f);
-    for (int x = 0; x < W; ++x) {
-      int start = -1;
-      for (int y = 0; y <= H; ++y) {
-        const bool terrain = y < H && v.face.at(x, y) >= 0;
-        const bool jump = terrain && start >= 0 && y > 0 && v.face.at(x, y - 1) >= 0 &&
-                          std::abs(v.depth.at(x, y) - v.depth.at(x, y - 1)) >
-                              jump_ * std::min(v.depth.at(x, y), v.depth.at(x, y - 1));
-        if ((!terrain || jump) && start >= 0) {
-          for (int r = start; r < y; ++r) {
-            const float db = float(r - start), dw = float(y - 1 - r);
-            D.at(x, r) = db + dw > 0 ? db / (db + dw) : 0;
+    // The forms' contours, where a wash is darkest: terrain beside sky or in front of a farther
+    // form (the depth jumps); and where a form ends below, behind a nearer one or at the frame.
+    // Distances to both in the picture, every way (not down the column alone, so a peak's steep
+    // sides darken as its top does and neighbouring columns agree).
+    auto terrain = [&](int x, int y) {
+      return x >= 0 && y >= 0 && x < W && y < H && v.face.at(x, y) >= 0;
+    };
+    auto jump = [&](float a, float b) { return std::abs(a - b) > jump_ * std::min(a, b); };
+    std::vector<uint8_t> top(size_t(W) * H, 0), bottom(size_t(W) * H, 0);
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        if (!terrain(x, y)) continue;
+        const float d = v.depth.at(x, y);
+        bool is_top = y == 0, is_bottom = y == H - 1;
+        const int nx[4] = {x, x, x - 1, x + 1}, ny[4] = {y - 1, y + 1, y, y};
+        for (int k = 0; k < 4; ++k) {
+          if (nx[k] < 0 || ny[k] < 0 || nx[k] >= W || ny[k] >= H) continue;
+          if (!terrain(nx[k], ny[k])) {
+            (k == 1 ? is_bottom : is_top) = true;  // sky beside or above; the end below
+            continue;
           }
-          start = -1;
+          const float dn = v.depth.at(nx[k], ny[k]);
+          if (jump(d, dn)) (dn > d ? is_top : is_bottom) = true;
         }
-        if (terrain && start < 0) start = y;
+        top[size_t(y) * W + x] = is_top, bottom[size_t(y) * W + x] = is_bottom;
       }
-    }
+    const std::vector<float> to_top = distance_to(top, W, H), to_bottom = distance_to(bottom, W, H);
+    Grid<float> D(W, H, -1.0f);
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        if (!terrain(x, y)) continue;
+        const float db = to_top[size_t(y) * W + x], dw = to_bottom[size_t(y) * W + x];
+        D.at(x, y) = db + dw > 0 ? db / (db + dw) : 0;
+      }
     // Level bands of wash: along each band row, a stroke over each run of terrain, its ink at
     // each control point from D (and the luminance).
     const double scale = width_scale(f);
@@ -68,6 +136,7 @@ class Boneless : public Style {
           s.brush = f.brush;
           s.brush.wetness = float(wetness_);
           s.brush.dry_out = 0;
+          s.brush.ink_decreasing = 0;  // the tone comes from D alone, not from the band's length
         }
         const float lum = v.luminance.at(x, y);
         // Far ranges keep a pale wash: the flat silhouettes of atmospheric perspective.

@@ -53,9 +53,12 @@ class OutlineStyle : public Style {
         overlap_jump_(p.real("overlap_jump")),
         overlap_width_(p.real("overlap_width")),
         fold_ink_(p.real("fold_ink")),
-        far_folds_(p.real("far_folds")) {
+        far_folds_(p.real("far_folds")),
+        crease_ink_(p.real("crease_ink")),
+        crease_width_(p.real("crease_width")) {
     options_.borders = p.boolean("borders");
     options_.visibility_tolerance = p.real("visibility_tolerance");
+    options_.crease_angle = p.real("crease_angle");
   }
 
   std::vector<Stroke> strokes(const FrameView& f) const override {
@@ -164,6 +167,7 @@ class OutlineStyle : public Style {
       const Beside side = beside(v, path, i, float(width / 2 + 2 * scale + 1), overlap_jump_);
       if (side == Beside::Overlap) width *= overlap_width_;
       if (side == Beside::Fold) ink *= float(fold_ink_);
+      if (path.crease) ink *= float(crease_ink_), width *= crease_width_;
       // Atmospheric perspective: the line pales with the mist at its distance.
       // The near plane keeps its black (fog^1.5 is small there); squared, as the eye reads a
       // thin line's darkness as its ink times its width, and both fall.
@@ -184,7 +188,7 @@ class OutlineStyle : public Style {
   static constexpr double kLanding = 0.12;  // pressure where a line starts and ends
   double width_, far_width_, min_length_, taper_, ink_, pressure_, tension_, spacing_;
   double far_fade_, far_min_length_, merge_distance_, merge_share_, overlap_jump_, overlap_width_,
-      fold_ink_, far_folds_;
+      fold_ink_, far_folds_, crease_ink_, crease_width_;
   OutlineOptions options_;
 };
 
@@ -235,6 +239,11 @@ StyleInfo tsun_style_outline() {
           ParamDecl::real("far_folds", 0.4, 0, 1,
                           "where the mist takes more than this share of the tone, only lines "
                           "against the sky or a farther form are drawn, not folds"),
+          ParamDecl::real("crease_angle", 10, 0, 180,
+                          "sharp ridges facing the camera, their faces' normals more than this "
+                          "many degrees apart, are lines too (the bones inside a form; 0: none)"),
+          ParamDecl::real("crease_ink", 0.8, 0, 1, "ink of a ridge line, as a fraction"),
+          ParamDecl::real("crease_width", 0.7, 0.1, 1, "width of a ridge line, as a fraction"),
       },
       [](const ParamSet& p) { return std::make_unique<OutlineStyle>(p); },
   };

@@ -14,7 +14,8 @@ const std::vector<ParamDecl>& diffusion_param_decls() {
   static const std::vector<ParamDecl> decls{
       ParamDecl::boolean("enabled", true, "diffuse the ink (false: the brush's marks as laid)"),
       ParamDecl::real("humidity", 0.5, 0, 1, "H of the evaporation E = h(1 - H) x water"),
-      ParamDecl::integer("max_steps", 150, 0, 100000, "steps at most"),
+      ParamDecl::integer("max_steps", 40, 0, 100000,
+                         "steps at most (how far ink can travel from a stroke)"),
       ParamDecl::real("stop_water", 0.02, 0, 1,
                       "stop once the paper holds less than this share of the water laid"),
       ParamDecl::real("segment_pixels", 16, 0.1, 1e6,

@@ -15,7 +15,7 @@ namespace tsun {
 struct DiffusionSettings {
   bool enabled = true;
   float humidity = 0.5f;      // H of 4.4.2, 0..1
-  int max_steps = 150;        // the simulation stops here at the latest
+  int max_steps = 40;         // the simulation stops here at the latest
   float stop_water = 0.02f;   // ...or once the paper holds less than this share of the water
   float segment_pixels = 16;  // stroke segmentation: pixels of a stroke laid down per step
   int style_delay = 0;        // steps from one style's strokes to the next's

@@ -104,18 +104,41 @@ ViewCamera Shot::camera(int frame) const {
   return ViewCamera(camera_pose(frame), scene_.render.width, scene_.render.height, near_clip_);
 }
 
-Shading Shot::shading(const ViewBuffers& view) const {
+Shading Shot::shading(const ViewBuffers& view, const ViewCamera& camera) const {
   Shading s = shading_;
+  // One pixel in seven is plenty for quantiles, and they move smoothly as the camera does
+  // (the nearest or the most lit pixel alone would jump).
+  constexpr size_t kSampleStep = 7;
+  if (scene_.light.stretch) {
+    // A painter's range of values whatever the terrain's relief: the faces turned most from
+    // the light in view (the darkest twentieth) are in full shade, the most lit twentieth in
+    // full sun. Low relief seen under a low sun is otherwise grey all over.
+    std::vector<double> direct;
+    const V3d eye = camera.position();
+    for (size_t i = 0; i < view.depth.size(); i += kSampleStep) {
+      const float d = view.depth.data()[i];
+      if (!std::isfinite(d)) continue;
+      const int x = int(i % size_t(view.depth.width())), y = int(i / size_t(view.depth.width()));
+      const V3d p = eye + camera.ray_direction(x + 0.5, y + 0.5) * double(d);
+      direct.push_back(direct_light(s, p, to_d(view.normal.data()[i])));
+    }
+    if (direct.size() >= 16) {
+      std::sort(direct.begin(), direct.end());
+      const double low = direct[direct.size() / 20], high = direct[direct.size() * 19 / 20];
+      if (high - low > 0.05) s.direct_low = low, s.direct_high = high;
+    }
+  }
   if (!s.fog || scene_.fog.half_distance) return s;
-  // Three planes, whatever the vantage: the near plane (the nearest third of the terrain in
-  // view) clear, the mist taking two thirds of the tone at the farthest tenth. Quantiles, not
+  // Three planes, whatever the vantage: the nearer half of the terrain in view clear (from a
+  // low eye its nearest third is the ground at one's feet; the mountain that is the subject
+  // lies beyond), the mist taking two thirds of the tone at the farthest tenth. Quantiles, not
   // the nearest and farthest pixel, so the mist moves smoothly as the camera does.
   std::vector<float> depths;
-  for (size_t i = 0; i < view.depth.size(); i += 7)
+  for (size_t i = 0; i < view.depth.size(); i += kSampleStep)
     if (std::isfinite(view.depth.data()[i])) depths.push_back(view.depth.data()[i]);
   if (depths.size() < 16) return s;
   std::sort(depths.begin(), depths.end());
-  const double near = depths[depths.size() / 3], far = depths[depths.size() * 9 / 10];
+  const double near = depths[depths.size() / 2], far = depths[depths.size() * 9 / 10];
   s.fog_start = std::max(scene_.fog.start, near);
   s.fog_half_distance = std::max(1e-6, (far - s.fog_start) / 1.585);  // 1 - 2^-1.585 = 2/3
   return s;
@@ -130,7 +153,7 @@ RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
 
   const ViewCamera camera = shot.camera(frame);
   ViewBuffers view = trace_view(shot.terrain().mesh, camera);
-  const Shading shading = shot.shading(view);
+  const Shading shading = shot.shading(view, camera);
   shade_view(view, camera, shading);
   timer.done("view");
 

@@ -39,9 +39,9 @@ class Shot {
   // The camera of a frame, at the scene's resolution.
   ViewCamera camera(int frame) const;
   // The light and fog of the scene; a frame's own (the default fog reaches across the terrain
-  // its view shows) comes from its view buffers.
+  // its view shows, the light's range spans the light on it) comes from its view buffers.
   const Shading& shading() const { return shading_; }
-  Shading shading(const ViewBuffers& view) const;
+  Shading shading(const ViewBuffers& view, const ViewCamera& camera) const;
   V3f paper_rgb() const { return paper_rgb_; }  // working space
   V3f ink_rgb() const { return ink_rgb_; }
   const std::string& scene_hash() const { return scene_hash_; }

@@ -56,16 +56,19 @@ struct LightSettings {
   double intensity = 0.95;
   double ambient = 0.12;
   bool shadows = true;  // the terrain casts shadows on itself
+  // Stretch the light's range over the terrain in view, frame by frame (see Shot::shading):
+  // the faces most turned from the light dark, the most lit white, as a painter sets values.
+  bool stretch = true;
 };
 
 struct FogSettings {
   bool enabled = true;
-  double start = 0;                     // metres from the camera where fog begins
+  double start = 0;  // metres from the camera where fog begins
   // Metres past start where half the tone is fog. When it is not given, the mist spans the
-  // terrain in view instead: it begins past the nearest third of it (or at `start`, if farther)
+  // terrain in view instead: it begins past the nearer half of it (or at `start`, if farther)
   // and takes two thirds of the tone at its farthest tenth: the far plane is mist from anywhere.
   std::optional<double> half_distance;
-  double luminance = 1.0;               // the fog's tone: 1 = bare paper
+  double luminance = 1.0;  // the fog's tone: 1 = bare paper
 };
 
 // A band of mist: bare paper between the planes of a painting. Ink fades out on the terrain

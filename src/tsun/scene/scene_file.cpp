@@ -155,7 +155,7 @@ void read_styles(const YamlReader& r, const YAML::Node& n, const StyleRegistry& 
 
 void read_rest(const YamlReader& r, const YAML::Node& root, Scene& s) {
   if (const YAML::Node n = root["light"]) {
-    r.keys(n, "light", {"direction", "intensity", "ambient", "shadows"});
+    r.keys(n, "light", {"direction", "intensity", "ambient", "shadows", "stretch"});
     if (n["direction"]) {
       s.light.direction = r.vec3(n["direction"], "light.direction");
       if (s.light.direction->length() <= 0)
@@ -164,6 +164,7 @@ void read_rest(const YamlReader& r, const YAML::Node& root, Scene& s) {
     if (n["intensity"]) s.light.intensity = r.real(n["intensity"], "light.intensity", 0, 10);
     if (n["ambient"]) s.light.ambient = r.real(n["ambient"], "light.ambient", 0, 10);
     if (n["shadows"]) s.light.shadows = r.boolean(n["shadows"], "light.shadows");
+    if (n["stretch"]) s.light.stretch = r.boolean(n["stretch"], "light.stretch");
   }
   if (const YAML::Node n = root["fog"]) {
     r.keys(n, "fog", {"enabled", "start", "half_distance", "luminance"});

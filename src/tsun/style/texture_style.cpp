@@ -8,6 +8,9 @@ std::vector<ParamDecl> texture_params(double width, double lod_spacing, double t
   std::vector<ParamDecl> d{
       ParamDecl::real("width", width, 0, 100, "stroke width in pixels at 1080 lines, nearest"),
       ParamDecl::real("far_width", 0.4, 0, 1, "width at the farthest terrain, as a fraction"),
+      ParamDecl::real("dark_width", 1, 0, 10,
+                      "strokes on black rock are this much wider (the brush pressed down in "
+                      "shade; 1: twice as wide), none on white"),
       ParamDecl::real("ink", 0.9, 0, 1, "ink tone on black rock"),
       ParamDecl::real("light_ink", 0.3, 0, 1, "ink tone on white rock, as a fraction of ink"),
       ParamDecl::real("lit_density", 0.1, 0, 1,
@@ -39,6 +42,7 @@ TextureParams texture_params_from(const ParamSet& p) {
   t.perturb = p.real("perturb"), t.point_step = int(p.integer("point_step"));
   t.min_length = p.real("min_length");
   t.fog_limit = p.real("fog_limit");
+  t.dark_width = p.real("dark_width");
   t.region = region_from(p);
   return t;
 }
@@ -65,6 +69,8 @@ Stroke run_stroke(const FrameView& f, const TextureParams& p, const ScreenRun& r
   s.tension = float(p.tension);
   s.brush = f.brush;
   const double scale = width_scale(f);
+  // The brush presses down in shade: the run's darkness widens the whole stroke alike.
+  const double pressed = 1 + p.dark_width * (1 - double(run.luminance));
   for (size_t i = 0; i < run.points.size(); ++i) {
     const float ink = mark_ink(f, p, run.luminance, run.depth[i]);
     // Fig 7.5: the control points wander a little, the same way on every frame.
@@ -73,7 +79,8 @@ Stroke run_stroke(const FrameView& f, const TextureParams& p, const ScreenRun& r
         (random_uniform({f.seed, run.streamline, at, 1}) - 0.5) * 2 * p.perturb * scale;
     const double dy =
         (random_uniform({f.seed, run.streamline, at, 2}) - 0.5) * 2 * p.perturb * scale;
-    const float b = float(0.5 * depth_width(depths, run.depth[i], p.width * scale, p.far_width));
+    const float b =
+        float(0.5 * depth_width(depths, run.depth[i], p.width * scale * pressed, p.far_width));
     s.points.push_back({run.points[i] + V2f(float(dx), float(dy)), b * 0.6f, b, 1, ink});
   }
   return s;

@@ -10,7 +10,7 @@ namespace tsun {
 
 struct TextureParams {
   double width, far_width, ink, light_ink, lit_density, tension, lod_spacing, dark_detail, perturb;
-  double fog_limit;
+  double fog_limit, dark_width;
   int point_step;
   double min_length;
   Region region;

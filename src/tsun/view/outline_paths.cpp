@@ -16,7 +16,7 @@ double OutlinePath::length() const {
 }
 
 OutlineEdges find_outline_edges(const TriangleMesh& mesh, const std::vector<MeshEdge>& edges,
-                                const V3d& eye) {
+                                const V3d& eye, double crease_angle) {
   const size_t F = mesh.triangles.size();
   // Front-facing: the normal points towards the eye, N . (P - C) < 0 (thesis 7.2).
   std::vector<uint8_t> front(F);
@@ -26,17 +26,30 @@ OutlineEdges find_outline_edges(const TriangleMesh& mesh, const std::vector<Mesh
       front[f] = to_d(mesh.face_normals[f]).dot(to_d(p) - eye) < 0;
     }
   });
-  std::vector<uint8_t> kind(edges.size());  // 0 none, 1 silhouette, 2 border
+  std::vector<uint8_t> kind(edges.size());  // 0 none, 1 silhouette, 2 border, 3 crease
+  const double crease_cos = std::cos(crease_angle * 3.14159265358979 / 180);
+  auto centroid = [&](int f) {
+    const auto& t = mesh.triangles[size_t(f)];
+    return (to_d(mesh.positions[t[0]]) + to_d(mesh.positions[t[1]]) + to_d(mesh.positions[t[2]])) /
+           3.0;
+  };
   tbb::parallel_for(tbb::blocked_range<size_t>(0, edges.size(), 8192), [&](const auto& r) {
     for (size_t e = r.begin(); e != r.end(); ++e) {
       const MeshEdge& m = edges[e];
       kind[e] = m.f1 < 0 ? 2 : (front[m.f0] != front[m.f1] ? 1 : 0);
+      if (kind[e] == 0 && crease_angle > 0 && front[m.f0]) {
+        const V3d n0 = to_d(mesh.face_normals[m.f0]).normalized();
+        const V3d n1 = to_d(mesh.face_normals[m.f1]).normalized();
+        // Convex: the other face falls away below this one's plane.
+        if (n0.dot(n1) < crease_cos && (centroid(m.f1) - centroid(m.f0)).dot(n0) < 0) kind[e] = 3;
+      }
     }
   });
   OutlineEdges out;
   for (size_t e = 0; e < edges.size(); ++e) {
     if (kind[e] == 1) out.silhouette.push_back(int(e));
     if (kind[e] == 2) out.border.push_back(int(e));
+    if (kind[e] == 3) out.crease.push_back(int(e));
   }
   return out;
 }
@@ -134,25 +147,28 @@ std::vector<OutlinePath> find_outline_paths(const TriangleMesh& mesh,
                                             const std::vector<MeshEdge>& edges,
                                             const ViewCamera& cam, const ViewBuffers& view,
                                             const OutlineOptions& options) {
-  OutlineEdges found = find_outline_edges(mesh, edges, cam.position());
+  OutlineEdges found = find_outline_edges(mesh, edges, cam.position(), options.crease_angle);
   struct Chain {
     EdgeChain path;
-    bool border;
+    bool border, crease;
   };
   std::vector<Chain> chains;
   if (options.silhouettes)
     for (auto& c : chain_edges(mesh, edges, found.silhouette))
-      chains.push_back({std::move(c), false});
+      chains.push_back({std::move(c), false, false});
   if (options.borders)
-    for (auto& c : chain_edges(mesh, edges, found.border)) chains.push_back({std::move(c), true});
+    for (auto& c : chain_edges(mesh, edges, found.border))
+      chains.push_back({std::move(c), true, false});
+  for (auto& c : chain_edges(mesh, edges, found.crease))
+    chains.push_back({std::move(c), false, true});
 
   // Each chain is sampled along its projection and cut where it is hidden or off screen.
   std::vector<std::vector<OutlinePath>> per_chain(chains.size());
   tbb::parallel_for(size_t(0), chains.size(), [&](size_t ci) {
     const Chain& chain = chains[ci];
     const std::vector<int>& vertices = chain.path.vertices;
-    uint64_t chain_key =
-        random_bits({uint64_t(vertices.front()), uint64_t(vertices.back()), chain.border});
+    uint64_t chain_key = random_bits({uint64_t(vertices.front()), uint64_t(vertices.back()),
+                                      uint64_t(chain.border) + 2 * uint64_t(chain.crease)});
     OutlinePath run;
     // The latest visible sample not yet in the run: added when the run ends between vertices.
     bool pending = false;
@@ -164,6 +180,7 @@ std::vector<OutlinePath> find_outline_paths(const TriangleMesh& mesh,
       if (run.points.size() >= 2) {
         run.id = random_bits({chain_key, per_chain[ci].size()});
         run.border = chain.border;
+        run.crease = chain.crease;
         per_chain[ci].push_back(std::move(run));
       }
       run = OutlinePath();

@@ -81,7 +81,7 @@ double ShadowMap::lit(const V3d& p, const V3d& n) const {
   // A surface is not its own shadow: over the cells looked at (up to 1.5 cells away) a slope
   // the light grazes rises towards it by the cells' width times tan(angle to the light).
   const double c = std::clamp(n.dot(towards_), 0.05, 1.0);
-  const double h = p.dot(towards_) + cell_ * (0.75 + 1.5 * std::sqrt(1 - c * c) / c);
+  const double h = p.dot(towards_) + cell_ * (1.5 + 3 * std::sqrt(1 - c * c) / c);
   int seen = 0, count = 0;
   for (int dy = -1; dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx) {

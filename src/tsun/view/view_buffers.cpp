@@ -168,10 +168,16 @@ double fog_fraction(const Shading& s, double distance) {
   return 1 - std::exp2(-(distance - s.fog_start) / s.fog_half_distance);
 }
 
-double shaded_luminance(const Shading& s, const V3d& point, const V3d& n, double distance) {
-  const V3d light = s.light_direction.normalized();
-  double direct = std::max(0.0, n.dot(light));
+double direct_light(const Shading& s, const V3d& point, const V3d& n) {
+  double direct = std::max(0.0, n.dot(s.light_direction.normalized()));
   if (direct > 0 && s.shadow) direct *= s.shadow->lit(point, n);
+  return direct;
+}
+
+double shaded_luminance(const Shading& s, const V3d& point, const V3d& n, double distance) {
+  double direct = direct_light(s, point, n);
+  if (s.direct_high > s.direct_low)
+    direct = std::clamp((direct - s.direct_low) / (s.direct_high - s.direct_low), 0.0, 1.0);
   double lum = std::clamp(s.ambient + s.intensity * direct, 0.0, 1.0);
   const double fog = fog_fraction(s, distance);
   return lum * (1 - fog) + s.fog_luminance * fog;

@@ -17,6 +17,9 @@ struct Shading {
   double intensity = 0.95;
   double ambient = 0.12;
   std::shared_ptr<const ShadowMap> shadow;  // cast shadows; none when null
+  // The light's range in view, as a painter sets values: direct light at or below `direct_low`
+  // shades as ambient alone, at or above `direct_high` as the full sun, linear between.
+  double direct_low = 0, direct_high = 1;
   bool fog = true;
   double fog_start = 0;
   double fog_half_distance = 1e30;  // metres past fog_start where half the tone is fog
@@ -26,6 +29,10 @@ struct Shading {
 
 // The share of the tone the fog takes at a distance from the camera, in [0, 1) (0 without fog).
 double fog_fraction(const Shading& s, double distance);
+
+// The sun's share at a surface point with normal n (unit): n . l where the light reaches, before
+// the light's range is applied.
+double direct_light(const Shading& s, const V3d& point, const V3d& n);
 
 // The luminance map's value (7.1) at a surface point with normal n (unit) seen from `distance`:
 // ambient plus the sun where it reaches, then fogged towards the fog's tone.
