@@ -17,44 +17,112 @@
 namespace tsun {
 namespace {
 
+// tsun reads no texture: images are left undecoded (a crafted PNG inside a glTF is never
+// parsed).
+bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int,
+                const unsigned char*, int, void*) {
+  return true;
+}
+
 tinygltf::Model load(const std::string& path) {
   tinygltf::Model model;
   tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(skip_image, nullptr);
   std::string err, warn;
   const bool binary = std::filesystem::path(path).extension() == ".glb";
-  const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
-                         : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+  bool ok = false;
+  try {
+    ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
+                : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+  } catch (const std::exception& e) {  // nlohmann::json and bad_alloc from crafted files
+    err = e.what();
+  }
   if (!ok) throw InputError({path, 0, 0}, fmt::format("cannot read the glTF file: {}", err));
   return model;
 }
 
-// The floats of an accessor (FLOAT components only), `width` per element.
-std::vector<float> floats(const tinygltf::Model& m, int index, int width, const std::string& path) {
-  const tinygltf::Accessor& a = m.accessors.at(size_t(index));
-  if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
-    throw InputError({path, 0, 0},
-                     fmt::format("accessor {} is not float; tsun reads float ones", index));
-  const tinygltf::BufferView& v = m.bufferViews.at(size_t(a.bufferView));
-  const tinygltf::Buffer& b = m.buffers.at(size_t(v.buffer));
-  const size_t stride = v.byteStride ? v.byteStride : sizeof(float) * width;
-  std::vector<float> out(a.count * size_t(width));
-  for (size_t i = 0; i < a.count; ++i)
-    std::memcpy(&out[i * width], b.data.data() + v.byteOffset + a.byteOffset + i * stride,
-                sizeof(float) * width);
+// tinygltf 2.7 checks no count, offset or stride against its buffer: every accessor is checked
+// here before a byte is read. Returns the address of element 0 and the stride.
+struct AccessorBytes {
+  const unsigned char* first = nullptr;
+  size_t stride = 0, count = 0;
+};
+
+AccessorBytes accessor_bytes(const tinygltf::Model& m, int index, size_t element,
+                             const std::string& path) {
+  auto bad = [&](const std::string& why) {
+    return InputError({path, 0, 0}, fmt::format("accessor {}: {}", index, why));
+  };
+  if (index < 0 || size_t(index) >= m.accessors.size())
+    throw InputError({path, 0, 0}, fmt::format("accessor {} does not exist (the file has {})",
+                                               index, m.accessors.size()));
+  const tinygltf::Accessor& a = m.accessors[size_t(index)];
+  if (a.sparse.isSparse) throw bad("sparse accessors are not read by tsun");
+  if (a.bufferView < 0 || size_t(a.bufferView) >= m.bufferViews.size())
+    throw bad(fmt::format("its bufferView {} does not exist", a.bufferView));
+  const tinygltf::BufferView& v = m.bufferViews[size_t(a.bufferView)];
+  if (v.buffer < 0 || size_t(v.buffer) >= m.buffers.size())
+    throw bad(
+        fmt::format("bufferView {} names buffer {}, which does not exist", a.bufferView, v.buffer));
+  const size_t buffer = m.buffers[size_t(v.buffer)].data.size();
+  if (v.byteOffset > buffer || v.byteLength > buffer - v.byteOffset)
+    throw bad(fmt::format("bufferView {} (offset {}, length {}) runs past its buffer of {} bytes",
+                          a.bufferView, v.byteOffset, v.byteLength, buffer));
+  const size_t stride = v.byteStride ? v.byteStride : element;
+  if (stride < element || stride > 252)
+    throw bad(fmt::format("byteStride {} does not fit elements of {} bytes", stride, element));
+  AccessorBytes out;
+  out.stride = stride;
+  out.count = a.count;
+  if (a.count == 0) return out;
+  // count is bounded by the view's length before any product, so nothing overflows.
+  if (a.byteOffset > v.byteLength || a.count > v.byteLength ||
+      (a.count - 1) * stride + element > v.byteLength - a.byteOffset)
+    throw bad(
+        fmt::format("{} elements of {} bytes (stride {}) from offset {} run past its "
+                    "bufferView of {} bytes",
+                    a.count, element, stride, a.byteOffset, v.byteLength));
+  out.first = m.buffers[size_t(v.buffer)].data.data() + v.byteOffset + a.byteOffset;
   return out;
 }
 
-std::vector<uint32_t> indices(const tinygltf::Model& m, int index) {
-  const tinygltf::Accessor& a = m.accessors.at(size_t(index));
-  const tinygltf::BufferView& v = m.bufferViews.at(size_t(a.bufferView));
-  const unsigned char* p = m.buffers.at(size_t(v.buffer)).data.data() + v.byteOffset + a.byteOffset;
+// The floats of an accessor (FLOAT components only), `width` per element, every one finite.
+std::vector<float> floats(const tinygltf::Model& m, int index, int width, const std::string& path) {
+  if (index >= 0 && size_t(index) < m.accessors.size()) {
+    const tinygltf::Accessor& a = m.accessors[size_t(index)];
+    if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+      throw InputError({path, 0, 0},
+                       fmt::format("accessor {} is not float; tsun reads float ones", index));
+    if (tinygltf::GetNumComponentsInType(uint32_t(a.type)) != width)
+      throw InputError({path, 0, 0},
+                       fmt::format("accessor {} has {} components, {} expected", index,
+                                   tinygltf::GetNumComponentsInType(uint32_t(a.type)), width));
+  }
+  const AccessorBytes b = accessor_bytes(m, index, sizeof(float) * size_t(width), path);
+  std::vector<float> out(b.count * size_t(width));
+  for (size_t i = 0; i < b.count; ++i)
+    std::memcpy(&out[i * size_t(width)], b.first + i * b.stride, sizeof(float) * size_t(width));
+  for (float x : out)
+    if (!std::isfinite(x))
+      throw InputError({path, 0, 0}, fmt::format("accessor {} holds a non-finite number", index));
+  return out;
+}
+
+std::vector<uint32_t> indices(const tinygltf::Model& m, int index, const std::string& path) {
+  if (index < 0 || size_t(index) >= m.accessors.size())
+    throw InputError({path, 0, 0}, fmt::format("index accessor {} does not exist", index));
+  const tinygltf::Accessor& a = m.accessors[size_t(index)];
   const size_t size = a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE    ? 1
                       : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 2
-                                                                                  : 4;
-  const size_t stride = v.byteStride ? v.byteStride : size;
-  std::vector<uint32_t> out(a.count);
-  for (size_t i = 0; i < a.count; ++i) {
-    const unsigned char* q = p + i * stride;
+                      : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT   ? 4
+                                                                                  : 0;
+  if (size == 0)
+    throw InputError({path, 0, 0},
+                     fmt::format("index accessor {} is not of unsigned integers", index));
+  const AccessorBytes b = accessor_bytes(m, index, size, path);
+  std::vector<uint32_t> out(b.count);
+  for (size_t i = 0; i < b.count; ++i) {
+    const unsigned char* q = b.first + i * b.stride;
     out[i] = size == 1   ? q[0]
              : size == 2 ? uint32_t(q[0] | q[1] << 8)
                          : uint32_t(q[0] | q[1] << 8 | q[2] << 16 | uint32_t(q[3]) << 24);
@@ -94,18 +162,39 @@ NodeRest rest_of(const tinygltf::Node& n) {
   return r;
 }
 
-// Nodes of the default scene, parents before children, with each node's parent.
-std::vector<int> scene_nodes(const tinygltf::Model& m, std::vector<int>& parent) {
+// Nodes of the default scene, parents before children, with each node's parent. A node index
+// out of range, or a node reached twice (a cycle, or a child shared by two parents, which glTF
+// forbids), is refused; the walk keeps its own stack, so depth cannot overflow the call stack.
+std::vector<int> scene_nodes(const tinygltf::Model& m, std::vector<int>& parent,
+                             const std::string& path) {
   parent.assign(m.nodes.size(), -1);
+  std::vector<char> seen(m.nodes.size(), 0);
   std::vector<int> order;
   const int s = m.defaultScene >= 0 ? m.defaultScene : 0;
-  std::function<void(int, int)> visit = [&](int n, int p) {
+  if (size_t(s) >= m.scenes.size()) {
+    if (m.defaultScene >= 0)
+      throw InputError({path, 0, 0}, fmt::format("the default scene {} does not exist", s));
+    return order;
+  }
+  std::vector<std::pair<int, int>> todo;  // node, parent
+  const std::vector<int>& roots = m.scenes[size_t(s)].nodes;
+  for (auto it = roots.rbegin(); it != roots.rend(); ++it) todo.emplace_back(*it, -1);
+  while (!todo.empty()) {
+    const auto [n, p] = todo.back();
+    todo.pop_back();
+    if (n < 0 || size_t(n) >= m.nodes.size())
+      throw InputError({path, 0, 0},
+                       fmt::format("node {} does not exist (the file has {})", n, m.nodes.size()));
+    if (seen[size_t(n)])
+      throw InputError(
+          {path, 0, 0},
+          fmt::format("node {} is reached twice (a cycle, or a child of two parents)", n));
+    seen[size_t(n)] = 1;
     parent[size_t(n)] = p;
     order.push_back(n);
-    for (int c : m.nodes[size_t(n)].children) visit(c, n);
-  };
-  if (size_t(s) < m.scenes.size())
-    for (int n : m.scenes[size_t(s)].nodes) visit(n, -1);
+    const std::vector<int>& children = m.nodes[size_t(n)].children;
+    for (auto it = children.rbegin(); it != children.rend(); ++it) todo.emplace_back(*it, n);
+  }
   return order;
 }
 
@@ -114,7 +203,7 @@ std::vector<int> scene_nodes(const tinygltf::Model& m, std::vector<int>& parent)
 CameraTrack read_gltf_camera(const std::string& path, double fps) {
   const tinygltf::Model m = load(path);
   std::vector<int> parent;
-  const std::vector<int> order = scene_nodes(m, parent);
+  const std::vector<int> order = scene_nodes(m, parent, path);
   int node = -1;
   for (int n : order) {
     const int c = m.nodes[size_t(n)].camera;
@@ -124,7 +213,12 @@ CameraTrack read_gltf_camera(const std::string& path, double fps) {
     }
   }
   if (node < 0) throw InputError({path, 0, 0}, "the glTF file has no perspective camera");
-  const double fov = m.cameras[size_t(m.nodes[size_t(node)].camera)].perspective.yfov * 180 / M_PI;
+  const double yfov = m.cameras[size_t(m.nodes[size_t(node)].camera)].perspective.yfov;
+  if (!(yfov > 0 && yfov < M_PI))
+    throw InputError({path, 0, 0}, fmt::format("the camera's yfov {} is not between 0 and pi "
+                                               "radians",
+                                               yfov));
+  const double fov = yfov * 180 / M_PI;
   std::vector<int> chain;  // the camera's node and its parents
   for (int n = node; n >= 0; n = parent[size_t(n)]) chain.push_back(n);
 
@@ -142,10 +236,32 @@ CameraTrack read_gltf_camera(const std::string& path, double fps) {
       if (std::find(chain.begin(), chain.end(), c.target_node) == chain.end()) continue;
       if (c.target_path != "translation" && c.target_path != "rotation" && c.target_path != "scale")
         continue;
-      const tinygltf::AnimationSampler& s = a.samplers.at(size_t(c.sampler));
+      if (c.sampler < 0 || size_t(c.sampler) >= a.samplers.size())
+        throw InputError({path, 0, 0}, fmt::format("animation '{}': sampler {} does not exist",
+                                                   a.name, c.sampler));
+      const tinygltf::AnimationSampler& s = a.samplers[size_t(c.sampler)];
       Channel ch{c.target_node, c.target_path, floats(m, s.input, 1, path), {}, s.interpolation};
       const int width = c.target_path == "rotation" ? 4 : 3;
       ch.values = floats(m, s.output, width, path);
+      // The output holds one value (three for CUBICSPLINE) per key time; fewer would be read
+      // past its end.
+      const size_t per_key = ch.interpolation == "CUBICSPLINE" ? 3 : 1;
+      if (ch.values.size() < ch.times.size() * per_key * size_t(width))
+        throw InputError(
+            {path, 0, 0},
+            fmt::format("animation '{}': sampler {} has {} key times but {} values", a.name,
+                        c.sampler, ch.times.size(), ch.values.size() / (per_key * size_t(width))));
+      // Key times ascend (binary search relies on it) and map to frames an int holds.
+      for (size_t k = 0; k < ch.times.size(); ++k) {
+        if (std::fabs(double(ch.times[k]) * fps) > 1e9)
+          throw InputError(
+              {path, 0, 0},
+              fmt::format("animation '{}': key time {} is beyond frame 1e9", a.name, ch.times[k]));
+        if (k > 0 && ch.times[k] < ch.times[k - 1])
+          throw InputError({path, 0, 0},
+                           fmt::format("animation '{}': key times go backwards ({} after {})",
+                                       a.name, ch.times[k], ch.times[k - 1]));
+      }
       if (ch.interpolation == "CUBICSPLINE") {  // in-tangent, value, out-tangent: keep values
         std::vector<float> v;
         for (size_t k = 0; k < ch.times.size(); ++k)
@@ -195,6 +311,9 @@ CameraTrack read_gltf_camera(const std::string& path, double fps) {
     s.position = origin, s.forward = (ahead - origin).normalized(),
     s.up = (above - origin).normalized();
     s.fov = fov;
+    for (const V3d& v : {s.position, s.forward, s.up})
+      if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+        throw InputError({path, 0, 0}, "the camera's node transforms give a non-finite pose");
     return s;
   };
 
@@ -216,7 +335,7 @@ CameraTrack read_gltf_camera(const std::string& path, double fps) {
 PolygonMesh read_gltf_mesh(const std::string& path) {
   const tinygltf::Model m = load(path);
   std::vector<int> parent;
-  const std::vector<int> order = scene_nodes(m, parent);
+  const std::vector<int> order = scene_nodes(m, parent, path);
   std::vector<M44d> world(m.nodes.size());
   PolygonMesh out;
   std::map<std::array<float, 3>, int> welded;
@@ -239,6 +358,9 @@ PolygonMesh read_gltf_mesh(const std::string& path) {
         V3d q;
         world[size_t(n)].multVecMatrix(V3d(xyz[i], xyz[i + 1], xyz[i + 2]), q);
         const V3f p(float(q.x), float(q.y), float(q.z));
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+          throw InputError({path, 0, 0},
+                           fmt::format("node {} places a vertex at a non-finite position", n));
         auto [it, added] =
             welded.try_emplace(std::array<float, 3>{p.x, p.y, p.z}, int(out.positions.size()));
         if (added) out.positions.push_back(p);
@@ -246,10 +368,14 @@ PolygonMesh read_gltf_mesh(const std::string& path) {
       }
       std::vector<uint32_t> idx;
       if (p.indices >= 0) {
-        idx = indices(m, p.indices);
+        idx = indices(m, p.indices, path);
       } else {
         for (uint32_t i = 0; i < xyz.size() / 3; ++i) idx.push_back(i);
       }
+      for (const uint32_t i : idx)
+        if (i >= index_of.size())
+          throw InputError({path, 0, 0}, fmt::format("mesh {}: index {} is past its {} vertices",
+                                                     mesh, i, index_of.size()));
       for (size_t i = 0; i + 2 < idx.size(); i += 3) {
         const int a = index_of.at(idx[i]), b = index_of.at(idx[i + 1]), c = index_of.at(idx[i + 2]);
         if (a == b || b == c || a == c) continue;  // welded away to nothing
