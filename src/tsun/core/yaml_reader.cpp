@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace tsun {
 namespace {
@@ -27,6 +28,35 @@ bool is_index(const std::string& s) {
   return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
 }
 
+// Every key of every map in `root` must be a scalar (yaml-cpp throws a bare BadConversion, exit 1,
+// on `{[1, 2]: 3}` when a reader asks for the key as a string). The walk keeps its own stack and
+// a node budget: aliases share nodes, so a "billion laughs" file is refused, not walked for ever.
+void check_keys_are_scalars(const YAML::Node& root, const std::string& file) {
+  constexpr size_t kMaxNodes = 10 * 1000 * 1000;
+  std::vector<YAML::Node> todo{root};
+  size_t visited = 0;
+  while (!todo.empty()) {
+    const YAML::Node n = todo.back();
+    todo.pop_back();
+    if (++visited > kMaxNodes)
+      throw InputError({file, 0, 0}, fmt::format("more than {} YAML nodes (aliases nested too "
+                                                 "deep?)",
+                                                 kMaxNodes));
+    if (n.IsMap()) {
+      for (auto it = n.begin(); it != n.end(); ++it) {
+        if (!it->first.IsScalar()) {
+          const YAML::Mark m = it->first.Mark();
+          throw InputError({file, m.is_null() ? 0 : m.line + 1, m.is_null() ? 0 : m.column + 1},
+                           fmt::format("a key must be a plain name, not {}", kind_of(it->first)));
+        }
+        todo.push_back(it->second);
+      }
+    } else if (n.IsSequence()) {
+      for (auto it = n.begin(); it != n.end(); ++it) todo.push_back(*it);
+    }
+  }
+}
+
 }  // namespace
 
 YAML::Node load_yaml_file(const std::string& path, const std::string& what) {
@@ -38,9 +68,11 @@ YAML::Node load_yaml_file(const std::string& path, const std::string& what) {
   YAML::Node root;
   try {
     root = YAML::Load(in);
-  } catch (const YAML::ParserException& e) {
+  } catch (const YAML::Exception& e) {
+    if (e.mark.is_null()) throw InputError({path, 0, 0}, e.msg);
     throw InputError({path, e.mark.line + 1, e.mark.column + 1}, e.msg);
   }
+  check_keys_are_scalars(root, path);
   if (root.IsNull()) throw InputError({path, 0, 0}, fmt::format("the {} is empty", what));
   if (!root.IsMap())
     throw InputError({path, 1, 1}, fmt::format("a {} must be a map of keys", what));
@@ -56,6 +88,7 @@ void apply_override(YAML::Node& root, const Override& o) {
                      fmt::format("the value is not valid YAML: {}", e.msg));
   }
   if (!value.IsDefined() || value.IsNull()) value = YAML::Node(o.value);
+  check_keys_are_scalars(value, fmt::format("--set {}={}", o.path, o.value));
   std::vector<std::string> parts;
   std::stringstream ss(o.path);
   for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
@@ -65,7 +98,8 @@ void apply_override(YAML::Node& root, const Override& o) {
     if (part.empty()) throw InputError({"--set " + o.path, 0, 0}, "empty key in the path");
     YAML::Node next;
     if (node.IsSequence()) {
-      if (!is_index(part) || std::stoul(part) >= node.size())
+      // At most 9 digits, so std::stoul cannot overflow (it throws out_of_range: exit 1).
+      if (!is_index(part) || part.size() > 9 || std::stoul(part) >= node.size())
         throw InputError(
             {fmt::format("--set {}={}", o.path, o.value), 0, 0},
             fmt::format("'{}' is not an index of that list (it has {} items)", part, node.size()));

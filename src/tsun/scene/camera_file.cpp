@@ -67,10 +67,14 @@ CameraTrack read_chan_file(const std::string& path, const ChanOptions& o) {
     for (size_t c = 0; c < columns.size(); ++c) {
       std::istringstream s(columns[c].first);
       s >> v[c];
-      if (!s || !s.eof() || !std::isfinite(v[c]))
-        throw InputError({path, number, columns[c].second},
-                         fmt::format("'{}' is not a number", columns[c].first));
+      if (!s || !s.eof() || !(std::fabs(v[c]) < 1e12))  // finite, and products stay finite
+        throw InputError(
+            {path, number, columns[c].second},
+            fmt::format("'{}' is not a number (of magnitude below 1e12)", columns[c].first));
     }
+    if (std::fabs(v[0]) > 1e9)  // int(1e300) is undefined behaviour
+      throw InputError({path, number, columns[0].second},
+                       fmt::format("frame {} is beyond frame 1e9", columns[0].first));
     if (v[0] != std::floor(v[0]))
       throw InputError({path, number, columns[0].second},
                        fmt::format("frame {} is not a whole number", columns[0].first));

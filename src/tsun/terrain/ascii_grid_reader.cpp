@@ -8,6 +8,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -93,19 +94,37 @@ TerrainData read_ascii_grid(const TerrainSettings& t, const Log& log) {
     throw InputError(
         {t.source, 1, 1},
         fmt::format("ncols {} x nrows {} is not a usable grid (at least 2x2)", ncols, nrows));
-  if (!(header["cellsize"] > 0)) throw InputError({t.source, 0, 0}, "cellsize must be positive");
+  // A cell wider than 1000 km is no terrain; 1e30 would overflow the normals' float products.
+  if (!(header["cellsize"] > 0 && header["cellsize"] <= 1e6))
+    throw InputError(
+        {t.source, 0, 0},
+        fmt::format("cellsize {} must be positive and at most 1e6 (metres)", header["cellsize"]));
 
+  check_grid_budget({t.source, 1, 1}, long(ncols), long(nrows), t.max_memory_mb);
   HeightGrid grid{int(ncols), int(nrows), {}};
-  grid.heights.reserve(size_t(ncols * nrows));
+  // Reserved from what the file can hold (each value takes two bytes at least), not from the
+  // header alone: a 100-byte file promising 20000 x 20000 values must not allocate 1.6 GB.
+  const size_t expected = size_t(ncols * nrows);
+  std::error_code size_ec;
+  const uintmax_t file_bytes = std::filesystem::file_size(t.source, size_ec);
+  if (!size_ec && double(expected) * 2 > double(file_bytes) + 2)
+    throw InputError({t.source, 1, 1},
+                     fmt::format("the header promises {} x {} = {} values, more than the file's {} "
+                                 "bytes can hold",
+                                 ncols, nrows, expected, file_bytes));
+  grid.heights.reserve(expected);
   std::optional<double> nodata;
   if (header.count("nodata_value")) nodata = header["nodata_value"];
   if (t.nodata) nodata = t.nodata;
   for (; have_word; have_word = words.next(w, at)) {
-    if (grid.heights.size() == grid.heights.capacity())
-      throw InputError(at, fmt::format("more values than the header's ncols x nrows = {}",
-                                       grid.heights.capacity()));
+    if (grid.heights.size() == expected)
+      throw InputError(at,
+                       fmt::format("more values than the header's ncols x nrows = {}", expected));
     double v = to_number(w, at, "a height");
-    grid.heights.push_back(nodata && v == *nodata ? NAN : float(v * t.height_scale));
+    const bool missing = nodata && v == *nodata;
+    if (!missing && !(std::fabs(v * t.height_scale) < 1e9))
+      throw InputError(at, fmt::format("height '{}' is not a finite height below 1e9 metres", w));
+    grid.heights.push_back(missing ? NAN : float(v * t.height_scale));
   }
   if (grid.heights.size() != size_t(ncols * nrows))
     throw InputError(words.end(),

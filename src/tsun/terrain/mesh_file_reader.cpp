@@ -5,10 +5,13 @@
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "tsun/core/path.h"
 #include "tsun/scene/scene.h"
@@ -42,6 +45,80 @@ void check_obj_coordinates(const std::string& path) {
   }
 }
 
+// OpenMesh sizes its arrays from the counts a PLY, OFF or binary STL header declares, so a
+// 40-byte file promising four billion vertices ends in std::bad_alloc. Each element takes at
+// least a few bytes of the file: a count the file is too small to hold is refused first.
+void check_declared_counts(const std::string& path) {
+  std::error_code ec;
+  const uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec) return;
+  std::ifstream in(path, std::ios::binary);
+  std::string head(size_t(std::min<uintmax_t>(size, 64 * 1024)), '\0');
+  in.read(head.data(), std::streamsize(head.size()));
+  const std::string ext = lower_extension(path);
+  auto refuse = [&](const std::string& what, double count, double min_bytes) {
+    if (count * min_bytes > double(size))
+      throw InputError({path, 0, 0},
+                       fmt::format("the header declares {:.0f} {}, more than the file's {} bytes "
+                                   "can hold",
+                                   count, what, size));
+  };
+  if (ext == ".ply") {
+    std::istringstream h(head);
+    std::string line, element;
+    bool binary = false;
+    double count = 0, bytes = 0;  // of the element being declared
+    auto close_element = [&] {
+      if (!element.empty()) refuse(element + " elements", count, binary ? std::max(bytes, 1.0) : 2);
+    };
+    while (std::getline(h, line)) {
+      std::istringstream w(line);
+      std::string word;
+      w >> word;
+      if (word == "format") {
+        std::string f;
+        w >> f;
+        binary = f != "ascii";
+      } else if (word == "element") {
+        close_element();
+        w >> element >> count;
+        if (!w) throw InputError({path, 0, 0}, fmt::format("bad PLY element line '{}'", line));
+        bytes = 0;
+      } else if (word == "property") {
+        std::string type;
+        w >> type;
+        const std::string t = type == "list" ? (w >> type, type) : type;
+        bytes += t.find("char") != std::string::npos || t.find("int8") != std::string::npos   ? 1
+                 : t.find("short") != std::string::npos || t.find("16") != std::string::npos  ? 2
+                 : t.find("double") != std::string::npos || t.find("64") != std::string::npos ? 8
+                                                                                              : 4;
+      } else if (word == "end_header") {
+        break;
+      }
+    }
+    close_element();
+  } else if (ext == ".off") {
+    // "[ST][C][N][4]OFF [BINARY]", then (on that line or the next) vertex, face and edge counts.
+    std::string text;
+    std::istringstream h(head);
+    for (std::string line; std::getline(h, line);) text += line.substr(0, line.find('#')) + " ";
+    std::istringstream w(text);
+    std::string magic;
+    w >> magic;
+    const bool binary = text.find("BINARY") != std::string::npos;
+    if (binary) w >> magic;  // the word BINARY
+    double vertices = 0, faces = 0;
+    if (w >> vertices >> faces) {
+      refuse("vertices", vertices, binary ? 12 : 6);
+      refuse("faces", faces, binary ? 16 : 8);
+    }
+  } else if (ext == ".stl" && head.rfind("solid", 0) != 0 && size >= 84) {
+    uint32_t triangles = 0;
+    std::memcpy(&triangles, head.data() + 80, 4);
+    refuse("triangles", triangles, 50);
+  }
+}
+
 }  // namespace
 
 TerrainData read_mesh_file(const TerrainSettings& t, const Log& /*log*/) {
@@ -50,7 +127,16 @@ TerrainData read_mesh_file(const TerrainSettings& t, const Log& /*log*/) {
   if (lower_extension(t.source) == ".obj") check_obj_coordinates(t.source);
   OMesh om;
   OpenMesh::IO::Options options;
-  if (!OpenMesh::IO::read_mesh(om, t.source, options))
+  check_declared_counts(t.source);
+  bool read = false;
+  try {
+    read = OpenMesh::IO::read_mesh(om, t.source, options);
+  } catch (const std::bad_alloc&) {
+    throw InputError(file, "the mesh declares more than memory holds (corrupt header?)");
+  } catch (const std::length_error&) {
+    throw InputError(file, "the mesh declares more than memory holds (corrupt header?)");
+  }
+  if (!read)
     throw InputError(file, "OpenMesh cannot read this mesh (corrupt, truncated or unsupported)");
   om.garbage_collection();
 
