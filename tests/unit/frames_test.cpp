@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+
 #include "tsun/core/error.h"
 
 namespace tsun {
@@ -33,6 +35,24 @@ TEST(Frames, PatternsPadAndReplaceEveryToken) {
   EXPECT_EQ(expand_frame_pattern("a.####.exr", -5), "a.-0005.exr");
   EXPECT_TRUE(has_frame_token("x.$F4.exr"));
   EXPECT_FALSE(has_frame_token("x.exr"));
+}
+
+TEST(Frames, HugePaddingIsRefusedNotAllocated) {
+  EXPECT_THROW(expand_frame_pattern("a.$F2000000000.exr", 1), InputError);
+  EXPECT_THROW(expand_frame_pattern("a.$F33.exr", 1), InputError);
+  EXPECT_THROW(expand_frame_pattern("a." + std::string(33, '#') + ".exr", 1), InputError);
+  EXPECT_EQ(expand_frame_pattern("a.$F32.exr", 1).size(), 2u + 32 + 4);
+}
+
+// A million frames de-duplicated: a scan per frame (O(n^2)) took minutes; a set takes well
+// under a second even in a sanitizer build.
+TEST(Frames, AMillionFramesDeduplicateQuickly) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<int> f = parse_frames("1-999999");
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(f.size(), 999999u);
+  EXPECT_LT(seconds, 5.0);
 }
 
 }  // namespace tsun

@@ -6,6 +6,7 @@
 #include <cctype>
 #include <charconv>
 #include <cstdlib>
+#include <set>
 
 #include "tsun/core/error.h"
 
@@ -14,6 +15,8 @@ namespace {
 
 // Frames beyond this are almost certainly a typo and would allocate huge lists.
 constexpr long kMaxFramesInList = 1000000;
+// Wider padding than this is a typo; $F2000000000 would otherwise ask for 2 GB of zeros.
+constexpr size_t kMaxPadding = 32;
 
 int parse_int(const std::string& text, const std::string& whole) {
   int value = 0;
@@ -69,10 +72,38 @@ std::vector<int> parse_frames(const std::string& text) {
           fmt::format("bad frame list '{}': more than {} frames", text, kMaxFramesInList));
     for (long f = first; f <= last; f += step) frames.push_back(static_cast<int>(f));
   }
+  // First occurrence kept, in order; a set, not a scan per frame (a million frames is O(n log n)).
   std::vector<int> unique;
+  std::set<int> seen;
   for (int f : frames)
-    if (std::find(unique.begin(), unique.end(), f) == unique.end()) unique.push_back(f);
+    if (seen.insert(f).second) unique.push_back(f);
   return unique;
+}
+
+void check_frame_pattern(const std::string& pattern) {
+  for (size_t i = 0; i < pattern.size();) {
+    size_t width = 0;
+    if (pattern[i] == '#') {
+      size_t j = i;
+      while (j < pattern.size() && pattern[j] == '#') ++j;
+      width = j - i, i = j;
+    } else if (pattern.compare(i, 2, "$F") == 0) {
+      size_t j = i + 2;
+      while (j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j]))) ++j;
+      // Compared as text first: "$F2000000000" must not overflow an int on the way.
+      const std::string digits = pattern.substr(i + 2, j - i - 2);
+      width = digits.size() > 3 ? kMaxPadding + 1 : digits.empty() ? 0 : std::stoul(digits);
+      i = j;
+    } else {
+      ++i;
+      continue;
+    }
+    if (width > kMaxPadding)
+      throw InputError(
+          fmt::format("'{}': a frame number padded to more than {} digits "
+                      "(a typo?)",
+                      pattern, kMaxPadding));
+  }
 }
 
 bool has_frame_token(const std::string& pattern) {
@@ -80,6 +111,7 @@ bool has_frame_token(const std::string& pattern) {
 }
 
 std::string expand_frame_pattern(const std::string& pattern, int frame) {
+  check_frame_pattern(pattern);
   auto padded = [frame](int width) {
     std::string digits = fmt::format("{}", std::abs(static_cast<long>(frame)));
     if (static_cast<int>(digits.size()) < width) digits.insert(0, width - digits.size(), '0');
