@@ -150,6 +150,12 @@ TEST(Surface, DegenerateNonManifoldAndFlatMeshesFinish) {
 #include "tsun/scene/camera.h"
 #include "tsun/surface/surface_cache.h"
 
+#include <sys/stat.h>
+#include <tbb/global_control.h>
+#include <unistd.h>
+
+#include <cstdlib>
+
 namespace tsun {
 namespace {
 
@@ -190,6 +196,59 @@ TEST(SurfaceCache, RoundTripsExactlyAndCatchesAFlippedByte) {
   testing::write_text(dir / "junk.tsurf", "not a cache");
   EXPECT_EQ(read_surface_cache((dir / "junk.tsurf").string(), key).state, CacheState::Corrupt);
   EXPECT_EQ(read_surface_cache((dir / "none.tsurf").string(), key).state, CacheState::Missing);
+}
+
+// A cache whose checksum matches but whose fields are unsound (anyone can write one with the
+// right key) is corrupt, never indexed: each of these read out of bounds before.
+TEST(SurfaceCache, EveryFieldIsValidatedNotOnlyTheChecksum) {
+  auto dir = testing::temp_folder();
+  TriangleMesh terrain = testing::bumpy_grid(20, 1, 5, 2);
+  const SurfaceParams params;
+  const SurfaceAnalysis good = analyse_surface(terrain, params);
+  const uint64_t key = surface_cache_key(terrain, params);
+  const std::string path = (dir / "s.tsurf").string();
+  write_surface_cache(path, key, good);
+  EXPECT_EQ(read_surface_cache(path, key, terrain.triangles.size()).state, CacheState::Valid);
+  // Made for another face count than the terrain has.
+  EXPECT_EQ(read_surface_cache(path, key, terrain.triangles.size() + 1).state, CacheState::Corrupt);
+  ASSERT_GT(good.start.size(), 3u);
+  auto expect_corrupt = [&](const char* what, auto&& spoil) {
+    SurfaceAnalysis a = good;
+    spoil(a);
+    write_surface_cache(path, key, a);
+    const CacheRead r = read_surface_cache(path, key, terrain.triangles.size());
+    EXPECT_EQ(r.state, CacheState::Corrupt) << what;
+  };
+  expect_corrupt("offsets go backwards", [](SurfaceAnalysis& a) { a.start[1] = a.start[2] + 1; });
+  expect_corrupt("an offset past the points",
+                 [](SurfaceAnalysis& a) { a.start[1] = uint32_t(a.points.size() + 5); });
+  expect_corrupt("first offset not 0", [](SurfaceAnalysis& a) { a.start[0] = 1; });
+  expect_corrupt("level past the tree",
+                 [](SurfaceAnalysis& a) { a.level[0] = uint8_t(a.lod_levels + 1); });
+  expect_corrupt("lod depth", [](SurfaceAnalysis& a) { a.lod_levels = 40; });
+  expect_corrupt("lod size", [](SurfaceAnalysis& a) { a.lod_size = NAN; });
+  expect_corrupt("ridge flag", [](SurfaceAnalysis& a) { a.ridge[0] = 7; });
+  expect_corrupt("a NaN point", [](SurfaceAnalysis& a) { a.points[0].x = NAN; });
+}
+
+// Without $TSUN_CACHE_DIR and $HOME, the cache folder is the user's own, 0700, not a folder
+// of /tmp that every user shares.
+TEST(SurfaceCache, TheFallbackFolderIsPrivate) {
+  const char* home = std::getenv("HOME");
+  const char* dir = std::getenv("TSUN_CACHE_DIR");
+  const std::string saved_home = home ? home : "", saved_dir = dir ? dir : "";
+  unsetenv("HOME");
+  unsetenv("TSUN_CACHE_DIR");
+  const std::filesystem::path path = surface_cache_path("", 42);
+  if (!saved_home.empty()) setenv("HOME", saved_home.c_str(), 1);
+  if (!saved_dir.empty()) setenv("TSUN_CACHE_DIR", saved_dir.c_str(), 1);
+  const std::filesystem::path folder = path.parent_path();
+  EXPECT_NE(folder, std::filesystem::temp_directory_path() / "tsun-cache");
+  struct stat st {};
+  ASSERT_EQ(::lstat(folder.c_str(), &st), 0) << folder;
+  EXPECT_TRUE(S_ISDIR(st.st_mode));
+  EXPECT_EQ(st.st_uid, ::geteuid());
+  EXPECT_EQ(st.st_mode & 077, 0u) << std::oct << st.st_mode;
 }
 
 TEST(SurfaceLod, ComingCloserAddsStreamlinesAndKeepsScreenDensityEven) {
@@ -235,10 +294,21 @@ TEST(SurfaceLod, ComingCloserAddsStreamlinesAndKeepsScreenDensityEven) {
   for (size_t i = 0; i < fifth; ++i)
     near += by_distance[i].second, far += by_distance[by_distance.size() - 1 - i].second;
   EXPECT_GT(near, 1.5 * far);
-  // Deterministic: the same choice twice.
-  for (size_t s = 0; s < a.streamline_count(); s += 17)
-    EXPECT_EQ(lod_selects(a, s, terrain.face_normals[s], camera, 12),
-              lod_selects(a, s, terrain.face_normals[s], camera, 12));
+  // Deterministic: the analysis made again on one thread (the first ran on all) gives the same
+  // levels and the same choice for every streamline from a camera made afresh.
+  SurfaceAnalysis one_thread;
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    one_thread = analyse_surface(terrain, SurfaceParams{});
+  }
+  ASSERT_EQ(one_thread.streamline_count(), a.streamline_count());
+  EXPECT_EQ(one_thread.level, a.level);
+  const ViewCamera again(pose, 640, 360, 0.01);
+  size_t differ = 0;
+  for (size_t s = 0; s < a.streamline_count(); ++s)
+    differ += lod_selects(a, s, terrain.face_normals[s], camera, 12) !=
+              lod_selects(one_thread, s, terrain.face_normals[s], again, 12);
+  EXPECT_EQ(differ, 0u);
 }
 
 }  // namespace

@@ -2,6 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -37,6 +42,53 @@ size_t bytes_of(const std::vector<T>& v) {
   return v.size() * sizeof(T);
 }
 
+// Without $TSUN_CACHE_DIR or $HOME the cache goes to the temporary folder, which every user
+// shares: one folder per user, made 0700, and refused if someone else made it first (or made it
+// a link, or opened it to others), since a cache planted there would be read.
+fs::path private_temp_folder() {
+  const fs::path folder = fs::temp_directory_path() / fmt::format("tsun-cache-{}", ::geteuid());
+  if (::mkdir(folder.c_str(), 0700) != 0 && errno != EEXIST)
+    throw Failure(
+        fmt::format("{}: cannot make the cache folder: {}", folder.string(), std::strerror(errno)));
+  struct stat st {};
+  if (::lstat(folder.c_str(), &st) != 0 || !S_ISDIR(st.st_mode) || st.st_uid != ::geteuid() ||
+      (st.st_mode & 077) != 0)
+    throw Failure(
+        fmt::format("{}: the cache folder is not a private folder of this user (a link, "
+                    "another user's, or open to others); remove it or set "
+                    "TSUN_CACHE_DIR",
+                    folder.string()));
+  return folder;
+}
+
+// Every field of a cache whose checksum matched, against the mesh and itself: the checksum
+// only shows the file is whole, not that whoever wrote it wrote sense. "" when it is sound.
+std::string unsound_because(const SurfaceAnalysis& a, uint64_t F, uint64_t P) {
+  if (a.start.front() != 0) return "the first streamline does not start at point 0";
+  for (size_t s = 0; s < F; ++s)
+    if (a.start[s + 1] < a.start[s] || a.start[s] >= P)
+      return fmt::format("streamline {} starts outside its points", s);
+  if (a.start.back() != P) return "streamline offsets run past the points";
+  if (a.lod_levels < 0 || a.lod_levels > 12) return "its level-of-detail depth is out of range";
+  if (!std::isfinite(a.lod_min.x) || !std::isfinite(a.lod_min.y) || !(a.lod_size > 0) ||
+      !std::isfinite(a.lod_size))
+    return "its level-of-detail grid is not finite";
+  if (!std::isfinite(a.average_segments) || a.average_segments < 0 || a.smoothing_passes < 0 ||
+      a.skipped_faces > F)
+    return "its summary figures are out of range";
+  for (size_t f = 0; f < F; ++f) {
+    if (a.level[f] > a.lod_levels) return fmt::format("face {} has a level past the tree", f);
+    if (a.ridge[f] > 1) return fmt::format("face {} has a ridge flag that is not 0 or 1", f);
+    const V3f& t = a.field[f];
+    if (!std::isfinite(t.x) || !std::isfinite(t.y) || !std::isfinite(t.z))
+      return fmt::format("face {} has a non-finite direction", f);
+  }
+  for (const V3f& p : a.points)
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      return "a streamline point is not finite";
+  return {};
+}
+
 }  // namespace
 
 uint64_t surface_cache_key(const TriangleMesh& mesh, const SurfaceParams& p) {
@@ -55,7 +107,7 @@ std::string surface_cache_path(const std::string& given, uint64_t key) {
   else if (const char* home = std::getenv("HOME"); home && *home)
     folder = fs::path(home) / ".cache" / "tsun";
   else
-    folder = fs::temp_directory_path() / "tsun-cache";
+    folder = private_temp_folder();
   return (folder / fmt::format("surface-{:016x}.tsurf", key)).string();
 }
 
@@ -99,7 +151,7 @@ void write_surface_cache(const std::string& path, uint64_t key, const SurfaceAna
   });
 }
 
-CacheRead read_surface_cache(const std::string& path, uint64_t key) {
+CacheRead read_surface_cache(const std::string& path, uint64_t key, size_t faces) {
   CacheRead r;
   std::error_code ec;
   if (!fs::exists(path, ec)) return r;
@@ -124,6 +176,8 @@ CacheRead read_surface_cache(const std::string& path, uint64_t key) {
     return r;
   }
   const uint64_t F = h.faces, P = h.points;
+  if (faces != kAnyFaceCount && F != faces)
+    return corrupt(fmt::format("made for {} faces, the terrain has {}", F, faces));
   const uint64_t expect =
       sizeof h + F * (sizeof(V3f) + 4 + 1 + 4 + 4 + 1) + 4 + P * sizeof(V3f) + sizeof(uint64_t);
   if (F > (uint64_t(1) << 34) || P > (uint64_t(1) << 36) || size != expect)
@@ -147,13 +201,13 @@ CacheRead read_surface_cache(const std::string& path, uint64_t key) {
   in.read(reinterpret_cast<char*>(&stored), sizeof stored);
   if (!in) return corrupt("truncated");
   if (stored != sum) return corrupt("its checksum does not match its contents");
-  if (a.start.back() != P) return corrupt("streamline offsets run past the points");
-  a.lod_levels = int(h.lod_levels);
+  a.lod_levels = h.lod_levels > 64 ? -1 : int(h.lod_levels);
   a.lod_min = V2f(h.lod_min_x, h.lod_min_z);
   a.lod_size = h.lod_size;
   a.average_segments = h.average_segments;
   a.smoothing_passes = h.smoothing_passes;
   a.skipped_faces = size_t(h.skipped_faces);
+  if (std::string why = unsound_because(a, F, P); !why.empty()) return corrupt(why);
   r.state = CacheState::Valid;
   return r;
 }
@@ -169,7 +223,7 @@ uint64_t surface_cache_file_key(const std::string& path) {
 SurfaceAnalysis cached_surface_analysis(const TriangleMesh& mesh, const SurfaceParams& params,
                                         const std::string& path, const Log& log) {
   const uint64_t key = surface_cache_key(mesh, params);
-  CacheRead r = read_surface_cache(path, key);
+  CacheRead r = read_surface_cache(path, key, mesh.triangles.size());
   if (r.state == CacheState::Valid) {
     log.info(fmt::format("surface analysis from {}", path));
     return std::move(r.analysis);

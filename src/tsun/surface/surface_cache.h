@@ -14,7 +14,8 @@ namespace tsun {
 // What a cache must match: the refined mesh's content, the parameters, the format version.
 uint64_t surface_cache_key(const TriangleMesh& mesh, const SurfaceParams& params);
 
-// --cache FILE if given; else $TSUN_CACHE_DIR, else ~/.cache/tsun, with a name from the key.
+// --cache FILE if given; else $TSUN_CACHE_DIR, else ~/.cache/tsun, else a private 0700
+// folder of this user in the temporary folder (tsun-cache-UID), with a name from the key.
 std::string surface_cache_path(const std::string& from_command_line, uint64_t key);
 
 enum class CacheState { Valid, Missing, Stale, Corrupt };
@@ -25,7 +26,11 @@ struct CacheRead {
   SurfaceAnalysis analysis;
 };
 
-CacheRead read_surface_cache(const std::string& path, uint64_t key);
+// Valid only if whole (checksum), of this format and key, made for `faces` faces (unless
+// kAnyFaceCount) and sound in every field (offsets within the points, levels within the tree,
+// finite numbers); anything else is Corrupt, never indexed.
+constexpr size_t kAnyFaceCount = ~size_t(0);
+CacheRead read_surface_cache(const std::string& path, uint64_t key, size_t faces = kAnyFaceCount);
 
 // The cache's own key (from its header), to read a cache without knowing its terrain; 0 when
 // it is not a tsun surface cache.
