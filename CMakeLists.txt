@@ -21,6 +21,7 @@ add_library(tsun_core STATIC
   src/tsun/core/error.cpp
   src/tsun/core/hash.cpp
   src/tsun/core/path.cpp
+  src/tsun/core/image_file.cpp
   src/tsun/core/params.cpp
   src/tsun/core/yaml_reader.cpp
   src/tsun/core/config_path.cpp

@@ -1,5 +1,7 @@
 #include "info.h"
 
+#include "tsun/core/image_file.h"
+
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
@@ -35,8 +37,7 @@ void print_terrain(const TerrainSettings& settings, const TerrainReaderRegistry&
 }
 
 void print_exr(const std::string& path) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw InputError({path, 0, 0}, fmt::format("cannot read: {}", OIIO::geterror()));
+  auto in = open_image_file(path, "the image");
   const OIIO::ImageSpec& s = in->spec();
   fmt::print("image     {}  {} x {}, {} channels, {}\n", path, s.width, s.height, s.nchannels,
              in->format_name());
@@ -74,8 +75,8 @@ int run_info(const std::string& path) {
   }
   if (ext == ".exr") {
     // An EXR may be a height map too; a tsun frame says so in its header.
-    auto in = OIIO::ImageInput::open(path);
-    if (in && in->spec().find_attribute("tsun:version")) {
+    auto in = open_image_file(path, "the image");
+    if (in->spec().find_attribute("tsun:version")) {
       in.reset();
       print_exr(path);
       return 0;

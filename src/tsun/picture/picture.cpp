@@ -7,16 +7,17 @@
 #include <cmath>
 
 #include "tsun/core/error.h"
+#include "tsun/core/image_file.h"
 
 namespace tsun {
 
 Picture load_picture(const std::string& path, const std::string& colour_space,
                      const ColourManager& colour) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in)
-    throw InputError({path, 0, 0}, fmt::format("cannot read the picture: {}", OIIO::geterror()));
+  auto in = open_image_file(path, "the picture");
   const OIIO::ImageSpec spec = in->spec();
-  const int W = spec.width, H = spec.height, C = spec.nchannels;
+  // Grey or colour: at most the first three channels are read (a crafted file may declare
+  // thousands).
+  const int W = spec.width, H = spec.height, C = std::min(spec.nchannels, 3);
   if (W < 8 || H < 8 || W > 16384 || H > 16384)
     throw InputError({path, 0, 0}, fmt::format("the picture is {} x {}; tsun paints pictures from "
                                                "8 x 8 to 16384 x 16384",

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "tsun/core/error.h"
+#include "tsun/core/image_file.h"
 
 namespace tsun {
 
@@ -36,15 +37,18 @@ Region region_from(const ParamSet& p) {
   r.min_slope = p.real("min_slope"), r.max_slope = p.real("max_slope");
   r.ridges_only = p.boolean("ridges_only");
   if (const std::string& file = p.path("mask"); !file.empty()) {
-    auto in = OIIO::ImageInput::open(file);
-    if (!in)
-      throw InputError({file, 0, 0}, fmt::format("cannot read the mask: {}", OIIO::geterror()));
+    auto in = open_image_file(file, "the mask");
     const OIIO::ImageSpec& spec = in->spec();
-    std::vector<float> pixels(size_t(spec.width) * spec.height * spec.nchannels);
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data()))
+    if (spec.width < 1 || spec.height < 1 || spec.width > 16384 || spec.height > 16384)
+      throw InputError({file, 0, 0}, fmt::format("the mask is {} x {}; tsun reads masks up to "
+                                                 "16384 x 16384",
+                                                 spec.width, spec.height));
+    // Only the first channel is used: only it is read, whatever the channel count.
+    std::vector<float> pixels(size_t(spec.width) * spec.height);
+    if (!in->read_image(0, 0, 0, 1, OIIO::TypeDesc::FLOAT, pixels.data()))
       throw InputError({file, 0, 0}, fmt::format("cannot read the mask: {}", in->geterror()));
     auto mask = std::make_shared<Grid<float>>(spec.width, spec.height, 0.0f);
-    for (size_t i = 0; i < mask->size(); ++i) mask->data()[i] = pixels[i * spec.nchannels];
+    for (size_t i = 0; i < mask->size(); ++i) mask->data()[i] = pixels[i];
     r.mask = std::move(mask);
   }
   return r;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <memory>
 
+#include "tsun/core/image_file.h"
 #include "tsun/scene/scene.h"
 #include "tsun/terrain/height_grid.h"
 #include "tsun/terrain/readers.h"
@@ -44,12 +45,7 @@ void check_tiff_complete(const std::string& path) {
 
 TerrainData read_height_map(const TerrainSettings& t, const Log& log) {
   const SourceLocation file{t.source, 0, 0};
-  auto in = OIIO::ImageInput::open(t.source);
-  if (!in) {
-    std::string why = OIIO::geterror();  // taking the message also stops OIIO printing it at exit
-    throw InputError(
-        file, fmt::format("cannot read height map: {}", why.empty() ? "unknown error" : why));
-  }
+  auto in = open_image_file(t.source, "height map");
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.width < 2 || spec.height < 2)
     throw InputError(file, fmt::format("a height map needs at least 2x2 samples, this one is {}x{}",
@@ -57,6 +53,7 @@ TerrainData read_height_map(const TerrainSettings& t, const Log& log) {
   if (long(spec.width) * spec.height > kMaxSamples)
     throw InputError(file, fmt::format("{}x{} samples is more than tsun accepts ({})", spec.width,
                                        spec.height, kMaxSamples));
+  check_grid_budget(file, spec.width, spec.height, t.max_memory_mb);
   if (spec.nchannels > 2)
     log.warning(
         fmt::format("{}: has {} channels; using the first as height", t.source, spec.nchannels));
