@@ -32,6 +32,7 @@ struct TerrainSettings {
   int subdivision_level = 0;
   SubdivisionScheme subdivision_scheme = SubdivisionScheme::Auto;
   double subdivision_max_memory_mb = 8192;
+  double max_memory_mb = 8192;  // refuse a height grid whose mesh is predicted bigger
 };
 
 struct CameraKey {
@@ -60,12 +61,12 @@ struct LightSettings {
 
 struct FogSettings {
   bool enabled = true;
-  double start = 0;                     // metres from the camera where fog begins
+  double start = 0;  // metres from the camera where fog begins
   // Metres past start where half the tone is fog. When it is not given, the mist spans the
   // terrain in view instead: it begins past the nearest third of it (or at `start`, if farther)
   // and takes two thirds of the tone at its farthest tenth: the far plane is mist from anywhere.
   std::optional<double> half_distance;
-  double luminance = 1.0;               // the fog's tone: 1 = bare paper
+  double luminance = 1.0;  // the fog's tone: 1 = bare paper
 };
 
 // A band of mist: bare paper between the planes of a painting. Ink fades out on the terrain

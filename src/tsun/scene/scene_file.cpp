@@ -25,7 +25,8 @@ namespace fs = std::filesystem;
 namespace {
 
 void read_terrain(const YamlReader& r, const YAML::Node& n, const std::string& base, Scene& s) {
-  r.keys(n, "terrain", {"source", "cell_size", "height_scale", "up", "nodata", "subdivision"});
+  r.keys(n, "terrain",
+         {"source", "cell_size", "height_scale", "up", "nodata", "subdivision", "max_memory_mb"});
   if (!n["source"]) r.fail(n, "terrain", "terrain.source is missing: name a height map or mesh");
   TerrainSettings& t = s.terrain;
   std::string src = r.string(n["source"], "terrain.source");
@@ -36,6 +37,8 @@ void read_terrain(const YamlReader& r, const YAML::Node& n, const std::string& b
   if (n["height_scale"])
     t.height_scale = r.real(n["height_scale"], "terrain.height_scale", -1e9, 1e9);
   if (n["up"]) t.up = r.choice(n["up"], "terrain.up", {"y", "z"}) == "z" ? UpAxis::Z : UpAxis::Y;
+  if (n["max_memory_mb"])
+    t.max_memory_mb = r.real(n["max_memory_mb"], "terrain.max_memory_mb", 1, 1e9);
   if (n["nodata"]) t.nodata = r.real(n["nodata"], "terrain.nodata", -1e300, 1e300);
   if (const YAML::Node sub = n["subdivision"]) {
     r.keys(sub, "terrain.subdivision", {"level", "scheme", "max_memory_mb"});

@@ -1,8 +1,19 @@
 #include "tsun/terrain/height_grid.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 namespace tsun {
+
+void check_grid_budget(const SourceLocation& file, long columns, long rows, double limit_mb) {
+  const double mb = double(columns) * double(rows) * kBytesPerGridSample / (1024.0 * 1024.0);
+  if (mb > limit_mb)
+    throw InputError(file, fmt::format("a {}x{} grid makes a mesh of about {:.0f} MB, more than "
+                                       "terrain.max_memory_mb = {:.0f}; raise it (--set "
+                                       "terrain.max_memory_mb={:.0f}) or use a smaller grid",
+                                       columns, rows, mb, limit_mb, std::ceil(mb)));
+}
 
 PolygonMesh grid_to_mesh(const HeightGrid& g, double cell, size_t* nodata_samples) {
   PolygonMesh m;
