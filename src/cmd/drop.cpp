@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 namespace tsun {
 
 int run_drop(const DropOptions& o) {
-  check_image_outputs(o.output, o.preview, o.stats, {});
+  check_image_outputs(o.output, o.preview, o.stats, {find_ocio_config(o.ocio), o.paper});
   if (o.ink != "fine" && o.ink != "coarse")
     throw InputError(fmt::format("--ink '{}' must be fine or coarse", o.ink));
 

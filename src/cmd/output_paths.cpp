@@ -18,11 +18,35 @@ void check_folder(const std::string& path, const char* what) {
 }
 
 void refuse_to_overwrite(const std::string& output, const std::vector<std::string>& inputs) {
+  if (output.empty()) return;
   std::error_code ec;
-  for (const std::string& input : inputs)
-    if (!output.empty() && fs::exists(output) && fs::equivalent(output, input, ec))
-      throw InputError(
-          fmt::format("output '{}' is an input of this command; refusing to overwrite it", output));
+  // An output that does not exist yet is no input; one that does is compared by what it is
+  // (fs::equivalent follows links on both sides: a symlink to the scene is the scene).
+  if (!fs::exists(output, ec)) return;
+  for (const std::string& input : inputs) {
+    if (input.empty()) continue;
+    std::error_code eq;
+    if (fs::equivalent(output, input, eq) && !eq)
+      throw InputError(fmt::format(
+          "output '{}' is an input of this command ({}); refusing to overwrite it", output, input));
+  }
+}
+
+std::vector<std::string> scene_inputs(const Scene& scene) {
+  std::vector<std::string> out{scene.file, scene.terrain.source, scene.camera.track.file,
+                               scene.brush.preset, scene.paper.preset};
+  // Any string parameter naming an existing file (masks, preset files) was read too.
+  auto strings_of = [&](const ParamSet& p) {
+    for (const auto& [name, value] : p.values())
+      if (const std::string* s = std::get_if<std::string>(&value); s && !s->empty()) {
+        std::error_code ec;
+        if (fs::is_regular_file(*s, ec)) out.push_back(*s);
+      }
+  };
+  for (const StyleInstance& s : scene.styles) strings_of(s.params), strings_of(s.brush);
+  strings_of(scene.brush.params);
+  strings_of(scene.paper.paper);
+  return out;
 }
 
 void check_image_outputs(const std::string& exr, const std::string& preview,

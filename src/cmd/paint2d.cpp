@@ -24,10 +24,10 @@ int run_paint2d(const Paint2dOptions& o) {
   if (o.file.empty())
     throw InputError("tsun paint2d needs a painting file: tsun paint2d FILE.yaml -o OUT.exr");
   if (o.output.empty()) throw InputError("tsun paint2d needs an output: -o OUT.exr");
-  check_image_outputs(o.output, o.preview, o.stats, {o.file});
+  check_image_outputs(o.output, o.preview, o.stats, {o.file, find_ocio_config(o.ocio)});
   if (!o.mesh.empty()) {
     check_folder(o.mesh, "mesh guide");
-    refuse_to_overwrite(o.mesh, {o.file, o.output, o.preview});
+    refuse_to_overwrite(o.mesh, {o.file, find_ocio_config(o.ocio), o.output, o.preview});
   }
   const ColourManager colour(find_ocio_config(o.ocio));
   const PaintingFile file = load_painting_file(o.file, colour);

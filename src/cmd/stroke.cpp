@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 namespace tsun {
 
 int run_stroke(const StrokeOptions& o) {
-  check_image_outputs(o.output, o.preview, o.stats, {o.file});
+  check_image_outputs(o.output, o.preview, o.stats, {o.file, find_ocio_config(o.ocio)});
   const StrokeSheet sheet = load_strokes_file(o.file);
   const ColourManager colour(find_ocio_config(o.ocio));
 

@@ -108,5 +108,61 @@ TEST(BadInput, InputsAreNeverOverwritten) {
   EXPECT_EQ(read_bytes(dir / "dem.exr"), before);
 }
 
+// Every path tsun writes (frames, previews, stats, cache, paint2d's mesh guide) is checked
+// against every file it read, by what the file is: through a symlink too. Before, --stats
+// replaced the scene with JSON and --cache wrote a surface cache over the DEM.
+TEST(BadInput, NoOutputOverwritesAnyInput) {
+  auto dir = testing::temp_folder();
+  write_heightmap(dir / "dem.png", 16, 16);
+  write_text(dir / "cam.chan", "1 0 50 60 -20 0 0 40\n");
+  write_text(dir / "s.yaml",
+             "terrain: {source: dem.png}\ncamera: {file: cam.chan}\n"
+             "styles: [{style: outline}, {style: hemp_fiber}]\n");
+  fs::create_symlink(dir / "s.yaml", dir / "link.json");
+  fs::create_symlink(dir / "dem.png", dir / "link.tsurf");
+  fs::create_symlink(dir / "s.yaml", dir / "link.exr");
+  const std::string scene = (dir / "s.yaml").string();
+  const std::string before_scene = read_bytes(dir / "s.yaml"),
+                    before_dem = read_bytes(dir / "dem.png"),
+                    before_cam = read_bytes(dir / "cam.chan");
+  struct Case {
+    std::string args, named;
+  };
+  const std::string out = " -o " + (dir / "f.exr").string();
+  for (const Case& c : std::vector<Case>{
+           {scene + out + " --stats " + scene, "s.yaml"},
+           {scene + out + " --stats " + (dir / "link.json").string(), "link.json"},
+           {scene + out + " --stats " + (dir / "cam.chan").string(), "cam.chan"},
+           {scene + out + " --cache " + (dir / "dem.png").string(), "dem.png"},
+           {scene + out + " --cache " + (dir / "link.tsurf").string(), "link.tsurf"},
+           {scene + out + " --preview " + (dir / "dem.png").string(), "dem.png"},
+           {scene + " -o " + (dir / "link.exr").string(), "link.exr"},
+       }) {
+    Result r = run("render " + c.args + " --progress none", dir);
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find("refusing to overwrite"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(c.named), std::string::npos) << r.err;
+  }
+  Result prep = run("prepare " + scene + " --stats " + (dir / "dem.png").string(), dir);
+  EXPECT_EQ(prep.status, 2) << prep.err;
+  prep = run("prepare " + scene + " --cache " + (dir / "link.json").string(), dir);
+  EXPECT_EQ(prep.status, 2) << prep.err;
+  EXPECT_EQ(read_bytes(dir / "s.yaml"), before_scene);
+  EXPECT_EQ(read_bytes(dir / "dem.png"), before_dem);
+  EXPECT_EQ(read_bytes(dir / "cam.chan"), before_cam);
+  EXPECT_FALSE(fs::exists(dir / "f.exr"));
+  // paint2d's mesh guide against its painting file and picture.
+  const std::string painting = std::string(TSUN_SOURCE_DIR) + "/samples/paint2d/altai.yaml";
+  fs::copy_file(painting, dir / "altai.yaml");
+  fs::copy_file(std::string(TSUN_SOURCE_DIR) + "/samples/paint2d/altai_1280x720.jpg",
+                dir / "altai_1280x720.jpg");
+  const std::string picture_before = read_bytes(dir / "altai_1280x720.jpg");
+  Result mesh = run("paint2d " + (dir / "altai.yaml").string() + " -o " + (dir / "p.exr").string() +
+                        " --mesh " + (dir / "altai_1280x720.jpg").string(),
+                    dir);
+  EXPECT_EQ(mesh.status, 2) << mesh.err;
+  EXPECT_EQ(read_bytes(dir / "altai_1280x720.jpg"), picture_before);
+}
+
 }  // namespace
 }  // namespace tsun::e2e
