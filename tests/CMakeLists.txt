@@ -23,7 +23,7 @@ add_test(NAME ocio_config_passes_ociocheck
 set_tests_properties(ocio_config_passes_ociocheck PROPERTIES PASS_REGULAR_EXPRESSION "Validation[^\n]*\n[ ]*passed")
 
 # Broken plugins for the bad-input tests, each in a folder of its own.
-foreach(_bad bad_abi no_entry)
+foreach(_bad bad_abi no_entry dup_style)
   add_library(test_plugin_${_bad} MODULE plugins/${_bad}.cpp)
   set_target_properties(test_plugin_${_bad} PROPERTIES PREFIX "" OUTPUT_NAME ${_bad}
     LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test_plugins/${_bad})

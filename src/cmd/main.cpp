@@ -51,10 +51,12 @@ struct RenderOptions {
   std::vector<std::string> plugin_paths;
 };
 
+Log make_log();
+
 // The compiled-in styles and those of the plugins on the path.
 StyleRegistry all_styles(const std::vector<std::string>& plugin_paths) {
   StyleRegistry styles = builtin_styles();
-  load_style_plugins(plugin_folders(plugin_paths), styles);
+  load_style_plugins(plugin_folders(plugin_paths), styles, make_log());
   return styles;
 }
 
@@ -76,8 +78,11 @@ double peak_memory_mb() {
 // A frame written by tsun is complete or absent (atomic rename); still, make sure it opens.
 bool complete_exr(const std::string& path) {
   if (!fs::exists(path)) return false;
-  auto in = OIIO::ImageInput::open(path);
-  return in && in->spec().width > 0;
+  auto in = OIIO::ImageInput::create("openexr");
+  OIIO::ImageSpec spec;
+  const bool ok = in && in->open(path, spec) && spec.width > 0;
+  OIIO::geterror();  // a broken frame is re-rendered; its message is not printed at exit
+  return ok;
 }
 
 std::vector<Override> overrides_of(const RenderOptions& o) {
@@ -124,14 +129,22 @@ int run_render(const RenderOptions& o) {
   if (!o.stats.empty()) check_folder(o.stats, "stats");
   if (fs::path(pattern).extension() != ".exr")
     throw InputError(fmt::format("output '{}' must end in .exr", pattern));
-  // Never overwrite what the user gave us.
+  // Never overwrite what the user gave us: frames, previews, stats and the cache are checked
+  // against every file the scene read (the default cache path once the terrain gives its key).
+  const std::string ocio = find_ocio_config(o.ocio);
+  std::vector<std::string> inputs = scene_inputs(scene);
+  inputs.push_back(ocio);
   for (int f : frames) {
-    refuse_to_overwrite(expand_frame_pattern(pattern, f), {scene.file, scene.terrain.source});
-    if (!preview.empty())
-      refuse_to_overwrite(expand_frame_pattern(preview, f), {scene.file, scene.terrain.source});
+    refuse_to_overwrite(expand_frame_pattern(pattern, f), inputs);
+    if (!preview.empty()) refuse_to_overwrite(expand_frame_pattern(preview, f), inputs);
+  }
+  refuse_to_overwrite(o.stats, inputs);
+  if (!o.cache.empty()) {
+    check_folder(o.cache, "cache");
+    refuse_to_overwrite(o.cache, inputs);
   }
 
-  const ColourManager colour(find_ocio_config(o.ocio));
+  const ColourManager colour(ocio);
   Progress progress(Progress::parse(o.progress, isatty(STDOUT_FILENO)));
   auto t0 = std::chrono::steady_clock::now();
   const Terrain terrain = load_terrain(readers, scene.terrain, log);
@@ -141,8 +154,9 @@ int run_render(const RenderOptions& o) {
   SurfaceAnalysis surface;
   if (shot.needs_surface()) {
     const SurfaceParams sp = surface_params_from(scene.surface);
-    surface = cached_surface_analysis(
-        terrain.mesh, sp, surface_cache_path(o.cache, surface_cache_key(terrain.mesh, sp)), log);
+    const std::string cache = surface_cache_path(o.cache, surface_cache_key(terrain.mesh, sp));
+    refuse_to_overwrite(cache, inputs);
+    surface = cached_surface_analysis(terrain.mesh, sp, cache, log);
     shot.set_surface(&surface);
   }
 
@@ -266,9 +280,11 @@ int run_prepare(const RenderOptions& o) {
   const TerrainReaderRegistry readers = builtin_terrain_readers();
   const Scene scene = load_scene(o.scene, overrides_of(o), styles, readers);
   if (!o.stats.empty()) check_folder(o.stats, "stats");
+  const std::vector<std::string> inputs = scene_inputs(scene);
+  refuse_to_overwrite(o.stats, inputs);
   if (!o.cache.empty()) {
     check_folder(o.cache, "cache");
-    refuse_to_overwrite(o.cache, {scene.file, scene.terrain.source});
+    refuse_to_overwrite(o.cache, inputs);
   }
   auto t0 = std::chrono::steady_clock::now();
   const Terrain terrain = load_terrain(readers, scene.terrain, log);
@@ -277,6 +293,7 @@ int run_prepare(const RenderOptions& o) {
   const SurfaceParams params = surface_params_from(scene.surface);
   const uint64_t key = surface_cache_key(terrain.mesh, params);
   const std::string path = surface_cache_path(o.cache, key);
+  refuse_to_overwrite(path, inputs);
   t0 = std::chrono::steady_clock::now();
   const SurfaceAnalysis a = analyse_surface(terrain.mesh, params);
   const double analysis_seconds =
@@ -352,6 +369,7 @@ int fail(int status, std::string message) {
 
 int main(int argc, char** argv) {
   using namespace tsun;
+  install_temporary_cleanup();
   CLI::App app{"tsun: Chinese landscape painting of 3D terrain, as multi-layer OpenEXR"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("tsun ") + TSUN_VERSION);

@@ -119,14 +119,39 @@ TEST(Styles, PluginsLoadFromThePathAndBadOnesAreRefused) {
                  dir);
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_GE(read_exr(out).channel("ox_hair.Y"), 0);
-  for (const char* bad : {"bad_abi", "no_entry"}) {
+  // A bad plugin is skipped with a warning naming it; the command goes on with the others.
+  // bad_abi aborts if it is ever loaded: its fingerprint must stop it first.
+  for (const char* bad : {"bad_abi", "no_entry", "dup_style"}) {
     const std::string folder = std::string(TSUN_BUILD_DIR) + "/test_plugins/" + bad;
-    expect_refused_command("styles --plugin-path " + folder, std::string(bad) + ".so", dir,
-                           (dir / "none").string());
+    Result skipped = run("styles --plugin-path " + folder + " --plugin-path " + plugins, dir);
+    EXPECT_EQ(skipped.status, 0) << bad << ": " << skipped.err;
+    EXPECT_NE(skipped.err.find(std::string("tsun: warning: ") + folder + "/" + bad +
+                               ".so: plugin skipped"),
+              std::string::npos)
+        << skipped.err;
+    EXPECT_NE(skipped.out.find("ox_hair"), std::string::npos) << bad;
+    EXPECT_NE(skipped.out.find("outline  (layer outline.Y)"), std::string::npos) << bad;
   }
   Result abi =
       run("styles --plugin-path " + std::string(TSUN_BUILD_DIR) + "/test_plugins/bad_abi", dir);
   EXPECT_NE(abi.err.find("ABI"), std::string::npos) << abi.err;
+  Result dup =
+      run("styles --plugin-path " + std::string(TSUN_BUILD_DIR) + "/test_plugins/dup_style", dir);
+  EXPECT_NE(dup.err.find("registered twice"), std::string::npos) << dup.err;
+  EXPECT_EQ(dup.out.find("outline_again"), std::string::npos) << dup.out;
+  // A plugin in a folder every user may write to is not loaded.
+  const fs::path open_folder = dir / "open";
+  fs::create_directories(open_folder);
+  fs::copy_file(plugins + "/ox_hair.so", open_folder / "ox_hair.so");
+  fs::permissions(open_folder, fs::perms::all);
+  Result open = run("styles ox_hair --plugin-path " + open_folder.string(), dir);
+  EXPECT_EQ(open.status, 2) << open.err;
+  EXPECT_NE(open.err.find("writable by every user"), std::string::npos) << open.err;
+  fs::permissions(open_folder, fs::perms::others_write, fs::perm_options::remove);
+  fs::permissions(open_folder / "ox_hair.so", fs::perms::others_write, fs::perm_options::add);
+  open = run("styles ox_hair --plugin-path " + open_folder.string(), dir);
+  EXPECT_EQ(open.status, 2) << open.err;
+  EXPECT_NE(open.err.find("ox_hair.so is writable by every user"), std::string::npos) << open.err;
   expect_refused_command(
       "render " + sample_scene() + kSmall + " --set 'styles=[{style: hemp}]' -o " + out + "x",
       "(registered: axe_cut, boneless, hemp_fiber", dir, out + "x");
