@@ -22,6 +22,7 @@ add_library(tsun_core STATIC
   src/tsun/core/hash.cpp
   src/tsun/core/path.cpp
   src/tsun/core/image_file.cpp
+  src/tsun/core/budget.cpp
   src/tsun/core/params.cpp
   src/tsun/core/yaml_reader.cpp
   src/tsun/core/config_path.cpp

@@ -1,5 +1,8 @@
 #include "tsun/brush/strokes_file.h"
 
+#include "tsun/brush/bristles.h"
+#include "tsun/core/budget.h"
+
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -68,6 +71,15 @@ StrokeSheet load_strokes_file(const std::string& path) {
   const YAML::Node list = root["strokes"];
   if (!list) r.fail(root, "strokes", "the file has no strokes: add a 'strokes' list");
   if (!list.IsSequence()) r.fail(list, "strokes", "strokes must be a list");
+  // The sheet: a float per papel for each layer and about 16 more (ink, water, the paper's
+  // fibres and the diffusion's fields), checked before anything is allocated.
+  const double sheet_mb =
+      double(sheet.width) * sheet.height * 4 * (16 + double(sheet.layers.size())) / (1024.0 * 1024);
+  if (sheet_mb > max_memory_mb())
+    r.fail(root["paper"] ? root["paper"] : root, "paper",
+           fmt::format("a {}x{} sheet with {} layers takes {}", sheet.width, sheet.height,
+                       sheet.layers.size(), memory_limit_text(sheet_mb)));
+  double work = 0;
   std::set<uint64_t> ids;
   for (size_t i = 0; i < list.size(); ++i) {
     const std::string p = fmt::format("strokes[{}]", i);
@@ -115,6 +127,22 @@ StrokeSheet load_strokes_file(const std::string& path) {
     s.brush = brush_params_from(
         n["brush"] ? read_preset_map(r, n["brush"], p + ".brush", brush_presets(), folder, brush)
                    : brush);
+    // The brush's work and its dry-out table grow with bristles x length: predicted from the
+    // control polygon (the spline is close to it) before a bristle moves.
+    double length = 2;
+    for (size_t k = 1; k < s.points.size(); ++k)
+      length += (s.points[k].position - s.points[k - 1].position).length();
+    const double bristles =
+        double(bristle_sites(s.brush.base_angle, s.brush.bristles_per_radius).size());
+    work += bristles * length;
+    if (work > max_work())
+      r.fail(n, p,
+             fmt::format("the strokes up to {} take {} bristles x {:.0f} pixels: {}", p, bristles,
+                         length, work_limit_text(work)));
+    if (s.brush.dry_out > 0 && bristles * length / (1024.0 * 1024.0) > max_memory_mb())
+      r.fail(n, p,
+             fmt::format("{}'s dry-out table ({} bristles x {:.0f} pixels) takes {}", p, bristles,
+                         length, memory_limit_text(bristles * length / (1024.0 * 1024.0))));
     sheet.strokes.push_back(std::move(s));
   }
   YAML::Emitter emitter;

@@ -1,5 +1,7 @@
 #include "tsun/picture/painting_file.h"
 
+#include "tsun/core/budget.h"
+
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -58,6 +60,10 @@ PaintingFile load_painting_file(const std::string& path, const ColourManager& co
   }
   out.picture = load_picture(picture, space, colour);
   const int W = out.picture.lightness.width(), H = out.picture.lightness.height();
+  // The sheet is the picture's size: a float per papel for the three layers and about 16 more.
+  if (const double mb = double(W) * H * 4 * (16 + 3) / (1024.0 * 1024); mb > max_memory_mb())
+    r.fail(root["picture"], "picture",
+           fmt::format("a sheet the picture's size ({}x{}) takes {}", W, H, memory_limit_text(mb)));
 
   out.paper = read_paper_setup(r, root, folder, {});
   if (root["ink_color"]) out.ink_color = r.triple(root["ink_color"], "ink_color", 0, 1);
@@ -93,6 +99,25 @@ PaintingFile load_painting_file(const std::string& path, const ColourManager& co
     const std::vector<ParamDecl> decls = texture_param_decls_2d(style);
     ParamSet values = defaults_of(decls);
     r.params(n, p, decls, p, values, {"style", "contour", "corners", "brush", "contour_tension"});
+    {
+      // Placing knots (place_knots) throws darts over the region and looks for neighbours in
+      // cells of the smaller radius, as far as the larger: the work grows with the square of
+      // their ratio, the cell grid with the picture over the smaller radius squared. Predicted
+      // over the whole picture before a dart is thrown.
+      const double r1 = values.real("exclusive_radius"), r2 = values.real("exclusive_radius_lit");
+      const double r_dark = std::min(r1, r2), r_max = std::max(r1, r2);
+      const double darts = std::min(4e6, 40.0 * W * H / (M_PI * r_dark * r_dark));
+      const double reach = std::ceil(r_max / r_dark), cells = (2 * reach + 1) * (2 * reach + 1);
+      const double grid_mb = std::ceil(W / r_dark) * std::ceil(H / r_dark) * 24 / (1024.0 * 1024);
+      if (darts * cells > max_work())
+        r.fail(n, p,
+               fmt::format("{}: exclusive radii {} and {} make the knot search {}", p, r1, r2,
+                           work_limit_text(darts * cells)));
+      if (grid_mb > max_memory_mb())
+        r.fail(n, p,
+               fmt::format("{}: exclusive radius {} makes the knot grid {}", p, r_dark,
+                           memory_limit_text(grid_mb)));
+    }
 
     // The contour: a closed path, its last point repeating the first.
     const YAML::Node c = n["contour"];
