@@ -20,6 +20,7 @@
 #include "stats_json.h"
 #include "stroke.h"
 #include "tsun/brush/brush_params.h"
+#include "tsun/core/image_file.h"
 #include "tsun/output/atomic_file.h"
 #include "tsun/output/colour.h"
 #include "tsun/paper/paper_params.h"
@@ -83,6 +84,15 @@ bool complete_exr(const std::string& path) {
   const bool ok = in && in->open(path, spec) && spec.width > 0;
   OIIO::geterror();  // a broken frame is re-rendered; its message is not printed at exit
   return ok;
+}
+
+bool complete_preview(const std::string& path) {
+  if (!fs::exists(path)) return false;
+  try {
+    return open_image_file(path, "the preview")->spec().width > 0;
+  } catch (const InputError&) {
+    return false;
+  }
 }
 
 std::vector<Override> overrides_of(const RenderOptions& o) {
@@ -174,7 +184,10 @@ int run_render(const RenderOptions& o) {
     const std::string path = expand_frame_pattern(pattern, frame);
     const std::string preview_path = preview.empty() ? "" : expand_frame_pattern(preview, frame);
     std::string label = fmt::format("frame {} ({}/{})", frame, i + 1, frames.size());
-    if (o.skip_existing && complete_exr(path)) {
+    // A frame is done when its EXR and its preview both landed (a kill between the two left
+    // the EXR alone, and the frame was never finished).
+    if (o.skip_existing && complete_exr(path) &&
+        (preview_path.empty() || complete_preview(preview_path))) {
       progress.line(fmt::format("skipped {} (exists)", path));
       progress.update(double(i + 1) / frames.size(), label);
       continue;

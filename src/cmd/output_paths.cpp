@@ -1,6 +1,10 @@
 #include "output_paths.h"
 
 #include <fmt/format.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <filesystem>
 
@@ -15,6 +19,11 @@ void check_folder(const std::string& path, const char* what) {
   if (!folder.empty() && !fs::is_directory(folder))
     throw InputError(
         fmt::format("{} folder '{}' does not exist (create it first)", what, folder.string()));
+  // Not the user's input but the machine's state (exit 1), found before any work is done.
+  const std::string f = folder.empty() ? "." : folder.string();
+  if (::access(f.c_str(), W_OK | X_OK) != 0)
+    throw Failure(fmt::format("{}: cannot write to the {} folder '{}': {}", path, what, f,
+                              std::strerror(errno)));
 }
 
 void refuse_to_overwrite(const std::string& output, const std::vector<std::string>& inputs) {
