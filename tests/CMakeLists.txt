@@ -17,10 +17,10 @@ target_link_libraries(tsun_e2e_tests PRIVATE tsun_core GTest::gtest GTest::gtest
 add_dependencies(tsun_e2e_tests tsun)
 gtest_discover_tests(tsun_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
-# The shipped OCIO config must pass OpenColorIO's own checker.
+# The shipped OCIO config must pass OpenColorIO's own checker (its exit status and its report).
 add_test(NAME ocio_config_passes_ociocheck
-         COMMAND ociocheck --iconfig ${CMAKE_SOURCE_DIR}/config/ocio/config.ocio)
-set_tests_properties(ocio_config_passes_ociocheck PROPERTIES PASS_REGULAR_EXPRESSION "Validation[^\n]*\n[ ]*passed")
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/colour/ociocheck_test.sh
+                 ${CMAKE_SOURCE_DIR}/config/ocio/config.ocio)
 
 # Broken plugins for the bad-input tests, each in a folder of its own.
 foreach(_bad bad_abi no_entry dup_style)

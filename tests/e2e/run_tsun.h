@@ -19,24 +19,38 @@ struct Result {
   std::string out, err;
 };
 
+// Temporary files (tsun's are .NAME.XXXXXX.tmp) anywhere under `dir`.
+inline std::vector<std::filesystem::path> temporaries_in(const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> found;
+  std::error_code ec;
+  for (auto it = std::filesystem::recursive_directory_iterator(dir, ec);
+       !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec))
+    if (it->path().extension() == ".tmp") found.push_back(it->path());
+  return found;
+}
+
+// Runs tsun in `dir` (so a default output name lands there, never in the source or build
+// tree), and checks after every run, whatever it wrote, that no temporary file is left.
 inline Result run(const std::string& args, const std::filesystem::path& dir) {
   auto out = dir / "stdout.txt", err = dir / "stderr.txt";
   // Surface caches go to the test's folder, not the user's ~/.cache (unless a test says).
   const std::string cache = args.find("--cache") == std::string::npos
                                 ? "TSUN_CACHE_DIR=" + (dir / "cache").string() + " "
                                 : std::string();
-  std::string cmd = cache + std::string(TSUN_BINARY) + " " + args + " >" + out.string() + " 2>" +
-                    err.string() + " </dev/null";
+  std::string cmd = "cd '" + dir.string() + "' && " + cache + std::string(TSUN_BINARY) + " " +
+                    args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
   int raw = std::system(cmd.c_str());
   Result r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   r.out = testing::read_bytes(out);
   r.err = testing::read_bytes(err);
+  for (const auto& t : temporaries_in(dir))
+    ADD_FAILURE() << "temporary left behind by 'tsun " << args << "': " << t;
   return r;
 }
 
 // Runs a tsun command that must be refused as bad input: exit status 2, one error line that
-// mentions `must_mention`, `output` not written, no temporary file left in `dir`.
+// mentions `must_mention`, `output` not written (and, as after every run, no temporary left).
 inline void expect_refused_command(const std::string& command, const std::string& must_mention,
                                    const std::filesystem::path& dir, const std::string& output) {
   Result r = run(command, dir);
@@ -48,8 +62,6 @@ inline void expect_refused_command(const std::string& command, const std::string
   std::string ours = r.err.substr(std::min(r.err.size(), r.err.find("tsun: error: ")));
   EXPECT_EQ(std::count(ours.begin(), ours.end(), '\n'), 1) << ours;
   EXPECT_FALSE(std::filesystem::exists(output)) << output;
-  for (const auto& entry : std::filesystem::directory_iterator(dir))
-    EXPECT_NE(entry.path().extension(), ".tmp") << "temporary left behind: " << entry.path();
 }
 
 // The text of `page` (README.md or a page under docs/, relative to the source folder) between

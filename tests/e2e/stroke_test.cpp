@@ -42,16 +42,51 @@ TEST(Stroke, ShippedStrokesFilesPaintWithTheirLayers) {
   EXPECT_GT(row1, 0);
   EXPECT_GT(row2, 0);
 
+  // Fig 5.6: two contours of vertical strokes, the right one pressed harder at its turning
+  // points (0.8 against 0.6), so it swells wider (eq. 5.6); the sheet between is bare paper.
   r = run("stroke " + strokes_sample("fig5_6_vertical.yaml") + " -o " + (dir / "v.exr").string(),
           dir);
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_GE(read_exr(dir / "v.exr").channel("strokes.Y"), 0);
+  {
+    Exr v = read_exr(dir / "v.exr");
+    const int c = v.channel("strokes.Y");
+    ASSERT_GE(c, 0);
+    const int W = v.spec.width, H = v.spec.height;
+    size_t left = 0, right = 0, bare = 0;
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        const float k = v.at(size_t(y) * W + x, c);
+        if (k > 0.05f) (x < W / 2 ? left : right) += 1;
+        bare += k < 0.01f;
+      }
+    EXPECT_GT(left, 2000u) << "the left contour is missing";
+    EXPECT_GT(double(right), 1.05 * double(left)) << "pressure 0.8 should swell wider than 0.6";
+    EXPECT_GT(double(bare), 0.8 * W * H) << "most of the sheet is bare paper";
+  }
+  // Fig 4.7: a dense stroke laid into a still-wet dilute one runs out into it (left); laid after
+  // it dried, it stays where it was put (right): the dense ink covers more on the left.
   r = run("stroke " + strokes_sample("fig4_7_wet_in_wet.yaml") + " -o " + (dir / "w.exr").string(),
           dir);
   ASSERT_EQ(r.status, 0) << r.err;
-  Exr w = read_exr(dir / "w.exr");
-  EXPECT_GE(w.channel("dilute.Y"), 0);
-  EXPECT_GE(w.channel("dense.Y"), 0);
+  {
+    Exr w = read_exr(dir / "w.exr");
+    const int dilute = w.channel("dilute.Y"), dense = w.channel("dense.Y");
+    ASSERT_GE(dilute, 0);
+    ASSERT_GE(dense, 0);
+    const int W = w.spec.width, H = w.spec.height;
+    size_t dense_left = 0, dense_right = 0, dilute_left = 0, dilute_right = 0;
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        const size_t p = size_t(y) * W + x;
+        if (w.at(p, dense) > 0.02f) (x < W / 2 ? dense_left : dense_right) += 1;
+        if (w.at(p, dilute) > 0.02f) (x < W / 2 ? dilute_left : dilute_right) += 1;
+      }
+    EXPECT_GT(dilute_left, 5000u);
+    EXPECT_GT(dilute_right, 5000u);
+    EXPECT_GT(dense_right, 500u) << "the dry-on-dry dense stroke is missing";
+    EXPECT_GT(double(dense_left), 1.4 * double(dense_right))
+        << "wet in wet should feather the dense ink out into the dilute stroke";
+  }
 }
 
 TEST(Stroke, BadStrokesFilesAreRefusedAtTheirLineAndColumn) {

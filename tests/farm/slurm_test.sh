@@ -137,11 +137,23 @@ for f in 1 2; do
   if [ ! -f "$work/big/f.000$f.exr" ]; then killed=$((killed + 1)); fi
 done
 [ $killed -ge 1 ] || fail "the killed frame is at its final path"
-for f in "$work"/big/f.*.exr; do
-  [ -e "$f" ] || continue
-  "$tsun" info "$f" > /dev/null || fail "$f is there but not a complete EXR"
+# Every file in the folder, dot-named temporaries included (the glob f.*.exr missed them): a
+# frame's name holds a complete EXR; anything else may only be a temporary of a killed write
+# (.f.NNNN.exr.XXXXXX.tmp; SIGKILL cannot be caught, so it may stay until it is an hour old).
+temporaries=0
+shopt -s dotglob nullglob
+for f in "$work"/big/*; do
+  name=$(basename "$f")
+  if [[ $name =~ ^f\.[0-9]{4}\.exr$ ]]; then
+    "$tsun" info "$f" > /dev/null || fail "$f is there but not a complete EXR"
+  elif [[ $name =~ ^\.f\.[0-9]{4}\.exr\.[A-Za-z0-9]{6}\.tmp$ ]]; then
+    temporaries=$((temporaries + 1))
+  else
+    fail "unexpected file $name in the output folder"
+  fi
 done
-echo "the killed task left no file at the frame's final path ($(basename "$victim"))"
+shopt -u dotglob nullglob
+echo "the killed task left no file at the frame's final path ($(basename "$victim"); $temporaries temporaries)"
 "$submit" "$scene" --tsun "$tsun" --logs "$work/logs3" --cache-dir "$work/cache" \
   "${submit_sets[@]}" -f 1-2 --chunk 1 -o "$work/big/f.####.exr" --wait > /dev/null \
   || fail "the rerun failed"
