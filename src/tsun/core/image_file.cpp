@@ -10,12 +10,20 @@ namespace tsun {
 std::unique_ptr<OIIO::ImageInput> open_image_file(const std::string& path,
                                                   const std::string& what) {
   const SourceLocation file{path, 0, 0};
-  // create() without opening picks the reader by extension only.
-  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::create(path);
+  // ImageInput::create(path) looks at the content when the extension's reader does not like it
+  // (seen with OIIO 2.4: a TIFF named .png comes back as a TIFF reader), so the reader is made
+  // from the format name that the extension maps to.
+  const std::string dotted = lower_extension(path);
+  const std::string ext = dotted.empty() ? dotted : dotted.substr(1);
+  std::string format;
+  for (const auto& [name, extensions] : OIIO::get_extension_map())
+    for (const std::string& e : extensions)
+      if (format.empty() && e == ext) format = name;
+  std::unique_ptr<OIIO::ImageInput> in =
+      format.empty() ? nullptr : OIIO::ImageInput::create(format);
   if (!in) {
-    std::string why = OIIO::geterror();  // taken, so OIIO does not print it at exit
-    throw InputError(
-        file, fmt::format("cannot read {}: no image reader for '{}'", what, lower_extension(path)));
+    OIIO::geterror();  // taken, so OIIO does not print it at exit
+    throw InputError(file, fmt::format("cannot read {}: no image reader for '{}'", what, dotted));
   }
   if (!in->valid_file(path)) {
     OIIO::geterror();

@@ -1,0 +1,2 @@
+terrain: {source: ../scene/dem.png}
+camera: {file: chan_fov_zero.chan}

@@ -1,0 +1,2 @@
+terrain: {source: ../scene/dem.png}
+camera: {file: chan_frame_1e300.chan}

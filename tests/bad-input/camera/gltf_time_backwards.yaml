@@ -1,0 +1,2 @@
+terrain: {source: ../scene/dem.png}
+camera: {file: gltf_time_backwards.gltf}

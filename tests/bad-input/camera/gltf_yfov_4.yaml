@@ -1,0 +1,2 @@
+terrain: {source: ../scene/dem.png}
+camera: {file: gltf_yfov_4.gltf}

@@ -1,0 +1,2 @@
+picture: rock.png
+[regions]: []

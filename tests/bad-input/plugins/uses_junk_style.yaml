@@ -1,0 +1,2 @@
+terrain: {source: ../scene/dem.png}
+styles: [{style: junk_style}]

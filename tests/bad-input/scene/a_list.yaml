@@ -1,0 +1,2 @@
+- terrain
+- camera

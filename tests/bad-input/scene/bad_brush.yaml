@@ -1,0 +1,1 @@
+wetness: [not, a, number]

@@ -1,0 +1,3 @@
+terrain:
+  source: dem.png
+   cell_size: 3

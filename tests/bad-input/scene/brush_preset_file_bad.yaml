@@ -1,0 +1,2 @@
+terrain: {source: dem.png}
+brush: {preset: bad_brush.yaml}

@@ -1,0 +1,3 @@
+terrain: {source: dem.png}
+camera:
+  keys: [{frame: 1}]

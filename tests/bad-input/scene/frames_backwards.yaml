@@ -1,0 +1,3 @@
+terrain: {source: dem.png}
+render:
+  frames: 24-1

@@ -1,0 +1,3 @@
+terrain: {source: dem.png}
+render:
+  frames: 1-999999999

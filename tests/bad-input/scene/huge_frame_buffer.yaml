@@ -1,0 +1,2 @@
+terrain: {source: dem.png}
+render: {width: 65536, height: 65536}

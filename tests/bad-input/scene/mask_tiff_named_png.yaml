@@ -1,0 +1,2 @@
+terrain: {source: dem.png}
+styles: [{style: hemp_fiber, mask: tiff_mask.png}]

@@ -1,0 +1,3 @@
+terrain: {source: dem.png}
+render:
+  width: .nan

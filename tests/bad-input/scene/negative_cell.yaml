@@ -1,0 +1,1 @@
+terrain: {source: dem.png, cell_size: -3}

@@ -1,0 +1,1 @@
+render: {width: 10}

@@ -1,0 +1,2 @@
+terrain: {source: dem.png}
+{[1, 2]: 3}: 4

@@ -1,0 +1,2 @@
+terrain: {source: dem.png}
+output: {path: out.png}

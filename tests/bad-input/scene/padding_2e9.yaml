@@ -1,0 +1,2 @@
+terrain: {source: dem.png}
+output: {path: f.$F2000000000.exr}

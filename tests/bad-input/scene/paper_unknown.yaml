@@ -1,0 +1,2 @@
+terrain: {source: dem.png}
+paper: {preset: papyrus}

@@ -1,0 +1,3 @@
+terrain: {source: dem.png}
+render:
+  width: [1, 2]

@@ -1,0 +1,3 @@
+strokes:
+  - points: [[1, 2], [30, 4]]
+    layer: sky

@@ -1,0 +1,2 @@
+strokes:
+  - {[points]: 1}
