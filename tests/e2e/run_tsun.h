@@ -31,14 +31,18 @@ inline std::vector<std::filesystem::path> temporaries_in(const std::filesystem::
 
 // Runs tsun in `dir` (so a default output name lands there, never in the source or build
 // tree), and checks after every run, whatever it wrote, that no temporary file is left.
-inline Result run(const std::string& args, const std::filesystem::path& dir) {
+// `timeout_seconds` > 0 runs it under timeout(1): a hang ends with status 124.
+inline Result run(const std::string& args, const std::filesystem::path& dir,
+                  int timeout_seconds = 0) {
   auto out = dir / "stdout.txt", err = dir / "stderr.txt";
   // Surface caches go to the test's folder, not the user's ~/.cache (unless a test says).
   const std::string cache = args.find("--cache") == std::string::npos
                                 ? "TSUN_CACHE_DIR=" + (dir / "cache").string() + " "
                                 : std::string();
-  std::string cmd = "cd '" + dir.string() + "' && " + cache + std::string(TSUN_BINARY) + " " +
-                    args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
+  const std::string limit =
+      timeout_seconds > 0 ? "timeout " + std::to_string(timeout_seconds) + " " : std::string();
+  std::string cmd = "cd '" + dir.string() + "' && " + cache + limit + std::string(TSUN_BINARY) +
+                    " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
   int raw = std::system(cmd.c_str());
   Result r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;

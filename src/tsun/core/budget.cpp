@@ -23,7 +23,7 @@ double max_memory_mb() {
 }
 
 double max_work() {
-  return from_environment("TSUN_MAX_WORK", 1e10);
+  return from_environment("TSUN_MAX_WORK", 1e9);
 }
 
 std::string memory_limit_text(double needed_mb) {

@@ -1,7 +1,7 @@
 // Limits on the memory and work tsun predicts before it starts, for what has no scene key of
 // its own (strokes files, painting files). Read from the environment each time they are asked
-// (no global state): TSUN_MAX_MEMORY_MB (default 8192) and TSUN_MAX_WORK (default 1e10 steps:
-// bristle steps of the brush, cells visited placing paint2d's knots; about 200 s of brush).
+// (no global state): TSUN_MAX_MEMORY_MB (default 8192) and TSUN_MAX_WORK (default 1e9 steps:
+// bristle steps of the brush, cells visited placing paint2d's knots; about 20 s of brush).
 #pragma once
 #include <string>
 

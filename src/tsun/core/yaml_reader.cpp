@@ -32,7 +32,7 @@ bool is_index(const std::string& s) {
 // on `{[1, 2]: 3}` when a reader asks for the key as a string). The walk keeps its own stack and
 // a node budget: aliases share nodes, so a "billion laughs" file is refused, not walked for ever.
 void check_keys_are_scalars(const YAML::Node& root, const std::string& file) {
-  constexpr size_t kMaxNodes = 10 * 1000 * 1000;
+  constexpr size_t kMaxNodes = 1000 * 1000;
   std::vector<YAML::Node> todo{root};
   size_t visited = 0;
   while (!todo.empty()) {

@@ -97,6 +97,9 @@ void check_declared_counts(const std::string& path) {
       }
     }
     close_element();
+    // OpenMesh 9 reads a header without end_header for ever (seen here).
+    if (head.find("end_header") == std::string::npos)
+      throw InputError({path, 0, 0}, "the PLY header has no end_header (in its first 64 KB)");
   } else if (ext == ".off") {
     // "[ST][C][N][4]OFF [BINARY]", then (on that line or the next) vertex, face and edge counts.
     std::string text;
