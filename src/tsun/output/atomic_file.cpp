@@ -9,10 +9,9 @@
 #include <cerrno>
 #include <chrono>
 #include <csignal>
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <random>
 
 #include "tsun/core/error.h"
 
@@ -37,20 +36,28 @@ struct Slot {
 Slot g_temporaries[kSlots];
 static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs lock-free atomics");
 
-// One registration, for the life of a write.
+// One slot, for the life of a write. The path is published before the file is created (and
+// withdrawn if creating it fails), so there is no moment when the file exists unregistered: a
+// signal between the two finds a name with no file yet, and unlink() does nothing.
 class Registered {
  public:
-  explicit Registered(const std::string& path) {
-    if (path.size() + 1 > kPathBytes) return;
+  Registered() {
     for (Slot& s : g_temporaries) {
       int expected = Free;
       if (s.state.compare_exchange_strong(expected, Filling)) {
-        std::memcpy(s.path, path.c_str(), path.size() + 1);
-        s.state.store(Ready, std::memory_order_release);
         slot_ = &s;
         return;
       }
     }
+  }
+  void publish(const std::string& path) {
+    if (!slot_ || path.size() + 1 > kPathBytes) return;
+    slot_->state.store(Filling, std::memory_order_release);
+    std::memcpy(slot_->path, path.c_str(), path.size() + 1);
+    slot_->state.store(Ready, std::memory_order_release);
+  }
+  void withdraw() {
+    if (slot_) slot_->state.store(Filling, std::memory_order_release);
   }
   ~Registered() {
     if (slot_) slot_->state.store(Free, std::memory_order_release);
@@ -62,25 +69,38 @@ class Registered {
   Slot* slot_ = nullptr;
 };
 
+// Creates `.NAME.XXXXXX.tmp` in `folder` as mkstemp does (O_CREAT | O_EXCL, six random
+// characters, retried on a clash) but publishing each name in `reg` before trying it. The
+// mode is 0666 less the umask, as a plain open would give.
+std::string create_temporary(const fs::path& folder, const std::string& name, Registered& reg) {
+  static const char kChars[] = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
+  std::random_device random;
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    std::string suffix(6, 'x');
+    for (char& c : suffix) c = kChars[random() % (sizeof kChars - 1)];
+    const std::string tmp = (folder / ("." + name + "." + suffix + ".tmp")).string();
+    reg.publish(tmp);
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+    if (fd >= 0) {
+      ::close(fd);
+      return tmp;
+    }
+    const int err = errno;
+    reg.withdraw();
+    if (err != EEXIST)
+      throw Failure(fmt::format("{}: cannot create a file in {}: {}", (folder / name).string(),
+                                folder.string(), std::strerror(err)));
+  }
+  throw Failure(fmt::format("{}: cannot find a free temporary name in {}", (folder / name).string(),
+                            folder.string()));
+}
+
 extern "C" void remove_temporaries_and_die(int sig) {
   for (Slot& s : g_temporaries)
     if (s.state.load(std::memory_order_acquire) == Ready) ::unlink(s.path);
   // End by the same signal, with its default action, so the parent sees what happened.
   ::signal(sig, SIG_DFL);
   ::raise(sig);
-}
-
-// The permissions a plain open() would have given: mkstemp makes 0600.
-// Read from /proc (umask() would set it, racing with other threads); 022 if unknown.
-mode_t default_mode() {
-  mode_t mask = 022;
-  if (FILE* f = std::fopen("/proc/self/status", "r")) {
-    char line[256];
-    while (std::fgets(line, sizeof line, f))
-      if (std::strncmp(line, "Umask:", 6) == 0) mask = mode_t(std::strtol(line + 6, nullptr, 8));
-    std::fclose(f);
-  }
-  return 0666 & ~mask;
 }
 
 void fsync_path(const std::string& path, int flags, const std::string& what) {
@@ -129,14 +149,8 @@ void write_atomically(const std::string& path,
       final_path.parent_path().empty() ? fs::path(".") : final_path.parent_path();
   const std::string name = final_path.filename().string();
   remove_stale_temporaries(folder, name);
-  std::string tmp = (folder / ("." + name + ".XXXXXX.tmp")).string();
-  const int fd = ::mkstemps(tmp.data(), 4);
-  if (fd < 0)
-    throw Failure(fmt::format("{}: cannot create a file in {}: {}", path, folder.string(),
-                              std::strerror(errno)));
-  ::fchmod(fd, default_mode());
-  ::close(fd);
-  Registered registered(tmp);
+  Registered registered;
+  const std::string tmp = create_temporary(folder, name, registered);
   try {
     write(tmp);
     fsync_path(tmp, O_RDONLY, path);

@@ -1,5 +1,6 @@
 // Files appear whole or not at all: written under a unique temporary name in the same folder
-// (mkstemp: O_CREAT | O_EXCL, so two hosts or containers on shared storage never share one),
+// (random, made with O_CREAT | O_EXCL | O_NOFOLLOW as mkstemp does, so two hosts or containers on
+// shared storage never share one),
 // flushed to disk (fsync of the file, then of the folder after the rename), then renamed into
 // place (atomic on one file system). A temporary is removed if the write fails, and on SIGINT
 // or SIGTERM once install_temporary_cleanup() has run; SIGKILL leaves at most a temporary,
