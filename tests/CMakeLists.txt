@@ -8,7 +8,8 @@ gtest_discover_tests(tsun_unit_tests DISCOVERY_TIMEOUT 60)
 
 # End to end: the tsun command on the sample and on bad input.
 add_executable(tsun_e2e_tests e2e/render_test.cpp e2e/bad_input_test.cpp e2e/stroke_test.cpp
-  e2e/styles_test.cpp e2e/paint2d_test.cpp e2e/dcc_test.cpp e2e/look_test.cpp)
+  e2e/styles_test.cpp e2e/paint2d_test.cpp e2e/dcc_test.cpp e2e/look_test.cpp
+  e2e/corpus_test.cpp e2e/faults_test.cpp)
 target_compile_definitions(tsun_e2e_tests PRIVATE
   TSUN_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TSUN_BINARY="$<TARGET_FILE:tsun>")
 target_include_directories(tsun_e2e_tests PRIVATE support)
@@ -17,13 +18,13 @@ target_link_libraries(tsun_e2e_tests PRIVATE tsun_core GTest::gtest GTest::gtest
 add_dependencies(tsun_e2e_tests tsun)
 gtest_discover_tests(tsun_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
-# The shipped OCIO config must pass OpenColorIO's own checker.
+# The shipped OCIO config must pass OpenColorIO's own checker (its exit status and its report).
 add_test(NAME ocio_config_passes_ociocheck
-         COMMAND ociocheck --iconfig ${CMAKE_SOURCE_DIR}/config/ocio/config.ocio)
-set_tests_properties(ocio_config_passes_ociocheck PROPERTIES PASS_REGULAR_EXPRESSION "Validation[^\n]*\n[ ]*passed")
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/colour/ociocheck_test.sh
+                 ${CMAKE_SOURCE_DIR}/config/ocio/config.ocio)
 
 # Broken plugins for the bad-input tests, each in a folder of its own.
-foreach(_bad bad_abi no_entry)
+foreach(_bad bad_abi no_entry dup_style)
   add_library(test_plugin_${_bad} MODULE plugins/${_bad}.cpp)
   set_target_properties(test_plugin_${_bad} PROPERTIES PREFIX "" OUTPUT_NAME ${_bad}
     LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test_plugins/${_bad})

@@ -32,6 +32,7 @@ struct TerrainSettings {
   int subdivision_level = 0;
   SubdivisionScheme subdivision_scheme = SubdivisionScheme::Auto;
   double subdivision_max_memory_mb = 8192;
+  double max_memory_mb = 8192;  // refuse a height grid whose mesh is predicted bigger
 };
 
 struct CameraKey {
