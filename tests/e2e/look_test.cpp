@@ -1,7 +1,7 @@
 // Issue 14: frames that read as ink paintings, as a new user makes them: a bare real DEM, the
-// default (painter's) camera, every style at its defaults, 960x540. Each goal is measured from
-// the EXR (tests/support/look_metrics.h; `build/bin/tsun_look FRAME.exr [LAYER]` prints the same
-// numbers). A style alone is judged by its own layer of the combined frame.
+// default (painter's) camera, every style at its defaults, 960x540 and 1920x1080. Each goal is
+// measured from the EXR (tests/support/look_metrics.h; `build/bin/tsun_look FRAME.exr [LAYER]`
+// prints the same numbers). A style alone is judged by its own layer of the combined frame.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -16,17 +16,16 @@ struct Dem {
   const char* name;
   const char* file;  // under samples/
   double cell_size, height_scale;
-  // Whether texture covers 45% of the darkest quarter here yet. Not on the bare Li River DEM:
-  // its default view is a broad, gently sloping hill whose faces (90 m) are 20 px wide on
-  // screen, and the texture has one streamline a face, so its strokes lie too far apart (33% of
-  // the darkest quarter); issue 14 stays open for it.
-  bool dark_cover;
+  int width, height;  // the goals hold at 960x540 and at 1920x1080
 };
 
 const Dem kDems[] = {
-    {"karakoram", "karakoram/karakoram_648x648_u16_feet.png", 90, 0.3048, true},
-    {"li_river", "li_river/yangshuo_li_river_648x648_u16_feet.png", 90, 0.3048, false},
-    {"st_helens", "st_helens/st_helens_crater_2006_303x442_f32_utm10n.tif", 10, 1, true},
+    {"karakoram", "karakoram/karakoram_648x648_u16_feet.png", 90, 0.3048, 960, 540},
+    {"li_river", "li_river/yangshuo_li_river_648x648_u16_feet.png", 90, 0.3048, 960, 540},
+    {"st_helens", "st_helens/st_helens_crater_2006_303x442_f32_utm10n.tif", 10, 1, 960, 540},
+    {"karakoram_1080", "karakoram/karakoram_648x648_u16_feet.png", 90, 0.3048, 1920, 1080},
+    {"li_river_1080", "li_river/yangshuo_li_river_648x648_u16_feet.png", 90, 0.3048, 1920, 1080},
+    {"st_helens_1080", "st_helens/st_helens_crater_2006_303x442_f32_utm10n.tif", 10, 1, 1920, 1080},
 };
 
 void PrintTo(const Dem& dem, std::ostream* os) {
@@ -41,7 +40,7 @@ look::Frame render_all_styles(const Dem& dem, const std::filesystem::path& dir) 
       fmt::format("terrain: {{source: {}/samples/{}, cell_size: {}, height_scale: {}}}\nstyles:\n",
                   TSUN_SOURCE_DIR, dem.file, dem.cell_size, dem.height_scale);
   for (const char* s : kStyles) scene += fmt::format("  - {{style: {}}}\n", s);
-  scene += "render: {width: 960, height: 540}\n";
+  scene += fmt::format("render: {{width: {}, height: {}}}\n", dem.width, dem.height);
   const std::string file = testing::write_text(dir / "scene.yaml", scene);
   const std::string out = (dir / "frame.exr").string();
   Result r = run("render " + file + " --progress none -o " + out, dir);
@@ -67,18 +66,13 @@ TEST_P(Look, ReadsAsAnInkPainting) {
   EXPECT_GE(all.ink_p99, 0.85);
   // The light has a painter's range, and texture covers the dark rock.
   EXPECT_LT(all.luminance_p5, 0.35);
-  if (dem.dark_cover) EXPECT_GE(all.texture_dark_cover, 0.45);
+  EXPECT_GE(all.texture_dark_cover, 0.45);
   // Each style alone: its own layer pales with distance too, and is never black far away.
   for (const char* style : kStyles) {
     ASSERT_TRUE(f.layers.count(style)) << style;
     const look::Metrics m = look::measure(f, &f.layers.at(style));
     EXPECT_LE(m.far_dark, 0.01) << style;
-    // Not yet for the outline on every DEM: where the nearest plane is one broad smooth face (a
-    // glacier, a crater floor) it has few silhouettes or ridges, so the far plane's pale lines
-    // outweigh it (far/near 1.5 on Karakoram, 0.72 on St Helens; 0.30 on the Li River, checked);
-    // issue 14 stays open for it.
-    if (std::string(style) != "outline" || std::string(dem.name) == "li_river")
-      EXPECT_LE(m.far_to_near, 0.5) << style;
+    EXPECT_LE(m.far_to_near, 0.5) << style;
   }
 }
 

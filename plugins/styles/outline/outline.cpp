@@ -239,7 +239,7 @@ StyleInfo tsun_style_outline() {
           ParamDecl::real("far_folds", 0.4, 0, 1,
                           "where the mist takes more than this share of the tone, only lines "
                           "against the sky or a farther form are drawn, not folds"),
-          ParamDecl::real("crease_angle", 10, 0, 180,
+          ParamDecl::real("crease_angle", 5, 0, 180,
                           "sharp ridges facing the camera, their faces' normals more than this "
                           "many degrees apart, are lines too (the bones inside a form; 0: none)"),
           ParamDecl::real("crease_ink", 0.8, 0, 1, "ink of a ridge line, as a fraction"),

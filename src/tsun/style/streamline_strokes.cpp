@@ -91,6 +91,47 @@ double seed_luminance(const FrameView& f, size_t s) {
                           (seed - f.camera.position()).length());
 }
 
+namespace {
+
+// A stroke of a streamline's bundle: its run moved `offset` pixels sideways on screen, kept
+// where it still lies on the same rock (terrain at about the run's depth), cut where it does not.
+void add_companion(const FrameView& f, const ScreenRun& run, uint32_t j, double offset,
+                   const RunOptions& o, std::vector<ScreenRun>& out) {
+  const ViewBuffers& v = f.view;
+  ScreenRun c{run.id | (uint64_t(j) << 56), run.streamline, {}, {}, {}, 0, j};
+  double lum = 0;
+  auto flush = [&] {
+    double length = 0;
+    for (size_t i = 1; i < c.points.size(); ++i) length += (c.points[i] - c.points[i - 1]).length();
+    if (c.points.size() >= 2 && length >= o.min_length) {
+      c.luminance = float(lum / double(c.points.size()));
+      out.push_back(c);
+    }
+    c.points.clear(), c.depth.clear(), c.index.clear(), lum = 0;
+  };
+  const size_t n = run.points.size();
+  for (size_t i = 0; i < n; ++i) {
+    V2f t = run.points[std::min(i + 1, n - 1)] - run.points[i > 0 ? i - 1 : 0];
+    if (t.length() <= 0) continue;
+    t.normalize();
+    const V2f q = run.points[i] + V2f(-t.y, t.x) * float(offset);
+    const int x = int(std::floor(q.x)), y = int(std::floor(q.y));
+    const bool on = v.depth.contains(x, y) && std::isfinite(v.depth.at(x, y)) &&
+                    std::abs(v.depth.at(x, y) - run.depth[i]) <= 0.05f * run.depth[i];
+    if (!on) {
+      flush();
+      continue;
+    }
+    c.points.push_back(q);
+    c.depth.push_back(run.depth[i]);
+    c.index.push_back(run.index[i]);
+    lum += v.luminance.at(x, y);
+  }
+  flush();
+}
+
+}  // namespace
+
 std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region, const RunOptions& o) {
   std::vector<ScreenRun> out;
   if (!f.surface) return out;
@@ -103,7 +144,17 @@ std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region, co
     if (!region.contains(a, f.terrain.mesh, s)) continue;
     // Thesis 6.2: dense strokes where the rock is dark, so finer levels there.
     const double extra = o.dark_levels > 0 ? o.dark_levels * (1 - seed_luminance(f, s)) : 0;
-    if (!lod_selects(a, s, f.terrain.mesh.face_normals[s], cam, o.lod_spacing, extra)) continue;
+    const double level = lod_camera_level(a, s, f.terrain.mesh.face_normals[s], cam, o.lod_spacing);
+    if (double(a.level[s]) > level + extra) continue;
+    // Past the surface's finest level each level wanted doubles the strokes across a cell.
+    const double deficit = level + extra - a.lod_levels;
+    const int companions = o.bundle > 0 && deficit >= 1
+                               ? std::min(o.bundle, int(std::exp2(std::min(deficit, 8.0))) - 1)
+                               : 0;
+    // The finest cell's width on screen, shared evenly by the bundle's strokes.
+    const double gap =
+        companions > 0 ? o.lod_spacing * std::exp2(level - a.lod_levels) / double(companions + 1)
+                       : 0;
     // Project, keeping the visible stretches. Each is named by its streamline alone: however
     // much of it is seen, and from where, it is the same stroke on every frame (a streamline
     // seen in two stretches gives both the name; ties keep their order, so painting stays
@@ -117,6 +168,8 @@ std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region, co
       if (run.points.size() >= 2 && length >= o.min_length) {
         run.luminance = float(lum / double(run.points.size()));
         out.push_back(run);
+        for (int j = 1; j <= companions; ++j)
+          add_companion(f, run, uint32_t(j), (j % 2 ? 1 : -1) * ((j + 1) / 2) * gap, o, out);
       }
       run.points.clear(), run.depth.clear(), run.index.clear(), lum = 0;
     };

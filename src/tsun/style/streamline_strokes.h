@@ -20,6 +20,9 @@ struct ScreenRun {
   std::vector<uint32_t> index;  // each point's index along its streamline
   std::vector<float> depth;     // camera distance at each point
   float luminance = 1;          // mean over the run
+  // 0 for the streamline's own run; 1, 2, ... for the strokes beside it in its bundle, where the
+  // camera wants more streamlines than the surface has (see RunOptions::bundle).
+  uint32_t companion = 0;
 };
 
 // The region a style paints (every style has these parameters, declared by region_params()).
@@ -45,6 +48,10 @@ struct RunOptions {
   double visibility_tolerance = 0.03;  // relative depth slack: streamlines lie on the surface
   bool ridges_only = false;            // seeds on ridge faces only (lotus-leaf, Mi-dot)
   double reach = 0;                    // metres along the streamline from its seed; 0: all
+  // Where the camera wants finer levels than the surface has (its faces are wider on screen
+  // than the strokes' spacing), a streamline stands for a bundle: up to this many strokes
+  // beside it, parallel on screen, filling its cell. 0: none.
+  int bundle = 2;
 };
 
 std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region,

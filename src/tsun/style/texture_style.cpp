@@ -8,7 +8,7 @@ std::vector<ParamDecl> texture_params(double width, double lod_spacing, double t
   std::vector<ParamDecl> d{
       ParamDecl::real("width", width, 0, 100, "stroke width in pixels at 1080 lines, nearest"),
       ParamDecl::real("far_width", 0.4, 0, 1, "width at the farthest terrain, as a fraction"),
-      ParamDecl::real("dark_width", 1, 0, 10,
+      ParamDecl::real("dark_width", 0.5, 0, 10,
                       "strokes on black rock are this much wider (the brush pressed down in "
                       "shade; 1: twice as wide), none on white"),
       ParamDecl::real("ink", 0.9, 0, 1, "ink tone on black rock"),
@@ -18,7 +18,7 @@ std::vector<ParamDecl> texture_params(double width, double lod_spacing, double t
       ParamDecl::real("tension", tension, -1, 1, "Cardinal spline tension"),
       ParamDecl::real("lod_spacing", lod_spacing, 1, 1000,
                       "pixels between strokes on screen (the level of detail, 7.3.3)"),
-      ParamDecl::real("dark_detail", 2, 0, 4,
+      ParamDecl::real("dark_detail", 1, 0, 4,
                       "finer levels of detail on black rock, none on white (each level up to "
                       "four times the strokes)"),
       ParamDecl::real("perturb", 1.5, 0, 100,
@@ -74,7 +74,8 @@ Stroke run_stroke(const FrameView& f, const TextureParams& p, const ScreenRun& r
   for (size_t i = 0; i < run.points.size(); ++i) {
     const float ink = mark_ink(f, p, run.luminance, run.depth[i]);
     // Fig 7.5: the control points wander a little, the same way on every frame.
-    const uint64_t at = run.index[i];
+    // A bundle's strokes wander each their own way.
+    const uint64_t at = run.index[i] | (uint64_t(run.companion) << 32);
     const double dx =
         (random_uniform({f.seed, run.streamline, at, 1}) - 0.5) * 2 * p.perturb * scale;
     const double dy =
@@ -125,7 +126,9 @@ std::vector<DotSite> dot_sites(const FrameView& f, const TextureParams& p,
       uint32_t m = first;
       while (m < (1u << 20) && double(m) * per_point < spacing) m *= 2;
       if (run.index[i] % m == 0)
-        out.push_back({&run, i, (uint64_t(run.streamline) << 20) + run.index[i]});
+        out.push_back(
+            {&run, i,
+             ((uint64_t(run.streamline) << 20) + run.index[i]) | (uint64_t(run.companion) << 56)});
     }
   }
   return out;

@@ -459,14 +459,14 @@ SurfaceAnalysis analyse_surface(const TriangleMesh& m, const SurfaceParams& para
   return out;
 }
 
-bool lod_selects(const SurfaceAnalysis& a, size_t s, const V3f& normal, const ViewCamera& camera,
-                 double spacing_pixels, double extra_levels) {
+double lod_camera_level(const SurfaceAnalysis& a, size_t s, const V3f& normal,
+                        const ViewCamera& camera, double spacing_pixels) {
   const V3d seed = to_d(a.points[a.start[s]]);
   const V3d to_seed = seed - camera.position();
   const double distance = to_seed.length();
   // World size of `spacing_pixels` at that distance, and the level whose cells are that big.
   double world = spacing_pixels * distance * 2 * camera.tan_half_fov_y() / camera.height();
-  if (world <= 0 || !(distance > 0)) return true;
+  if (world <= 0 || !(distance > 0)) return 1e9;
   // The quadtree's cells lie on the ground plane; a face shows a cell's worth of surface
   // (1 / cos slope of it) foreshortened by the angle it is seen at. Cells scaled by
   // sqrt(cos slope / |n . view|) give the same spacing on screen on a cliff facing the camera
@@ -475,8 +475,13 @@ bool lod_selects(const SurfaceAnalysis& a, size_t s, const V3f& normal, const Vi
   const double facing = std::max(0.05, std::abs(n.dot(to_seed)) / distance);
   const double level_ground = std::max(0.05, std::abs(n.y));
   world *= std::sqrt(level_ground / facing);
-  const double level = std::log2(double(a.lod_size) / world);
-  return double(a.level[s]) <= level + extra_levels;
+  return std::log2(double(a.lod_size) / world);
+}
+
+bool lod_selects(const SurfaceAnalysis& a, size_t s, const V3f& normal, const ViewCamera& camera,
+                 double spacing_pixels, double extra_levels) {
+  return double(a.level[s]) <=
+         lod_camera_level(a, s, normal, camera, spacing_pixels) + extra_levels;
 }
 
 }  // namespace tsun

@@ -55,5 +55,9 @@ SurfaceAnalysis analyse_surface(const TriangleMesh& mesh, const SurfaceParams& p
 // `normal` is the seed face's unit normal (y up).
 bool lod_selects(const SurfaceAnalysis& a, size_t s, const V3f& normal, const ViewCamera& camera,
                  double spacing_pixels, double extra_levels = 0);
+// The finest level a camera shows at streamline s's seed (lod_selects: level[s] <= this +
+// extra_levels). Above lod_levels the surface has no finer streamlines to show.
+double lod_camera_level(const SurfaceAnalysis& a, size_t s, const V3f& normal,
+                        const ViewCamera& camera, double spacing_pixels);
 
 }  // namespace tsun
