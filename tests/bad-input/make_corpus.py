@@ -144,6 +144,12 @@ case("render", put(t + "stl_no_triangles.stl", b"\0" * 80 + struct.pack("<I", 0)
 case("render", put(t + "stl_ascii_garbage.stl", "solid x\n facet normal what\nendsolid\n"), "stl_ascii_garbage.stl")
 
 
+# Found by the fuzzers (tools/run-fuzzers.sh): a PLY header whose "element" line is mangled,
+# so a property comes before any element (OpenMesh's can_u_read crashed), and a PNG whose
+# chunk lengths run past the file (libpng spun past a 20 s timeout).
+case("render", put(t + "fuzz_ply_property_first.ply", base64.b64decode("cGx5CmZvcm1hdCBhc2NpaSAxLjAKZWwBAGVudCB2ZXJ0ZXggMwpwcm9wZXJ0eSBmbG9hdCB4CnByb3BlcnR5IGZsb2F0IHkKcHJvcGVydHkgZmxvYXQgegplbGVtZW50IGZhY2UgMQpwcm9wZXJ0eSBsaXN0IHVjaGFyIGludCB2ZXJ0ZXhfaW5kaWNlcwplbmRfaGVhZGVyCjAgMCAwCjEgMA==")), "fuzz_ply_property_first.ply:3:1: bad PLY header")
+case("render", put(t + "fuzz_png_chunk_past_end.png", base64.b64decode("iVBORw0KGgoAAAANSUhEUgAAABAAAAAQEAAAAABqCHz+AAAACW9GRnMAAAAAAAAAAADaKnRpZmYAbHRFWHQpRXhpZjpJbWFnZUhpc3RvcnkAb2lpb3Rvb2wgLS1wYXR0ZXJuIGNoZWNrZXI6d2lkdGg9ODpoZWlnaHQ9NCAxNngxNiAxIC1kIHVpbnQxNiAtbyAvdG1wcC83dG1fcnlxaTI3L2Jhc2UucG5nbEu2HAAAAHl0RVh0U28=")), "fuzz_png_chunk_past_end.png: cannot read height map: PNG chunk")
+
 # ---------------------------------------------------------------- terrain: glTF and GLB
 def f32(values):
     return struct.pack("<%df" % len(values), *values)

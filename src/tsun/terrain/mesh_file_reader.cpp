@@ -71,13 +71,34 @@ void check_declared_counts(const std::string& path) {
     auto close_element = [&] {
       if (!element.empty()) refuse(element + " elements", count, binary ? std::max(bytes, 1.0) : 2);
     };
+    // OpenMesh 9 trusts the header's grammar too (a property before any element crashed its
+    // can_u_read, found by fuzzing): every line must be one PLY knows, in its place.
+    int line_no = 0;
+    auto bad_line = [&](const std::string& why) {
+      return InputError({path, line_no, 1}, fmt::format("bad PLY header: {}", why));
+    };
     while (std::getline(h, line)) {
+      ++line_no;
+      if (!line.empty() && line.back() == '\r') line.pop_back();
       std::istringstream w(line);
       std::string word;
       w >> word;
+      if (line_no == 1) {
+        if (word != "ply") throw bad_line("the first line must be 'ply'");
+        continue;
+      }
+      for (unsigned char ch : line)
+        if (ch < 32 && ch != '\t') throw bad_line("a control character in the header");
+      if (line_no == 2 && word != "format") throw bad_line("the second line must be 'format ...'");
+      if (word == "property" && element.empty()) throw bad_line("a property before any element");
+      if (word != "format" && word != "element" && word != "property" && word != "comment" &&
+          word != "obj_info" && word != "end_header")
+        throw bad_line(fmt::format("unknown header keyword '{}'", word));
       if (word == "format") {
         std::string f;
         w >> f;
+        if (f != "ascii" && f != "binary_little_endian" && f != "binary_big_endian")
+          throw bad_line(fmt::format("unknown format '{}'", f));
         binary = f != "ascii";
       } else if (word == "element") {
         close_element();
