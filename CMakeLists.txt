@@ -3,6 +3,7 @@ project(tsun VERSION 0.1.0 LANGUAGES CXX)
 
 option(TSUN_BUILD_TESTS "Build the tests" ON)
 option(TSUN_BUILD_BENCH "Build the benchmarks" ON)
+option(TSUN_FUZZ "Build the libFuzzer targets (clang; the sanitize preset)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

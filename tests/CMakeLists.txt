@@ -42,3 +42,7 @@ add_test(NAME farm_slurm_shot COMMAND ${CMAKE_SOURCE_DIR}/tests/farm/slurm_test.
 set_tests_properties(farm_slurm_shot PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 add_test(NAME farm_submit_plans_and_refuses COMMAND ${CMAKE_SOURCE_DIR}/tests/farm/submit_args_test.sh
          $<TARGET_FILE:tsun> ${CMAKE_SOURCE_DIR})
+
+if(TSUN_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# Runs each libFuzzer target for SECONDS (default 60), seeded from samples/ and the bad-input
+# corpus. A finding (crash, sanitizer report, an exception other than InputError, a timeout)
+# stops with status 1 and leaves the input in ARTIFACTS (default build-sanitize/fuzz-artifacts):
+# make it a tests/bad-input entry (make_corpus.py) with its fix.
+#   tools/run-fuzzers.sh BIN_DIR [SECONDS] [ARTIFACTS]
+set -euo pipefail
+bin=$(realpath "$1") seconds=${2:-60}
+src=$(cd "$(dirname "$0")/.." && pwd)
+artifacts=$(realpath -m "${3:-$src/build-sanitize/fuzz-artifacts}")
+mkdir -p "$artifacts"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+# Seeds carry the fuzzer's first byte, which picks the format (see tests/fuzz/*.cpp).
+seed() {  # fuzzer, first byte (or ""), files...
+  local name=$1 byte=$2; shift 2
+  mkdir -p "$work/$name"
+  local i=0
+  for f in "$@"; do
+    [ -f "$f" ] || continue
+    # Seeds stay small: libFuzzer's default -max_len is taken from them.
+    [ "$(stat -c %s "$f")" -le 65536 ] || continue
+    { [ -z "$byte" ] || printf "\\x$byte"; cat "$f"; } > "$work/$name/$(basename "$f").$((i++))"
+  done
+}
+b=$src/tests/bad-input
+seed gltf 00 "$b"/terrain/*.gltf "$b"/camera/*.gltf
+seed gltf 01 "$b"/terrain/*.glb
+seed mesh 00 "$b"/terrain/*.obj
+seed mesh 01 "$b"/terrain/*.ply
+seed mesh 02 "$b"/terrain/*.off
+seed mesh 03 "$b"/terrain/*.stl
+seed grid 00 "$b"/terrain/*.asc
+seed grid 01 "$b"/terrain/*.png "$b"/scene/dem.png
+seed grid 02 "$b"/terrain/*.tif
+seed grid 03 "$b"/terrain/*.exr
+seed text 00 "$b"/scene/*.yaml "$src"/samples/*/*.yaml
+seed text 01 "$b"/strokes/*.yaml "$src"/samples/strokes/*.yaml
+seed text 02 "$b"/camera/*.chan
+printf '\x031-24x2,5,10-12' > "$work/text/frames"
+seed cache "" "$b"/cache/*.tsurf
+status=0
+for name in gltf mesh grid text cache; do
+  echo "fuzzing $name for $seconds s"
+  if ! (cd "$work" && "$bin/tsun_fuzz_$name" -max_total_time="$seconds" -timeout=20 \
+          -rss_limit_mb=3072 -print_final_stats=0 -artifact_prefix="$artifacts/$name-" \
+          "$work/$name" > "$work/$name.log" 2>&1); then
+    tail -40 "$work/$name.log" >&2
+    echo "tools/run-fuzzers.sh: tsun_fuzz_$name found something (see $artifacts)" >&2
+    status=1
+  else
+    grep -E "^#[0-9]+.*DONE|Done [0-9]+ runs" "$work/$name.log" | tail -1 || true
+  fi
+done
+exit $status
