@@ -45,6 +45,10 @@ void check_obj_coordinates(const std::string& path) {
   }
 }
 
+bool whole_number(const std::string& s) {
+  return !s.empty() && s.size() <= 18 && s.find_first_not_of("0123456789") == std::string::npos;
+}
+
 // OpenMesh sizes its arrays from the counts a PLY, OFF or binary STL header declares, so a
 // 40-byte file promising four billion vertices ends in std::bad_alloc. Each element takes at
 // least a few bytes of the file: a count the file is too small to hold is refused first.
@@ -102,8 +106,11 @@ void check_declared_counts(const std::string& path) {
         binary = f != "ascii";
       } else if (word == "element") {
         close_element();
-        w >> element >> count;
-        if (!w) throw InputError({path, 0, 0}, fmt::format("bad PLY element line '{}'", line));
+        std::string n;
+        w >> element >> n;
+        // OpenMesh reads counts as unsigned: "-1" would become four billion.
+        if (!w || !whole_number(n)) throw bad_line(fmt::format("bad element line '{}'", line));
+        count = std::stod(n);
         bytes = 0;
       } else if (word == "property") {
         std::string type;
@@ -131,11 +138,13 @@ void check_declared_counts(const std::string& path) {
     w >> magic;
     const bool binary = text.find("BINARY") != std::string::npos;
     if (binary) w >> magic;  // the word BINARY
-    double vertices = 0, faces = 0;
-    if (w >> vertices >> faces) {
-      refuse("vertices", vertices, binary ? 12 : 6);
-      refuse("faces", faces, binary ? 16 : 8);
-    }
+    // Whole numbers only: OpenMesh reads "3-1" as 3 and then -1 as four billion faces.
+    std::string v, f;
+    if (!(w >> v >> f) || !whole_number(v) || !whole_number(f))
+      throw InputError({path, 0, 0},
+                       "bad OFF header: the vertex and face counts must be whole numbers");
+    refuse("vertices", std::stod(v), binary ? 12 : 6);
+    refuse("faces", std::stod(f), binary ? 16 : 8);
   } else if (ext == ".stl" && head.rfind("solid", 0) != 0 && size >= 84) {
     uint32_t triangles = 0;
     std::memcpy(&triangles, head.data() + 80, 4);
