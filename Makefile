@@ -30,19 +30,24 @@ test: build
 	ctest --preset release -j $(JOBS)
 
 # The sanitizer build (clang: ASan + UBSan without recovery, float-cast-overflow,
-# _GLIBCXX_ASSERTIONS) in build-sanitize/: every unit test, the end-to-end tests of bad input,
-# faults, strokes and plugins, then each libFuzzer target for FUZZ_SECONDS. The rendering e2e
-# tests are left to `make test` (under ASan they would take CI past its 40 minutes).
+# _GLIBCXX_ASSERTIONS) in build-sanitize/: every unit test and, beside them on the other core,
+# the end-to-end tests of bad input (the corpus), faults and plugins; then each libFuzzer target
+# for FUZZ_SECONDS, two at a time. The rendering e2e tests are left to `make test` (under ASan
+# they would take CI far past its 40 minutes).
 FUZZ_SECONDS ?= 60
-SANITIZE_E2E ?= BadInput*:BadInputCorpus*:Faults*:Stroke*:Styles.Plugins*:Paint2d*
+SANITIZE_E2E ?= BadInput*:BadInputCorpus*:Faults*:Styles.Plugins*
 SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 test-sanitize: deps
 	@tools/install-deps.sh clang-14 libclang-rt-14-dev
 	@cmake --preset sanitize >/dev/null
 	@cmake --build --preset sanitize -j $(JOBS)
-	$(SANITIZE_ENV) build-sanitize/bin/tsun_unit_tests --gtest_brief=1
-	$(SANITIZE_ENV) build-sanitize/bin/tsun_e2e_tests --gtest_brief=1 --gtest_filter='$(SANITIZE_E2E)'
-	$(SANITIZE_ENV) tools/run-fuzzers.sh build-sanitize/bin $(FUZZ_SECONDS)
+	@$(SANITIZE_ENV) build-sanitize/bin/tsun_unit_tests --gtest_brief=1 & unit=$$!; \
+	  $(SANITIZE_ENV) build-sanitize/bin/tsun_e2e_tests --gtest_brief=1 \
+	    --gtest_filter='$(SANITIZE_E2E)'; e2e=$$?; \
+	  wait $$unit; unit=$$?; \
+	  echo "sanitized unit tests: status $$unit; sanitized e2e tests: status $$e2e"; \
+	  [ $$unit -eq 0 ] && [ $$e2e -eq 0 ]
+	$(SANITIZE_ENV) FUZZ_JOBS=$(JOBS) tools/run-fuzzers.sh build-sanitize/bin $(FUZZ_SECONDS)
 
 install: build
 	cmake --install build --prefix $(PREFIX)

@@ -39,17 +39,27 @@ seed text 01 "$b"/strokes/*.yaml "$src"/samples/strokes/*.yaml
 seed text 02 "$b"/camera/*.chan
 printf '\x031-24x2,5,10-12' > "$work/text/frames"
 seed cache "" "$b"/cache/*.tsurf
-status=0
-for name in gltf mesh grid text cache; do
-  echo "fuzzing $name for $seconds s"
+# FUZZ_JOBS fuzzers at a time (default 1).
+jobs=${FUZZ_JOBS:-1}
+fuzz() {
+  local name=$1
   if ! (cd "$work" && "$bin/tsun_fuzz_$name" -max_total_time="$seconds" -timeout=20 \
           -rss_limit_mb=3072 -print_final_stats=0 -artifact_prefix="$artifacts/$name-" \
           "$work/$name" > "$work/$name.log" 2>&1); then
     tail -40 "$work/$name.log" >&2
     echo "tools/run-fuzzers.sh: tsun_fuzz_$name found something (see $artifacts)" >&2
-    status=1
-  else
-    grep -E "^#[0-9]+.*DONE|Done [0-9]+ runs" "$work/$name.log" | tail -1 || true
+    return 1
+  fi
+  echo "tsun_fuzz_$name: $(grep -aE 'Done [0-9]+ runs' "$work/$name.log" | tail -1)"
+}
+status=0 running=()
+for name in gltf mesh grid text cache; do
+  echo "fuzzing $name for $seconds s"
+  fuzz "$name" & running+=($!)
+  if [ ${#running[@]} -ge "$jobs" ]; then
+    wait "${running[0]}" || status=1
+    running=("${running[@]:1}")
   fi
 done
+for pid in "${running[@]}"; do wait "$pid" || status=1; done
 exit $status
