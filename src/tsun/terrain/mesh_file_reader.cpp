@@ -45,6 +45,10 @@ void check_obj_coordinates(const std::string& path) {
   }
 }
 
+bool whole_number(const std::string& s) {
+  return !s.empty() && s.size() <= 18 && s.find_first_not_of("0123456789") == std::string::npos;
+}
+
 // OpenMesh sizes its arrays from the counts a PLY, OFF or binary STL header declares, so a
 // 40-byte file promising four billion vertices ends in std::bad_alloc. Each element takes at
 // least a few bytes of the file: a count the file is too small to hold is refused first.
@@ -71,18 +75,42 @@ void check_declared_counts(const std::string& path) {
     auto close_element = [&] {
       if (!element.empty()) refuse(element + " elements", count, binary ? std::max(bytes, 1.0) : 2);
     };
+    // OpenMesh 9 trusts the header's grammar too (a property before any element crashed its
+    // can_u_read, found by fuzzing): every line must be one PLY knows, in its place.
+    int line_no = 0;
+    auto bad_line = [&](const std::string& why) {
+      return InputError({path, line_no, 1}, fmt::format("bad PLY header: {}", why));
+    };
     while (std::getline(h, line)) {
+      ++line_no;
+      if (!line.empty() && line.back() == '\r') line.pop_back();
       std::istringstream w(line);
       std::string word;
       w >> word;
+      if (line_no == 1) {
+        if (word != "ply") throw bad_line("the first line must be 'ply'");
+        continue;
+      }
+      for (unsigned char ch : line)
+        if (ch < 32 && ch != '\t') throw bad_line("a control character in the header");
+      if (line_no == 2 && word != "format") throw bad_line("the second line must be 'format ...'");
+      if (word == "property" && element.empty()) throw bad_line("a property before any element");
+      if (word != "format" && word != "element" && word != "property" && word != "comment" &&
+          word != "obj_info" && word != "end_header")
+        throw bad_line(fmt::format("unknown header keyword '{}'", word));
       if (word == "format") {
         std::string f;
         w >> f;
+        if (f != "ascii" && f != "binary_little_endian" && f != "binary_big_endian")
+          throw bad_line(fmt::format("unknown format '{}'", f));
         binary = f != "ascii";
       } else if (word == "element") {
         close_element();
-        w >> element >> count;
-        if (!w) throw InputError({path, 0, 0}, fmt::format("bad PLY element line '{}'", line));
+        std::string n;
+        w >> element >> n;
+        // OpenMesh reads counts as unsigned: "-1" would become four billion.
+        if (!w || !whole_number(n)) throw bad_line(fmt::format("bad element line '{}'", line));
+        count = std::stod(n);
         bytes = 0;
       } else if (word == "property") {
         std::string type;
@@ -110,11 +138,13 @@ void check_declared_counts(const std::string& path) {
     w >> magic;
     const bool binary = text.find("BINARY") != std::string::npos;
     if (binary) w >> magic;  // the word BINARY
-    double vertices = 0, faces = 0;
-    if (w >> vertices >> faces) {
-      refuse("vertices", vertices, binary ? 12 : 6);
-      refuse("faces", faces, binary ? 16 : 8);
-    }
+    // Whole numbers only: OpenMesh reads "3-1" as 3 and then -1 as four billion faces.
+    std::string v, f;
+    if (!(w >> v >> f) || !whole_number(v) || !whole_number(f))
+      throw InputError({path, 0, 0},
+                       "bad OFF header: the vertex and face counts must be whole numbers");
+    refuse("vertices", std::stod(v), binary ? 12 : 6);
+    refuse("faces", std::stod(f), binary ? 16 : 8);
   } else if (ext == ".stl" && head.rfind("solid", 0) != 0 && size >= 84) {
     uint32_t triangles = 0;
     std::memcpy(&triangles, head.data() + 80, 4);
