@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "tsun/style/registry.h"
+#include "tsun/style/streamline_strokes.h"
 #include "tsun/view/outline_paths.h"
 
 namespace tsun {
@@ -65,14 +66,8 @@ class OutlineStyle : public Style {
     std::vector<OutlinePath> paths =
         find_outline_paths(f.terrain.mesh, f.terrain.edges, f.camera, f.view, options_);
     // Widths are given for a 1080-line frame, so a half-size preview looks the same.
-    const double scale = f.camera.height() / 1080.0;
-    float near_depth = INFINITY, far_depth = 0;
-    for (size_t i = 0; i < f.view.depth.size(); ++i) {
-      float d = f.view.depth.data()[i];
-      if (std::isfinite(d))
-        near_depth = std::min(near_depth, d), far_depth = std::max(far_depth, d);
-    }
-    const double span = std::max(1e-9, double(far_depth - near_depth));
+    const double scale = width_scale(f);
+    const DepthRange depths = depth_range(f.view);
 
     // The outline's own level of detail: far lines must be longer to be drawn, and a line that
     // mostly runs where a weightier one (longer, nearer) already is is dropped, so a far range
@@ -132,7 +127,7 @@ class OutlineStyle : public Style {
       }
       if (double(covered) > merge_share_ * double(cells.size())) continue;
       for (auto [x, y] : cells) taken.at(x, y) = 1;
-      if (Stroke s = line_stroke(f, path, c.length, scale, near_depth, span); s.points.size() >= 2)
+      if (Stroke s = line_stroke(f, path, c.length, scale, depths); s.points.size() >= 2)
         out.push_back(std::move(s));
     }
     return out;
@@ -140,7 +135,7 @@ class OutlineStyle : public Style {
 
  private:
   Stroke line_stroke(const FrameView& f, const OutlinePath& path, double length, double scale,
-                     float near_depth, double span) const {
+                     const DepthRange& depths) const {
     Stroke s;
     s.id = path.id;
     s.layer = f.layer;
@@ -159,8 +154,7 @@ class OutlineStyle : public Style {
       bool last = i + 1 == path.points.size();
       if (since < spacing_ * scale && !last) continue;
       since = 0;
-      double t = (path.depth[i] - near_depth) / span;
-      double width = width_ * scale * (1 + (far_width_ - 1) * std::clamp(t, 0.0, 1.0));
+      double width = depth_width(depths, path.depth[i], width_ * scale, far_width_);
       // Where this form overlaps a farther one the line is the weightiest; against the sky it
       // is the skyline; a fold inside a form, with the same rock on both sides, is lighter.
       float ink = float(ink_);

@@ -80,41 +80,19 @@ std::vector<int> parse_frames(const std::string& text) {
   return unique;
 }
 
-void check_frame_pattern(const std::string& pattern) {
-  for (size_t i = 0; i < pattern.size();) {
-    size_t width = 0;
-    if (pattern[i] == '#') {
-      size_t j = i;
-      while (j < pattern.size() && pattern[j] == '#') ++j;
-      width = j - i, i = j;
-    } else if (pattern.compare(i, 2, "$F") == 0) {
-      size_t j = i + 2;
-      while (j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j]))) ++j;
-      // Compared as text first: "$F2000000000" must not overflow an int on the way.
-      const std::string digits = pattern.substr(i + 2, j - i - 2);
-      width = digits.size() > 3 ? kMaxPadding + 1 : digits.empty() ? 0 : std::stoul(digits);
-      i = j;
-    } else {
-      ++i;
-      continue;
-    }
-    if (width > kMaxPadding)
-      throw InputError(
-          fmt::format("'{}': a frame number padded to more than {} digits "
-                      "(a typo?)",
-                      pattern, kMaxPadding));
-  }
-}
-
 bool has_frame_token(const std::string& pattern) {
   return pattern.find('#') != std::string::npos || pattern.find("$F") != std::string::npos;
 }
 
 std::string expand_frame_pattern(const std::string& pattern, int frame) {
-  check_frame_pattern(pattern);
-  auto padded = [frame](int width) {
+  auto padded = [&](size_t width) {
+    if (width > kMaxPadding)
+      throw InputError(
+          fmt::format("'{}': a frame number padded to more than {} digits "
+                      "(a typo?)",
+                      pattern, kMaxPadding));
     std::string digits = fmt::format("{}", std::abs(static_cast<long>(frame)));
-    if (static_cast<int>(digits.size()) < width) digits.insert(0, width - digits.size(), '0');
+    if (digits.size() < width) digits.insert(0, width - digits.size(), '0');
     return (frame < 0 ? "-" : "") + digits;
   };
   std::string out;
@@ -122,13 +100,13 @@ std::string expand_frame_pattern(const std::string& pattern, int frame) {
     if (pattern[i] == '#') {
       size_t j = i;
       while (j < pattern.size() && pattern[j] == '#') ++j;
-      out += padded(static_cast<int>(j - i));
+      out += padded(j - i);
       i = j;
     } else if (pattern.compare(i, 2, "$F") == 0) {
-      size_t j = i + 2;
-      int width = 0;
+      size_t j = i + 2, width = 0;
+      // Held just past the limit: "$F2000000000" must not overflow on the way.
       while (j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j])))
-        width = width * 10 + (pattern[j++] - '0');
+        width = std::min(width * 10 + size_t(pattern[j++] - '0'), kMaxPadding + 1);
       out += padded(width);
       i = j;
     } else {

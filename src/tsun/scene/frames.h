@@ -12,11 +12,9 @@ std::vector<int> parse_frames(const std::string& text);
 // True when the pattern holds a frame token (a run of '#' or $F / $Fn).
 bool has_frame_token(const std::string& pattern);
 
-// Throws InputError if a frame token pads to more than 32 digits ($F2000000000).
-void check_frame_pattern(const std::string& pattern);
-
 // Replaces every run of N '#' with the frame padded to N digits, and $Fn with the frame padded to
-// n digits ($F alone: no padding). Negative frames keep their sign before the padding.
+// n digits ($F alone: no padding). Negative frames keep their sign before the padding. Throws
+// InputError if a token pads to more than 32 digits ($F2000000000).
 std::string expand_frame_pattern(const std::string& pattern, int frame);
 
 }  // namespace tsun

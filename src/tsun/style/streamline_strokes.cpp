@@ -93,20 +93,27 @@ double seed_luminance(const FrameView& f, size_t s) {
 
 namespace {
 
+// A stretch of a run ends: it is kept when it is long enough on screen, with its luminance the
+// mean over its points (`lum` their sum).
+bool keep_stretch(ScreenRun& run, double lum, double min_length, std::vector<ScreenRun>& out) {
+  double length = 0;
+  for (size_t i = 1; i < run.points.size(); ++i)
+    length += (run.points[i] - run.points[i - 1]).length();
+  if (run.points.size() < 2 || length < min_length) return false;
+  run.luminance = float(lum / double(run.points.size()));
+  out.push_back(run);
+  return true;
+}
+
 // A stroke of a streamline's bundle: its run moved `offset` pixels sideways on screen, kept
 // where it still lies on the same rock (terrain at about the run's depth), cut where it does not.
 void add_companion(const FrameView& f, const ScreenRun& run, uint32_t j, double offset,
                    const RunOptions& o, std::vector<ScreenRun>& out) {
   const ViewBuffers& v = f.view;
-  ScreenRun c{run.id | (uint64_t(j) << 56), run.streamline, {}, {}, {}, 0, j};
+  ScreenRun c{companion_id(run.id, j), run.streamline, {}, {}, {}, 0, j};
   double lum = 0;
   auto flush = [&] {
-    double length = 0;
-    for (size_t i = 1; i < c.points.size(); ++i) length += (c.points[i] - c.points[i - 1]).length();
-    if (c.points.size() >= 2 && length >= o.min_length) {
-      c.luminance = float(lum / double(c.points.size()));
-      out.push_back(c);
-    }
+    keep_stretch(c, lum, o.min_length, out);
     c.points.clear(), c.depth.clear(), c.index.clear(), lum = 0;
   };
   const size_t n = run.points.size();
@@ -162,15 +169,9 @@ std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region, co
     ScreenRun run{uint64_t(s) << 20, s, {}, {}, {}, 0};
     double lum = 0;
     auto flush = [&] {
-      double length = 0;
-      for (size_t i = 1; i < run.points.size(); ++i)
-        length += (run.points[i] - run.points[i - 1]).length();
-      if (run.points.size() >= 2 && length >= o.min_length) {
-        run.luminance = float(lum / double(run.points.size()));
-        out.push_back(run);
+      if (keep_stretch(run, lum, o.min_length, out))
         for (int j = 1; j <= companions; ++j)
           add_companion(f, run, uint32_t(j), (j % 2 ? 1 : -1) * ((j + 1) / 2) * gap, o, out);
-      }
       run.points.clear(), run.depth.clear(), run.index.clear(), lum = 0;
     };
     // A reach: only the stretch that far along the streamline from its seed, measured on the

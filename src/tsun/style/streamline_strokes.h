@@ -25,6 +25,11 @@ struct ScreenRun {
   uint32_t companion = 0;
 };
 
+// The id of a bundle stroke made from a streamline's own id (its run's or a dot's).
+inline uint64_t companion_id(uint64_t id, uint32_t companion) {
+  return id | (uint64_t(companion) << 56);
+}
+
 // The region a style paints (every style has these parameters, declared by region_params()).
 struct Region {
   double min_height = -1e9, max_height = 1e9;  // metres

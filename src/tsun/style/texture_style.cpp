@@ -128,7 +128,7 @@ std::vector<DotSite> dot_sites(const FrameView& f, const TextureParams& p,
       if (run.index[i] % m == 0)
         out.push_back(
             {&run, i,
-             ((uint64_t(run.streamline) << 20) + run.index[i]) | (uint64_t(run.companion) << 56)});
+             companion_id((uint64_t(run.streamline) << 20) + run.index[i], run.companion)});
     }
   }
   return out;

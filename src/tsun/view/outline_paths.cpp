@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "tsun/core/random.h"
 
@@ -27,7 +28,7 @@ OutlineEdges find_outline_edges(const TriangleMesh& mesh, const std::vector<Mesh
     }
   });
   std::vector<uint8_t> kind(edges.size());  // 0 none, 1 silhouette, 2 border, 3 crease
-  const double crease_cos = std::cos(crease_angle * 3.14159265358979 / 180);
+  const double crease_cos = std::cos(crease_angle * std::numbers::pi / 180);
   auto centroid = [&](int f) {
     const auto& t = mesh.triangles[size_t(f)];
     return (to_d(mesh.positions[t[0]]) + to_d(mesh.positions[t[1]]) + to_d(mesh.positions[t[2]])) /
