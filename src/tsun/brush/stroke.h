@@ -20,6 +20,10 @@ struct StrokePoint {
   float b = 1;         // long semi-axis B, across the motion: the stroke is 2B wide
   float pressure = 1;  // P in [0, 1] (vertical strokes)
   float ink = 1;       // ink tone the brush carries there, [0, 1] (1 = full black)
+  // The stroke's own length parameter here: 0 where the brush first touches, 1 where it would
+  // have run out of ink. A style sets it from the streamline (a stretch clipped by the frame
+  // keeps its values, so flying white stays put); negative: from the arc length of these points.
+  float along = -1;
 };
 
 // Ink tone at a luminance (terrain) or lightness (picture): `ink` where it is black,
