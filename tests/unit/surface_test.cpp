@@ -7,6 +7,7 @@
 
 #include "test_meshes.h"
 #include "tsun/surface/analysis.h"
+#include "tsun/surface/topology.h"
 
 namespace tsun {
 namespace {
@@ -71,20 +72,53 @@ TEST(Surface, RoofRidgeFacesAreThoseAlongTheCrest) {
   SurfaceAnalysis a = analyse_surface(roof, p);
   size_t ridge = 0;
   for (size_t f = 0; f < roof.triangles.size(); ++f) {
-    float xmin = 1e9f, xmax = -1e9f;
+    float xmin = 1e9f, xmax = -1e9f, zmin = 1e9f, zmax = -1e9f;
     int on_line = 0;
     for (int v : roof.triangles[f]) {
       xmin = std::min(xmin, roof.positions[v].x), xmax = std::max(xmax, roof.positions[v].x);
+      zmin = std::min(zmin, roof.positions[v].z), zmax = std::max(zmax, roof.positions[v].z);
       on_line += std::abs(roof.positions[v].x) < 1e-3f;
     }
     const bool on_crest = on_line == 2;  // an edge along the crest
-    // Faces beside the crest with their outer vertex on the edge of the roof count too.
-    const bool at_border = std::abs(xmin + 20) < 1e-3 || std::abs(xmax - 20) < 1e-3;
+    // Faces at the roof's edges are never ridges (BorderAndFlatFacesAreNotRidges); faces beside
+    // them may count only their own streamline too, so they are not checked.
+    const bool at_border = std::abs(xmin + 20) < 1e-3 || std::abs(xmax - 20) < 1e-3 ||
+                           std::abs(zmin + 20) < 1e-3 || std::abs(zmax - 20) < 1e-3;
     if (!at_border)
       EXPECT_EQ(bool(a.ridge[f]), on_crest) << "face " << f << " x " << xmin << ".." << xmax;
     ridge += a.ridge[f];
   }
-  EXPECT_GE(ridge, size_t(2 * (n - 1)));
+  EXPECT_GE(ridge, size_t(2 * (n - 3)));
+}
+
+// Faces on the mesh's edge, where nothing flows in from beyond, and exactly flat faces, whose
+// streamline goes nowhere, each count one streamline (S_total = 1) but are not ridges: lotus-leaf
+// and Mi-dot would otherwise paint along a DEM's edges and on its lakes.
+TEST(Surface, BorderAndFlatFacesAreNotRidges) {
+  const int n = 41;
+  // A flat-topped hill with a lake: level at 10 inside |x|, |z| < 6, sloping away outside.
+  TriangleMesh mesa = height_field(n, 1, [](float x, float z) {
+    return std::min(10.0f, 16 - std::max(std::abs(x), std::abs(z)));
+  });
+  SurfaceParams p;
+  p.alpha = 1;
+  SurfaceAnalysis a = analyse_surface(mesa, p);
+  const MeshTopology topo = build_topology(mesa);
+  size_t border = 0, flat = 0, ridge = 0;
+  for (size_t f = 0; f < mesa.triangles.size(); ++f) {
+    const auto& t = mesa.triangles[f];
+    const bool is_border = topo.across[f][0] < 0 || topo.across[f][1] < 0 || topo.across[f][2] < 0;
+    const bool is_flat = mesa.positions[t[0]].y == 10 && mesa.positions[t[1]].y == 10 &&
+                         mesa.positions[t[2]].y == 10;
+    border += is_border, flat += is_flat, ridge += a.ridge[f];
+    if (is_border || is_flat) {
+      EXPECT_FALSE(a.ridge[f]) << "face " << f << (is_border ? " on the border" : " flat");
+    }
+  }
+  EXPECT_GT(border, size_t(100));
+  EXPECT_GT(flat, size_t(100));
+  // The plateau's rim still makes ridges: streamlines leave it on every side.
+  EXPECT_GT(ridge, size_t(0));
 }
 
 TEST(Surface, BowlStreamlinesEndAtTheBottom) {

@@ -408,8 +408,13 @@ SurfaceAnalysis analyse_surface(const TriangleMesh& m, const SurfaceParams& para
   out.ridge.resize(F);
   for (const std::vector<uint32_t>& c : crossings_per_thread)
     for (size_t g = 0; g < F; ++g) out.crossings[g] += c[g];
+  // Not a border face (nothing flows in from beyond the edge, so its count says nothing), nor
+  // one whose own streamline goes nowhere (a flat face: a lake, a plateau, counts only itself).
   for (size_t g = 0; g < F; ++g) {
-    out.ridge[g] = topo.face_ok[g] && out.crossings[g] <= uint32_t(params.ridge_threshold);
+    const auto& across = topo.across[g];
+    const bool border = across[0] < 0 || across[1] < 0 || across[2] < 0;
+    out.ridge[g] = topo.face_ok[g] && !border && out.crossed[g] >= 2 &&
+                   out.crossings[g] <= uint32_t(params.ridge_threshold);
   }
 
   // Level of detail (7.3.3): a quadtree over the ground plane. In each cell of each level the

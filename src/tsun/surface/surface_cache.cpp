@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr char kMagic[8] = {'T', 'S', 'U', 'N', 'S', 'U', 'R', 'F'};
-constexpr uint32_t kVersion = 1;  // bump when the analysis or the layout changes
+constexpr uint32_t kVersion = 2;  // bump when the analysis or the layout changes
 
 // The fixed-size part at the start of the file.
 struct Header {
