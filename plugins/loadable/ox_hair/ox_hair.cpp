@@ -12,7 +12,7 @@ class OxHair : public Style {
   explicit OxHair(const ParamSet& p) : p_(texture_params_from(p)), length_(p.real("hair_length")) {}
   std::vector<Stroke> strokes(const FrameView& f) const override {
     const RunOptions o = run_options(p_);
-    const DepthRange depths = depth_range(f.view);
+    const DepthRange depths = depth_range(f.terrain);
     const double cut = length_ * width_scale(f);
     std::vector<Stroke> out;
     for (const ScreenRun& run : visible_runs(f, p_.region, o)) {

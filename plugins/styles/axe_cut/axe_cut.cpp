@@ -1,5 +1,9 @@
-// axe-cut (fu-pi ts'un): short, broad, angular strokes like the marks of an axe on wood, the
-// slanted brush laid along stretches of the streamlines (thesis 7.4.2, Fig 7.7).
+// axe-cut (fu-pi ts'un): short, broad wedges like the marks of an axe on wood: the brush laid on
+// its side (the slanted brush, tip on one edge: that edge hard, the other breaking into flying
+// white) and dragged a short way down the streamline, broad where it lands and narrowing as it
+// lifts (thesis 3, 7.4.2, Fig 7.7).
+#include <cmath>
+
 #include "tsun/style/registry.h"
 #include "tsun/style/texture_style.h"
 
@@ -9,48 +13,107 @@ namespace {
 class AxeCut : public Style {
  public:
   explicit AxeCut(const ParamSet& p)
-      : p_(texture_params_from(p)), points_(int(p.integer("stroke_points"))) {}
+      : p_(texture_params_from(p)),
+        length_(p.real("length")),
+        spacing_(p.real("spacing")),
+        lean_(p.real("lean") * M_PI / 180),
+        wetness_(p.real("wetness")),
+        bite_(p.real("bite")) {}
   std::vector<Stroke> strokes(const FrameView& f) const override {
-    const RunOptions o = run_options(p_);
-    const DepthRange depths = depth_range(f.view);
+    RunOptions o = run_options(p_);
+    o.min_length = 0;
+    const DepthRange depths = depth_range(f.terrain);
+    const double scale = width_scale(f);
+    const std::vector<ScreenRun> runs = visible_runs(f, p_.region, o);
     std::vector<Stroke> out;
-    for (const ScreenRun& run : visible_runs(f, p_.region, o)) {
-      if (!keep_run(f, p_, run)) continue;
-      // Cut the run into strokes at fixed points of the streamline, so the cuts (and the
-      // strokes' ids) stay put from frame to frame.
-      ScreenRun piece = run;
-      piece.points.clear(), piece.depth.clear(), piece.index.clear();
-      for (size_t i = 0; i < run.points.size(); ++i) {
-        piece.points.push_back(run.points[i]), piece.depth.push_back(run.depth[i]);
-        piece.index.push_back(run.index[i]);
-        const bool cut = run.index[i] % uint32_t(points_ * p_.point_step) == 0;
-        if ((cut || i + 1 == run.points.size()) && piece.points.size() >= 2) {
-          piece.id = (uint64_t(run.streamline) << 20) +
-                     piece.index.front() / uint32_t(points_ * p_.point_step);  // which cut
-          out.push_back(run_stroke(f, p_, piece, Technique::Slanted, depths));
-          piece.points = {run.points[i]}, piece.depth = {run.depth[i]},
-          piece.index = {run.index[i]};
-        }
+    // Each wedge starts at a fixed point of its streamline (chosen like a dot's place), so it
+    // is the same wedge on every frame; it runs on down the run for its length on screen.
+    for (const DotSite& site : dot_sites(f, p_, runs, spacing_ * p_.width)) {
+      const ScreenRun& run = *site.run;
+      auto u = [&](uint64_t k) { return random_uniform({f.seed, site.id, k, 0x617865}); };
+      const double lit = f.shading ? seed_luminance(f, run.streamline) : run.luminance;
+      const double width = depth_width(depths, run.depth[site.point], p_.width * scale,
+                                       p_.far_width) *
+                           (1 + p_.dark_width * (1 - lit)) * (0.75 + 0.5 * u(1));
+      const double length = length_ * width * (0.7 + 0.6 * u(2));
+      Stroke s;
+      s.id = site.id;
+      s.layer = f.layer;
+      s.technique = Technique::Slanted;
+      s.tension = float(p_.tension);
+      s.brush = f.brush;
+      s.brush.wetness = float(wetness_);
+      // The slanted pressure (eqs. 5.7, 5.8) scaled: above 1 it saturates, so the chop lands at
+      // full breadth at once and keeps it, then lifts ragged.
+      s.brush.k1 *= float(bite_), s.brush.k2 *= float(bite_), s.brush.k3 *= float(bite_);
+      // Which edge the brush's tip (the hard edge) is on: the painter turns the brush.
+      s.brush.tip = u(3) < 0.5 ? TipSide::Left : TipSide::Right;
+      // Each wedge a little lighter or darker than the next, so overlapping ones show their
+      // planes rather than one black mass.
+      const float ink =
+          mark_ink(f, p_, run.luminance, run.depth[site.point]) * float(0.6 + 0.4 * u(6));
+      const V2f shift(float((u(4) - 0.5) * 2 * p_.perturb * scale),
+                      float((u(5) - 0.5) * 2 * p_.perturb * scale));
+      // A straight chop: down the streamline's direction on screen where it lands, leaning
+      // towards the side the tip is not on (the brush is pulled by its heel).
+      const size_t i0 = site.point, i1 = std::min(run.points.size() - 1, i0 + 2);
+      const size_t j0 = i1 > i0 ? i0 : (i0 > 0 ? i0 - 1 : i0);
+      V2f down = run.points[i1] - run.points[j0];
+      if (down.length() < 1e-3f) continue;
+      down.normalize();
+      const double lean = (s.brush.tip == TipSide::Left ? 1 : -1) * lean_ * (0.5 + u(7));
+      const float c = float(std::cos(lean)), sn = float(std::sin(lean));
+      const V2f dir(c * down.x - sn * down.y, sn * down.x + c * down.y);
+      const V2f start = run.points[i0] + shift;
+      constexpr int kPoints = 4;
+      for (int k = 0; k < kPoints; ++k) {
+        const float t = float(k) / float(kPoints - 1);
+        const float b = float(0.5 * width) * (1 - 0.2f * t);
+        StrokePoint point{start + dir * float(t * length), float(0.25 * width), b, 1, ink};
+        point.along = t;
+        s.points.push_back(point);
       }
+      // Not where the chop would leave the rock it stands on (past the silhouette or the frame).
+      const V2f end = s.points.back().position;
+      const int ex = int(std::floor(end.x)), ey = int(std::floor(end.y));
+      if (!f.view.depth.contains(ex, ey) || !std::isfinite(f.view.depth.at(ex, ey))) continue;
+      out.push_back(std::move(s));
     }
     return out;
   }
 
  private:
   TextureParams p_;
-  int points_;
+  double length_, spacing_, lean_, wetness_, bite_;
 };
 
 }  // namespace
 
 StyleInfo tsun_style_axe_cut() {
-  std::vector<ParamDecl> params = texture_params(7, 16, 0.2);
-  params.push_back(ParamDecl::integer("stroke_points", 4, 1, 10000,
-                                      "kept streamline points per axe-cut stroke"));
-  StyleInfo info{
-      "axe_cut", "axe_cut",
-      "axe-cut ts'un: short broad strokes of the slanted brush along the streamlines (7.4.2)",
-      params, [](const ParamSet& p) { return std::make_unique<AxeCut>(p); }};
+  std::vector<ParamDecl> params = texture_params(30, 30, 0.2);
+  // Broad chops overlap soon: fewer extra levels in shade, a little less ink, so shaded rock
+  // shows its planes rather than one black mass.
+  set_default(params, "dark_detail", 0.5);
+  set_default(params, "ink", 0.75);
+  params.push_back(ParamDecl::real("length", 2, 0.2, 20,
+                                   "wedge length along the streamline, in wedge widths"));
+  params.push_back(ParamDecl::real(
+      "spacing", 2.2, 0.1, 100,
+      "wedges start this many widths apart along a streamline (at 1080 lines, nearest)"));
+  params.push_back(ParamDecl::real(
+      "lean", 25, 0, 90,
+      "degrees the chops turn from the streamline, away from the brush's tip (half to 1.5x)"));
+  params.push_back(ParamDecl::real(
+      "wetness", 70, 0, 255,
+      "the chops' brush wetness (mu, grey levels): drier than the lines, so edges stay hard"));
+  params.push_back(ParamDecl::real(
+      "bite", 3, 0.1, 20,
+      "how hard the slanted brush presses: scales its pressure (eqs. 5.7, 5.8); above 1 the chop "
+      "keeps its full breadth for most of its length"));
+  StyleInfo info{"axe_cut", "axe_cut",
+                 "axe-cut ts'un: short broad wedges of the slanted brush, hard on one edge, "
+                 "dragged down the streamlines (7.4.2)",
+                 params, [](const ParamSet& p) { return std::make_unique<AxeCut>(p); }};
   info.needs_surface = true;
   return info;
 }

@@ -25,8 +25,9 @@ class LotusLeaf : public Style {
 }  // namespace
 
 StyleInfo tsun_style_lotus_leaf() {
-  std::vector<ParamDecl> params = texture_params(2.0, 6, 0.2);
-  params.push_back(reach_param(300));
+  std::vector<ParamDecl> params = texture_params(3.5, 5, 0.2);
+  leave_out(params, "ridges_only");  // always on the ridge streamlines
+  params.push_back(reach_param(0));
   StyleInfo info{
       "lotus_leaf", "lotus_leaf",
       "lotus-leaf ts'un: vein-like strokes down from the ridge faces, vertical brush (7.4.2)",

@@ -23,7 +23,7 @@ class MiDot : public Style {
     o.min_length = 0;
     o.ridges_only = true;
     o.reach = reach_;
-    const DepthRange depths = depth_range(f.view);
+    const DepthRange depths = depth_range(f.terrain);
     const double scale = width_scale(f);
     const std::vector<ScreenRun> runs = visible_runs(f, p_.region, o);
     std::vector<Stroke> out;
@@ -32,25 +32,25 @@ class MiDot : public Style {
       const size_t i = dot.point;
       auto u = [&](uint64_t k) { return random_uniform({f.seed, dot.id, k}); };
       const V2f at = run.points[i];
-      // How far down from its ridge the dot is, along the streamline on the surface (the same
-      // from every camera): the dots are longest on the crest of each hill.
-      const SurfaceAnalysis& a = *f.surface;
-      const uint32_t s0 = a.start[run.streamline];
-      double below_ridge = 0;
-      for (uint32_t k = s0 + 1; k <= s0 + run.index[i]; ++k)
-        below_ridge += double((a.points[k] - a.points[k - 1]).length());
+      // How far down from its ridge the dot is, as a share of its streamline's drawn length
+      // (the same from every camera): the dots are longest and darkest on the crest of each
+      // hill.
+      const double down = run.along(i);
       const double width = depth_width(depths, run.depth[i], p_.width * scale, p_.far_width);
       // Longer near the camera and near the ridge top.
       const double len =
-          length_ * width * (0.6 + 0.8 * u(1)) / (1 + 2 * below_ridge / std::max(1.0, reach_));
+          length_ * width * (0.6 + 0.8 * u(1)) * (1 - 0.6 * down);
       Stroke s = dot_stroke(f, dot.id, wetness_);
-      const float ink = mark_ink(f, p_, run.luminance, run.depth[i]);
+      // Darkest on the crest, paler down the slope, so each hill's top stands out of the mist.
+      const float ink = mark_ink(f, p_, run.luminance, run.depth[i]) * float(1 - 0.55 * down);
       const float b = float(0.5 * width);
       const V2f half(float(0.5 * len), float((u(2) - 0.5) * 0.1 * len));  // nearly level
-      const V2f c = at + V2f(float((u(3) - 0.5) * 2 * p_.perturb * scale), 0);
-      s.points = {{c - half, b * 0.6f, b, 0.8f, ink},
-                  {c, b * 0.6f, b, 1, ink},
-                  {c + half, b * 0.6f, b, 0.8f, ink}};
+      const V2f c = at + V2f(float((u(3) - 0.5) * 2 * p_.perturb * scale),
+                             float((u(4) - 0.5) * p_.perturb * scale));
+      StrokePoint left{c - half, b * 0.6f, b * 0.8f, 0.8f, ink}, mid{c, b * 0.6f, b, 1, ink},
+          right{c + half, b * 0.6f, b * 0.8f, 0.8f, ink};
+      left.along = 0, mid.along = 0.5f, right.along = 1;
+      s.points = {left, mid, right};
       out.push_back(std::move(s));
     }
     return out;
@@ -65,14 +65,18 @@ class MiDot : public Style {
 }  // namespace
 
 StyleInfo tsun_style_mi_dot() {
-  std::vector<ParamDecl> params = texture_params(7, 10, 0);
-  params.push_back(ParamDecl::real("dot_spacing", 12, 1, 1000,
+  std::vector<ParamDecl> params = texture_params(11, 8, 0);
+  // A dab is one short level line, always on the ridge streamlines.
+  leave_out(params, "tension"), leave_out(params, "min_length"), leave_out(params, "ridges_only");
+  // Mi Fu's dots cover the hills, lit sides too (paler there).
+  set_default(params, "lit_density", 0.35);
+  params.push_back(ParamDecl::real("dot_spacing", 9, 1, 1000,
                                    "pixels between dots along a streamline (at 1080 lines)"));
   params.push_back(
       ParamDecl::real("wetness", 170, 0, 255, "the dots' brush wetness (mu, grey levels)"));
   params.push_back(
-      ParamDecl::real("length", 3, 0.5, 100, "dot length, in stroke widths, on the crest"));
-  params.push_back(reach_param(300));
+      ParamDecl::real("length", 2.6, 0.5, 100, "dot length, in stroke widths, on the crest"));
+  params.push_back(reach_param(0));
   StyleInfo info{
       "mi_dot", "mi_dot",
       "Mi-dot ts'un: short level dabs down from the ridges, longest on the crests (7.4.2)", params,

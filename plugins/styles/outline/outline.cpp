@@ -67,7 +67,7 @@ class OutlineStyle : public Style {
         find_outline_paths(f.terrain.mesh, f.terrain.edges, f.camera, f.view, options_);
     // Widths are given for a 1080-line frame, so a half-size preview looks the same.
     const double scale = width_scale(f);
-    const DepthRange depths = depth_range(f.view);
+    const DepthRange depths = depth_range(f.terrain);
 
     // The outline's own level of detail: far lines must be longer to be drawn, and a line that
     // mostly runs where a weightier one (longer, nearer) already is is dropped, so a far range

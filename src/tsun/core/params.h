@@ -49,6 +49,7 @@ class ParamSet {
   double real(const std::string& name) const;
   int64_t integer(const std::string& name) const;
   bool boolean(const std::string& name) const;
+  bool has(const std::string& name) const { return values_.count(name) > 0; }
   const std::string& choice(const std::string& name) const;
   Rgb color(const std::string& name) const;
   const std::string& path(const std::string& name) const;

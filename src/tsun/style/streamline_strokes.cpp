@@ -35,7 +35,7 @@ Region region_from(const ParamSet& p) {
   Region r;
   r.min_height = p.real("min_height"), r.max_height = p.real("max_height");
   r.min_slope = p.real("min_slope"), r.max_slope = p.real("max_slope");
-  r.ridges_only = p.boolean("ridges_only");
+  r.ridges_only = p.has("ridges_only") && p.boolean("ridges_only");
   if (const std::string& file = p.path("mask"); !file.empty()) {
     auto in = open_image_file(file, "the mask");
     const OIIO::ImageSpec& spec = in->spec();
@@ -74,14 +74,11 @@ bool Region::contains(const SurfaceAnalysis& a, const TriangleMesh& mesh, size_t
   return true;
 }
 
-DepthRange depth_range(const ViewBuffers& view) {
-  DepthRange r{INFINITY, 0};
-  for (size_t i = 0; i < view.depth.size(); ++i) {
-    const float d = view.depth.data()[i];
-    if (std::isfinite(d)) r.nearest = std::min(r.nearest, d), r.farthest = std::max(r.farthest, d);
-  }
-  if (!std::isfinite(r.nearest)) r = {0, 1};
-  return r;
+DepthRange depth_range(const Terrain& terrain) {
+  const Box3f& b = terrain.mesh.bounds;
+  const double diagonal = std::hypot(double(b.max.x - b.min.x), double(b.max.z - b.min.z));
+  if (!(diagonal > 0)) return {0, 1};
+  return {float(diagonal / 20), float(diagonal)};
 }
 
 double seed_luminance(const FrameView& f, size_t s) {
@@ -110,7 +107,7 @@ bool keep_stretch(ScreenRun& run, double lum, double min_length, std::vector<Scr
 void add_companion(const FrameView& f, const ScreenRun& run, uint32_t j, double offset,
                    const RunOptions& o, std::vector<ScreenRun>& out) {
   const ViewBuffers& v = f.view;
-  ScreenRun c{companion_id(run.id, j), run.streamline, {}, {}, {}, 0, j};
+  ScreenRun c{companion_id(run.id, j), run.streamline, {}, {}, {}, 0, j, run.length};
   double lum = 0;
   auto flush = [&] {
     keep_stretch(c, lum, o.min_length, out);
@@ -145,12 +142,22 @@ std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region, co
   const SurfaceAnalysis& a = *f.surface;
   const ViewCamera& cam = f.camera;
   const int W = cam.width(), H = cam.height();
+  // The level of detail ranks all streamlines; a style on the ridges alone sees only their share
+  // of each level, so it asks for finer levels until its strokes are as dense on screen (each
+  // level quadruples the streamlines).
+  double ridge_levels = 0;
+  if (o.ridges_only) {
+    size_t ridges = 0;
+    for (uint8_t r : a.ridge) ridges += r;
+    if (ridges > 0) ridge_levels = 0.5 * std::log2(double(a.ridge.size()) / double(ridges));
+  }
   for (size_t s = 0; s < a.streamline_count(); ++s) {
     if (a.start[s + 1] - a.start[s] < 2) continue;
     if (o.ridges_only && !a.ridge[s]) continue;
     if (!region.contains(a, f.terrain.mesh, s)) continue;
     // Thesis 6.2: dense strokes where the rock is dark, so finer levels there.
-    const double extra = o.dark_levels > 0 ? o.dark_levels * (1 - seed_luminance(f, s)) : 0;
+    const double extra =
+        ridge_levels + (o.dark_levels > 0 ? o.dark_levels * (1 - seed_luminance(f, s)) : 0);
     const double level = lod_camera_level(a, s, f.terrain.mesh.face_normals[s], cam, o.lod_spacing);
     if (double(a.level[s]) > level + extra) continue;
     // Past the surface's finest level each level wanted doubles the strokes across a cell.
@@ -166,7 +173,7 @@ std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region, co
     // much of it is seen, and from where, it is the same stroke on every frame (a streamline
     // seen in two stretches gives both the name; ties keep their order, so painting stays
     // deterministic).
-    ScreenRun run{uint64_t(s) << 20, s, {}, {}, {}, 0};
+    ScreenRun run{uint64_t(s) << 20, s, {}, {}, {}, 0, 0, 0};
     double lum = 0;
     auto flush = [&] {
       if (keep_stretch(run, lum, o.min_length, out))
@@ -188,6 +195,7 @@ std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region, co
       }
     }
     if (end - a.start[s] < 2) continue;
+    run.length = end - a.start[s];
     for (uint32_t i = a.start[s]; i < end; i += uint32_t(std::max(1, o.point_step))) {
       const uint32_t k = std::min(i, end - 1);
       const V3d p = to_d(a.points[k]);

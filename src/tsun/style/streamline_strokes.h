@@ -23,6 +23,10 @@ struct ScreenRun {
   // 0 for the streamline's own run; 1, 2, ... for the strokes beside it in its bundle, where the
   // camera wants more streamlines than the surface has (see RunOptions::bundle).
   uint32_t companion = 0;
+  // How many points of its streamline the style draws (all, or those within its reach): a
+  // point's index over this is the stroke's own length parameter (StrokePoint::along).
+  uint32_t length = 0;
+  float along(size_t i) const { return length > 1 ? float(index[i]) / float(length - 1) : 0; }
 };
 
 // The id of a bundle stroke made from a streamline's own id (its run's or a dot's).
@@ -72,12 +76,15 @@ inline double width_scale(const FrameView& f) {
   return f.camera.height() / 1080.0;
 }
 
-// The width at a depth between the frame's nearest and farthest terrain: `near` there, falling
-// to near * far_fraction at the far end (thesis 7.3.3: depth sets the stroke's width).
+// The width at a depth: `near` up to the nearest distance, falling to near * far_fraction at the
+// farthest (thesis 7.3.3: depth sets the stroke's width). The range is the terrain's, in metres,
+// not the frame's: a stroke's width follows its own distance alone, so it does not jump when
+// the camera brings nearer or farther ground into view.
 struct DepthRange {
   float nearest = 0, farthest = 1;
 };
-DepthRange depth_range(const ViewBuffers& view);
+// A twentieth of the terrain's horizontal diagonal to all of it.
+DepthRange depth_range(const Terrain& terrain);
 inline double depth_width(const DepthRange& r, double depth, double near, double far_fraction) {
   const double t =
       std::clamp((depth - r.nearest) / std::max(1e-9, double(r.farthest - r.nearest)), 0.0, 1.0);

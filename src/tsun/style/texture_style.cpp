@@ -33,14 +33,27 @@ std::vector<ParamDecl> texture_params(double width, double lod_spacing, double t
   return d;
 }
 
+void set_default(std::vector<ParamDecl>& decls, const std::string& name, double value) {
+  for (ParamDecl& d : decls)
+    if (d.name == name) d.default_value = value;
+}
+
+void leave_out(std::vector<ParamDecl>& decls, const std::string& name) {
+  std::erase_if(decls, [&](const ParamDecl& d) { return d.name == name; });
+}
+
 TextureParams texture_params_from(const ParamSet& p) {
+  // A style may leave out what it has no use for: those take these values.
+  auto real = [&](const char* name, double otherwise) {
+    return p.has(name) ? p.real(name) : otherwise;
+  };
   TextureParams t;
   t.width = p.real("width"), t.far_width = p.real("far_width"), t.ink = p.real("ink");
   t.light_ink = p.real("light_ink"), t.lit_density = p.real("lit_density");
-  t.tension = p.real("tension"), t.lod_spacing = p.real("lod_spacing");
+  t.tension = real("tension", 0), t.lod_spacing = p.real("lod_spacing");
   t.dark_detail = p.real("dark_detail");
   t.perturb = p.real("perturb"), t.point_step = int(p.integer("point_step"));
-  t.min_length = p.real("min_length");
+  t.min_length = real("min_length", 0);
   t.fog_limit = p.real("fog_limit");
   t.dark_width = p.real("dark_width");
   t.region = region_from(p);
@@ -60,8 +73,15 @@ bool keep_run(const FrameView& f, const TextureParams& p, const ScreenRun& run) 
   return random_uniform({f.seed, uint64_t(run.streamline), uint64_t(f.layer), 0x6b656570}) < keep;
 }
 
+float PressLift::at(float along) const {
+  const float u = std::clamp(along, 0.0f, 1.0f);
+  if (u < press) return start_width + (1 - start_width) * u / press;
+  if (u > lift) return 1 + (end_width - 1) * (u - lift) / std::max(1e-6f, 1 - lift);
+  return 1;
+}
+
 Stroke run_stroke(const FrameView& f, const TextureParams& p, const ScreenRun& run,
-                  Technique technique, const DepthRange& depths) {
+                  Technique technique, const DepthRange& depths, const PressLift& shape) {
   Stroke s;
   s.id = run.id;
   s.layer = f.layer;
@@ -69,8 +89,10 @@ Stroke run_stroke(const FrameView& f, const TextureParams& p, const ScreenRun& r
   s.tension = float(p.tension);
   s.brush = f.brush;
   const double scale = width_scale(f);
-  // The brush presses down in shade: the run's darkness widens the whole stroke alike.
-  const double pressed = 1 + p.dark_width * (1 - double(run.luminance));
+  // The brush presses down in shade: the streamline's darkness widens the whole stroke alike
+  // (at its seed, so the width does not change as the visible stretch does).
+  const double lit = f.shading && f.surface ? seed_luminance(f, run.streamline) : run.luminance;
+  const double pressed = 1 + p.dark_width * (1 - lit);
   for (size_t i = 0; i < run.points.size(); ++i) {
     const float ink = mark_ink(f, p, run.luminance, run.depth[i]);
     // Fig 7.5: the control points wander a little, the same way on every frame.
@@ -80,9 +102,13 @@ Stroke run_stroke(const FrameView& f, const TextureParams& p, const ScreenRun& r
         (random_uniform({f.seed, run.streamline, at, 1}) - 0.5) * 2 * p.perturb * scale;
     const double dy =
         (random_uniform({f.seed, run.streamline, at, 2}) - 0.5) * 2 * p.perturb * scale;
+    const float along = run.along(i);
     const float b =
-        float(0.5 * depth_width(depths, run.depth[i], p.width * scale * pressed, p.far_width));
-    s.points.push_back({run.points[i] + V2f(float(dx), float(dy)), b * 0.6f, b, 1, ink});
+        float(0.5 * depth_width(depths, run.depth[i], p.width * scale * pressed, p.far_width)) *
+        shape.at(along);
+    StrokePoint point{run.points[i] + V2f(float(dx), float(dy)), b * 0.6f, b, 1, ink};
+    point.along = along;
+    s.points.push_back(point);
   }
   return s;
 }
@@ -99,11 +125,12 @@ RunOptions run_options(const TextureParams& p) {
 }
 
 std::vector<Stroke> strokes_along_runs(const FrameView& f, const TextureParams& p,
-                                       const RunOptions& options, Technique technique) {
-  const DepthRange depths = depth_range(f.view);
+                                       const RunOptions& options, Technique technique,
+                                       const PressLift& shape) {
+  const DepthRange depths = depth_range(f.terrain);
   std::vector<Stroke> out;
   for (const ScreenRun& run : visible_runs(f, p.region, options))
-    if (keep_run(f, p, run)) out.push_back(run_stroke(f, p, run, technique, depths));
+    if (keep_run(f, p, run)) out.push_back(run_stroke(f, p, run, technique, depths, shape));
   return out;
 }
 

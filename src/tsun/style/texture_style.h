@@ -19,6 +19,11 @@ struct TextureParams {
 // The shared declarations, with this style's defaults for width and spacing.
 std::vector<ParamDecl> texture_params(double width, double lod_spacing, double tension);
 TextureParams texture_params_from(const ParamSet& p);
+// A style's own default for one of the shared numbers.
+void set_default(std::vector<ParamDecl>& decls, const std::string& name, double value);
+// Leaves out a shared parameter the style has no use for (a declared parameter must change the
+// output); texture_params_from() then takes its default.
+void leave_out(std::vector<ParamDecl>& decls, const std::string& name);
 
 // Whether a run is drawn at all: always on black rock, with chance lit_density on white; and
 // fewer with distance, none where the fog takes fog_limit of the tone ("distant mountains have
@@ -29,16 +34,25 @@ bool keep_run(const FrameView& f, const TextureParams& p, const ScreenRun& run);
 // the fog at that distance, so a stroke fades as it runs into the distance.
 float mark_ink(const FrameView& f, const TextureParams& p, float luminance, double depth);
 
+// How a stroke's width goes along its own length (StrokePoint::along, 0 to 1): the brush pressed
+// down to full width over the first `press`, lifted from `lift` on to `end_width` of it at the
+// end, so a long stroke starts blunt and ends in a point (width 1:3 and more).
+struct PressLift {
+  float start_width = 0.6f, press = 0.1f, lift = 0.55f, end_width = 0.3f;
+  float at(float along) const;
+};
+
 // A stroke through a run's points (perturbed), `b` the half width at each point.
 Stroke run_stroke(const FrameView& f, const TextureParams& p, const ScreenRun& run,
-                  Technique technique, const DepthRange& depths);
+                  Technique technique, const DepthRange& depths, const PressLift& shape = {});
 
 // The run options the parameters give (level of detail, point step, shortest run).
 RunOptions run_options(const TextureParams& p);
 
 // One stroke along each kept run (hemp-fiber, lotus-leaf).
 std::vector<Stroke> strokes_along_runs(const FrameView& f, const TextureParams& p,
-                                       const RunOptions& options, Technique technique);
+                                       const RunOptions& options, Technique technique,
+                                       const PressLift& shape = {});
 
 // Where a dot style puts its dots: at streamline points of each kept run about `spacing_pixels`
 // apart on screen (at 1080 lines), chosen by their index along the streamline, so a dot stays
