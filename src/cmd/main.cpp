@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -211,6 +212,12 @@ int run_render(const RenderOptions& o) {
     for (auto& [stage, sec] : fs.seconds) fj["seconds"][stage] = sec, total += sec;
     fj["seconds"]["total"] = total;
     fj["strokes"] = fs.strokes;
+    for (const auto& [style, sizes] : fs.stroke_sizes) {
+      auto px = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
+      fj["styles"][style] = {{"strokes", sizes.strokes},
+                             {"median_length_px", px(sizes.median_length)},
+                             {"median_width_px", px(sizes.median_width)}};
+    }
     fj["coverage"] = fs.coverage;
     fj["diffusion_steps"] = fs.diffusion.steps;
     fj["diffusion"] = diffusion_json(fs.diffusion);

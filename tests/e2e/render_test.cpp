@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "run_tsun.h"
 
@@ -105,6 +106,35 @@ TEST(Render, FramePatternsPreviewsSkipExistingAndStats) {
       << again.out;
   EXPECT_NE(again.out.find("wrote " + (dir / "s.0002.exr").string()), std::string::npos)
       << again.out;
+}
+
+TEST(Render, StatsGiveEachStylesStrokesWithTheirMedianLengthAndWidth) {
+  // Hemp-fiber at its default width and four times as wide: the median width in pixels follows
+  // (the points' long semi-axis b); every style's strokes are counted as painted, with a length
+  // (their control polylines') and a width; the outline, unchanged, reports the same.
+  auto dir = testing::temp_folder();
+  auto render = [&](const std::string& name, const std::string& hemp) {
+    const fs::path stats = dir / (name + ".json");
+    Result r = run("render " + sample_scene() + " -f 1 -o " + (dir / (name + ".exr")).string() +
+                       kSmall + " --set 'styles=[{style: outline}, {style: hemp_fiber" + hemp +
+                       "}]' --stats " + stats.string(),
+                   dir);
+    EXPECT_EQ(r.status, 0) << r.err;
+    return nlohmann::json::parse(testing::read_bytes(stats))["frames"][0];
+  };
+  const nlohmann::json thin = render("thin", ""), wide = render("wide", ", width: 6.4");
+  for (const nlohmann::json* f : {&thin, &wide})
+    for (const char* style : {"outline", "hemp_fiber"}) {
+      const nlohmann::json& s = (*f)["styles"][style];
+      ASSERT_TRUE(s.is_object()) << style << ": " << f->dump();
+      EXPECT_EQ(s["strokes"].get<int>(), (*f)["strokes"][style].get<int>()) << style;
+      EXPECT_GT(s["strokes"].get<int>(), 10) << style;
+      EXPECT_GT(s["median_length_px"].get<double>(), 2) << style;
+      EXPECT_GT(s["median_width_px"].get<double>(), 0) << style;
+    }
+  const nlohmann::json &a = thin["styles"]["hemp_fiber"], &b = wide["styles"]["hemp_fiber"];
+  EXPECT_GT(b["median_width_px"].get<double>(), 2.5 * a["median_width_px"].get<double>());
+  EXPECT_EQ(thin["styles"]["outline"], wide["styles"]["outline"]);  // the outline did not change
 }
 
 TEST(Render, FarmProgressLines) {

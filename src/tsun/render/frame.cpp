@@ -52,7 +52,34 @@ V3d painters_light(const CameraPose& pose) {
   return (right * -0.75 + forward * 0.35 + up * 0.55).normalized();
 }
 
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  const size_t k = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + ptrdiff_t(k), v.end());
+  if (v.size() % 2) return v[k];
+  return (v[k] + *std::max_element(v.begin(), v.begin() + ptrdiff_t(k))) / 2;
+}
+
 }  // namespace
+
+StrokeSizes stroke_sizes(const std::vector<Stroke>& strokes) {
+  StrokeSizes out;
+  out.strokes = int(strokes.size());
+  std::vector<double> lengths, widths, b;
+  for (const Stroke& s : strokes) {
+    double length = 0;
+    b.clear();
+    for (size_t i = 0; i < s.points.size(); ++i) {
+      if (i) length += double((s.points[i].position - s.points[i - 1].position).length());
+      b.push_back(s.points[i].b);
+    }
+    lengths.push_back(length);
+    if (!b.empty()) widths.push_back(2 * median(b));
+  }
+  out.median_length = median(lengths);
+  out.median_width = median(widths);
+  return out;
+}
 
 Shot::Shot(const Scene& scene, const Terrain& terrain, const StyleRegistry& registry,
            const ColourManager& colour)
@@ -166,6 +193,7 @@ RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
                  shot.styles()[i].brush, shot.surface(), &shading};
     std::vector<Stroke> s = shot.styles()[i].style->strokes(fv);
     stats.strokes[shot.styles()[i].info->name] = int(s.size());
+    stats.stroke_sizes[shot.styles()[i].info->name] = stroke_sizes(s);
     const uint32_t delay = style_delay * uint32_t(i);
     for (Stroke& st : s) {
       st.start += delay;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "tsun/brush/stroke.h"
 #include "tsun/core/log.h"
 #include "tsun/output/colour.h"
 #include "tsun/output/painting.h"
@@ -65,11 +66,22 @@ class Shot {
   const SurfaceAnalysis* surface_ = nullptr;
 };
 
+// A style's strokes in pixels, as it asked the brush to paint them: how many, the median of their
+// lengths (the arc length of each stroke's control polyline) and of their widths (each stroke's
+// width: 2 x the median long semi-axis b of its points). Medians of an even count are the mean of
+// the middle two; with no strokes they are NaN.
+struct StrokeSizes {
+  int strokes = 0;
+  double median_length = 0, median_width = 0;
+};
+StrokeSizes stroke_sizes(const std::vector<Stroke>& strokes);
+
 struct FrameStats {
   int frame = 0;
   std::string output;
   std::vector<std::pair<std::string, double>> seconds;  // per stage, in order
   std::map<std::string, int> strokes;                   // per style
+  std::map<std::string, StrokeSizes> stroke_sizes;      // per style
   std::map<std::string, double> coverage;               // per layer: mean ink density
   uint64_t bristle_deposits = 0;
   DiffusionStats diffusion;
