@@ -19,6 +19,10 @@
 //   of directions (half level and half upright marks are not "level on average").
 // - layer-wide width = 2 * (pixels above 0.1) / (all their boundary edges): the figure,
 //   over every mark, specks included.
+// - near marks: the counted marks whose mean depth is within the nearest 40% of the terrain's
+//   pixels; near_length: the length of the near mark in which half their pixels are reached,
+//   longest first (half the near ink lies in marks at least this long: a few specks do not
+//   shorten it as they do the plain median).
 // - cover = share of the terrain's pixels with the layer above 0.1.
 // - smoothness = mean |L - blur(L)| / mean |L| over the terrain, blur = a 3x3 box applied twice,
 //   each box the mean of the terrain's pixels in the window (the paper beyond the silhouette is
@@ -28,11 +32,13 @@
 //   is sky all the way). A terrain pixel's distance to the sky is the 2D distance to the nearest
 //   sky pixel above a contour (so the steep sides of a peak are near it too). With band N =
 //   max(2, round(height / 54)) (10 px at 540 lines): near = distance <= N, far = 2N < distance
-//   <= 6N; ratio = mean min(L, 1) near / far. The same over the steep sides only: pixels whose
-//   nearest sky column has a contour steeper than 45 degrees (it drops more than 2N over the
-//   columns N either side); steep_to_level = the steep sides' near mean / the rest's near mean
-//   (below 1 where a wash darkens down each column only: inside a steep side, near the sky in 2D
-//   but far below its column's top, it stays pale).
+//   <= 6N; ratio = mean min(L, 1) near / far. Only pixels of the form whose silhouette it is
+//   count: those whose depth is within 10% of the contour pixel's of their nearest sky column (a
+//   nearer ridge below a far range has a silhouette of its own, and its own tone). The same over
+//   the steep sides only: pixels whose nearest sky column has a contour steeper than 45 degrees (it
+//   drops more than 2N over the columns N either side); steep_to_level = the steep sides' near mean
+//   / the rest's near mean (below 1 where a wash darkens down each column only: inside a steep
+//   side, near the sky in 2D but far below its column's top, it stays pale).
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -85,6 +91,7 @@ struct MarkMetrics {
   double mean_width_plain = NAN;  // counted marks, each once
   double median_length = NAN;     // counted marks
   double median_near_length = NAN;
+  double near_length = NAN;  // near marks, by area: half their pixels in marks this long or longer
   double median_aspect = NAN;     // median of length / width over the counted marks
   double horizontal_share = NAN;  // of the oriented marks, within 15 degrees of horizontal
   double vertical_share = NAN;    // of the oriented marks, within 30 degrees of vertical
@@ -225,6 +232,12 @@ inline Silhouette silhouette_tone(const std::vector<float>& layer, const std::ve
         if (d2 < best) best = d2, best_x = c;
       }
       if (best_x < 0) continue;
+      // Only the form whose silhouette it is: a nearer ridge below it has its own.
+      const int t = top[size_t(best_x)];
+      if (t < H) {
+        const float dc = depth[size_t(t) * size_t(W) + size_t(best_x)];
+        if (std::abs(depth[i] - dc) > 0.1f * dc) continue;
+      }
       const double d = std::sqrt(double(best)), v = std::min(layer[i], 1.0f);
       const bool is_near = d <= N, is_far = d > 2 * N && d <= R;
       if (is_near) near += v, ++s.near_pixels;
@@ -266,6 +279,7 @@ inline MarkMetrics measure_marks(const std::vector<float>& layer, const std::vec
   double pixels = 0, edges = 0, weighted = 0, counted_area = 0, plain = 0;
   size_t level = 0, upright = 0;
   std::vector<double> lengths, near_lengths, aspects;
+  std::vector<std::pair<double, int>> near_by_length;  // (length, area)
   for (const Mark& k : marks) {
     pixels += k.area, edges += k.boundary;
     if (k.area < o.min_area) continue;
@@ -273,7 +287,8 @@ inline MarkMetrics measure_marks(const std::vector<float>& layer, const std::vec
     weighted += k.width * k.area, counted_area += k.area, plain += k.width;
     lengths.push_back(k.length);
     if (k.width > 0) aspects.push_back(k.length / k.width);
-    if (k.mean_depth <= near_depth) near_lengths.push_back(k.length);
+    if (k.mean_depth <= near_depth)
+      near_lengths.push_back(k.length), near_by_length.emplace_back(k.length, k.area);
     if (k.elongation < o.min_elongation) continue;
     ++m.oriented;
     level += k.direction <= o.horizontal_deg;
@@ -286,6 +301,14 @@ inline MarkMetrics measure_marks(const std::vector<float>& layer, const std::vec
   m.median_length = median_of(lengths);
   m.median_near_length = median_of(near_lengths);
   m.median_aspect = median_of(aspects);
+  std::sort(near_by_length.rbegin(), near_by_length.rend());
+  double near_area = 0, acc = 0;
+  for (const auto& [length, area] : near_by_length) near_area += area;
+  for (const auto& [length, area] : near_by_length)
+    if ((acc += area) >= near_area / 2) {
+      m.near_length = length;
+      break;
+    }
   if (m.oriented)
     m.horizontal_share = double(level) / double(m.oriented),
     m.vertical_share = double(upright) / double(m.oriented);
@@ -319,7 +342,8 @@ inline std::string marks_json(const MarkMetrics& m) {
   num(m.mean_width) << ", \"mean_width_plain\": ";
   num(m.mean_width_plain) << ", \"median_length\": ";
   num(m.median_length) << ", \"median_near_length\": ";
-  num(m.median_near_length) << ", \"near_counted\": " << m.near_counted << ", \"median_aspect\": ";
+  num(m.median_near_length) << ", \"near_length\": ";
+  num(m.near_length) << ", \"near_counted\": " << m.near_counted << ", \"median_aspect\": ";
   num(m.median_aspect) << ", \"horizontal_share\": ";
   num(m.horizontal_share) << ", \"vertical_share\": ";
   num(m.vertical_share) << ", \"smoothness\": ";

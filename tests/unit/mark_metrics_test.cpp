@@ -147,6 +147,14 @@ TEST(MarkMetrics, NearMarksAreThoseOnTheNearestTerrain) {
   EXPECT_EQ(m.near_counted, 5u);
   EXPECT_DOUBLE_EQ(m.median_near_length, 60);
   EXPECT_DOUBLE_EQ(m.median_length, 40);  // 20 and 60 five times each: between the middle two
+  EXPECT_DOUBLE_EQ(m.near_length, 60);
+  // Near specks (8 px) outnumber the near strokes: the plain median is theirs, the near ink's
+  // length (by area) still the strokes'.
+  for (int i = 0; i < 12; ++i) p.rect(5 + 30 * i, 90, 4, 2);
+  const MarkMetrics s = p.measure();
+  EXPECT_EQ(s.near_counted, 17u);
+  EXPECT_DOUBLE_EQ(s.median_near_length, 4);
+  EXPECT_DOUBLE_EQ(s.near_length, 60);
 }
 
 TEST(MarkMetrics, AConstantWashIsSmoothAndACheckerboardIsNot) {
@@ -216,6 +224,26 @@ TEST(MarkMetrics, DarkestAtTheSilhouetteOnSteepSidesToo) {
   for (int x = 0; x < 400; ++x) foot.depth[x] = INFINITY;  // a sky row along the top
   const Silhouette f = foot.measure().silhouette;
   EXPECT_LT(f.ratio, 1);
+}
+
+TEST(MarkMetrics, TheSilhouetteIsTheFormsOwnNotANearerRidgesBelowIt) {
+  // A far range (depth 100) with the sky above, its wash darkest at the top; 12 px below the sky
+  // a nearer ridge (depth 10) begins, dark: it is not the far range's "farther down".
+  Picture p(300, 200);
+  for (int y = 0; y < 200; ++y)
+    for (int x = 0; x < 300; ++x) {
+      const size_t i = size_t(y) * 300 + x;
+      if (y < 40)
+        p.depth[i] = INFINITY;
+      else if (y < 52)
+        p.depth[i] = 100, p.layer[i] = float(0.1 + 0.5 * std::exp(-(y - 40) / 10.0));
+      else
+        p.depth[i] = 10, p.layer[i] = 0.9f;
+    }
+  const Silhouette s = p.measure().silhouette;
+  EXPECT_EQ(s.band, 4);
+  EXPECT_EQ(s.far_pixels, size_t(300 * 4));  // rows 48 to 51: d from 9 to 12
+  EXPECT_GT(s.ratio, 1.5);
 }
 
 TEST(MarkMetrics, JsonHasEveryFigureAndNullForNothingToMeasure) {
