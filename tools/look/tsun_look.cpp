@@ -1,34 +1,64 @@
 // tsun_look FRAME.exr [LAYER]: how a frame reads as a painting, in the numbers of issue 14's goals
 // (see tests/support/look_metrics.h), as one JSON object. With LAYER, distance and range are
 // judged on that layer alone (a style rendered by itself).
+// tsun_look FRAME.exr --marks LAYER: the marks of one style's layer, in the numbers of issue 15's
+// goals (widths, lengths, directions, cover, a wash's smoothness, its tone at the silhouette; see
+// tests/support/mark_metrics.h), as one JSON object.
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <cstring>
 
 #include "look_metrics.h"
+#include "mark_metrics.h"
+
+namespace {
+
+int usage() {
+  std::fprintf(stderr,
+               "usage: tsun_look FRAME.exr [LAYER]\n       tsun_look FRAME.exr --marks LAYER\n");
+  return 2;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2 || argc > 3) {
-    std::fprintf(stderr, "usage: tsun_look FRAME.exr [LAYER]\n");
-    return 2;
-  }
+  std::vector<std::string> args(argv + 1, argv + argc);
+  std::string marks;
+  for (size_t i = 0; i < args.size(); ++i)
+    if (args[i] == "--marks") {
+      if (i + 1 >= args.size() || !marks.empty()) return usage();
+      marks = args[i + 1];
+      args.erase(args.begin() + long(i), args.begin() + long(i) + 2);
+      break;
+    }
+  if (args.empty() || args.size() > 2 || (!marks.empty() && args.size() != 1)) return usage();
+  const std::string& file = args[0];
   try {
-    const tsun::look::Frame f = tsun::look::read_frame(argv[1]);
+    const tsun::look::Frame f = tsun::look::read_frame(file);
+    const std::string layer = marks.empty() ? (args.size() == 2 ? args[1] : "") : marks;
     const std::vector<float>* ink = nullptr;
-    if (argc == 3) {
-      auto it = f.layers.find(argv[2]);
+    if (!layer.empty()) {
+      auto it = f.layers.find(layer);
       if (it == f.layers.end()) {
-        std::fprintf(stderr, "tsun_look: error: %s has no layer %s\n", argv[1], argv[2]);
+        std::fprintf(stderr, "tsun_look: error: %s has no layer %s\n", file.c_str(), layer.c_str());
         return 2;
       }
       ink = &it->second;
     }
+    if (!marks.empty()) {
+      const std::string j = tsun::look::marks_json(tsun::look::measure_marks(f, marks));
+      fmt::print("{{\"file\": \"{}\", \"layer\": \"{}\", \"width\": {}, \"height\": {}, {}\n", file,
+                 marks, f.width, f.height, j.substr(1));
+      return 0;
+    }
     const tsun::look::Metrics m = tsun::look::measure(f, ink);
     fmt::print(
-        "{{\"file\": \"{}\", \"terrain_fill\": {:.3f}, \"far_to_near\": {:.3f}, \"far_dark\": {:.4f}, "
+        "{{\"file\": \"{}\", \"terrain_fill\": {:.3f}, \"far_to_near\": {:.3f}, \"far_dark\": "
+        "{:.4f}, "
         "\"ink_p99\": {:.3f}, \"luminance_p5\": {:.3f}, \"texture_dark_cover\": {:.3f}, "
         "\"texture_dark_to_lit\": {:.2f}, \"texture_cover\": {:.3f}}}\n",
-        argv[1], m.terrain_fill, m.far_to_near, m.far_dark, m.ink_p99, m.luminance_p5,
+        file, m.terrain_fill, m.far_to_near, m.far_dark, m.ink_p99, m.luminance_p5,
         m.texture_dark_cover, m.texture_dark_to_lit, m.texture_cover);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tsun_look: error: %s\n", e.what());
