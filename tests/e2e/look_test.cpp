@@ -7,40 +7,27 @@
 #include <string>
 
 #include "look_metrics.h"
+#include "real_dems.h"
 #include "run_tsun.h"
 
 namespace tsun::e2e {
 namespace {
 
-struct Dem {
-  const char* name;
-  const char* file;  // under samples/
-  double cell_size, height_scale;
-  int width, height;  // the goals hold at 960x540 and at 1920x1080
-};
-
 const Dem kDems[] = {
-    {"karakoram", "karakoram/karakoram_648x648_u16_feet.png", 90, 0.3048, 960, 540},
-    {"li_river", "li_river/yangshuo_li_river_648x648_u16_feet.png", 90, 0.3048, 960, 540},
-    {"st_helens", "st_helens/st_helens_crater_2006_303x442_f32_utm10n.tif", 10, 1, 960, 540},
-    {"karakoram_1080", "karakoram/karakoram_648x648_u16_feet.png", 90, 0.3048, 1920, 1080},
-    {"li_river_1080", "li_river/yangshuo_li_river_648x648_u16_feet.png", 90, 0.3048, 1920, 1080},
-    {"st_helens_1080", "st_helens/st_helens_crater_2006_303x442_f32_utm10n.tif", 10, 1, 1920, 1080},
-};
-
-void PrintTo(const Dem& dem, std::ostream* os) {
-  *os << dem.name;
-}
+    kKarakoram,
+    kLiRiver,
+    kStHelens,
+    at_size(kKarakoram, "karakoram_1080", 1920, 1080),
+    at_size(kLiRiver, "li_river_1080", 1920, 1080),
+    at_size(kStHelens, "st_helens_1080", 1920, 1080),
+};  // the goals hold at 960x540 and at 1920x1080
 
 constexpr const char* kStyles[] = {"outline",  "hemp_fiber", "lotus_leaf", "axe_cut",
                                    "raindrop", "mi_dot",     "boneless"};
 
 look::Frame render_all_styles(const Dem& dem, const std::filesystem::path& dir) {
-  std::string scene =
-      fmt::format("terrain: {{source: {}/samples/{}, cell_size: {}, height_scale: {}}}\nstyles:\n",
-                  TSUN_SOURCE_DIR, dem.file, dem.cell_size, dem.height_scale);
-  for (const char* s : kStyles) scene += fmt::format("  - {{style: {}}}\n", s);
-  scene += fmt::format("render: {{width: {}, height: {}}}\n", dem.width, dem.height);
+  const std::string scene =
+      dem_scene(dem, std::vector<std::string>(std::begin(kStyles), std::end(kStyles)));
   const std::string file = testing::write_text(dir / "scene.yaml", scene);
   const std::string out = (dir / "frame.exr").string();
   Result r = run("render " + file + " --progress none -o " + out, dir);
