@@ -2,6 +2,7 @@
 // its side (the slanted brush, tip on one edge: that edge hard, the other breaking into flying
 // white) and dragged a short way down the streamline, broad where it lands and narrowing as it
 // lifts (thesis 3, 7.4.2, Fig 7.7).
+#include <algorithm>
 #include <cmath>
 
 #include "tsun/style/registry.h"
@@ -51,7 +52,7 @@ class AxeCut : public Style {
       // Each wedge a little lighter or darker than the next, so overlapping ones show their
       // planes rather than one black mass.
       const float ink =
-          mark_ink(f, p_, run.luminance, run.depth[site.point]) * float(0.6 + 0.4 * u(6));
+          mark_ink(f, p_, run.luminance, run.depth[site.point]) * float(0.75 + 0.25 * u(6));
       const V2f shift(float((u(4) - 0.5) * 2 * p_.perturb * scale),
                       float((u(5) - 0.5) * 2 * p_.perturb * scale));
       // A straight chop: down the streamline's direction on screen where it lands, leaning
@@ -79,6 +80,33 @@ class AxeCut : public Style {
       if (!f.view.depth.contains(ex, ey) || !std::isfinite(f.view.depth.at(ex, ey))) continue;
       out.push_back(std::move(s));
     }
+    return not_piled(f, std::move(out), 0.5 * p_.width * scale);
+  }
+
+  // A painter lays chops beside each other, not on top: in an order of their own (a hash of the
+  // id, so the same on every frame), a chop is kept while no kept one landed in
+  // its cell of the picture. Shaded rock then shows its planes of chops, not one black mass.
+  static std::vector<Stroke> not_piled(const FrameView& f, std::vector<Stroke> chops,
+                                       double cell) {
+    constexpr int kPile = 1;
+    cell = std::max(2.0, cell);
+    const int cw = int(std::ceil(f.camera.width() / cell)) + 1;
+    const int ch = int(std::ceil(f.camera.height() / cell)) + 1;
+    std::vector<uint8_t> landed(size_t(cw) * size_t(ch), 0);
+    std::vector<std::pair<uint64_t, size_t>> order;
+    for (size_t i = 0; i < chops.size(); ++i)
+      order.push_back({random_bits({f.seed, chops[i].id, 0x70696c65}), i});
+    std::sort(order.begin(), order.end());
+    std::vector<uint8_t> keep(chops.size(), 0);
+    for (const auto& [priority, i] : order) {
+      const V2f at = chops[i].points.front().position;
+      const int x = std::clamp(int(at.x / cell), 0, cw - 1), y = std::clamp(int(at.y / cell), 0, ch - 1);
+      uint8_t& n = landed[size_t(y) * size_t(cw) + size_t(x)];
+      if (n < kPile) ++n, keep[i] = 1;
+    }
+    std::vector<Stroke> out;
+    for (size_t i = 0; i < chops.size(); ++i)
+      if (keep[i]) out.push_back(std::move(chops[i]));
     return out;
   }
 
@@ -90,15 +118,16 @@ class AxeCut : public Style {
 }  // namespace
 
 StyleInfo tsun_style_axe_cut() {
-  std::vector<ParamDecl> params = texture_params(30, 30, 0.2);
+  std::vector<ParamDecl> params = texture_params(40, 50, 0.2);
   // Broad chops overlap soon: fewer extra levels in shade, a little less ink, so shaded rock
   // shows its planes rather than one black mass.
   set_default(params, "dark_detail", 0.5);
-  set_default(params, "ink", 0.75);
+  set_default(params, "ink", 0.55);
+  set_default(params, "light_ink", 0.5);  // a chop on lit rock is pale but whole
   params.push_back(ParamDecl::real("length", 2, 0.2, 20,
                                    "wedge length along the streamline, in wedge widths"));
   params.push_back(ParamDecl::real(
-      "spacing", 2.2, 0.1, 100,
+      "spacing", 3.5, 0.1, 100,
       "wedges start this many widths apart along a streamline (at 1080 lines, nearest)"));
   params.push_back(ParamDecl::real(
       "lean", 25, 0, 90,

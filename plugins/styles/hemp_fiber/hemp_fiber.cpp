@@ -22,10 +22,16 @@ class HempFiber : public Style {
 }  // namespace
 
 StyleInfo tsun_style_hemp_fiber() {
+  std::vector<ParamDecl> params = texture_params(1.6, 12, 0);
+  // Pale lines on lit rock stay unbroken lines; fewer extra levels in shade, where long lines
+  // soon merge into a mass.
+  set_default(params, "light_ink", 0.45);
+  set_default(params, "dark_detail", 0.5);
+  params.push_back(ParamDecl::real("wetness", 90, 0, 255, "the brush's wetness (mu, grey levels): a dry brush, so the lines stay thin (3.2)"));
   StyleInfo info{
       "hemp_fiber", "hemp_fiber",
-      "hemp-fiber ts'un: long soft strokes along the streamlines, vertical brush (7.4.2)",
-      texture_params(1.6, 12, 0), [](const ParamSet& p) { return std::make_unique<HempFiber>(p); }};
+      "hemp-fiber ts'un: long soft strokes along the streamlines, vertical brush (7.4.2)", params,
+      [](const ParamSet& p) { return std::make_unique<HempFiber>(p); }};
   info.needs_surface = true;
   return info;
 }

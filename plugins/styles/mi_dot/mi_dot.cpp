@@ -47,8 +47,10 @@ class MiDot : public Style {
       const V2f half(float(0.5 * len), float((u(2) - 0.5) * 0.1 * len));  // nearly level
       const V2f c = at + V2f(float((u(3) - 0.5) * 2 * p_.perturb * scale),
                              float((u(4) - 0.5) * p_.perturb * scale));
-      StrokePoint left{c - half, b * 0.6f, b * 0.8f, 0.8f, ink}, mid{c, b * 0.6f, b, 1, ink},
-          right{c + half, b * 0.6f, b * 0.8f, 0.8f, ink};
+      // Flat: the brush laid on and lifted, a dab as high as a third of its length at most.
+      const float h = std::min(b, float(len / 6));
+      StrokePoint left{c - half, h * 0.6f, h * 0.7f, 0.8f, ink}, mid{c, h * 0.6f, h, 1, ink},
+          right{c + half, h * 0.6f, h * 0.7f, 0.8f, ink};
       left.along = 0, mid.along = 0.5f, right.along = 1;
       s.points = {left, mid, right};
       out.push_back(std::move(s));
@@ -70,12 +72,12 @@ StyleInfo tsun_style_mi_dot() {
   leave_out(params, "tension"), leave_out(params, "min_length"), leave_out(params, "ridges_only");
   // Mi Fu's dots cover the hills, lit sides too (paler there).
   set_default(params, "lit_density", 0.35);
-  params.push_back(ParamDecl::real("dot_spacing", 9, 1, 1000,
+  params.push_back(ParamDecl::real("dot_spacing", 12, 1, 1000,
                                    "pixels between dots along a streamline (at 1080 lines)"));
   params.push_back(
       ParamDecl::real("wetness", 170, 0, 255, "the dots' brush wetness (mu, grey levels)"));
   params.push_back(
-      ParamDecl::real("length", 2.6, 0.5, 100, "dot length, in stroke widths, on the crest"));
+      ParamDecl::real("length", 3.5, 0.5, 100, "dot length, in stroke widths, on the crest"));
   params.push_back(reach_param(0));
   StyleInfo info{
       "mi_dot", "mi_dot",

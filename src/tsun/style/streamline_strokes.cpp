@@ -8,6 +8,7 @@
 
 #include "tsun/core/error.h"
 #include "tsun/core/image_file.h"
+#include "tsun/core/random.h"
 
 namespace tsun {
 
@@ -114,11 +115,17 @@ void add_companion(const FrameView& f, const ScreenRun& run, uint32_t j, double 
     c.points.clear(), c.depth.clear(), c.index.clear(), lum = 0;
   };
   const size_t n = run.points.size();
+  constexpr double kDriftPeriod = 24;  // streamline points
+  const double phase = 2 * M_PI * random_uniform({f.seed, run.streamline, j, 0x6472696674});
   for (size_t i = 0; i < n; ++i) {
     V2f t = run.points[std::min(i + 1, n - 1)] - run.points[i > 0 ? i - 1 : 0];
     if (t.length() <= 0) continue;
     t.normalize();
-    const V2f q = run.points[i] + V2f(-t.y, t.x) * float(offset);
+    // A bundle is loose: each stroke drifts towards and away from its streamline, now and then
+    // crossing it, by its index along the streamline (the same on every frame).
+    const double drift =
+        0.35 + 0.9 * std::sin(phase + 2 * M_PI * double(run.index[i]) / kDriftPeriod);
+    const V2f q = run.points[i] + V2f(-t.y, t.x) * float(offset * drift);
     const int x = int(std::floor(q.x)), y = int(std::floor(q.y));
     const bool on = v.depth.contains(x, y) && std::isfinite(v.depth.at(x, y)) &&
                     std::abs(v.depth.at(x, y) - run.depth[i]) <= 0.05f * run.depth[i];

@@ -56,6 +56,7 @@ TextureParams texture_params_from(const ParamSet& p) {
   t.min_length = real("min_length", 0);
   t.fog_limit = p.real("fog_limit");
   t.dark_width = p.real("dark_width");
+  t.wetness = real("wetness", -1);
   t.region = region_from(p);
   return t;
 }
@@ -88,6 +89,7 @@ Stroke run_stroke(const FrameView& f, const TextureParams& p, const ScreenRun& r
   s.technique = technique;
   s.tension = float(p.tension);
   s.brush = f.brush;
+  if (p.wetness >= 0) s.brush.wetness = float(p.wetness);
   const double scale = width_scale(f);
   // The brush presses down in shade: the streamline's darkness widens the whole stroke alike
   // (at its seed, so the width does not change as the visible stretch does).

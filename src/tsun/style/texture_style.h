@@ -11,6 +11,7 @@ namespace tsun {
 struct TextureParams {
   double width, far_width, ink, light_ink, lit_density, tension, lod_spacing, dark_detail, perturb;
   double fog_limit, dark_width;
+  double wetness;  // the brush's wetness for this style; negative: the scene's brush as it is
   int point_step;
   double min_length;
   Region region;
