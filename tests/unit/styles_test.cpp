@@ -242,10 +242,19 @@ TEST(Styles, StrokesKeepTheirIdsAndParametersBetweenFrames) {
       for (uint64_t id : ids_a) shared += ids_b.count(id);
       EXPECT_GE(100 * shared, 95 * ids_a.size()) << "style " << style << " frame " << first;
       EXPECT_GE(100 * shared, 95 * ids_b.size()) << "style " << style << " frame " << first;
-      // The same stroke keeps its brush and technique.
+      // The same stroke keeps its brush and technique, and its width: at each point of its own
+      // length parameter seen in both frames, within 5% (widths follow the stroke's own depth,
+      // not the frame's depth range).
+      size_t compared = 0, steady = 0;
       for (const Stroke& s : a.strokes[style])
         for (const Stroke& t : b.strokes[style])
           if (s.id == t.id) {
+            for (const StrokePoint& p : s.points)
+              for (const StrokePoint& q : t.points)
+                if (p.along >= 0 && p.along == q.along) {
+                  ++compared;
+                  steady += std::abs(q.b - p.b) <= 0.05f * std::max(p.b, q.b);
+                }
             EXPECT_EQ(s.brush.wetness, t.brush.wetness);
             EXPECT_EQ(s.brush.bristles_per_radius, t.brush.bristles_per_radius);
             EXPECT_EQ(s.technique, t.technique);
@@ -253,6 +262,8 @@ TEST(Styles, StrokesKeepTheirIdsAndParametersBetweenFrames) {
             EXPECT_EQ(s.layer, t.layer);
             break;
           }
+      EXPECT_GT(compared, 30u) << "style " << style;
+      EXPECT_EQ(steady, compared) << "style " << style << " frame " << first;
     }
   }
 }

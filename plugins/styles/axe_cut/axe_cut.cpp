@@ -118,7 +118,7 @@ class AxeCut : public Style {
 }  // namespace
 
 StyleInfo tsun_style_axe_cut() {
-  std::vector<ParamDecl> params = texture_params(40, 50, 0.2);
+  std::vector<ParamDecl> params = texture_params(40, 24, 0.2);
   // Broad chops overlap soon: fewer extra levels in shade, a little less ink, so shaded rock
   // shows its planes rather than one black mass.
   set_default(params, "dark_detail", 0.5);

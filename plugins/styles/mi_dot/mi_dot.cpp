@@ -47,8 +47,8 @@ class MiDot : public Style {
       const V2f half(float(0.5 * len), float((u(2) - 0.5) * 0.1 * len));  // nearly level
       const V2f c = at + V2f(float((u(3) - 0.5) * 2 * p_.perturb * scale),
                              float((u(4) - 0.5) * p_.perturb * scale));
-      // Flat: the brush laid on and lifted, a dab as high as a third of its length at most.
-      const float h = std::min(b, float(len / 6));
+      // Flat: the brush laid on and lifted, a dab a quarter as high as it is long at most.
+      const float h = std::min(b, float(len / 8));
       StrokePoint left{c - half, h * 0.6f, h * 0.7f, 0.8f, ink}, mid{c, h * 0.6f, h, 1, ink},
           right{c + half, h * 0.6f, h * 0.7f, 0.8f, ink};
       left.along = 0, mid.along = 0.5f, right.along = 1;

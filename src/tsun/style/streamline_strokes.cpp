@@ -78,8 +78,8 @@ bool Region::contains(const SurfaceAnalysis& a, const TriangleMesh& mesh, size_t
 DepthRange depth_range(const Terrain& terrain) {
   const Box3f& b = terrain.mesh.bounds;
   const double diagonal = std::hypot(double(b.max.x - b.min.x), double(b.max.z - b.min.z));
-  if (!(diagonal > 0)) return {0, 1};
-  return {float(diagonal / 20), float(diagonal)};
+  if (!(diagonal > 0)) return {1, 2};
+  return {float(diagonal / 50), float(diagonal)};
 }
 
 double seed_luminance(const FrameView& f, size_t s) {

@@ -2,6 +2,8 @@
 // visibility), projected to the image as runs of points, and the ink tone the luminance map
 // gives them (dark rock, dense dark strokes; lit rock, sparse light ones: 6.2, 7.1).
 #pragma once
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -77,17 +79,19 @@ inline double width_scale(const FrameView& f) {
 }
 
 // The width at a depth: `near` up to the nearest distance, falling to near * far_fraction at the
-// farthest (thesis 7.3.3: depth sets the stroke's width). The range is the terrain's, in metres,
-// not the frame's: a stroke's width follows its own distance alone, so it does not jump when
-// the camera brings nearer or farther ground into view.
+// farthest, evenly in the logarithm of the distance, as sizes shrink in perspective (thesis
+// 7.3.3: depth sets the stroke's width). The range is the terrain's, in metres, not the frame's:
+// a stroke's width follows its own distance alone, so it does not jump when the camera brings
+// nearer or farther ground into view.
 struct DepthRange {
-  float nearest = 0, farthest = 1;
+  float nearest = 1, farthest = 2;
 };
-// A twentieth of the terrain's horizontal diagonal to all of it.
+// A fiftieth of the terrain's horizontal diagonal to all of it.
 DepthRange depth_range(const Terrain& terrain);
 inline double depth_width(const DepthRange& r, double depth, double near, double far_fraction) {
-  const double t =
-      std::clamp((depth - r.nearest) / std::max(1e-9, double(r.farthest - r.nearest)), 0.0, 1.0);
+  const double t = std::clamp(std::log(std::max(depth, 1e-9) / r.nearest) /
+                                  std::log(std::max(1.0 + 1e-9, double(r.farthest / r.nearest))),
+                              0.0, 1.0);
   return near * (1 + (far_fraction - 1) * t);
 }
 
