@@ -23,6 +23,7 @@ class AxeCut : public Style {
   std::vector<Stroke> strokes(const FrameView& f) const override {
     RunOptions o = run_options(p_);
     o.min_length = 0;
+    o.bundle = 0;  // a chop is broad already: no strokes beside it
     const DepthRange depths = depth_range(f.terrain);
     const double scale = width_scale(f);
     const std::vector<ScreenRun> runs = visible_runs(f, p_.region, o);
@@ -80,7 +81,7 @@ class AxeCut : public Style {
       if (!f.view.depth.contains(ex, ey) || !std::isfinite(f.view.depth.at(ex, ey))) continue;
       out.push_back(std::move(s));
     }
-    return not_piled(f, std::move(out), 0.5 * p_.width * scale);
+    return not_piled(f, std::move(out), 0.8 * p_.width * scale);
   }
 
   // A painter lays chops beside each other, not on top: in an order of their own (a hash of the
@@ -118,16 +119,16 @@ class AxeCut : public Style {
 }  // namespace
 
 StyleInfo tsun_style_axe_cut() {
-  std::vector<ParamDecl> params = texture_params(40, 24, 0.2);
+  std::vector<ParamDecl> params = texture_params(46, 28, 0.2);
   // Broad chops overlap soon: fewer extra levels in shade, a little less ink, so shaded rock
   // shows its planes rather than one black mass.
   set_default(params, "dark_detail", 0.5);
-  set_default(params, "ink", 0.55);
-  set_default(params, "light_ink", 0.5);  // a chop on lit rock is pale but whole
-  params.push_back(ParamDecl::real("length", 2, 0.2, 20,
+  set_default(params, "ink", 0.65);
+  set_default(params, "light_ink", 0.6);  // a chop on lit rock is pale but whole
+  params.push_back(ParamDecl::real("length", 1.3, 0.2, 20,
                                    "wedge length along the streamline, in wedge widths"));
   params.push_back(ParamDecl::real(
-      "spacing", 3.5, 0.1, 100,
+      "spacing", 3, 0.1, 100,
       "wedges start this many widths apart along a streamline (at 1080 lines, nearest)"));
   params.push_back(ParamDecl::real(
       "lean", 25, 0, 90,
