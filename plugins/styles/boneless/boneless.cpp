@@ -106,10 +106,15 @@ class Boneless : public Style {
       }
     const std::vector<float> to_top = distance_to(top, W, H), to_bottom = distance_to(bottom, W, H);
     Grid<float> D(W, H, -1.0f);
+    // Distances under a band's height are one band: a control point that happens to fall on a
+    // contour pixel would otherwise take the full tone while its neighbours do not, dotting the
+    // contour with dark beads.
+    const float least = float(0.5 * std::max(1.0, band_ * width_scale(f)));
     for (int y = 0; y < H; ++y)
       for (int x = 0; x < W; ++x) {
         if (!terrain(x, y)) continue;
-        const float db = to_top[size_t(y) * W + x], dw = to_bottom[size_t(y) * W + x];
+        const float db = std::max(least, to_top[size_t(y) * W + x]),
+                    dw = std::max(least, to_bottom[size_t(y) * W + x]);
         D.at(x, y) = db + dw > 0 ? db / (db + dw) : 0;
       }
     // Level bands of wash: along each band row, a stroke over each run of terrain, its ink at
@@ -164,11 +169,11 @@ StyleInfo tsun_style_boneless() {
       "boneless",
       "boneless: washes, darkest at the silhouettes, fading down each ridge (7.4.2)",
       {
-          ParamDecl::real("ink", 0.5, 0, 1, "wash tone at the silhouette on black rock"),
+          ParamDecl::real("ink", 0.7, 0, 1, "wash tone at the silhouette on black rock"),
           ParamDecl::real("light_ink", 0.4, 0, 1, "tone on white rock, as a fraction"),
           ParamDecl::real("band", 6, 1, 200, "height of each band of wash, pixels at 1080 lines"),
           ParamDecl::real("wetness", 250, 0, 255, "the wash brush's wetness (mu, grey levels)"),
-          ParamDecl::real("falloff", 1.5, 0.1, 10, "how fast the tone fades below the silhouette"),
+          ParamDecl::real("falloff", 2.5, 0.1, 10, "how fast the tone fades below the silhouette"),
           ParamDecl::real("depth_jump", 0.05, 0, 10,
                           "relative depth step that counts as a silhouette inside the terrain"),
           ParamDecl::real("far_fade", 0.8, 0, 1,
