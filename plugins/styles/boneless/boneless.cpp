@@ -176,7 +176,7 @@ StyleInfo tsun_style_boneless() {
           ParamDecl::real("falloff", 2.5, 0.1, 10, "how fast the tone fades below the silhouette"),
           ParamDecl::real("depth_jump", 0.05, 0, 10,
                           "relative depth step that counts as a silhouette inside the terrain"),
-          ParamDecl::real("far_fade", 0.8, 0, 1,
+          ParamDecl::real("far_fade", 0.95, 0, 1,
                           "how much of its tone the wash loses where the mist takes all of it"),
       },
       [](const ParamSet& p) { return std::make_unique<Boneless>(p); }};
