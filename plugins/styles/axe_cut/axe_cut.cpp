@@ -123,6 +123,7 @@ StyleInfo tsun_style_axe_cut() {
   // Broad chops overlap soon: fewer extra levels in shade, a little less ink, so shaded rock
   // shows its planes rather than one black mass.
   set_default(params, "dark_detail", 0.5);
+  leave_out(params, "min_length");  // a chop has its own length
   set_default(params, "ink", 0.65);
   set_default(params, "light_ink", 0.6);  // a chop on lit rock is pale but whole
   params.push_back(ParamDecl::real("length", 1.3, 0.2, 20,

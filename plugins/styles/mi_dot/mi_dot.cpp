@@ -36,7 +36,9 @@ class MiDot : public Style {
       // (the same from every camera): the dots are longest and darkest on the crest of each
       // hill.
       const double down = run.along(i);
-      const double width = depth_width(depths, run.depth[i], p_.width * scale, p_.far_width);
+      const double lit = f.shading ? seed_luminance(f, run.streamline) : run.luminance;
+      const double width = depth_width(depths, run.depth[i], p_.width * scale, p_.far_width) *
+                           (1 + p_.dark_width * (1 - lit));
       // Longer near the camera and near the ridge top.
       const double len =
           length_ * width * (0.6 + 0.8 * u(1)) * (1 - 0.6 * down);

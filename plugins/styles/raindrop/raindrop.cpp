@@ -29,9 +29,10 @@ class Raindrop : public Style {
       const ScreenRun& run = *dot.run;
       const size_t i = dot.point;
       auto u = [&](uint64_t k) { return random_uniform({f.seed, dot.id, k}); };
-      // Size: the depth's width, and chance (0.6 to 1.4 of it).
-      const double size =
-          depth_width(depths, run.depth[i], p_.width * scale, p_.far_width) * (0.6 + 0.8 * u(1));
+      // Size: the depth's width, pressed wider on dark rock, and chance (0.6 to 1.4 of it).
+      const double lit = f.shading ? seed_luminance(f, run.streamline) : run.luminance;
+      const double size = depth_width(depths, run.depth[i], p_.width * scale, p_.far_width) *
+                          (1 + p_.dark_width * (1 - lit)) * (0.6 + 0.8 * u(1));
       const V2f at = run.points[i] + V2f(float((u(2) - 0.5) * 2 * p_.perturb * scale),
                                          float((u(3) - 0.5) * 2 * p_.perturb * scale));
       // Upright, leaning a little either way; pressed at the top, lifting below.
