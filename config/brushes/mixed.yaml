@@ -8,5 +8,5 @@ soaking: 0.3
 material: 8
 dry_out: 30
 wetness: 150
-max_gap: 8
+gap_length: 0.2
 coarseness: 0.1

@@ -8,5 +8,5 @@ soaking: 0.4
 material: 5
 dry_out: 15
 wetness: 200
-max_gap: 4
+gap_length: 0.15
 coarseness: 0.05

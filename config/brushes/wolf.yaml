@@ -8,5 +8,5 @@ soaking: 0.3
 material: 16
 dry_out: 45
 wetness: 100
-max_gap: 10
+gap_length: 0.25
 coarseness: 0.25

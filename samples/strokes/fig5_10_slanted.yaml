@@ -10,7 +10,7 @@ seed: 510
 layers: [r1, r2]
 brush:
   preset: wolf
-  max_gap: 14
+  gap_length: 0.25
 strokes:
   # R1 (a)
   - technique: slanted

@@ -57,13 +57,40 @@ TEST(Bristles, LayoutFollowsEquation51) {
   EXPECT_EQ(b.bristle_count(), 90);
 }
 
-TEST(Bristles, PressureWeightIsEquation56) {
-  EXPECT_FLOAT_EQ(pressure_weight(0, 0.6f), 1);        // the tip gives all its ink
-  EXPECT_FLOAT_EQ(pressure_weight(0.3f, 0.6f), 0.8f);  // (0.3 / 0.6)(0.6 - 1) + 1
-  EXPECT_NEAR(pressure_weight(0.5999f, 0.6f), 0.6f, 1e-3);
-  EXPECT_EQ(pressure_weight(0.6f, 0.6f), 0);  // at and past f = P: not touching
-  EXPECT_EQ(pressure_weight(0.9f, 0.6f), 0);
-  EXPECT_FLOAT_EQ(pressure_weight(0.7f, 1), 1);  // full pressure: every bristle gives all
+// One bristle on the pixel's track, fully over it, with a full load and no gaps: what
+// sum_bristles (the painter's inner loop) and its one-lane twin lay is its pressure weight.
+BristleSums one_bristle(float f, float pressure, float edge, bool fast) {
+  BristleArrays b;
+  b.resize(1);
+  b.share[0] = 1, b.tip_offset[0] = f, b.concentration[0] = 1;
+  const std::vector<uint8_t> never_dry(16, 0);
+  PixelBrush px{0, 1, 1, 5, 1, 10, pressure, 1 / pressure, 0, edge, never_dry.data(), 14};
+  return fast ? sum_bristles(b, 0, 1, px) : sum_bristles_reference(b, 0, 1, px);
+}
+
+TEST(Bristles, ThePainterWeighsBristlesByEquation56) {
+  // Eq. 5.6 with f = |b' - B| / 2B: W = (f / P)(P - 1) + 1 while f < P, else 0.
+  auto eq56 = [](float f, float p) { return f < p ? f / p * (p - 1) + 1 : 0.0f; };
+  int touching = 0;
+  for (bool fast : {true, false})
+    for (float p : {0.1f, 0.36f, 0.6f, 0.8f, 1.0f})
+      for (float f = 0; f <= 1.2f; f += 0.05f) {
+        if (std::abs(f - p) < 0.01f) continue;  // the contact edge, a hundredth wide here
+        const BristleSums sum = one_bristle(f, p, 100, fast);
+        EXPECT_NEAR(sum.water, eq56(f, p), 1e-5) << "f " << f << " P " << p << " fast " << fast;
+        EXPECT_NEAR(sum.ink, sum.water, 1e-6);  // full load
+        EXPECT_FLOAT_EQ(sum.cover, 1);          // it passes over the pixel either way
+        touching += sum.water > 0;
+      }
+  EXPECT_GT(touching, 40);
+  // The values the thesis's figures rest on.
+  EXPECT_FLOAT_EQ(one_bristle(0, 0.6f, 100, true).water, 1);        // the tip gives all its ink
+  EXPECT_FLOAT_EQ(one_bristle(0.3f, 0.6f, 100, true).water, 0.8f);  // (0.3 / 0.6)(0.6 - 1) + 1
+  EXPECT_FLOAT_EQ(one_bristle(0.7f, 1, 100, true).water, 1);        // full pressure: all give all
+  // At the contact edge f = P a bristle lifts over 1 / edge of f, from W(P) = P down to 0.
+  EXPECT_NEAR(one_bristle(0.6f, 0.6f, 2, true).water, 0.6f * 0.5f, 1e-5);
+  EXPECT_NEAR(one_bristle(0.5f, 0.6f, 2, true).water, eq56(0.5f, 0.6f) * 0.7f, 1e-5);
+  EXPECT_EQ(one_bristle(0.9f, 0.6f, 2, true).water, 0);
 }
 
 TEST(Bristles, SlantedPressureIsZeroAtBothEndsAndCombinesByEquation58) {
@@ -242,7 +269,7 @@ double inside_coverage(const Grid<float>& ink, int x0, int x1, int y0, int y1) {
 
 TEST(HairyBrush, DrierBrushCoversLessOfItsPath) {
   BrushParams wet;
-  wet.ink_decreasing = 0.5f, wet.soaking = 0.4f, wet.material = 8, wet.max_gap = 6;
+  wet.ink_decreasing = 0.5f, wet.soaking = 0.4f, wet.material = 8;
   BrushParams dry = wet;
   wet.dry_out = 20, wet.wetness = 200;
   dry.dry_out = 150, dry.wetness = 40;
@@ -255,33 +282,190 @@ TEST(HairyBrush, DrierBrushCoversLessOfItsPath) {
   EXPECT_LT(cd, 0.99);
 }
 
-TEST(HairyBrush, DryOutGapsNeverExceedTheMaximumGap) {
-  BrushParams dry;
-  dry.ink_decreasing = 0.3f, dry.soaking = 0.3f, dry.material = 0;  // every bristle keeps ink
-  dry.dry_out = 255, dry.wetness = 0, dry.max_gap = 5;
-  dry.base_angle = 60, dry.bristles_per_radius = 2;  // few bristles: each gap shows
-  int gaps = 0;
-  for (uint64_t id = 0; id < 8; ++id) {
-    Stroke s = stroke_through({V2f(10, 40), V2f(160, 40), V2f(310, 40)}, 3, 8, 1, dry);
-    s.id = id;
-    Canvas c = paint({s}, 320, 80);
-    // Along each bristle track (a row this few-bristled brush inks at all), the bare runs
-    // between inked pixels.
-    for (int y = 32; y < 48; ++y) {
-      int run = 0, longest = 0, inked = 0;
-      for (int x = 16; x < 304; ++x) {
-        if (c.layer(0).at(x, y) > 0) {
-          if (inked) longest = std::max(longest, run), gaps += run > 0;
-          run = 0, ++inked;
-        } else {
-          ++run;
-        }
-      }
-      if (inked < 100) continue;  // between tracks: a dry brush's streak, not a gap
-      EXPECT_LE(longest, 5) << "stroke " << id << " row " << y;
-    }
+// Flying white (5.3.2): where a stroke's bristles left the paper bare. The stroke is painted
+// with its brush and again with dry_out 0 (no gaps, the rest the same); a pixel is in a gap
+// where the stroke laid less than half of what the gapless brush laid there, inside the
+// gapless stroke's body (where it laid at least 0.1).
+struct GapMask {
+  int W = 0, H = 0;
+  std::vector<uint8_t> body, gap;
+  std::vector<float> bare;  // 1 - laid / gapless, in the body (0 outside)
+  bool in_body(int x, int y) const { return body[size_t(y) * W + x] != 0; }
+  bool in_gap(int x, int y) const { return gap[size_t(y) * W + x] != 0; }
+  // Share of the body's pixels with x0 <= x < x1 that are in a gap.
+  double share(int x0, int x1) const {
+    int inside = 0, bare = 0;
+    for (int y = 0; y < H; ++y)
+      for (int x = x0; x < x1; ++x) inside += in_body(x, y), bare += in_gap(x, y);
+    return inside ? double(bare) / inside : 0;
   }
-  EXPECT_GT(gaps, 0);  // the brush did run dry
+};
+
+GapMask gap_mask(const Stroke& s, int W, int H) {
+  Stroke gapless = s;
+  gapless.brush.dry_out = 0;
+  const Canvas with = paint({s}, W, H), without = paint({gapless}, W, H);
+  GapMask m;
+  m.W = W, m.H = H;
+  m.body.assign(size_t(W) * H, 0), m.gap.assign(size_t(W) * H, 0), m.bare.assign(size_t(W) * H, 0);
+  for (size_t i = 0; i < m.body.size(); ++i) {
+    const float full = without.layer(0).data()[i], laid = with.layer(0).data()[i];
+    m.body[i] = full >= 0.1f;
+    m.gap[i] = m.body[i] && laid < full / 2;
+    if (m.body[i]) m.bare[i] = std::clamp(1 - laid / full, 0.0f, 1.0f);
+  }
+  return m;
+}
+
+// A long straight stroke along +x (y = 60), 30 px wide, with a dry brush: rows run along the
+// motion, columns across it.
+Stroke dry_stroke(float dry_out = 40, float wetness = 120, uint64_t id = 5) {
+  BrushParams brush;  // the defaults, drier
+  brush.dry_out = dry_out, brush.wetness = wetness, brush.ink_decreasing = 0.6f;
+  Stroke s =
+      stroke_through({V2f(20, 60), V2f(220, 60), V2f(420, 60), V2f(620, 60)}, 4, 15, 1, brush);
+  s.id = id;
+  return s;
+}
+constexpr int kDryW = 640, kDryH = 120;
+
+// Length of the runs of gap pixels along rows (along the motion) and down columns (across it),
+// over the body between x0 and x1: the mean over the gap pixels of the run each is in (so a
+// fleck at a streak's frayed end weighs as little as its few pixels).
+std::pair<double, double> gap_runs(const GapMask& m, int x0, int x1) {
+  double along = 0, across = 0, pixels = 0;
+  for (int y = 0; y < m.H; ++y)
+    for (int x = x0, run = 0; x <= x1; ++x) {
+      if (x < x1 && m.in_gap(x, y)) {
+        ++run;
+      } else {
+        along += double(run) * run, pixels += run, run = 0;
+      }
+    }
+  for (int x = x0; x < x1; ++x)
+    for (int y = 0, run = 0; y <= m.H; ++y) {
+      if (y < m.H && m.in_gap(x, y)) {
+        ++run;
+      } else {
+        across += double(run) * run, run = 0;
+      }
+    }
+  return {pixels ? along / pixels : 0, pixels ? across / pixels : 0};
+}
+
+TEST(FlyingWhite, GapsAreStreaksAlongTheBristleTracks) {
+  for (uint64_t id : {5u, 6u, 7u}) {
+    const GapMask m = gap_mask(dry_stroke(40, 120, id), kDryW, kDryH);
+    // Over the whole stroke, its frayed end included, the gaps run along the motion.
+    const auto [along, across] = gap_runs(m, 30, 610);
+    EXPECT_GT(along, 4 * across) << "stroke " << id << ": along " << along << " across " << across;
+    EXPECT_GT(along, 30) << "stroke " << id;
+    // In its middle half, where the brush has begun to break, each gap is a streak one or two
+    // tracks wide (the 30 px are 17 tracks, each with a footprint of about 3 px).
+    const auto [mid_along, mid_across] = gap_runs(m, 170, 470);
+    EXPECT_GT(m.share(170, 470), 0.01) << "stroke " << id;
+    EXPECT_GT(mid_along, 8 * mid_across)
+        << "stroke " << id << ": along " << mid_along << " across " << mid_across;
+    EXPECT_LT(mid_across, 5) << "stroke " << id;
+  }
+}
+
+TEST(FlyingWhite, GapsGrowTowardsTheStrokesEnd) {
+  for (uint64_t id : {5u, 6u, 7u}) {
+    const GapMask m = gap_mask(dry_stroke(40, 120, id), kDryW, kDryH);
+    const double first = m.share(20, 220), last = m.share(420, 620);
+    EXPECT_GT(last, 2 * first + 0.05) << "stroke " << id << ": " << first << " then " << last;
+  }
+}
+
+TEST(FlyingWhite, MoreDryOutMoreGapsWetterFewer) {
+  double previous = -1;
+  for (float dry_out : {20.0f, 60.0f, 120.0f, 200.0f}) {
+    const double share = gap_mask(dry_stroke(dry_out), kDryW, kDryH).share(20, 620);
+    EXPECT_GT(share, previous + 0.01) << "dry_out " << dry_out;
+    previous = share;
+  }
+  previous = 2;
+  for (float wetness : {40.0f, 100.0f, 160.0f}) {
+    const double share = gap_mask(dry_stroke(60, wetness), kDryW, kDryH).share(20, 620);
+    EXPECT_LT(share, previous - 0.01) << "wetness " << wetness;
+    previous = share;
+  }
+  EXPECT_GT(previous, 0);  // even the wettest of these breaks a little near its end
+  // A brush with no dry-out has no gaps at all.
+  EXPECT_EQ(gap_mask(dry_stroke(0), kDryW, kDryH).share(0, kDryW), 0);
+}
+
+TEST(FlyingWhite, GapLengthSetsHowLongTheStreaksRun) {
+  double previous = 0;
+  for (float length : {0.05f, 0.12f, 0.3f}) {
+    Stroke s = dry_stroke();
+    s.brush.gap_length = length;
+    const auto [along, across] = gap_runs(gap_mask(s, kDryW, kDryH), 30, 610);
+    EXPECT_GT(along, 1.25 * previous) << "gap_length " << length;
+    previous = along;
+  }
+}
+
+TEST(FlyingWhite, AClippedStrokeKeepsItsGapsWhereTheyWere) {
+  // A gently curved stroke with its own length parameter at each control point; the clipped
+  // one is its second half, points 4 to 8 with their along values 0.5 to 1, as a style gives
+  // a stretch of a streamline cut by the frame.
+  Stroke whole = dry_stroke(80, 100);
+  whole.points.clear();
+  for (int k = 0; k <= 8; ++k) {
+    StrokePoint c{V2f(20 + 75.0f * k, 60 + 12 * std::sin(0.7f * k)), 4, 15, 1, 1};
+    c.along = k / 8.0f;
+    whole.points.push_back(c);
+  }
+  Stroke half = whole;
+  half.points.assign(whole.points.begin() + 4, whole.points.end());
+  const GapMask mw = gap_mask(whole, kDryW, kDryH), mh = gap_mask(half, kDryW, kDryH);
+  // Compared from past point 5 (the spline's first segment of the clipped stroke leaves its
+  // start with another tangent) to the end cap.
+  const int x0 = 20 + 75 * 5 + 20, x1 = 20 + 75 * 8 - 10;
+  // How bare each pixel is, the one stroke against the other (a pixel half in a gap can fall
+  // either side of a mask's line for a hair's difference in ink).
+  int gaps = 0;
+  double bare = 0, differ = 0;
+  for (int y = 0; y < kDryH; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const size_t i = size_t(y) * kDryW + x;
+      gaps += mw.in_gap(x, y);
+      bare += mw.bare[i], differ += std::abs(mw.bare[i] - mh.bare[i]);
+    }
+  EXPECT_GT(gaps, 300);  // the second half is well broken
+  EXPECT_LT(differ, 0.03 * bare) << differ << " of " << bare << " bare moved";
+  // And the ink itself (the load left is the stroke's own too).
+  const Canvas cw = paint({whole}, kDryW, kDryH), ch = paint({half}, kDryW, kDryH);
+  double diff = 0, sum = 0;
+  for (int y = 0; y < kDryH; ++y)
+    for (int x = x0; x < x1; ++x)
+      diff += std::abs(cw.layer(0).at(x, y) - ch.layer(0).at(x, y)), sum += cw.layer(0).at(x, y);
+  EXPECT_LT(diff, 0.02 * sum);
+  // Without its along values the clipped stroke would start full and dry out elsewhere.
+  Stroke unset = half;
+  for (StrokePoint& c : unset.points) c.along = -1;
+  const GapMask mu = gap_mask(unset, kDryW, kDryH);
+  double moved = 0;
+  for (size_t i = 0; i < mw.bare.size(); ++i)
+    if (int(i % kDryW) >= x0 && int(i % kDryW) < x1) moved += std::abs(mw.bare[i] - mu.bare[i]);
+  EXPECT_GT(moved, 0.3 * bare);
+}
+
+TEST(FlyingWhite, UnsetAlongIsTheArcLengthOverTheLength) {
+  const HairyBrush brush(3);
+  Stroke s = dry_stroke();
+  s.points[1].position.y += 40;  // not evenly spaced in arc length
+  const PreparedStroke p = brush.prepare(s, kDryW, kDryH);
+  ASSERT_GT(p.along.size(), 10u);
+  for (size_t k = 0; k < p.along.size(); ++k) EXPECT_NEAR(p.along[k], p.arc[k] / p.length, 1e-6);
+  // Given, it is interpolated between the control points like the ink.
+  for (size_t k = 0; k < s.points.size(); ++k) s.points[k].along = 0.5f + 0.1f * float(k);
+  const PreparedStroke q = brush.prepare(s, kDryW, kDryH);
+  EXPECT_NEAR(q.along.front(), 0.5f, 1e-6);
+  EXPECT_NEAR(q.along.back(), 0.8f, 1e-6);
+  for (size_t k = 1; k < q.along.size(); ++k) EXPECT_GE(q.along[k], q.along[k - 1] - 1e-6f);
 }
 
 TEST(HairyBrush, MorePressureNeverLaysLessInk) {
@@ -365,7 +549,8 @@ TEST(BristleSums, FourLanesAgreeWithOneBristleAtATime) {
   const int steps = 50;
   std::vector<uint8_t> dry(size_t(steps) * 3, 0);
   for (size_t i = 0; i < dry.size(); ++i)
-    dry[i] = i >= size_t(steps) && random_bits({7, i}) % 3 == 0;
+    dry[i] =
+        i >= size_t(steps) ? uint8_t(random_bits({7, i}) % 3 == 0 ? 255 : random_bits({8, i})) : 0;
   for (size_t i = 0; i < b.count; ++i) {
     auto u = [&](uint64_t k) { return float(random_uniform({11, i, k})); };
     b.across[i] = -1 + 2 * float(i) / float(b.count - 1);

@@ -7,6 +7,9 @@
 #include <cstring>
 
 namespace tsun {
+namespace {
+constexpr float kDryScale = 1.0f / 255;  // a dry-out row's 255: fully dry
+}  // namespace
 
 void BristleArrays::resize(size_t n) {
   count = n;
@@ -26,11 +29,11 @@ BristleSums sum_bristles_reference(const BristleArrays& b, size_t i0, size_t i1,
     // The centre was at sigma when this bristle passed over the pixel.
     const float sigma = px.s - px.short_axis * b.along[i];
     const float passes = (sigma >= 0) & (sigma <= px.length) ? footprint : 0.0f;
-    // In a dry-out gap, with its ends softened over a pixel.
+    // In a dry-out gap (the row's 0-255: how dry), interpolated between pixels of path.
     const float at = std::clamp(sigma, 0.0f, float(px.dry_last));
     const int j = int(at);
     const uint8_t* row = px.dry + b.dry_offset[i];
-    const float wet = 1 - (row[j] + float(row[j + 1] - row[j]) * (at - float(j)));
+    const float wet = 1 - (row[j] + float(row[j + 1] - row[j]) * (at - float(j))) * kDryScale;
     // Eq. 5.6: bristles touch where f < P; one at the contact edge lifts over a footprint's
     // width instead of at once. Past the edge a bristle keeps the edge's weight, P.
     const float f = b.tip_offset[i] + px.tip_scale * b.tip_across[i];
@@ -79,7 +82,7 @@ BristleSums sum_bristles(const BristleArrays& b, size_t i0, size_t i1, const Pix
       const uint8_t* row = px.dry + b.dry_offset[i + l] + j[l];
       d0[l] = row[0], d1[l] = row[1];
     }
-    const f4 wet = one - (d0 + (d1 - d0) * frac);
+    const f4 wet = one - (d0 + (d1 - d0) * frac) * kDryScale;
     const f4 f = load(b.tip_offset, i) + px.tip_scale * load(b.tip_across, i);
     const f4 contact = clamp01((px.pressure - f) * px.edge + 0.5f);
     const f4 weight =

@@ -19,7 +19,7 @@ struct BristleArrays {
   std::vector<float> tip_across;
   std::vector<float> concentration;  // ink held at the start of the stroke
   std::vector<float> ink_use;        // ink lost per pixel of path (lambda1)
-  std::vector<int32_t> dry_offset;   // start of its row of dry-out flags
+  std::vector<int32_t> dry_offset;   // start of its row of dry-out values
 
   void resize(size_t n);  // count = n, arrays padded
 };
@@ -34,17 +34,20 @@ struct PixelBrush {
   float length;         // of the whole path
   float pressure, inv_pressure;
   float tip_scale, edge;  // f's scale; how sharply a bristle lifts at the contact edge
-  const uint8_t* dry;     // the dry-out flags
+  const uint8_t* dry;     // the dry-out rows: per pixel of path, 0 wet to 255 dry
   int dry_last;           // last index a row may be read at, less one
 };
 
 struct BristleSums {
   float cover = 0;  // footprints of the bristles passing over the pixel
-  float ink = 0;    // their laid ink: footprint * contact * pressure weight * load, unless dry
+  float ink = 0;    // their laid ink: footprint * contact * pressure weight * load * not dry
   float water = 0;  // the same without the ink load
 };
 
-// Bristles [i0, i1), four at a time.
+// Bristles [i0, i1), four at a time. Each weighs its ink by eq. 5.6: f, its distance from the
+// brush tip over the farthest edge's, gives W = (f / P)(P - 1) + 1 while f < P; at f >= P it does
+// not touch the paper (it lifts over `edge`'s width around f = P, so the stroke, 2BP wide, has
+// a smooth edge).
 BristleSums sum_bristles(const BristleArrays& b, size_t i0, size_t i1, const PixelBrush& px);
 
 // The same, one bristle at a time: the definition the fast one is tested against.

@@ -18,13 +18,8 @@ struct BristleSite {
 // 1/n, 2/n ... 1 along each.
 std::vector<BristleSite> bristle_sites(float base_angle_degrees, int bristles_per_radius);
 
-// Eq. 5.6: how much of its ink a bristle gives under pressure P, from f, its distance from the
-// brush tip over the farthest edge's. Bristles with f >= P do not touch the paper, so the
-// stroke is 2BP wide.
-inline float pressure_weight(float f, float pressure) {
-  if (f >= pressure) return 0;
-  return f / pressure * (pressure - 1) + 1;
-}
+// Eq. 5.6, the share of its ink a bristle gives under pressure P, is worked out where the brush
+// paints, in sum_bristles() (bristle_sums.h).
 
 // Eqs. 5.7 and 5.8: the slanted stroke's pressure at u in [0, 1] along its length, clamped to
 // [0, 1]; zero at both ends.

@@ -21,7 +21,7 @@ struct BrushParams {
   float material = 8;           // rho: spread of each bristle's ink offset (grey levels)
   float dry_out = 30;           // delta-d: dryness (grey levels): how often bristles run dry
   float wetness = 150;          // mu: water in the brush (grey levels); dry = rough
-  float max_gap = 8;            // longest dry-out gap, pixels (5.3.2)
+  float gap_length = 0.2f;      // flying white: a dry streak's length, share of the stroke (5.3.2)
   float coarseness = 0.1f;      // share of coarse carbon particles: how coarsely ink was ground
   // Slanted stroke, 5.3: pressure = K1 P1 + K2 P2 + K3 P3 (eqs. 5.7, 5.8).
   TipSide tip = TipSide::Left;

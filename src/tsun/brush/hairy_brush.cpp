@@ -16,8 +16,14 @@ namespace tsun {
 namespace {
 
 // Streams of the counter-based generator, so no two uses share a number.
-enum RandomStream : uint64_t { kBristleNoise = 1, kGapStart = 2, kGapLength = 3, kGapAccept = 4 };
+enum RandomStream : uint64_t { kBristleNoise = 1, kDryNoise = 2, kDryDetail = 3 };
 
+// How quickly the flying white's threshold rises at full dryness (delta-d 255, mu 0): the
+// threshold is sqrt(delta-d (1 - mu)^2) times this, times (1 - the load left), times along.
+constexpr float kDryGain = 5.0f;
+// A bristle's gap fades in as its noise falls this far below the threshold: its ends are soft,
+// and where the noise only just dips under, the track pales instead of breaking.
+constexpr float kDryEdge = 0.08f;
 // Smallest bristle footprint: the pixel-scale filter that keeps edges smooth.
 constexpr float kMinFootprint = 0.75f;
 // Path samples this far apart (pixels of chord) follow the spline to a twentieth of a pixel
@@ -41,6 +47,65 @@ float normal_noise(uint64_t seed, uint64_t id, uint64_t bristle) {
 struct Bristle {
   float along, across, concentration, ink_use, tip_offset, tip_across;
   int dry_row;  // row of `dry`; row 0 (never dry) for a bristle without gaps
+};
+
+// The flying white's noise, in [0, 1]: smooth value noise over the brush's width (a bristle's
+// `across`, -1 to 1) and the stroke's own length parameter `along`, read along one bristle
+// track. Two octaves: tufts of hair a few tracks wide whose dry streaks run `cell` of along,
+// and single tracks with streaks a third as long, half as strong. A streak of the first is
+// widest in its middle and narrows to one track at its ends, like the white of a dry brush
+// dragged across paper. Its value is a pure function of (seed, stroke id, across, along): the
+// same wherever the stroke is clipped. Each octave keeps its last lattice cell along, as a
+// bristle's row asks for along values in order.
+class TrackNoise {
+ public:
+  TrackNoise(uint64_t seed, uint64_t id, float across, float cell)
+      : seed_(seed),
+        id_(id),
+        coarse_(kDryNoise, across / kTuft, 1 / cell),
+        fine_(kDryDetail, across / kTrack, 2.0f / cell) {}
+
+  float operator()(float along) {
+    return (octave(coarse_, along) + kDetail * octave(fine_, along)) / (1 + kDetail);
+  }
+
+ private:
+  static constexpr float kTuft = 0.15f, kTrack = 0.05f;  // lattice across, share of the half-width
+  static constexpr float kDetail = 0.5f;
+  struct Octave {
+    Octave(uint64_t stream, float x, float frequency)
+        : stream(stream), row(int64_t(std::floor(x))), frequency(frequency) {
+      const float f = x - std::floor(x);
+      across = f * f * (3 - 2 * f);
+    }
+    uint64_t stream;
+    int64_t row;      // lattice row at or below the track
+    float across;     // smoothstep weight of the row above
+    float frequency;  // lattice cells per unit of along
+    int64_t cell = INT64_MIN;
+    float v0 = 0, v1 = 0;  // the two rows blended, at cells `cell` and `cell` + 1
+  };
+  float value(const Octave& o, int64_t cell) const {
+    auto at = [&](int64_t row) {
+      return float(random_uniform({seed_, id_, o.stream, uint64_t(row), uint64_t(cell)}));
+    };
+    const float low = at(o.row);
+    return low + (at(o.row + 1) - low) * o.across;
+  }
+  float octave(Octave& o, float along) const {
+    const float x = along * o.frequency;
+    const float floor_x = std::floor(x);
+    const int64_t cell = int64_t(floor_x);
+    if (cell != o.cell) {
+      o.v0 = cell == o.cell + 1 ? o.v1 : value(o, cell);
+      o.v1 = value(o, cell + 1);
+      o.cell = cell;
+    }
+    const float f = x - floor_x, smooth = f * f * (3 - 2 * f);
+    return o.v0 + (o.v1 - o.v0) * smooth;
+  }
+  uint64_t seed_, id_;
+  Octave coarse_, fine_;
 };
 
 }  // namespace
@@ -73,6 +138,10 @@ PreparedStroke HairyBrush::prepare(const Stroke& stroke, int W, int H) const {
   if (track_gap <= 0) track_gap = 1;
   const float wet = brush.wetness / 255;
   const float spread = track_gap * (0.35f + 1.3f * wet);
+  // The stroke's own length parameter: given at every control point, or (any negative) the
+  // arc length over the path's length, filled in once the path is known.
+  const bool along_given = std::all_of(stroke.points.begin(), stroke.points.end(),
+                                       [](const StrokePoint& c) { return c.along >= 0; });
 
   for (const SplineSample& s : sample_cardinal(control, stroke.tension, kPathStep)) {
     if (!p.position.empty() && (s.position - p.position.back()).length() < 1e-4f) continue;
@@ -86,15 +155,19 @@ PreparedStroke HairyBrush::prepare(const Stroke& stroke, int W, int H) const {
     p.b.push_back(std::max(0.0f, lerp(c0.b, c1.b, u)));
     p.pressure.push_back(std::clamp(lerp(c0.pressure, c1.pressure, u), 0.0f, 1.0f));
     p.ink.push_back(std::clamp(lerp(c0.ink, c1.ink, u), 0.0f, 1.0f));
+    p.along.push_back(along_given ? lerp(c0.along, c1.along, u) : 0.0f);
     p.footprint.push_back(std::max(kMinFootprint, spread * p.b.back()));
   }
   if (p.position.size() < 2) {
     // All control points in one place: a dab, drawn as a stroke of no length going right.
     p.position.push_back(p.position[0] + V2f(1e-3f, 0));
     p.arc.push_back(1e-3f);
-    for (auto* v : {&p.a, &p.b, &p.pressure, &p.ink, &p.footprint}) v->push_back(v->back());
+    for (auto* v : {&p.a, &p.b, &p.pressure, &p.ink, &p.along, &p.footprint})
+      v->push_back(v->back());
   }
   p.length = p.arc.back();
+  if (!along_given)
+    for (size_t k = 0; k < p.arc.size(); ++k) p.along[k] = p.arc[k] / p.length;
   // A slanted stroke's pressure is a function of its length (eqs. 5.7, 5.8).
   if (stroke.technique == Technique::Slanted)
     for (size_t k = 0; k < p.arc.size(); ++k)
@@ -116,10 +189,6 @@ PreparedStroke HairyBrush::prepare(const Stroke& stroke, int W, int H) const {
   // Bristles: the ink each holds (soaking variation across the region, lambda2, and a random
   // offset per bristle for its material, rho, which a wet brush evens out: the horizontal
   // discontinuity of 5.3.2), and where each runs dry.
-  const float dryness = brush.dry_out / 255;
-  const int max_gap = int(std::floor(brush.max_gap));
-  p.dry_steps = int(std::ceil(p.length)) + 2;
-  p.dry.assign(size_t(p.dry_steps), 0);  // row 0: for the bristles that never run dry
   std::vector<Bristle> bristles;
   for (size_t i = 0; i < sites.size(); ++i) {
     Bristle b;
@@ -141,44 +210,76 @@ PreparedStroke HairyBrush::prepare(const Stroke& stroke, int W, int H) const {
     b.tip_offset = (upright ? 0.0f : 0.5f) + splay;
     b.tip_across =
         upright ? std::abs(b.across) : (brush.tip == TipSide::Left ? -b.across : b.across);
-    b.ink_use = b.concentration * brush.ink_decreasing / p.length;
-    // Vertical discontinuity (5.3.2): a bristle runs dry for a gap of at most max_gap pixels,
-    // counting down as the brush moves, then deposits again for a while. Gaps come more often
-    // the drier the brush (delta-d up, mu down) and the less ink the bristle has left.
-    // Each pixel of path a gap starts with chance(k); the chance grows as ink runs low, so
-    // candidates are drawn at the largest chance, skipping geometrically, and thinned: the same
-    // process as a draw per pixel, for a few random numbers per gap.
-    auto chance = [&](int k) {
-      float load = b.concentration * (1 - brush.ink_decreasing * std::min(1.0f, k / p.length));
-      return dryness * (1 - wet) * (1 - wet) * (1 - std::clamp(load, 0.0f, 1.0f));
-    };
-    const float most = std::max(chance(0), chance(p.dry_steps));
-    if (most > 0 && max_gap >= 1) {
-      const double skip = most < 1 ? 1 / std::log1p(-double(most)) : 0;
-      int k = 0;
-      for (uint64_t n = 0;; ++n) {
-        const double u = random_uniform({seed_, stroke.id, i, kGapStart, n});
-        k += int(std::floor(std::log1p(-u) * skip));
-        if (k >= p.dry_steps) break;
-        if (random_uniform({seed_, stroke.id, i, kGapAccept, n}) * most >= chance(k)) {
-          ++k;
-          continue;
-        }
-        if (b.dry_row == 0) {
-          b.dry_row = int(p.dry.size() / p.dry_steps);
-          p.dry.resize(p.dry.size() + p.dry_steps, 0);
-        }
-        uint8_t* row = p.dry.data() + size_t(b.dry_row) * p.dry_steps;
-        int gap = 1 + int(random_uniform({seed_, stroke.id, i, kGapLength, n}) * max_gap);
-        gap = std::min(gap, max_gap);
-        for (int g = k; g < std::min(k + gap, p.dry_steps); ++g) row[g] = 1;
-        k += gap + (gap + 1) / 2;  // the gap, then the bristle deposits again for a while
-      }
-    }
+    b.ink_use = 0;
     bristles.push_back(b);
   }
   std::stable_sort(bristles.begin(), bristles.end(),
                    [](const Bristle& x, const Bristle& y) { return x.across < y.across; });
+
+  // Ink decreasing (lambda1) by the stroke's own length parameter: a bristle holds
+  // concentration (1 - lambda1 along) there, so a stretch of a stroke carries the ink the whole
+  // stroke had at that place. `along` runs nearly evenly with the arc, so the load is kept as
+  // a start and a slope per pixel of path, as the painter reads it.
+  const float along0 = p.along.front(), along1 = p.along.back();
+  const float lambda1 = brush.ink_decreasing;
+
+  // Vertical discontinuity (5.3.2), flying white: a bristle runs dry where the noise along its
+  // track (TrackNoise) falls below a threshold that rises as the bristle's ink runs low
+  // (1 - load), as it dries on its way (along: none where the brush first touches) and with the
+  // brush's dryness, delta-d (1 - mu)^2: dry streaks along the tracks, growing towards the
+  // stroke's end, at the same place of the stroke however it is clipped. Each bristle's row holds
+  // its state at each pixel of the centre's path; the bristle itself is A along ahead of the
+  // centre, and its state is taken there, so the bristles of one track share their gaps.
+  const float dryness = brush.dry_out / 255;
+  const float gain = kDryGain * std::sqrt(dryness) * (1 - wet);
+  p.dry_steps = int(std::ceil(p.length)) + 2;
+  p.dry.assign(size_t(p.dry_steps), 0);  // row 0: for the bristles that never run dry
+  if (gain > 0) {
+    // along and A at each pixel of path (the arc at row index j is j), extrapolated past the
+    // ends by the end samples' slopes: the bristles ahead of and behind the centre there.
+    const size_t last = p.arc.size() - 1;
+    std::vector<float> along_at(size_t(p.dry_steps) + 1), a_at(size_t(p.dry_steps) + 1);
+    for (size_t j = 0, k = 0; j < along_at.size(); ++j) {
+      const float s = float(j);
+      while (k + 1 < last && p.arc[k + 1] < s) ++k;
+      const float span = p.arc[k + 1] - p.arc[k];
+      const float t = span > 0 ? (s - p.arc[k]) / span : 0;
+      along_at[j] = lerp(p.along[k], p.along[k + 1], t);
+      a_at[j] = lerp(p.a[k], p.a[k + 1], std::clamp(t, 0.0f, 1.0f));
+    }
+    const float slope0 = p.along[1] - p.along[0], span0 = p.arc[1] - p.arc[0];
+    const float slope1 = p.along[last] - p.along[last - 1], span1 = p.arc[last] - p.arc[last - 1];
+    auto along_of = [&](float s) {  // along at arc s
+      if (s <= 0) return p.along[0] + (span0 > 0 ? s * slope0 / span0 : 0);
+      if (s >= p.length) return p.along[last] + (span1 > 0 ? (s - p.length) * slope1 / span1 : 0);
+      const size_t j = std::min(size_t(s), along_at.size() - 2);
+      return lerp(along_at[j], along_at[j + 1], s - float(j));
+    };
+    // The along values the bristles reach, for the ones that never run dry: the threshold is
+    // monotonic in along.
+    const float a_most = *std::max_element(a_at.begin(), a_at.end());
+    const auto [lowest, highest] = std::minmax_element(along_at.begin(), along_at.end());
+    const float along_min = std::min({*lowest, along_of(-a_most), along_of(p.length + a_most)});
+    const float along_max = std::max({*highest, along_of(-a_most), along_of(p.length + a_most)});
+    for (Bristle& b : bristles) {
+      auto threshold = [&](float along) {
+        const float load = std::clamp(b.concentration * (1 - lambda1 * along), 0.0f, 1.0f);
+        return std::min(1.0f, gain * (1 - load) * std::max(along, 0.0f));
+      };
+      // Never dry (with a concentration >= 0 the threshold grows with along).
+      if (b.concentration >= 0 && threshold(along_max) <= 0) continue;
+      TrackNoise noise(seed_, stroke.id, b.across, brush.gap_length);
+      b.dry_row = int(p.dry.size() / size_t(p.dry_steps));
+      p.dry.resize(p.dry.size() + size_t(p.dry_steps), 0);
+      uint8_t* row = p.dry.data() + size_t(b.dry_row) * size_t(p.dry_steps);
+      for (int step = 0; step < p.dry_steps; ++step) {
+        const float along = along_of(float(step) + a_at[size_t(step)] * b.along);
+        const float depth = (threshold(along) - noise(along)) * (1 / kDryEdge);
+        row[step] = uint8_t(std::lround(255 * std::clamp(depth, 0.0f, 1.0f)));
+      }
+    }
+  }
+
   BristleArrays& out = p.bristles;
   out.resize(bristles.size());
   for (size_t i = 0; i < bristles.size();) {
@@ -189,7 +290,8 @@ PreparedStroke HairyBrush::prepare(const Stroke& stroke, int W, int H) const {
       const Bristle& b = bristles[k];
       out.across[k] = b.across, out.along[k] = b.along, out.share[k] = 1.0f / float(j - i);
       out.tip_offset[k] = b.tip_offset, out.tip_across[k] = b.tip_across;
-      out.concentration[k] = b.concentration, out.ink_use[k] = b.ink_use;
+      out.concentration[k] = b.concentration * (1 - lambda1 * along0);
+      out.ink_use[k] = b.concentration * lambda1 * (along1 - along0) / p.length;
       out.dry_offset[k] = b.dry_row * p.dry_steps;
     }
     i = j;

@@ -31,9 +31,12 @@ struct PreparedStroke {
   std::vector<V2f> position;                          // path samples
   std::vector<float> arc;                             // arc length at each sample
   std::vector<float> a, b, pressure, ink, footprint;  // per sample; footprint = bristle radius
+  std::vector<float> along;  // per sample: the stroke's own length parameter (StrokePoint::along)
   float length = 0;
-  BristleArrays bristles;    // sorted by `across`
-  std::vector<uint8_t> dry;  // rows of one flag per pixel of path: 1 = in a gap
+  BristleArrays bristles;  // sorted by `across`
+  // Rows of one value per pixel of the centre's path (index = arc length): how dry the bristle
+  // is when the centre is there, 0 (lays its ink) to 255 (in a gap: none). Row 0 is never dry.
+  std::vector<uint8_t> dry;
   int dry_steps = 0;
   PixelBox bounds;  // every pixel the stroke can touch, clipped to the canvas
 };

@@ -85,8 +85,8 @@ StrokeSheet load_strokes_file(const std::string& path) {
     const std::string p = fmt::format("strokes[{}]", i);
     const YAML::Node n = list[i];
     r.keys(n, p,
-           {"points", "a", "b", "pressure", "ink", "technique", "tension", "layer", "id", "start",
-            "brush"});
+           {"points", "a", "b", "pressure", "ink", "along", "technique", "tension", "layer", "id",
+            "start", "brush"});
     Stroke s;
     s.id = n["id"] ? uint64_t(r.integer(n["id"], p + ".id", 0, INT64_MAX)) : uint64_t(i);
     if (!ids.insert(s.id).second)
@@ -103,10 +103,11 @@ StrokeSheet load_strokes_file(const std::string& path) {
     auto b = per_point(r, n["b"], p + ".b", count, 0, 1e4, 4);
     auto pressure = per_point(r, n["pressure"], p + ".pressure", count, 0, 1, 1);
     auto ink = per_point(r, n["ink"], p + ".ink", count, 0, 1, 1);
+    auto along = per_point(r, n["along"], p + ".along", count, 0, 100, -1);  // unset: arc length
     for (size_t k = 0; k < count; ++k) {
       StrokePoint sp;
       sp.position = r.vec2(pts[k], fmt::format("{}.points[{}]", p, k), -1e6, 1e6);
-      sp.a = a[k], sp.b = b[k], sp.pressure = pressure[k], sp.ink = ink[k];
+      sp.a = a[k], sp.b = b[k], sp.pressure = pressure[k], sp.ink = ink[k], sp.along = along[k];
       s.points.push_back(sp);
     }
     if (n["technique"])
