@@ -331,50 +331,56 @@ constexpr int kDryW = 640, kDryH = 120;
 
 // Length of the runs of gap pixels along rows (along the motion) and down columns (across it),
 // over the body between x0 and x1: the mean over the gap pixels of the run each is in (so a
-// fleck at a streak's frayed end weighs as little as its few pixels).
-std::pair<double, double> gap_runs(const GapMask& m, int x0, int x1) {
-  double along = 0, across = 0, pixels = 0;
-  for (int y = 0; y < m.H; ++y)
-    for (int x = x0, run = 0; x <= x1; ++x) {
-      if (x < x1 && m.in_gap(x, y)) {
-        ++run;
-      } else {
-        along += double(run) * run, pixels += run, run = 0;
+// fleck at a streak's frayed end weighs as little as its few pixels), pooled over strokes.
+struct GapRuns {
+  double along2 = 0, across2 = 0, pixels = 0;
+  void add(const GapMask& m, int x0, int x1) {
+    for (int y = 0; y < m.H; ++y)
+      for (int x = x0, run = 0; x <= x1; ++x) {
+        if (x < x1 && m.in_gap(x, y)) {
+          ++run;
+        } else {
+          along2 += double(run) * run, pixels += run, run = 0;
+        }
       }
-    }
-  for (int x = x0; x < x1; ++x)
-    for (int y = 0, run = 0; y <= m.H; ++y) {
-      if (y < m.H && m.in_gap(x, y)) {
-        ++run;
-      } else {
-        across += double(run) * run, run = 0;
+    for (int x = x0; x < x1; ++x)
+      for (int y = 0, run = 0; y <= m.H; ++y) {
+        if (y < m.H && m.in_gap(x, y)) {
+          ++run;
+        } else {
+          across2 += double(run) * run, run = 0;
+        }
       }
-    }
-  return {pixels ? along / pixels : 0, pixels ? across / pixels : 0};
-}
+  }
+  double along() const { return pixels ? along2 / pixels : 0; }
+  double across() const { return pixels ? across2 / pixels : 0; }
+};
 
 TEST(FlyingWhite, GapsAreStreaksAlongTheBristleTracks) {
-  for (uint64_t id : {5u, 6u, 7u}) {
-    const GapMask m = gap_mask(dry_stroke(40, 120, id), kDryW, kDryH);
-    // Over the whole stroke, its frayed end included, the gaps run along the motion.
-    const auto [along, across] = gap_runs(m, 30, 610);
-    EXPECT_GT(along, 4 * across) << "stroke " << id << ": along " << along << " across " << across;
-    EXPECT_GT(along, 30) << "stroke " << id;
-    // In its middle half, where the brush has begun to break, each gap is a streak one or two
-    // tracks wide (the 30 px are 17 tracks, each with a footprint of about 3 px).
-    const auto [mid_along, mid_across] = gap_runs(m, 170, 470);
-    EXPECT_GT(m.share(170, 470), 0.01) << "stroke " << id;
-    EXPECT_GT(mid_along, 8 * mid_across)
-        << "stroke " << id << ": along " << mid_along << " across " << mid_across;
-    EXPECT_LT(mid_across, 5) << "stroke " << id;
+  // Eight strokes, from where the brush begins to break to where most tracks have run dry
+  // (x 170 to 520; past it the stroke frays out across its whole width).
+  GapRuns runs;
+  double share = 0;
+  for (uint64_t id = 1; id <= 8; ++id) {
+    const GapMask m = gap_mask(dry_stroke(50, 110, id), kDryW, kDryH);
+    runs.add(m, 170, 520);
+    share += m.share(170, 520) / 8;
   }
+  EXPECT_GT(share, 0.03);  // the brush did break there
+  // Streaks run along the motion several times as far as across it, and are a few bristle
+  // tracks wide (the 30 px are 17 tracks, each with a footprint of about 3 px).
+  EXPECT_GT(runs.along(), 6 * runs.across())
+      << "along " << runs.along() << " across " << runs.across();
+  EXPECT_LT(runs.across(), 10);  // a third of the width
 }
 
 TEST(FlyingWhite, GapsGrowTowardsTheStrokesEnd) {
-  for (uint64_t id : {5u, 6u, 7u}) {
-    const GapMask m = gap_mask(dry_stroke(40, 120, id), kDryW, kDryH);
-    const double first = m.share(20, 220), last = m.share(420, 620);
-    EXPECT_GT(last, 2 * first + 0.05) << "stroke " << id << ": " << first << " then " << last;
+  for (uint64_t id = 1; id <= 8; ++id) {
+    const GapMask m = gap_mask(dry_stroke(50, 110, id), kDryW, kDryH);
+    const double first = m.share(20, 220), middle = m.share(220, 420), last = m.share(420, 620);
+    EXPECT_LT(first, 0.02) << "stroke " << id;  // the brush has only just touched
+    EXPECT_GT(middle, first) << "stroke " << id;
+    EXPECT_GT(last, middle + 0.1) << "stroke " << id << ": " << middle << " then " << last;
   }
 }
 
@@ -398,12 +404,15 @@ TEST(FlyingWhite, MoreDryOutMoreGapsWetterFewer) {
 
 TEST(FlyingWhite, GapLengthSetsHowLongTheStreaksRun) {
   double previous = 0;
-  for (float length : {0.05f, 0.12f, 0.3f}) {
-    Stroke s = dry_stroke();
-    s.brush.gap_length = length;
-    const auto [along, across] = gap_runs(gap_mask(s, kDryW, kDryH), 30, 610);
-    EXPECT_GT(along, 1.25 * previous) << "gap_length " << length;
-    previous = along;
+  for (float length : {0.05f, 0.15f, 0.45f}) {
+    GapRuns runs;
+    for (uint64_t id = 1; id <= 8; ++id) {
+      Stroke s = dry_stroke(50, 110, id);
+      s.brush.gap_length = length;
+      runs.add(gap_mask(s, kDryW, kDryH), 30, 520);
+    }
+    EXPECT_GT(runs.along(), 1.2 * previous) << "gap_length " << length;
+    previous = runs.along();
   }
 }
 

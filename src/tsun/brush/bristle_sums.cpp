@@ -22,6 +22,10 @@ void BristleArrays::resize(size_t n) {
 BristleSums sum_bristles_reference(const BristleArrays& b, size_t i0, size_t i1,
                                    const PixelBrush& px) {
   BristleSums sum;
+  // Dry-out rows are read at the pixel's own place along the path, interpolated between pixels.
+  const float at = std::clamp(px.s, 0.0f, float(px.dry_last));
+  const int j = int(at);
+  const float frac = at - float(j);
   for (size_t i = i0; i < i1; ++i) {
     const float footprint =
         std::max(0.0f, 1 - std::abs(b.across[i] * px.track_scale - px.v) * px.inv_footprint) *
@@ -29,11 +33,9 @@ BristleSums sum_bristles_reference(const BristleArrays& b, size_t i0, size_t i1,
     // The centre was at sigma when this bristle passed over the pixel.
     const float sigma = px.s - px.short_axis * b.along[i];
     const float passes = (sigma >= 0) & (sigma <= px.length) ? footprint : 0.0f;
-    // In a dry-out gap (the row's 0-255: how dry), interpolated between pixels of path.
-    const float at = std::clamp(sigma, 0.0f, float(px.dry_last));
-    const int j = int(at);
-    const uint8_t* row = px.dry + b.dry_offset[i];
-    const float wet = 1 - (row[j] + float(row[j + 1] - row[j]) * (at - float(j))) * kDryScale;
+    // In a dry-out gap (the row's 0-255: how dry).
+    const uint8_t* row = px.dry + b.dry_offset[i] + j;
+    const float wet = 1 - (row[0] + float(row[1] - row[0]) * frac) * kDryScale;
     // Eq. 5.6: bristles touch where f < P; one at the contact edge lifts over a footprint's
     // width instead of at once. Past the edge a bristle keeps the edge's weight, P.
     const float f = b.tip_offset[i] + px.tip_scale * b.tip_across[i];
@@ -65,6 +67,9 @@ f4 load(const std::vector<float>& v, size_t i) {
 
 BristleSums sum_bristles(const BristleArrays& b, size_t i0, size_t i1, const PixelBrush& px) {
   const f4 zero{}, one = zero + 1.0f;
+  const float at = std::clamp(px.s, 0.0f, float(px.dry_last));
+  const int j = int(at);
+  const float frac = at - float(j);
   f4 cover = zero, ink = zero, water = zero;
   for (size_t i = i0; i < i1; i += BristleArrays::kLanes) {
     const i4 lane = i4{0, 1, 2, 3} + int32_t(i);
@@ -74,12 +79,9 @@ BristleSums sum_bristles(const BristleArrays& b, size_t i0, size_t i1, const Pix
     const f4 sigma = px.s - px.short_axis * load(b.along, i);
     const f4 passes =
         select((sigma >= 0) & (sigma <= px.length) & (lane < int32_t(i1)), footprint, zero);
-    const f4 at = vmin(vmax(sigma, zero), zero + float(px.dry_last));
-    const i4 j = __builtin_convertvector(at, i4);
-    const f4 frac = at - __builtin_convertvector(j, f4);
     f4 d0, d1;
     for (size_t l = 0; l < BristleArrays::kLanes; ++l) {
-      const uint8_t* row = px.dry + b.dry_offset[i + l] + j[l];
+      const uint8_t* row = px.dry + b.dry_offset[i + l] + j;
       d0[l] = row[0], d1[l] = row[1];
     }
     const f4 wet = one - (d0 + (d1 - d0) * frac) * kDryScale;

@@ -29,12 +29,12 @@ struct PixelBrush {
   float v;              // signed distance across the motion, pixels
   float track_scale;    // Be: pixels from the centre to the outermost track
   float inv_footprint;  // 1 / bristle footprint radius
-  float s;              // arc length at the pixel's nearest point of the path
+  float s;              // arc length at the pixel's nearest point of the path: its place
   float short_axis;     // A
   float length;         // of the whole path
   float pressure, inv_pressure;
   float tip_scale, edge;  // f's scale; how sharply a bristle lifts at the contact edge
-  const uint8_t* dry;     // the dry-out rows: per pixel of path, 0 wet to 255 dry
+  const uint8_t* dry;     // the dry-out rows: per pixel of path (read at s), 0 wet to 255 dry
   int dry_last;           // last index a row may be read at, less one
 };
 

@@ -52,20 +52,41 @@ struct Bristle {
 // The flying white's noise, in [0, 1]: smooth value noise over the brush's width (a bristle's
 // `across`, -1 to 1) and the stroke's own length parameter `along`, read along one bristle
 // track. Two octaves: tufts of hair a few tracks wide whose dry streaks run `cell` of along,
-// and single tracks with streaks a third as long, half as strong. A streak of the first is
+// and single tracks with streaks half as long, half as strong. A streak of the first is
 // widest in its middle and narrows to one track at its ends, like the white of a dry brush
 // dragged across paper. Its value is a pure function of (seed, stroke id, across, along): the
 // same wherever the stroke is clipped. Each octave keeps its last lattice cell along, as a
 // bristle's row asks for along values in order.
 class TrackNoise {
  public:
-  TrackNoise(uint64_t seed, uint64_t id, float across, float cell)
-      : seed_(seed),
-        id_(id),
-        coarse_(kDryNoise, across / kTuft, 1 / cell),
-        fine_(kDryDetail, across / kTrack, 2.0f / cell) {}
+  // The stroke's two lattices, keyed once per stroke.
+  struct Keys {
+    Keys(uint64_t seed, uint64_t id)
+        : coarse(random_bits({seed, id, kDryNoise})), fine(random_bits({seed, id, kDryDetail})) {}
+    uint64_t coarse, fine;
+  };
 
-  float operator()(float along) {
+  TrackNoise(const Keys& keys, float across, float cell)
+      : coarse_(keys.coarse, across / kTuft, 1 / cell),
+        fine_(keys.fine, across / kTrack, 2.0f / cell) {}
+
+  // Moves to the lattice cells of `along` (each octave keeps its last cell, as a track's row
+  // asks for along values in order), and returns the range of along [begin, end) they cover
+  // and the least value the noise takes there (each octave blends its cell's corners
+  // convexly).
+  struct Span {
+    float begin, end, least;
+  };
+  Span span(float along) {
+    move(coarse_, along), move(fine_, along);
+    return {std::max(float(coarse_.cell) * coarse_.width, float(fine_.cell) * fine_.width),
+            std::min(float(coarse_.cell + 1) * coarse_.width, float(fine_.cell + 1) * fine_.width),
+            (std::min(coarse_.v0, coarse_.v1) + kDetail * std::min(fine_.v0, fine_.v1)) /
+                (1 + kDetail)};
+  }
+
+  // The noise at an along in the cells span() moved to.
+  float operator()(float along) const {
     return (octave(coarse_, along) + kDetail * octave(fine_, along)) / (1 + kDetail);
   }
 
@@ -73,38 +94,39 @@ class TrackNoise {
   static constexpr float kTuft = 0.15f, kTrack = 0.05f;  // lattice across, share of the half-width
   static constexpr float kDetail = 0.5f;
   struct Octave {
-    Octave(uint64_t stream, float x, float frequency)
-        : stream(stream), row(int64_t(std::floor(x))), frequency(frequency) {
-      const float f = x - std::floor(x);
+    Octave(uint64_t key, float x, float frequency) : frequency(frequency), width(1 / frequency) {
+      const float floor_x = std::floor(x), f = x - floor_x;
       across = f * f * (3 - 2 * f);
+      // The lattice rows at or below the track and above it, each a splitmix64 stream along.
+      const uint64_t row = uint64_t(int64_t(floor_x));
+      low = mix64(key ^ mix64(row)), high = mix64(key ^ mix64(row + 1));
     }
-    uint64_t stream;
-    int64_t row;      // lattice row at or below the track
+    uint64_t low, high;
     float across;     // smoothstep weight of the row above
     float frequency;  // lattice cells per unit of along
+    float width;      // 1 / frequency
     int64_t cell = INT64_MIN;
     float v0 = 0, v1 = 0;  // the two rows blended, at cells `cell` and `cell` + 1
   };
-  float value(const Octave& o, int64_t cell) const {
-    auto at = [&](int64_t row) {
-      return float(random_uniform({seed_, id_, o.stream, uint64_t(row), uint64_t(cell)}));
+  static float value(const Octave& o, int64_t cell) {
+    auto at = [&](uint64_t row) {
+      const uint64_t bits = mix64(row + uint64_t(cell) * 0x9e3779b97f4a7c15ull);
+      return float(bits >> 40) * (1.0f / 16777216.0f);  // 24 bits: exact in a float
     };
-    const float low = at(o.row);
-    return low + (at(o.row + 1) - low) * o.across;
+    const float low = at(o.low);
+    return low + (at(o.high) - low) * o.across;
   }
-  float octave(Octave& o, float along) const {
-    const float x = along * o.frequency;
-    const float floor_x = std::floor(x);
-    const int64_t cell = int64_t(floor_x);
-    if (cell != o.cell) {
-      o.v0 = cell == o.cell + 1 ? o.v1 : value(o, cell);
-      o.v1 = value(o, cell + 1);
-      o.cell = cell;
-    }
-    const float f = x - floor_x, smooth = f * f * (3 - 2 * f);
-    return o.v0 + (o.v1 - o.v0) * smooth;
+  static void move(Octave& o, float along) {
+    const int64_t cell = int64_t(std::floor(along * o.frequency));
+    if (cell == o.cell) return;
+    o.v0 = cell == o.cell + 1 ? o.v1 : value(o, cell);
+    o.v1 = value(o, cell + 1);
+    o.cell = cell;
   }
-  uint64_t seed_, id_;
+  static float octave(const Octave& o, float along) {
+    const float f = std::clamp(along * o.frequency - float(o.cell), 0.0f, 1.0f);
+    return o.v0 + (o.v1 - o.v0) * (f * f * (3 - 2 * f));
+  }
   Octave coarse_, fine_;
 };
 
@@ -223,60 +245,70 @@ PreparedStroke HairyBrush::prepare(const Stroke& stroke, int W, int H) const {
   const float along0 = p.along.front(), along1 = p.along.back();
   const float lambda1 = brush.ink_decreasing;
 
-  // Vertical discontinuity (5.3.2), flying white: a bristle runs dry where the noise along its
-  // track (TrackNoise) falls below a threshold that rises as the bristle's ink runs low
-  // (1 - load), as it dries on its way (along: none where the brush first touches) and with the
-  // brush's dryness, delta-d (1 - mu)^2: dry streaks along the tracks, growing towards the
-  // stroke's end, at the same place of the stroke however it is clipped. Each bristle's row holds
-  // its state at each pixel of the centre's path; the bristle itself is A along ahead of the
-  // centre, and its state is taken there, so the bristles of one track share their gaps.
+  // Vertical discontinuity (5.3.2), flying white: a track of bristles runs dry where the noise
+  // along it (TrackNoise) falls below a threshold that rises as its ink runs low (1 - load), as
+  // it dries on its way (along: none where the brush first touches) and with the brush's
+  // dryness, delta-d (1 - mu)^2: dry streaks along the tracks, growing towards the stroke's
+  // end, at the same place of the stroke however it is clipped. A track's row holds its state
+  // at each pixel of path, read by the painter at the pixel's own place (the arc length of its
+  // nearest point of the path): every bristle of the track leaves the same gap there.
   const float dryness = brush.dry_out / 255;
   const float gain = kDryGain * std::sqrt(dryness) * (1 - wet);
   p.dry_steps = int(std::ceil(p.length)) + 2;
   p.dry.assign(size_t(p.dry_steps), 0);  // row 0: for the bristles that never run dry
   if (gain > 0) {
-    // along and A at each pixel of path (the arc at row index j is j), extrapolated past the
-    // ends by the end samples' slopes: the bristles ahead of and behind the centre there.
+    // along at each pixel of path (the arc at row index j is j; past the end, by the last
+    // segment's slope).
     const size_t last = p.arc.size() - 1;
-    std::vector<float> along_at(size_t(p.dry_steps) + 1), a_at(size_t(p.dry_steps) + 1);
-    for (size_t j = 0, k = 0; j < along_at.size(); ++j) {
+    const size_t steps = size_t(p.dry_steps);
+    std::vector<float> along_at(steps);
+    for (size_t j = 0, k = 0; j < steps; ++j) {
       const float s = float(j);
       while (k + 1 < last && p.arc[k + 1] < s) ++k;
       const float span = p.arc[k + 1] - p.arc[k];
-      const float t = span > 0 ? (s - p.arc[k]) / span : 0;
-      along_at[j] = lerp(p.along[k], p.along[k + 1], t);
-      a_at[j] = lerp(p.a[k], p.a[k + 1], std::clamp(t, 0.0f, 1.0f));
+      along_at[j] = lerp(p.along[k], p.along[k + 1], span > 0 ? (s - p.arc[k]) / span : 0);
     }
-    const float slope0 = p.along[1] - p.along[0], span0 = p.arc[1] - p.arc[0];
-    const float slope1 = p.along[last] - p.along[last - 1], span1 = p.arc[last] - p.arc[last - 1];
-    auto along_of = [&](float s) {  // along at arc s
-      if (s <= 0) return p.along[0] + (span0 > 0 ? s * slope0 / span0 : 0);
-      if (s >= p.length) return p.along[last] + (span1 > 0 ? (s - p.length) * slope1 / span1 : 0);
-      const size_t j = std::min(size_t(s), along_at.size() - 2);
-      return lerp(along_at[j], along_at[j + 1], s - float(j));
-    };
-    // The along values the bristles reach, for the ones that never run dry: the threshold is
-    // monotonic in along.
-    const float a_most = *std::max_element(a_at.begin(), a_at.end());
-    const auto [lowest, highest] = std::minmax_element(along_at.begin(), along_at.end());
-    const float along_min = std::min({*lowest, along_of(-a_most), along_of(p.length + a_most)});
-    const float along_max = std::max({*highest, along_of(-a_most), along_of(p.length + a_most)});
-    for (Bristle& b : bristles) {
+    const float along_max = *std::max_element(along_at.begin(), along_at.end());
+    std::vector<uint8_t> row(steps);
+    const TrackNoise::Keys keys(seed_, stroke.id);
+    for (size_t i = 0; i < bristles.size();) {
+      // One row per track: its bristles' mean load.
+      size_t end = i;
+      float concentration = 0;
+      while (end < bristles.size() && bristles[end].across - bristles[i].across < 1e-4f)
+        concentration += bristles[end++].concentration;
+      concentration /= float(end - i);
+      const size_t first = i;
+      i = end;
       auto threshold = [&](float along) {
-        const float load = std::clamp(b.concentration * (1 - lambda1 * along), 0.0f, 1.0f);
+        const float load = std::clamp(concentration * (1 - lambda1 * along), 0.0f, 1.0f);
         return std::min(1.0f, gain * (1 - load) * std::max(along, 0.0f));
       };
-      // Never dry (with a concentration >= 0 the threshold grows with along).
-      if (b.concentration >= 0 && threshold(along_max) <= 0) continue;
-      TrackNoise noise(seed_, stroke.id, b.across, brush.gap_length);
-      b.dry_row = int(p.dry.size() / size_t(p.dry_steps));
-      p.dry.resize(p.dry.size() + size_t(p.dry_steps), 0);
-      uint8_t* row = p.dry.data() + size_t(b.dry_row) * size_t(p.dry_steps);
-      for (int step = 0; step < p.dry_steps; ++step) {
-        const float along = along_of(float(step) + a_at[size_t(step)] * b.along);
-        const float depth = (threshold(along) - noise(along)) * (1 / kDryEdge);
-        row[step] = uint8_t(std::lround(255 * std::clamp(depth, 0.0f, 1.0f)));
+      // With a concentration >= 0 the threshold grows with along.
+      const bool monotonic = concentration >= 0;
+      if (monotonic && threshold(along_max) <= 0) continue;  // never dry
+      TrackNoise noise(keys, bristles[first].across, brush.gap_length);
+      std::fill(row.begin(), row.end(), uint8_t(0));
+      uint8_t dries = 0;
+      // Run by run of pixels whose along stays in one cell of each octave. Where the noise
+      // cannot fall below the threshold over the cells the row stays 0 without working the
+      // noise out: most of a loaded brush's path.
+      for (size_t step = 0; step < steps;) {
+        const TrackNoise::Span span = noise.span(along_at[step]);
+        size_t end = step + 1;
+        while (end < steps && along_at[end] >= span.begin && along_at[end] < span.end) ++end;
+        if (!monotonic || span.least < threshold(span.end))
+          for (size_t k = step; k < end; ++k) {
+            const float depth = (threshold(along_at[k]) - noise(along_at[k])) * (1 / kDryEdge);
+            row[k] = uint8_t(255 * std::clamp(depth, 0.0f, 1.0f) + 0.5f);
+            dries |= row[k];
+          }
+        step = end;
       }
+      if (!dries) continue;  // row 0 serves
+      const int dry_row = int(p.dry.size() / steps);
+      p.dry.insert(p.dry.end(), row.begin(), row.end());
+      for (size_t k = first; k < end; ++k) bristles[k].dry_row = dry_row;
     }
   }
 

@@ -34,8 +34,9 @@ struct PreparedStroke {
   std::vector<float> along;  // per sample: the stroke's own length parameter (StrokePoint::along)
   float length = 0;
   BristleArrays bristles;  // sorted by `across`
-  // Rows of one value per pixel of the centre's path (index = arc length): how dry the bristle
-  // is when the centre is there, 0 (lays its ink) to 255 (in a gap: none). Row 0 is never dry.
+  // Rows of one value per pixel of path (index = arc length): how dry a track of bristles is
+  // there, 0 (lays its ink) to 255 (in a gap: none), read at each pixel's own place along the
+  // path. Row 0 is never dry; the bristles of one track share a row.
   std::vector<uint8_t> dry;
   int dry_steps = 0;
   PixelBox bounds;  // every pixel the stroke can touch, clipped to the canvas
