@@ -23,6 +23,7 @@ demo: build
 	build/bin/tsun stroke samples/strokes/fig5_10_slanted.yaml -o out/fig5_10_slanted.exr --preview out/fig5_10_slanted.png
 	build/bin/tsun stroke samples/strokes/fig5_6_vertical.yaml -o out/fig5_6_vertical.exr --preview out/fig5_6_vertical.png
 	build/bin/tsun stroke samples/strokes/fig4_7_wet_in_wet.yaml -o out/fig4_7_wet_in_wet.exr --preview out/fig4_7_wet_in_wet.png
+	build/bin/tsun stroke samples/strokes/flying_white.yaml -o out/flying_white.exr --preview out/flying_white.png
 	for paper in hsuan silk sized; do build/bin/tsun drop --paper $$paper -o out/drop_$$paper.exr --preview out/drop_$$paper.png; done
 	build/bin/tsun paint2d samples/paint2d/altai.yaml -o out/altai.exr --preview out/altai.jpg --mesh out/altai_mesh.png
 

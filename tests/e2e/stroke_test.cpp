@@ -87,6 +87,29 @@ TEST(Stroke, ShippedStrokesFilesPaintWithTheirLayers) {
     EXPECT_GT(double(dense_left), 1.4 * double(dense_right))
         << "wet in wet should feather the dense ink out into the dilute stroke";
   }
+  // Flying white: the drier the brush, the more of a stroke it leaves bare; a stroke lifted at
+  // along 0.6 keeps more of its ink at its end than one run to along 1.
+  r = run("stroke " + strokes_sample("flying_white.yaml") + " -o " + (dir / "fw.exr").string(),
+          dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  {
+    Exr w = read_exr(dir / "fw.exr");
+    const int c = w.channel("strokes.Y");
+    ASSERT_GE(c, 0);
+    auto band = [&](int x0, int x1, int y0, int y1) {
+      double sum = 0;
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) sum += w.at(size_t(y) * w.spec.width + x, c);
+      return sum;
+    };
+    const double dry20 = band(0, 600, 20, 100), dry45 = band(0, 600, 100, 180),
+                 dry80 = band(0, 600, 180, 260);
+    EXPECT_GT(dry20, 1.05 * dry45);
+    EXPECT_GT(dry45, 1.05 * dry80);
+    const double wet100 = band(600, 1200, 20, 100), wet190 = band(600, 1200, 180, 260);
+    EXPECT_GT(wet190, 1.2 * wet100);
+    EXPECT_GT(band(800, 1200, 420, 500), 1.2 * band(800, 1200, 300, 380));
+  }
 }
 
 TEST(Stroke, BadStrokesFilesAreRefusedAtTheirLineAndColumn) {
@@ -101,6 +124,8 @@ TEST(Stroke, BadStrokesFilesAreRefusedAtTheirLineAndColumn) {
           "negative.yaml:3:8:");
   refused("pressure.yaml", "strokes:\n  - points: [[1, 2], [30, 4]]\n    pressure: [1, 1.5]\n",
           "pressure.yaml:3:19:");
+  refused("along.yaml", "strokes:\n  - points: [[1, 2], [30, 4]]\n    along: [0, -1]\n",
+          "along.yaml:3:16:");
   refused("key.yaml", "strokes:\n  - points: [[1, 2], [30, 4]]\n    presure: 1\n",
           "key.yaml:3:5: unknown key 'strokes[0].presure'");
   refused("brush_key.yaml", "brush: {wetnes: 3}\nstrokes: []\n", "brush_key.yaml:1:9:");
