@@ -475,6 +475,10 @@ TEST(FlyingWhite, UnsetAlongIsTheArcLengthOverTheLength) {
   EXPECT_NEAR(q.along.front(), 0.5f, 1e-6);
   EXPECT_NEAR(q.along.back(), 0.8f, 1e-6);
   for (size_t k = 1; k < q.along.size(); ++k) EXPECT_GE(q.along[k], q.along[k - 1] - 1e-6f);
+  // One point without a usable value: all from the arc length.
+  s.points[2].along = std::nanf("");
+  const PreparedStroke r = brush.prepare(s, kDryW, kDryH);
+  for (size_t k = 0; k < r.along.size(); ++k) EXPECT_NEAR(r.along[k], r.arc[k] / r.length, 1e-6);
 }
 
 TEST(HairyBrush, MorePressureNeverLaysLessInk) {

@@ -45,7 +45,7 @@ float normal_noise(uint64_t seed, uint64_t id, uint64_t bristle) {
 
 // A bristle while a stroke is being prepared (PreparedStroke keeps them as arrays).
 struct Bristle {
-  float along, across, concentration, ink_use, tip_offset, tip_across;
+  float along, across, concentration, tip_offset, tip_across;
   int dry_row;  // row of `dry`; row 0 (never dry) for a bristle without gaps
 };
 
@@ -55,8 +55,7 @@ struct Bristle {
 // and single tracks with streaks half as long, half as strong. A streak of the first is
 // widest in its middle and narrows to one track at its ends, like the white of a dry brush
 // dragged across paper. Its value is a pure function of (seed, stroke id, across, along): the
-// same wherever the stroke is clipped. Each octave keeps its last lattice cell along, as a
-// bristle's row asks for along values in order.
+// same wherever the stroke is clipped.
 class TrackNoise {
  public:
   // The stroke's two lattices, keyed once per stroke.
@@ -160,10 +159,11 @@ PreparedStroke HairyBrush::prepare(const Stroke& stroke, int W, int H) const {
   if (track_gap <= 0) track_gap = 1;
   const float wet = brush.wetness / 255;
   const float spread = track_gap * (0.35f + 1.3f * wet);
-  // The stroke's own length parameter: given at every control point, or (any negative) the
-  // arc length over the path's length, filled in once the path is known.
-  const bool along_given = std::all_of(stroke.points.begin(), stroke.points.end(),
-                                       [](const StrokePoint& c) { return c.along >= 0; });
+  // The stroke's own length parameter: given at every control point, or (any negative or not a
+  // number) the arc length over the path's length, filled in once the path is known.
+  const bool along_given =
+      std::all_of(stroke.points.begin(), stroke.points.end(),
+                  [](const StrokePoint& c) { return std::isfinite(c.along) && c.along >= 0; });
 
   for (const SplineSample& s : sample_cardinal(control, stroke.tension, kPathStep)) {
     if (!p.position.empty() && (s.position - p.position.back()).length() < 1e-4f) continue;
@@ -232,7 +232,6 @@ PreparedStroke HairyBrush::prepare(const Stroke& stroke, int W, int H) const {
     b.tip_offset = (upright ? 0.0f : 0.5f) + splay;
     b.tip_across =
         upright ? std::abs(b.across) : (brush.tip == TipSide::Left ? -b.across : b.across);
-    b.ink_use = 0;
     bristles.push_back(b);
   }
   std::stable_sort(bristles.begin(), bristles.end(),
@@ -295,15 +294,16 @@ PreparedStroke HairyBrush::prepare(const Stroke& stroke, int W, int H) const {
       // noise out: most of a loaded brush's path.
       for (size_t step = 0; step < steps;) {
         const TrackNoise::Span span = noise.span(along_at[step]);
-        size_t end = step + 1;
-        while (end < steps && along_at[end] >= span.begin && along_at[end] < span.end) ++end;
+        size_t run_end = step + 1;
+        while (run_end < steps && along_at[run_end] >= span.begin && along_at[run_end] < span.end)
+          ++run_end;
         if (!monotonic || span.least < threshold(span.end))
-          for (size_t k = step; k < end; ++k) {
+          for (size_t k = step; k < run_end; ++k) {
             const float depth = (threshold(along_at[k]) - noise(along_at[k])) * (1 / kDryEdge);
             row[k] = uint8_t(255 * std::clamp(depth, 0.0f, 1.0f) + 0.5f);
             dries |= row[k];
           }
-        step = end;
+        step = run_end;
       }
       if (!dries) continue;  // row 0 serves
       const int dry_row = int(p.dry.size() / steps);

@@ -22,7 +22,8 @@ struct StrokePoint {
   float ink = 1;       // ink tone the brush carries there, [0, 1] (1 = full black)
   // The stroke's own length parameter here: 0 where the brush first touches, 1 where it would
   // have run out of ink. A style sets it from the streamline (a stretch clipped by the frame
-  // keeps its values, so flying white stays put); negative: from the arc length of these points.
+  // keeps its values, so flying white stays put); negative (or not finite) at any point: the
+  // arc length of the path over its length.
   float along = -1;
 };
 
