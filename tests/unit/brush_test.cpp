@@ -10,6 +10,7 @@
 #include "tsun/brush/bristles.h"
 #include "tsun/brush/cardinal_spline.h"
 #include "tsun/brush/hairy_brush.h"
+#include "tsun/core/params.h"
 #include "tsun/core/random.h"
 #include "tsun/paper/canvas.h"
 
@@ -554,6 +555,53 @@ TEST(HairyBrush, AStrokeIsTheSameWhateverElseIsPainted) {
   Canvas renamed = paint({s}, 200, 200, 9);
   EXPECT_NE(std::memcmp(alone.layer(0).data(), renamed.layer(0).data(), alone.layer(0).size() * 4),
             0);
+}
+
+// Every parameter the brush declares changes what it lays (issue 15: none may do nothing).
+// A vertical and a slanted stroke with a dry brush, as deposits for the diffusion (which carry
+// the coarse carbon too).
+TEST(HairyBrush, EveryDeclaredParameterChangesTheStrokes) {
+  auto lay = [](const ParamSet& set) {
+    BrushParams brush = brush_params_from(set);
+    Stroke v = stroke_through({V2f(20, 40), V2f(160, 30), V2f(300, 45)}, 3, 8, 0.8f, brush);
+    v.id = 1;
+    Stroke s = stroke_through({V2f(20, 110), V2f(160, 95), V2f(300, 115)}, 6, 20, 1, brush);
+    s.id = 2, s.technique = Technique::Slanted;
+    std::vector<InkDeposit> deposits;
+    paint_strokes({v, s}, 4, 320, 150, 16, deposits);
+    return deposits;
+  };
+  auto same = [](const std::vector<InkDeposit>& a, const std::vector<InkDeposit>& b) {
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i)
+      if (a[i].papel != b[i].papel || a[i].step != b[i].step || a[i].water != b[i].water ||
+          a[i].fine != b[i].fine || a[i].coarse != b[i].coarse)
+        return false;
+    return true;
+  };
+  ParamSet base = defaults_of(brush_param_decls());
+  base.set("dry_out", 60.0), base.set("wetness", 110.0), base.set("ink_decreasing", 0.5);
+  base.set("k3", 0.5);  // so P3's a3, b3, c3 count (eq. 5.8)
+  const std::vector<InkDeposit> reference = lay(base);
+  ASSERT_GT(reference.size(), 1000u);
+  for (const ParamDecl& d : brush_param_decls()) {
+    ParamSet changed = base;
+    if (d.type == ParamType::Float) {
+      const double now = changed.real(d.name);
+      changed.set(d.name, now + 0.3 * ((now < d.max ? d.max : d.min) - now));
+    } else if (d.type == ParamType::Int) {
+      const int64_t now = changed.integer(d.name);
+      changed.set(d.name, now < int64_t(d.max) ? now + 1 : now - 1);
+    } else {
+      ASSERT_EQ(d.type, ParamType::Choice) << d.name;
+      for (const std::string& c : d.choices)
+        if (c != changed.choice(d.name)) {
+          changed.set(d.name, c);
+          break;
+        }
+    }
+    EXPECT_FALSE(same(lay(changed), reference)) << d.name << " changes nothing";
+  }
 }
 
 TEST(BristleSums, FourLanesAgreeWithOneBristleAtATime) {
