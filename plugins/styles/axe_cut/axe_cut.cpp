@@ -19,7 +19,8 @@ class AxeCut : public Style {
         spacing_(p.real("spacing")),
         lean_(p.real("lean") * M_PI / 180),
         wetness_(p.real("wetness")),
-        bite_(p.real("bite")) {}
+        bite_(p.real("bite")),
+        dry_out_(p.real("dry_out")) {}
   std::vector<Stroke> strokes(const FrameView& f) const override {
     RunOptions o = run_options(p_);
     o.min_length = 0;
@@ -45,6 +46,7 @@ class AxeCut : public Style {
       s.tension = float(p_.tension);
       s.brush = f.brush;
       s.brush.wetness = float(wetness_);
+      s.brush.dry_out = float(dry_out_);
       // The slanted pressure (eqs. 5.7, 5.8) scaled: above 1 it saturates, so the chop lands at
       // full breadth at once and keeps it, then lifts ragged.
       s.brush.k1 *= float(bite_), s.brush.k2 *= float(bite_), s.brush.k3 *= float(bite_);
@@ -113,7 +115,7 @@ class AxeCut : public Style {
 
  private:
   TextureParams p_;
-  double length_, spacing_, lean_, wetness_, bite_;
+  double length_, spacing_, lean_, wetness_, bite_, dry_out_;
 };
 
 }  // namespace
@@ -141,6 +143,10 @@ StyleInfo tsun_style_axe_cut() {
       "bite", 3, 0.1, 20,
       "how hard the slanted brush presses: scales its pressure (eqs. 5.7, 5.8); above 1 the chop "
       "keeps its full breadth for most of its length"));
+  params.push_back(ParamDecl::real(
+      "dry_out", 100, 0, 255,
+      "the chops' brush dry-out (delta-d, grey levels): flying white on the edge away from the "
+      "tip, growing as the chop lifts"));
   StyleInfo info{"axe_cut", "axe_cut",
                  "axe-cut ts'un: short broad wedges of the slanted brush, hard on one edge, "
                  "dragged down the streamlines (7.4.2)",
