@@ -256,8 +256,8 @@ TEST(Styles, EveryDeclaredParameterChangesTheStrokes) {
     for (size_t i = 0; i < a.size(); ++i) {
       if (a[i].id != b[i].id || a[i].points.size() != b[i].points.size() ||
           a[i].technique != b[i].technique || a[i].tension != b[i].tension ||
-          a[i].brush.wetness != b[i].brush.wetness || a[i].brush.k1 != b[i].brush.k1 ||
-          a[i].brush.tip != b[i].brush.tip)
+          a[i].brush.wetness != b[i].brush.wetness || a[i].brush.dry_out != b[i].brush.dry_out ||
+          a[i].brush.k1 != b[i].brush.k1 || a[i].brush.tip != b[i].brush.tip)
         return false;
       for (size_t k = 0; k < a[i].points.size(); ++k) {
         const StrokePoint &p = a[i].points[k], &q = b[i].points[k];
@@ -269,8 +269,8 @@ TEST(Styles, EveryDeclaredParameterChangesTheStrokes) {
     }
     return true;
   };
-  for (const char* name : {"outline", "hemp_fiber", "lotus_leaf", "axe_cut", "raindrop", "mi_dot",
-                           "boneless"}) {
+  for (const char* name :
+       {"outline", "hemp_fiber", "lotus_leaf", "axe_cut", "raindrop", "mi_dot", "boneless"}) {
     const StyleInfo* info = s.styles.find(name);
     ASSERT_NE(info, nullptr) << name;
     const ParamSet defaults = info->defaults();

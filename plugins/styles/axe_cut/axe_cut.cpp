@@ -35,9 +35,9 @@ class AxeCut : public Style {
       const ScreenRun& run = *site.run;
       auto u = [&](uint64_t k) { return random_uniform({f.seed, site.id, k, 0x617865}); };
       const double lit = f.shading ? seed_luminance(f, run.streamline) : run.luminance;
-      const double width = depth_width(depths, run.depth[site.point], p_.width * scale,
-                                       p_.far_width) *
-                           (1 + p_.dark_width * (1 - lit)) * (0.75 + 0.5 * u(1));
+      const double width =
+          depth_width(depths, run.depth[site.point], p_.width * scale, p_.far_width) *
+          (1 + p_.dark_width * (1 - lit)) * (0.75 + 0.5 * u(1));
       const double length = length_ * width * (0.7 + 0.6 * u(2));
       Stroke s;
       s.id = site.id;
@@ -89,8 +89,7 @@ class AxeCut : public Style {
   // A painter lays chops beside each other, not on top: in an order of their own (a hash of the
   // id, so the same on every frame), a chop is kept while no kept one landed in
   // its cell of the picture. Shaded rock then shows its planes of chops, not one black mass.
-  static std::vector<Stroke> not_piled(const FrameView& f, std::vector<Stroke> chops,
-                                       double cell) {
+  static std::vector<Stroke> not_piled(const FrameView& f, std::vector<Stroke> chops, double cell) {
     constexpr int kPile = 1;
     cell = std::max(2.0, cell);
     const int cw = int(std::ceil(f.camera.width() / cell)) + 1;
@@ -103,7 +102,8 @@ class AxeCut : public Style {
     std::vector<uint8_t> keep(chops.size(), 0);
     for (const auto& [priority, i] : order) {
       const V2f at = chops[i].points.front().position;
-      const int x = std::clamp(int(at.x / cell), 0, cw - 1), y = std::clamp(int(at.y / cell), 0, ch - 1);
+      const int x = std::clamp(int(at.x / cell), 0, cw - 1),
+                y = std::clamp(int(at.y / cell), 0, ch - 1);
       uint8_t& n = landed[size_t(y) * size_t(cw) + size_t(x)];
       if (n < kPile) ++n, keep[i] = 1;
     }

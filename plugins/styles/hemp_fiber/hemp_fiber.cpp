@@ -27,7 +27,9 @@ StyleInfo tsun_style_hemp_fiber() {
   // soon merge into a mass.
   set_default(params, "light_ink", 0.45);
   set_default(params, "dark_detail", 0.5);
-  params.push_back(ParamDecl::real("wetness", 90, 0, 255, "the brush's wetness (mu, grey levels): a dry brush, so the lines stay thin (3.2)"));
+  params.push_back(ParamDecl::real(
+      "wetness", 90, 0, 255,
+      "the brush's wetness (mu, grey levels): a dry brush, so the lines stay thin (3.2)"));
   StyleInfo info{
       "hemp_fiber", "hemp_fiber",
       "hemp-fiber ts'un: long soft strokes along the streamlines, vertical brush (7.4.2)", params,

@@ -40,8 +40,7 @@ class MiDot : public Style {
       const double width = depth_width(depths, run.depth[i], p_.width * scale, p_.far_width) *
                            (1 + p_.dark_width * (1 - lit));
       // Longer near the camera and near the ridge top.
-      const double len =
-          length_ * width * (0.6 + 0.8 * u(1)) * (1 - 0.6 * down);
+      const double len = length_ * width * (0.6 + 0.8 * u(1)) * (1 - 0.6 * down);
       Stroke s = dot_stroke(f, dot.id, wetness_);
       // Darkest on the crest, paler down the slope, so each hill's top stands out of the mist.
       const float ink = mark_ink(f, p_, run.luminance, run.depth[i]) * float(1 - 0.55 * down);

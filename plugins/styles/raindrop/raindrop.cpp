@@ -42,7 +42,8 @@ class Raindrop : public Style {
       Stroke s = dot_stroke(f, dot.id, wetness_);
       const float ink = mark_ink(f, p_, run.luminance, run.depth[i]);
       const float b = float(0.5 * size);
-      StrokePoint top{at - half, b * 0.8f, b, 1, ink}, bottom{at + half, b * 0.5f, b * 0.55f, 0.8f, ink};
+      StrokePoint top{at - half, b * 0.8f, b, 1, ink},
+          bottom{at + half, b * 0.5f, b * 0.55f, 0.8f, ink};
       top.along = 0, bottom.along = 1;
       s.points = {top, bottom};
       out.push_back(std::move(s));
