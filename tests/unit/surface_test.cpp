@@ -69,6 +69,7 @@ TEST(Surface, RoofRidgeFacesAreThoseAlongTheCrest) {
   TriangleMesh roof = height_field(n, 1, [](float x, float) { return 20 - std::abs(x); });
   SurfaceParams p;
   p.alpha = 1;
+  p.ridge_threshold = 1;  // the thesis's S_threshold: only the faces on the crest
   SurfaceAnalysis a = analyse_surface(roof, p);
   size_t ridge = 0;
   for (size_t f = 0; f < roof.triangles.size(); ++f) {

@@ -20,9 +20,10 @@ const std::vector<ParamDecl>& surface_param_decls() {
       ParamDecl::integer("smoothing", -1, -1, 1000,
                          "passes of the vertex direction averaging (-1: AVG(S), the thesis's)"),
       ParamDecl::integer("max_segments", 400, 1, 100000, "faces a streamline crosses at most"),
-      ParamDecl::integer("ridge_threshold", 1, 0, 1000000,
+      ParamDecl::integer("ridge_threshold", 3, 0, 1000000,
                          "S_threshold: a face is a ridge face when at most this many streamlines "
-                         "cross it"),
+                         "cross it (1: the thesis's peak face; on a DEM a crest is a few faces "
+                         "wide)"),
   };
   return decls;
 }

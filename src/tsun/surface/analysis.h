@@ -18,7 +18,7 @@ struct SurfaceParams {
   float alpha = 0.5f;       // t(F) = alpha G_ref + (1 - alpha)(t(P1) + t(P2) + t(P3))
   int smoothing = -1;       // passes of the vertex averaging; -1: AVG(S), as the thesis says
   int max_segments = 400;   // a streamline stops after crossing this many faces
-  int ridge_threshold = 1;  // S_threshold: F is a ridge face when S_total(F) <= this
+  int ridge_threshold = 3;  // S_threshold: F is a ridge face when S_total(F) <= this
 };
 
 const std::vector<ParamDecl>& surface_param_decls();
