@@ -18,7 +18,6 @@ class AxeCut : public Style {
         length_(p.real("length")),
         spacing_(p.real("spacing")),
         lean_(p.real("lean") * M_PI / 180),
-        wetness_(p.real("wetness")),
         bite_(p.real("bite")),
         dry_out_(p.real("dry_out")) {}
   std::vector<Stroke> strokes(const FrameView& f) const override {
@@ -34,10 +33,9 @@ class AxeCut : public Style {
     for (const DotSite& site : dot_sites(f, p_, runs, spacing_ * p_.width)) {
       const ScreenRun& run = *site.run;
       auto u = [&](uint64_t k) { return random_uniform({f.seed, site.id, k, 0x617865}); };
-      const double lit = f.shading ? seed_luminance(f, run.streamline) : run.luminance;
       const double width =
           depth_width(depths, run.depth[site.point], p_.width * scale, p_.far_width) *
-          (1 + p_.dark_width * (1 - lit)) * (0.75 + 0.5 * u(1));
+          pressed(f, p_, run) * (0.75 + 0.5 * u(1));
       const double length = length_ * width * (0.7 + 0.6 * u(2));
       Stroke s;
       s.id = site.id;
@@ -45,7 +43,7 @@ class AxeCut : public Style {
       s.technique = Technique::Slanted;
       s.tension = float(p_.tension);
       s.brush = f.brush;
-      s.brush.wetness = float(wetness_);
+      s.brush.wetness = float(p_.wetness);
       s.brush.dry_out = float(dry_out_);
       // The slanted pressure (eqs. 5.7, 5.8) scaled: above 1 it saturates, so the chop lands at
       // full breadth at once and keeps it, then lifts ragged.
@@ -87,10 +85,9 @@ class AxeCut : public Style {
   }
 
   // A painter lays chops beside each other, not on top: in an order of their own (a hash of the
-  // id, so the same on every frame), a chop is kept while no kept one landed in
-  // its cell of the picture. Shaded rock then shows its planes of chops, not one black mass.
+  // id, so the same on every frame), a chop is kept unless a kept one already landed in its cell
+  // of the picture. Shaded rock then shows its planes of chops, not one black mass.
   static std::vector<Stroke> not_piled(const FrameView& f, std::vector<Stroke> chops, double cell) {
-    constexpr int kPile = 1;
     cell = std::max(2.0, cell);
     const int cw = int(std::ceil(f.camera.width() / cell)) + 1;
     const int ch = int(std::ceil(f.camera.height() / cell)) + 1;
@@ -104,8 +101,8 @@ class AxeCut : public Style {
       const V2f at = chops[i].points.front().position;
       const int x = std::clamp(int(at.x / cell), 0, cw - 1),
                 y = std::clamp(int(at.y / cell), 0, ch - 1);
-      uint8_t& n = landed[size_t(y) * size_t(cw) + size_t(x)];
-      if (n < kPile) ++n, keep[i] = 1;
+      uint8_t& taken = landed[size_t(y) * size_t(cw) + size_t(x)];
+      if (!taken) taken = 1, keep[i] = 1;
     }
     std::vector<Stroke> out;
     for (size_t i = 0; i < chops.size(); ++i)
@@ -115,7 +112,7 @@ class AxeCut : public Style {
 
  private:
   TextureParams p_;
-  double length_, spacing_, lean_, wetness_, bite_, dry_out_;
+  double length_, spacing_, lean_, bite_, dry_out_;
 };
 
 }  // namespace

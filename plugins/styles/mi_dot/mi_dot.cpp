@@ -1,7 +1,7 @@
-// Mi-dot (Mi-dian, after Mi Fu): short horizontal dabs at the vertices of the ridge
-// streamlines within `reach` of the ridge, longer near the camera and near the ridge top (the
-// thesis's "distance from the top ridge", read as the dot's distance down from its own ridge
-// along the surface), wet brush (thesis 7.4.2, Fig 7.8c).
+// Mi-dot (Mi-dian, after Mi Fu): flat horizontal dabs at the vertices of the ridge streamlines
+// (within `reach` of the ridge; 0: all of each), overlapping in rows, longer near the camera and
+// longer and darker near the ridge top (the thesis's "distance from the top ridge", read as the
+// dot's share of the way down its own streamline), wet brush (thesis 7.4.2, Fig 7.8c).
 #include <cmath>
 
 #include "tsun/style/registry.h"
@@ -15,7 +15,6 @@ class MiDot : public Style {
   explicit MiDot(const ParamSet& p)
       : p_(texture_params_from(p)),
         spacing_(p.real("dot_spacing")),
-        wetness_(p.real("wetness")),
         length_(p.real("length")),
         reach_(p.real("reach")) {}
   std::vector<Stroke> strokes(const FrameView& f) const override {
@@ -36,12 +35,11 @@ class MiDot : public Style {
       // (the same from every camera): the dots are longest and darkest on the crest of each
       // hill.
       const double down = run.along(i);
-      const double lit = f.shading ? seed_luminance(f, run.streamline) : run.luminance;
-      const double width = depth_width(depths, run.depth[i], p_.width * scale, p_.far_width) *
-                           (1 + p_.dark_width * (1 - lit));
+      const double width =
+          depth_width(depths, run.depth[i], p_.width * scale, p_.far_width) * pressed(f, p_, run);
       // Longer near the camera and near the ridge top.
       const double len = length_ * width * (0.6 + 0.8 * u(1)) * (1 - 0.6 * down);
-      Stroke s = dot_stroke(f, dot.id, wetness_);
+      Stroke s = dot_stroke(f, dot.id, p_.wetness);
       // Darkest on the crest, paler down the slope, so each hill's top stands out of the mist.
       const float ink = mark_ink(f, p_, run.luminance, run.depth[i]) * float(1 - 0.55 * down);
       const float b = float(0.5 * width);
@@ -62,7 +60,7 @@ class MiDot : public Style {
  private:
   TextureParams p_;
   double spacing_;
-  double wetness_, length_, reach_;
+  double length_, reach_;
 };
 
 }  // namespace

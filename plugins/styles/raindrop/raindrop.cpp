@@ -15,7 +15,6 @@ class Raindrop : public Style {
   explicit Raindrop(const ParamSet& p)
       : p_(texture_params_from(p)),
         spacing_(p.real("dot_spacing")),
-        wetness_(p.real("wetness")),
         length_(p.real("length")),
         lean_(p.real("lean") * M_PI / 180) {}
   std::vector<Stroke> strokes(const FrameView& f) const override {
@@ -30,16 +29,15 @@ class Raindrop : public Style {
       const size_t i = dot.point;
       auto u = [&](uint64_t k) { return random_uniform({f.seed, dot.id, k}); };
       // Size: the depth's width, pressed wider on dark rock, and chance (0.6 to 1.4 of it).
-      const double lit = f.shading ? seed_luminance(f, run.streamline) : run.luminance;
       const double size = depth_width(depths, run.depth[i], p_.width * scale, p_.far_width) *
-                          (1 + p_.dark_width * (1 - lit)) * (0.6 + 0.8 * u(1));
+                          pressed(f, p_, run) * (0.6 + 0.8 * u(1));
       const V2f at = run.points[i] + V2f(float((u(2) - 0.5) * 2 * p_.perturb * scale),
                                          float((u(3) - 0.5) * 2 * p_.perturb * scale));
       // Upright, leaning a little either way; pressed at the top, lifting below.
       const double angle = (u(4) - 0.5) * 2 * lean_;
       const V2f down(float(std::sin(angle)), float(std::cos(angle)));
       const V2f half = down * float(0.5 * length_ * size);
-      Stroke s = dot_stroke(f, dot.id, wetness_);
+      Stroke s = dot_stroke(f, dot.id, p_.wetness);
       const float ink = mark_ink(f, p_, run.luminance, run.depth[i]);
       const float b = float(0.5 * size);
       StrokePoint top{at - half, b * 0.8f, b, 1, ink},
@@ -54,7 +52,7 @@ class Raindrop : public Style {
  private:
   TextureParams p_;
   double spacing_;
-  double wetness_, length_, lean_;
+  double length_, lean_;
 };
 
 }  // namespace

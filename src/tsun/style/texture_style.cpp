@@ -61,8 +61,31 @@ TextureParams texture_params_from(const ParamSet& p) {
   return t;
 }
 
+namespace {
+
+// The luminance a decision about a whole run is made from: at its streamline's seed, which moves
+// smoothly with the camera, where the frame has shading; the run's mean otherwise.
+double run_lightness(const FrameView& f, const ScreenRun& run) {
+  return f.shading && f.surface ? seed_luminance(f, run.streamline) : run.luminance;
+}
+
+// How a stroke's width goes along its own length (StrokePoint::along, 0 to 1): the brush pressed
+// down to full width over the first `press`, lifted from `lift` on to `end_width` of it at the
+// end, so a long stroke starts blunt and ends in a point (width 1:3 and more).
+struct PressLift {
+  float start_width = 0.6f, press = 0.1f, lift = 0.55f, end_width = 0.3f;
+  float at(float along) const {
+    const float u = std::clamp(along, 0.0f, 1.0f);
+    if (u < press) return start_width + (1 - start_width) * u / press;
+    if (u > lift) return 1 + (end_width - 1) * (u - lift) / std::max(1e-6f, 1 - lift);
+    return 1;
+  }
+};
+
+}  // namespace
+
 bool keep_run(const FrameView& f, const TextureParams& p, const ScreenRun& run) {
-  const double lit = f.shading && f.surface ? seed_luminance(f, run.streamline) : run.luminance;
+  const double lit = run_lightness(f, run);
   double keep = p.lit_density + (1 - p.lit_density) * (1 - lit);
   if (f.shading && f.surface) {
     // The seed's distance, not a pixel's, so the thinning moves smoothly with the camera.
@@ -74,15 +97,13 @@ bool keep_run(const FrameView& f, const TextureParams& p, const ScreenRun& run) 
   return random_uniform({f.seed, uint64_t(run.streamline), uint64_t(f.layer), 0x6b656570}) < keep;
 }
 
-float PressLift::at(float along) const {
-  const float u = std::clamp(along, 0.0f, 1.0f);
-  if (u < press) return start_width + (1 - start_width) * u / press;
-  if (u > lift) return 1 + (end_width - 1) * (u - lift) / std::max(1e-6f, 1 - lift);
-  return 1;
+double pressed(const FrameView& f, const TextureParams& p, const ScreenRun& run) {
+  return 1 + p.dark_width * (1 - run_lightness(f, run));
 }
 
 Stroke run_stroke(const FrameView& f, const TextureParams& p, const ScreenRun& run,
-                  Technique technique, const DepthRange& depths, const PressLift& shape) {
+                  Technique technique, const DepthRange& depths) {
+  constexpr PressLift kShape;
   Stroke s;
   s.id = run.id;
   s.layer = f.layer;
@@ -91,10 +112,8 @@ Stroke run_stroke(const FrameView& f, const TextureParams& p, const ScreenRun& r
   s.brush = f.brush;
   if (p.wetness >= 0) s.brush.wetness = float(p.wetness);
   const double scale = width_scale(f);
-  // The brush presses down in shade: the streamline's darkness widens the whole stroke alike
-  // (at its seed, so the width does not change as the visible stretch does).
-  const double lit = f.shading && f.surface ? seed_luminance(f, run.streamline) : run.luminance;
-  const double pressed = 1 + p.dark_width * (1 - lit);
+  // The brush presses down in shade: the streamline's darkness widens the whole stroke alike.
+  const double press = pressed(f, p, run);
   for (size_t i = 0; i < run.points.size(); ++i) {
     const float ink = mark_ink(f, p, run.luminance, run.depth[i]);
     // Fig 7.5: the control points wander a little, the same way on every frame.
@@ -106,8 +125,8 @@ Stroke run_stroke(const FrameView& f, const TextureParams& p, const ScreenRun& r
         (random_uniform({f.seed, run.streamline, at, 2}) - 0.5) * 2 * p.perturb * scale;
     const float along = run.along(i);
     const float b =
-        float(0.5 * depth_width(depths, run.depth[i], p.width * scale * pressed, p.far_width)) *
-        shape.at(along);
+        float(0.5 * depth_width(depths, run.depth[i], p.width * scale * press, p.far_width)) *
+        kShape.at(along);
     StrokePoint point{run.points[i] + V2f(float(dx), float(dy)), b * 0.6f, b, 1, ink};
     point.along = along;
     s.points.push_back(point);
@@ -127,12 +146,11 @@ RunOptions run_options(const TextureParams& p) {
 }
 
 std::vector<Stroke> strokes_along_runs(const FrameView& f, const TextureParams& p,
-                                       const RunOptions& options, Technique technique,
-                                       const PressLift& shape) {
+                                       const RunOptions& options, Technique technique) {
   const DepthRange depths = depth_range(f.terrain);
   std::vector<Stroke> out;
   for (const ScreenRun& run : visible_runs(f, p.region, options))
-    if (keep_run(f, p, run)) out.push_back(run_stroke(f, p, run, technique, depths, shape));
+    if (keep_run(f, p, run)) out.push_back(run_stroke(f, p, run, technique, depths));
   return out;
 }
 

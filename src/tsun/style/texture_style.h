@@ -35,25 +35,21 @@ bool keep_run(const FrameView& f, const TextureParams& p, const ScreenRun& run);
 // the fog at that distance, so a stroke fades as it runs into the distance.
 float mark_ink(const FrameView& f, const TextureParams& p, float luminance, double depth);
 
-// How a stroke's width goes along its own length (StrokePoint::along, 0 to 1): the brush pressed
-// down to full width over the first `press`, lifted from `lift` on to `end_width` of it at the
-// end, so a long stroke starts blunt and ends in a point (width 1:3 and more).
-struct PressLift {
-  float start_width = 0.6f, press = 0.1f, lift = 0.55f, end_width = 0.3f;
-  float at(float along) const;
-};
+// How much wider the brush presses on this run's rock: 1 + dark_width on black, 1 on white, by
+// the luminance at the streamline's seed (so it does not change as the visible stretch does).
+double pressed(const FrameView& f, const TextureParams& p, const ScreenRun& run);
 
-// A stroke through a run's points (perturbed), `b` the half width at each point.
+// A stroke through a run's points (perturbed), `b` the half width at each point, pressed down at
+// its start and lifted to a point at its end along its own length parameter.
 Stroke run_stroke(const FrameView& f, const TextureParams& p, const ScreenRun& run,
-                  Technique technique, const DepthRange& depths, const PressLift& shape = {});
+                  Technique technique, const DepthRange& depths);
 
 // The run options the parameters give (level of detail, point step, shortest run).
 RunOptions run_options(const TextureParams& p);
 
 // One stroke along each kept run (hemp-fiber, lotus-leaf).
 std::vector<Stroke> strokes_along_runs(const FrameView& f, const TextureParams& p,
-                                       const RunOptions& options, Technique technique,
-                                       const PressLift& shape = {});
+                                       const RunOptions& options, Technique technique);
 
 // Where a dot style puts its dots: at streamline points of each kept run about `spacing_pixels`
 // apart on screen (at 1080 lines), chosen by their index along the streamline, so a dot stays
