@@ -8,9 +8,12 @@ absorbency_var: 0.2
 grain: 5
 fibres: random
 fibre_strength: 1
-fibre_length: 20
+fibre_length: 10
 fibre_density: 2
-fibre_absorbency: 0.6
+fibre_absorbency: 0.2
+# (fibre_length and fibre_absorbency: a fibre 20 papels long that holds much more than the paper
+# around it draws a straight dark scratch through every stroke and wash; short fibres that hold
+# a little more still steer the water, so edges feather.)
 hole_base: 1.5
 hole_var: 2.5
 flow_base: 0.2

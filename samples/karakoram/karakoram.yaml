@@ -38,16 +38,18 @@ diffusion:
   style_delay: 15   # the wash first; each later style 15 steps on
   max_steps: 100
 
-# Every style at its defaults, the outline with the wolf brush as in the Li River samples; each
-# writes its own layer of the EXR (outline.Y, hemp_fiber.Y, ...), which add up to ink.Y.
+# All six ts'un, each on the rock a painter would give it (by slope: all six at their defaults
+# on the same rock pile up into one black mass), the outline with the wolf brush as in the Li
+# River samples; each writes its own layer of the EXR (outline.Y, hemp_fiber.Y, ...), which add
+# up to ink.Y. The slopes are in degrees; see docs/styles.md for every parameter.
 styles:
-  - {style: boneless}
+  - {style: boneless}                                    # the wash under everything
   - {style: outline, width: 2.5, brush: {preset: wolf, wetness: 70}}
-  - {style: hemp_fiber}
-  - {style: lotus_leaf}
-  - {style: axe_cut}
-  - {style: raindrop}
-  - {style: mi_dot}
+  - {style: hemp_fiber, min_slope: 26, max_slope: 55}    # the mountains' long flanks
+  - {style: lotus_leaf, min_height: 6000}                # veins down from the high crests
+  - {style: axe_cut, min_slope: 55}                      # the steepest granite faces
+  - {style: raindrop, min_slope: 18, max_slope: 26}      # the lower slopes
+  - {style: mi_dot, min_slope: 10, max_slope: 18}        # the moraine, not the flat ice
 
 render:
   width: 960

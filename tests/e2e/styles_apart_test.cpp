@@ -85,28 +85,8 @@ void print_table(const Dem& dem, const std::map<std::string, Alone>& alone) {
 // Issue 15's goals not yet met, per DEM (the note on the issue says why). Each is reported
 // with its figures; meeting one fails the test until it is taken off this list.
 const std::set<std::string> kOpenGoals = {
-    "karakoram: axe_cut against lotus_leaf width",
-    "karakoram: boneless against lotus_leaf smoothness",
-    "li_river: mi_dot level",
-    "st_helens: boneless against lotus_leaf smoothness",
-    "karakoram: axe_cut width",
-    "karakoram: axe_cut aspect",
-    "karakoram: boneless smoothness",
-    "karakoram: hemp_fiber against raindrop aspect",
-    "karakoram: boneless against raindrop smoothness",
-    "karakoram: boneless against mi_dot smoothness",
-    "li_river: axe_cut aspect",
-    "li_river: mi_dot cover",
-    "li_river: boneless smoothness",
     "li_river: boneless silhouette",
     "st_helens: axe_cut width",
-    "st_helens: axe_cut aspect",
-    "st_helens: mi_dot level",
-    "st_helens: boneless smoothness",
-    "st_helens: axe_cut against lotus_leaf width",
-    "st_helens: hemp_fiber against raindrop aspect",
-    "st_helens: boneless against raindrop smoothness",
-    "st_helens: boneless against mi_dot smoothness",
 };
 
 class Goals {

@@ -31,8 +31,11 @@ struct Sample {
 };
 
 Sample& sample() {
+  // Axe-cut on every slope: at its default min_slope this small frame of the Li River sees too
+  // few chops for the tests of ids and widths between frames to mean much.
   static Sample s(
-      "[{style: outline}, {style: hemp_fiber}, {style: lotus_leaf}, {style: axe_cut}, "
+      "[{style: outline}, {style: hemp_fiber}, {style: lotus_leaf}, {style: axe_cut, min_slope: "
+      "0}, "
       "{style: raindrop}, {style: mi_dot}, {style: boneless}]");
   return s;
 }
@@ -249,6 +252,7 @@ TEST(Styles, EveryDeclaredParameterChangesTheStrokes) {
     const std::unique_ptr<Style> style = info.create(params);
     const BrushParams brush = shot.styles()[0].brush;
     FrameView fv{s.terrain, camera, view, s.scene.seed, 1, 0, brush, &s.surface, &shading};
+    fv.diffusion_steps = 40;  // the default max_steps: when the wash lands depends on it
     return style->strokes(fv);
   };
   auto same = [](const std::vector<Stroke>& a, const std::vector<Stroke>& b) {
@@ -257,7 +261,8 @@ TEST(Styles, EveryDeclaredParameterChangesTheStrokes) {
       if (a[i].id != b[i].id || a[i].points.size() != b[i].points.size() ||
           a[i].technique != b[i].technique || a[i].tension != b[i].tension ||
           a[i].brush.wetness != b[i].brush.wetness || a[i].brush.dry_out != b[i].brush.dry_out ||
-          a[i].brush.k1 != b[i].brush.k1 || a[i].brush.tip != b[i].brush.tip)
+          a[i].brush.k1 != b[i].brush.k1 || a[i].brush.tip != b[i].brush.tip ||
+          a[i].start != b[i].start || a[i].at_once != b[i].at_once)
         return false;
       for (size_t k = 0; k < a[i].points.size(); ++k) {
         const StrokePoint &p = a[i].points[k], &q = b[i].points[k];

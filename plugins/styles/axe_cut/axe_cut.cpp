@@ -48,30 +48,36 @@ class AxeCut : public Style {
       // The slanted pressure (eqs. 5.7, 5.8) scaled: above 1 it saturates, so the chop lands at
       // full breadth at once and keeps it, then lifts ragged.
       s.brush.k1 *= float(bite_), s.brush.k2 *= float(bite_), s.brush.k3 *= float(bite_);
-      // Which edge the brush's tip (the hard edge) is on: the painter turns the brush.
-      s.brush.tip = u(3) < 0.5 ? TipSide::Left : TipSide::Right;
       // Each wedge a little lighter or darker than the next, so overlapping ones show their
       // planes rather than one black mass.
       const float ink =
           mark_ink(f, p_, run.luminance, run.depth[site.point]) * float(0.75 + 0.25 * u(6));
       const V2f shift(float((u(4) - 0.5) * 2 * p_.perturb * scale),
                       float((u(5) - 0.5) * 2 * p_.perturb * scale));
-      // A straight chop: down the streamline's direction on screen where it lands, leaning
-      // towards the side the tip is not on (the brush is pulled by its heel).
+      // Down the streamline's direction on screen where it lands.
       const size_t i0 = site.point, i1 = std::min(run.points.size() - 1, i0 + 2);
       const size_t j0 = i1 > i0 ? i0 : (i0 > 0 ? i0 - 1 : i0);
       V2f down = run.points[i1] - run.points[j0];
       if (down.length() < 1e-3f) continue;
       down.normalize();
-      const double lean = (s.brush.tip == TipSide::Left ? 1 : -1) * lean_ * (0.5 + u(7));
+      // The brush's tip (the hard edge) on the chop's upper side, towards the crest it hangs
+      // from, the dry heel breaking up down the face; so all the chops of a face are cut the
+      // same way and show its plane. Seen along the motion, the left side is (dy, -dx).
+      s.brush.tip = down.x >= 0 ? TipSide::Left : TipSide::Right;
+      // Leaning away from the tip (the brush is pulled by its heel), and sweeping on towards
+      // the heel as it lifts: a wedge, broad where it lands and narrowing to the lift.
+      const double heel = s.brush.tip == TipSide::Left ? 1 : -1;
+      const double lean = heel * lean_ * (0.5 + u(7));
       const float c = float(std::cos(lean)), sn = float(std::sin(lean));
       const V2f dir(c * down.x - sn * down.y, sn * down.x + c * down.y);
+      const V2f to_heel = V2f(-dir.y, dir.x) * float(heel);  // the right side of the motion
       const V2f start = run.points[i0] + shift;
-      constexpr int kPoints = 4;
+      constexpr int kPoints = 5;
       for (int k = 0; k < kPoints; ++k) {
         const float t = float(k) / float(kPoints - 1);
-        const float b = float(0.5 * width) * (1 - 0.2f * t);
-        StrokePoint point{start + dir * float(t * length), float(0.25 * width), b, 1, ink};
+        const float b = float(0.5 * width) * (1 - 0.45f * t * t);
+        const V2f at = start + dir * float(t * length) + to_heel * float(0.15 * length * t * t);
+        StrokePoint point{at, float(0.25 * width), b, 1, ink};
         point.along = t;
         s.points.push_back(point);
       }
@@ -119,12 +125,16 @@ class AxeCut : public Style {
 
 StyleInfo tsun_style_axe_cut() {
   std::vector<ParamDecl> params = texture_params(46, 28, 0.2);
-  // Broad chops overlap soon: fewer extra levels in shade, a little less ink, so shaded rock
-  // shows its planes rather than one black mass.
+  // Broad chops overlap soon: fewer extra levels in shade, so shaded rock shows its planes
+  // rather than one black mass.
   set_default(params, "dark_detail", 0.5);
   leave_out(params, "min_length");  // a chop has its own length
-  set_default(params, "ink", 0.65);
-  set_default(params, "light_ink", 0.6);  // a chop on lit rock is pale but whole
+  // A chop is laid with a loaded brush, dark and whole even on lit rock: pale chops break
+  // into specks and rims on the paper and no longer read as cuts.
+  set_default(params, "ink", 1);
+  set_default(params, "light_ink", 0.8);
+  // Axe-cut is for hard, steep rock faces: none on glaciers, valley floors and gentle slopes.
+  set_default(params, "min_slope", 12);
   params.push_back(ParamDecl::real("length", 1.3, 0.2, 20,
                                    "wedge length along the streamline, in wedge widths"));
   params.push_back(ParamDecl::real(
@@ -141,7 +151,7 @@ StyleInfo tsun_style_axe_cut() {
       "how hard the slanted brush presses: scales its pressure (eqs. 5.7, 5.8); above 1 the chop "
       "keeps its full breadth for most of its length"));
   params.push_back(ParamDecl::real(
-      "dry_out", 100, 0, 255,
+      "dry_out", 60, 0, 255,
       "the chops' brush dry-out (delta-d, grey levels): flying white on the edge away from the "
       "tip, growing as the chop lifts"));
   StyleInfo info{"axe_cut", "axe_cut",

@@ -73,7 +73,8 @@ class Boneless : public Style {
         wetness_(p.real("wetness")),
         falloff_(p.real("falloff")),
         jump_(p.real("depth_jump")),
-        far_fade_(p.real("far_fade")) {}
+        far_fade_(p.real("far_fade")),
+        wash_steps_(int(p.integer("wash_steps"))) {}
 
   std::vector<Stroke> strokes(const FrameView& f) const override {
     const int W = f.camera.width(), H = f.camera.height();
@@ -122,6 +123,10 @@ class Boneless : public Style {
     const double scale = width_scale(f);
     const int band = std::max(1, int(std::lround(band_ * scale)));
     const int step = std::max(2, band);
+    // The wash lands at once, `wash_steps` before the diffusion ends: long enough for the bands
+    // to run together, not so long that the paper gathers the carbon into its absorbent papels
+    // (the longer a wash stays wet on Hsuan paper, the more it mottles).
+    const uint32_t lands = uint32_t(std::max(0, f.diffusion_steps - wash_steps_));
     std::vector<Stroke> out;
     for (int y = band / 2; y < H; y += band) {
       Stroke s;
@@ -142,6 +147,7 @@ class Boneless : public Style {
           s.brush.wetness = float(wetness_);
           s.brush.dry_out = 0;
           s.brush.ink_decreasing = 0;  // the tone comes from D alone, not from the band's length
+          s.start = lands, s.at_once = true;
         }
         const float lum = v.luminance.at(x, y);
         // Far ranges keep a pale wash: the flat silhouettes of atmospheric perspective.
@@ -159,6 +165,7 @@ class Boneless : public Style {
 
  private:
   double ink_, light_ink_, band_, wetness_, falloff_, jump_, far_fade_;
+  int wash_steps_;
 };
 
 }  // namespace
@@ -178,6 +185,9 @@ StyleInfo tsun_style_boneless() {
                           "relative depth step that counts as a silhouette inside the terrain"),
           ParamDecl::real("far_fade", 0.95, 0, 1,
                           "how much of its tone the wash loses where the mist takes all of it"),
+          ParamDecl::integer("wash_steps", 6, 0, 100000,
+                             "diffusion steps the wash flows: it lands, all at once, this many "
+                             "steps before the diffusion ends (longer: softer edges, more mottle)"),
       },
       [](const ParamSet& p) { return std::make_unique<Boneless>(p); }};
 }

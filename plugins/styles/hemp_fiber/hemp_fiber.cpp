@@ -25,8 +25,12 @@ StyleInfo tsun_style_hemp_fiber() {
   std::vector<ParamDecl> params = texture_params(1.6, 12, 0);
   // Pale lines on lit rock stay unbroken lines; fewer extra levels in shade, where long lines
   // soon merge into a mass.
-  set_default(params, "light_ink", 0.45);
+  set_default(params, "light_ink", 0.6);
   set_default(params, "dark_detail", 0.5);
+  // A painter leaves the flats (valley floors, ice, water) as bare paper: level lines there
+  // read as water, not rock.
+  set_default(params, "min_slope", 8);
+  set_default(params, "min_length", 14);  // a hemp fibre is a long line: no stubs
   params.push_back(ParamDecl::real(
       "wetness", 90, 0, 255,
       "the brush's wetness (mu, grey levels): a dry brush, so the lines stay thin (3.2)"));

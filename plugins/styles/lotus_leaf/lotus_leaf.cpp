@@ -25,7 +25,7 @@ class LotusLeaf : public Style {
 }  // namespace
 
 StyleInfo tsun_style_lotus_leaf() {
-  std::vector<ParamDecl> params = texture_params(5, 5, 0.2);
+  std::vector<ParamDecl> params = texture_params(5.5, 5, 0.2);
   leave_out(params, "ridges_only");  // always on the ridge streamlines
   params.push_back(
       ParamDecl::real("wetness", 110, 0, 255, "the brush's wetness (mu, grey levels)"));

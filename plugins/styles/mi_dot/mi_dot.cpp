@@ -1,7 +1,9 @@
-// Mi-dot (Mi-dian, after Mi Fu): flat horizontal dabs at the vertices of the ridge streamlines
-// (within `reach` of the ridge; 0: all of each), overlapping in rows, longer near the camera and
-// longer and darker near the ridge top (the thesis's "distance from the top ridge", read as the
-// dot's share of the way down its own streamline), wet brush (thesis 7.4.2, Fig 7.8c).
+// Mi-dot (Mi-dian, after Mi Fu): flat horizontal dabs at the vertices of the streamlines (the
+// thesis's ridge streamlines with `from_ridges`; within `reach` of the top, 0: all of each),
+// overlapping in rows, longer near the camera and longer and darker near the top (the thesis's
+// "distance from the top ridge", read as the dot's share of the way down its own streamline),
+// wet brush (thesis 7.4.2, Fig 7.8c). By default on every streamline: on a DEM the ridge faces
+// are a few crests, and Mi Fu's dots cover the whole hill, paling down it.
 #include <cmath>
 
 #include "tsun/style/registry.h"
@@ -16,11 +18,12 @@ class MiDot : public Style {
       : p_(texture_params_from(p)),
         spacing_(p.real("dot_spacing")),
         length_(p.real("length")),
-        reach_(p.real("reach")) {}
+        reach_(p.real("reach")),
+        from_ridges_(p.boolean("from_ridges")) {}
   std::vector<Stroke> strokes(const FrameView& f) const override {
     RunOptions o = run_options(p_);
     o.min_length = 0;
-    o.ridges_only = true;
+    o.ridges_only = from_ridges_;
     o.reach = reach_;
     const DepthRange depths = depth_range(f.terrain);
     const double scale = width_scale(f);
@@ -61,23 +64,34 @@ class MiDot : public Style {
   TextureParams p_;
   double spacing_;
   double length_, reach_;
+  bool from_ridges_;
 };
 
 }  // namespace
 
 StyleInfo tsun_style_mi_dot() {
-  std::vector<ParamDecl> params = texture_params(11, 8, 0);
-  // A dab is one short level line, always on the ridge streamlines.
+  // Streamlines twice as far apart as the other styles': a dot is several times longer than
+  // it is high, so rows of dots overlap along and leave paper between them, rather than
+  // running into one black mass. None on the flats (ice, valley floors).
+  std::vector<ParamDecl> params = texture_params(11, 16, 0);
+  set_default(params, "min_slope", 5);
+  // A dab is one short level line; which streamlines is from_ridges'.
   leave_out(params, "tension"), leave_out(params, "min_length"), leave_out(params, "ridges_only");
   // Mi Fu's dots cover the hills, lit sides too (paler there).
   set_default(params, "lit_density", 0.35);
-  params.push_back(ParamDecl::real("dot_spacing", 12, 1, 1000,
+  // Rows of dots, not columns: a streamline runs down the slope, so its dots are spaced more
+  // than twice their height there and do not run together into upright chains.
+  params.push_back(ParamDecl::real("dot_spacing", 24, 1, 1000,
                                    "pixels between dots along a streamline (at 1080 lines)"));
   params.push_back(
       ParamDecl::real("wetness", 170, 0, 255, "the dots' brush wetness (mu, grey levels)"));
   params.push_back(
       ParamDecl::real("length", 3.5, 0.5, 100, "dot length, in stroke widths, on the crest"));
   params.push_back(reach_param(0));
+  params.push_back(ParamDecl::boolean(
+      "from_ridges", false,
+      "dots only on the streamlines that start on a ridge (7.4.2); false: on every streamline, "
+      "so the dots cover the hills as Mi Fu's do, darkest at each streamline's top"));
   StyleInfo info{
       "mi_dot", "mi_dot",
       "Mi-dot ts'un: short level dabs down from the ridges, longest on the crests (7.4.2)", params,

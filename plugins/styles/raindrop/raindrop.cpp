@@ -59,12 +59,13 @@ class Raindrop : public Style {
 
 StyleInfo tsun_style_raindrop() {
   std::vector<ParamDecl> params = texture_params(9, 12, 0);
+  set_default(params, "min_slope", 8);  // rock, not the flats: those stay bare paper
   leave_out(params, "tension"), leave_out(params, "min_length");  // a dab is one short line
   params.push_back(ParamDecl::real("dot_spacing", 18, 1, 1000,
                                    "pixels between dots along a streamline (at 1080 lines)"));
   params.push_back(
       ParamDecl::real("wetness", 160, 0, 255, "the dots' brush wetness (mu, grey levels)"));
-  params.push_back(ParamDecl::real("length", 2.2, 0.5, 20, "dab length, in dab widths"));
+  params.push_back(ParamDecl::real("length", 2.4, 0.5, 20, "dab length, in dab widths"));
   params.push_back(ParamDecl::real("lean", 12, 0, 90,
                                    "dabs lean up to this many degrees from upright, either way"));
   StyleInfo info{"raindrop", "raindrop",

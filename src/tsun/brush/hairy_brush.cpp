@@ -135,6 +135,7 @@ PreparedStroke HairyBrush::prepare(const Stroke& stroke, int W, int H) const {
   PreparedStroke p;
   p.layer = stroke.layer;
   p.start = stroke.start;
+  p.at_once = stroke.at_once;
   p.canvas_width = W;
   p.technique = stroke.technique;
   p.brush = stroke.brush;
@@ -496,7 +497,8 @@ uint64_t HairyBrush::paint(const PreparedStroke& p, const PixelBox& box, BrushSc
       if (target.canvas) {
         target.canvas->deposit(p.layer, x, y, laid, water);
       } else {
-        const uint32_t step = p.start + uint32_t(std::max(0.0f, s) / target.segment_pixels);
+        const uint32_t step =
+            p.start + (p.at_once ? 0u : uint32_t(std::max(0.0f, s) / target.segment_pixels));
         const float coarse = laid * p.brush.coarseness;
         target.deposits->push_back({uint32_t(y) * uint32_t(p.canvas_width) + uint32_t(x), step,
                                     uint32_t(p.layer), water, laid - coarse, coarse});

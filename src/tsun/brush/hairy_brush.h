@@ -25,6 +25,7 @@ struct PixelBox {
 struct PreparedStroke {
   int layer = 0;
   uint32_t start = 0;    // diffusion step at which the stroke begins
+  bool at_once = false;  // every segment arrives at `start`
   int canvas_width = 0;  // for the deposits' papel index
   Technique technique = Technique::Vertical;
   BrushParams brush;
@@ -44,7 +45,8 @@ struct PreparedStroke {
 
 // Where a brush's marks go: straight onto the canvas (ink over ink by eq. 5.5), or, when the
 // ink is to diffuse, into a list of deposits timed by stroke segmentation (thesis Fig 4.5): a
-// pixel's deposit arrives at step start + (its place along the stroke) / segment_pixels.
+// pixel's deposit arrives at step start + (its place along the stroke) / segment_pixels (at
+// start for a stroke laid at once).
 struct PaintTarget {
   Canvas* canvas = nullptr;
   std::vector<InkDeposit>* deposits = nullptr;

@@ -40,6 +40,9 @@ struct Stroke {
   std::vector<StrokePoint> points;
   float tension = 0;   // Cardinal spline tension t (Fig 5.5: 0.2 hard rock, -0.5 soft)
   uint32_t start = 0;  // the diffusion step its first segment reaches the paper (4.4.1)
+  // All of it reaches the paper at `start`, not segment by segment along its path (a wash laid
+  // in one sweep, so its far end does not diffuse for fewer steps than its near end).
+  bool at_once = false;
   BrushParams brush;
 };
 

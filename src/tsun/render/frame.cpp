@@ -187,10 +187,13 @@ RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
   std::vector<std::string> layers;
   for (const ShotStyle& s : shot.styles()) layers.push_back(s.info->layer);
   std::vector<Stroke> strokes;
-  const uint32_t style_delay = uint32_t(scene.paper.diffusion_settings().style_delay);
+  const DiffusionSettings diffusion = scene.paper.diffusion_settings();
+  const uint32_t style_delay = uint32_t(diffusion.style_delay);
   for (size_t i = 0; i < shot.styles().size(); ++i) {
     FrameView fv{shot.terrain(),         camera,         view,    scene.seed, frame, int(i),
                  shot.styles()[i].brush, shot.surface(), &shading};
+    if (diffusion.enabled)
+      fv.diffusion_steps = std::max(0, diffusion.max_steps - int(style_delay * uint32_t(i)));
     std::vector<Stroke> s = shot.styles()[i].style->strokes(fv);
     stats.strokes[shot.styles()[i].info->name] = int(s.size());
     stats.stroke_sizes[shot.styles()[i].info->name] = stroke_sizes(s);

@@ -24,6 +24,9 @@ struct FrameView {
   const BrushParams& brush;  // the brush the scene gives this style; strokes start from it
   const SurfaceAnalysis* surface = nullptr;  // streamlines and ridges, for styles that need them
   const Shading* shading = nullptr;          // the light and fog, for decisions made off-pixel
+  // The diffusion steps from this style's first (its style_delay) to the last: how long its
+  // ink can flow at most (0: the ink is not diffused).
+  int diffusion_steps = 0;
 };
 
 // The mist's share of the tone at a distance in this frame (0 for a frame without shading).
