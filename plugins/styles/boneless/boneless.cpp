@@ -106,6 +106,22 @@ class Boneless : public Style {
         top[size_t(y) * W + x] = is_top, bottom[size_t(y) * W + x] = is_bottom;
       }
     const std::vector<float> to_top = distance_to(top, W, H), to_bottom = distance_to(bottom, W, H);
+    // The depth each form fades by: its top's, down each column from the contour it hangs
+    // from. A far range's foot is nearer than its crest, so fading pixel by pixel would darken
+    // it towards its foot and undo the darkening at its top; fading it as a whole keeps it a
+    // flat pale silhouette, darkest along its top. Only so far: ground that runs on towards the
+    // camera below a far crest (a valley floor seen over) is a form of its own, faded by its own
+    // depth (at most 1.3 times it, so neighbouring columns under different crests agree).
+    Grid<float> fade_depth(W, H, 0.0f);
+    for (int x = 0; x < W; ++x) {
+      float form_top = 0;
+      for (int y = 0; y < H; ++y) {
+        if (!terrain(x, y)) continue;
+        const float d = v.depth.at(x, y);
+        if (top[size_t(y) * W + x] || form_top <= 0) form_top = d;
+        fade_depth.at(x, y) = std::max(d, std::min(form_top, 1.3f * d));
+      }
+    }
     Grid<float> D(W, H, -1.0f);
     // Distances under a band's height are one band: a control point that happens to fall on a
     // contour pixel would otherwise take the full tone while its neighbours do not, dotting the
@@ -152,7 +168,7 @@ class Boneless : public Style {
         const float lum = v.luminance.at(x, y);
         // Far ranges keep a pale wash: the flat silhouettes of atmospheric perspective.
         // Squared, like the outline's: a far range has many silhouettes, each darkest at its top.
-        const double pale = 1 - far_fade_ * fog_at(f, v.depth.at(x, y));
+        const double pale = 1 - far_fade_ * fog_at(f, fade_depth.at(x, y));
         const float ink = float(ink_ * std::pow(1 - d, falloff_) * pale * pale) *
                           float(light_ink_ + (1 - light_ink_) * (1 - lum));
         const float b = float(0.6 * band);
@@ -176,7 +192,7 @@ StyleInfo tsun_style_boneless() {
       "boneless",
       "boneless: washes, darkest at the silhouettes, fading down each ridge (7.4.2)",
       {
-          ParamDecl::real("ink", 0.7, 0, 1, "wash tone at the silhouette on black rock"),
+          ParamDecl::real("ink", 0.85, 0, 1, "wash tone at the silhouette on black rock"),
           ParamDecl::real("light_ink", 0.4, 0, 1, "tone on white rock, as a fraction"),
           ParamDecl::real("band", 6, 1, 200, "height of each band of wash, pixels at 1080 lines"),
           ParamDecl::real("wetness", 250, 0, 255, "the wash brush's wetness (mu, grey levels)"),
@@ -185,7 +201,7 @@ StyleInfo tsun_style_boneless() {
                           "relative depth step that counts as a silhouette inside the terrain"),
           ParamDecl::real("far_fade", 0.95, 0, 1,
                           "how much of its tone the wash loses where the mist takes all of it"),
-          ParamDecl::integer("wash_steps", 6, 0, 100000,
+          ParamDecl::integer("wash_steps", 4, 0, 100000,
                              "diffusion steps the wash flows: it lands, all at once, this many "
                              "steps before the diffusion ends (longer: softer edges, more mottle)"),
       },
