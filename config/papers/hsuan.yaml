@@ -24,5 +24,6 @@ absorbency_weight: 4
 texture_weight: 1.5
 inertia_weight: 0.1
 mass_filter: 600
-stickiness: 0.3
+stickiness: 0.7   # the fibres catch the carbon near where it was laid: with 0.3 the water carried
+                  # it to the stroke's edge, and every line was a pale tube with dark rims
 evaporation: 0.03
