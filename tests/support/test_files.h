@@ -4,17 +4,42 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace tsun::testing {
 
+inline const std::filesystem::path& process_temp_root();
+
+inline void remove_process_temp_root_if_passed() {
+  if (!::testing::UnitTest::GetInstance()->Passed()) return;
+  std::error_code ec;
+  std::filesystem::remove_all(process_temp_root(), ec);
+}
+
+// One folder per test process (mkdtemp: test runs of two checkouts, or a release and a
+// sanitized run, go side by side without writing into each other's files), removed when the
+// process ends with every test passed; a failed test's files stay for a look.
+inline const std::filesystem::path& process_temp_root() {
+  static const std::filesystem::path root = [] {
+    std::string pattern = (std::filesystem::temp_directory_path() / "tsun_test.XXXXXX").string();
+    if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed for " + pattern);
+    return std::filesystem::path(pattern);
+  }();
+  // Registered once `root` is made, so it runs before `root` is destroyed.
+  static const bool registered = std::atexit(remove_process_temp_root_if_passed) == 0;
+  (void)registered;
+  return root;
+}
+
+// A fresh folder for the running test, named after it, in this process's folder.
 inline std::filesystem::path temp_folder() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  auto dir = std::filesystem::temp_directory_path() /
-             (std::string("tsun_test_") + info->test_suite_name() + "_" + info->name());
+  auto dir = process_temp_root() / (std::string(info->test_suite_name()) + "_" + info->name());
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
