@@ -72,16 +72,18 @@ TEST(BadInputCorpus, EveryCaseIsRefusedCleanly) {
     SCOPED_TRACE(c.command + " " + c.input + " " + c.extra);
     const fs::path out = dir / ("case" + std::to_string(n++));
     fs::create_directories(out);
-    // A hang is a failure too: 20 s at most (timeout's status 124 is not 2).
+    // A hang is a failure too: 20 s at most (timeout's status 124 is not 2; more under ASan).
+    const int limit = int(20 * testing::kTimeScale);
     const std::string command = c.command == "render-own-outputs" ? "render" : c.command;
     const std::string args =
         command + " " + (corpus / c.input).string() + " " + c.extra + outputs_for(c.command, out);
     const auto t0 = std::chrono::steady_clock::now();
-    const Result r = run(args, out, 20);
+    const Result r = run(args, out, limit);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    EXPECT_LT(seconds, 20.0) << "took " << seconds << " s";
-    if (seconds > 3) std::cerr << "slow case (" << seconds << " s): " << c.input << "\n";
+    EXPECT_LT(seconds, limit) << "took " << seconds << " s";
+    if (seconds > 3 * testing::kTimeScale)
+      std::cerr << "slow case (" << seconds << " s): " << c.input << "\n";
     EXPECT_EQ(r.status, 2) << r.err;
     // Exactly one error line, the last thing printed, naming what it must.
     std::vector<std::string> errors;

@@ -13,6 +13,23 @@
 
 namespace tsun::testing {
 
+// Time limits in the tests are set for the release build (`make test` checks them). Under
+// AddressSanitizer (the sanitize preset, `make test-sanitize`) the same work takes several times
+// longer (about 7x the CPU of a render), so there each limit is this many times larger.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TSUN_TESTS_UNDER_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define TSUN_TESTS_UNDER_ASAN 1
+#endif
+#ifdef TSUN_TESTS_UNDER_ASAN
+inline constexpr double kTimeScale = 10;
+#else
+inline constexpr double kTimeScale = 1;
+#endif
+
 inline const std::filesystem::path& process_temp_root();
 
 inline void remove_process_temp_root_if_passed() {

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <map>
 
+#include "test_files.h"
 #include "tsun/terrain/registry.h"
 #include "tsun/terrain/terrain.h"
 #include "tsun/view/view_buffers.h"
@@ -125,7 +126,8 @@ TEST(Camera, DefaultFramingPaintsTheMountains) {
       EXPECT_GE(peak.y / f.height, 0.24);  // in the upper half, 25 to 30% from the top
       EXPECT_LE(peak.y / f.height, 0.31);
       EXPECT_LT(pose.position.y, summit.y);  // a low vantage: looking up at the summit
-      EXPECT_LT(seconds, 2.0);  // "well under a second" on a quiet machine; slack for a busy one
+      // "Well under a second" on a quiet machine; slack for a busy one (and for ASan).
+      EXPECT_LT(seconds, 2.0 * testing::kTimeScale);
     }
   }
 }
