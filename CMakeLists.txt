@@ -89,6 +89,23 @@ set_source_files_properties(src/tsun/brush/hairy_brush.cpp src/tsun/brush/bristl
 target_link_libraries(tsun_core PUBLIC
   fmt::fmt yaml-cpp TBB::tbb Imath::Imath OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO
   tsun_opensubdiv tsun_openmesh TIFF::TIFF TinyGLTF::TinyGLTF)
+# libFuzzer's coverage (TSUN_FUZZ, the sanitize preset) only where the fuzzers read input: the
+# parsers and readers. The rasteriser, brush, diffusion and styles stay without its comparison
+# tracing, so the sanitized test suite runs at ASan's speed.
+if(TSUN_FUZZ)
+  set_property(SOURCE
+    src/tsun/core/error.cpp src/tsun/core/path.cpp src/tsun/core/image_file.cpp
+    src/tsun/core/budget.cpp src/tsun/core/params.cpp src/tsun/core/yaml_reader.cpp
+    src/tsun/core/config_path.cpp src/tsun/core/presets.cpp src/tsun/style/registry.cpp
+    src/tsun/scene/frames.cpp src/tsun/scene/scene_file.cpp src/tsun/scene/camera_file.cpp
+    src/tsun/scene/gltf_file.cpp src/tsun/terrain/mesh.cpp src/tsun/terrain/height_grid.cpp
+    src/tsun/terrain/height_map_reader.cpp src/tsun/terrain/ascii_grid_reader.cpp
+    src/tsun/terrain/mesh_file_reader.cpp src/tsun/terrain/registry.cpp
+    src/tsun/surface/surface_cache.cpp src/tsun/brush/brush_params.cpp
+    src/tsun/brush/strokes_file.cpp src/tsun/paper/paper_params.cpp
+    src/tsun/picture/painting_file.cpp
+    APPEND PROPERTY COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+endif()
 
 add_subdirectory(plugins/styles)
 

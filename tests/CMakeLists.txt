@@ -16,7 +16,9 @@ target_include_directories(tsun_e2e_tests PRIVATE support)
 target_link_libraries(tsun_e2e_tests PRIVATE tsun_core GTest::gtest GTest::gtest_main
   nlohmann_json::nlohmann_json)
 add_dependencies(tsun_e2e_tests tsun)
-gtest_discover_tests(tsun_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# Seconds an end-to-end test may take (the sanitize preset allows more: ASan is slower).
+set(TSUN_E2E_TIMEOUT 600 CACHE STRING "Seconds an end-to-end test may take")
+gtest_discover_tests(tsun_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${TSUN_E2E_TIMEOUT})
 
 # The shipped OCIO config must pass OpenColorIO's own checker (its exit status and its report).
 add_test(NAME ocio_config_passes_ociocheck
