@@ -30,24 +30,17 @@ demo: build
 test: build
 	ctest --preset release -j $(JOBS)
 
-# The sanitizer build (clang: ASan + UBSan without recovery, float-cast-overflow,
-# _GLIBCXX_ASSERTIONS) in build-sanitize/: every unit test and, beside them on the other core,
-# the end-to-end tests of bad input (the corpus), faults and plugins; then each libFuzzer target
-# for FUZZ_SECONDS, two at a time. The rendering e2e tests are left to `make test` (under ASan
-# they would take CI far past its 40 minutes).
+# The sanitizer build (clang 14, build-sanitize/): ASan + UBSan without recovery, with
+# float-cast-overflow, and _GLIBCXX_ASSERTIONS. Every test of `make test` runs under it (ctest,
+# with the sanitize test preset's ASAN_OPTIONS and UBSAN_OPTIONS), then each libFuzzer target for
+# FUZZ_SECONDS, two at a time. (`make test`'s release build has _GLIBCXX_ASSERTIONS too.)
 FUZZ_SECONDS ?= 60
-SANITIZE_E2E ?= BadInput*:BadInputCorpus*:Faults*:Styles.Plugins*
 SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 test-sanitize: deps
 	@tools/install-deps.sh clang-14 libclang-rt-14-dev
 	@cmake --preset sanitize >/dev/null
 	@cmake --build --preset sanitize -j $(JOBS)
-	@$(SANITIZE_ENV) build-sanitize/bin/tsun_unit_tests --gtest_brief=1 & unit=$$!; \
-	  $(SANITIZE_ENV) build-sanitize/bin/tsun_e2e_tests --gtest_brief=1 \
-	    --gtest_filter='$(SANITIZE_E2E)'; e2e=$$?; \
-	  wait $$unit; unit=$$?; \
-	  echo "sanitized unit tests: status $$unit; sanitized e2e tests: status $$e2e"; \
-	  [ $$unit -eq 0 ] && [ $$e2e -eq 0 ]
+	ctest --preset sanitize -j $(JOBS)
 	$(SANITIZE_ENV) FUZZ_JOBS=$(JOBS) tools/run-fuzzers.sh build-sanitize/bin $(FUZZ_SECONDS)
 
 install: build
