@@ -183,8 +183,12 @@ std::vector<OutlinePath> find_outline_paths(const TriangleMesh& mesh,
         run.border = chain.border;
         run.crease = chain.crease;
         per_chain[ci].push_back(std::move(run));
+        run = OutlinePath();
+      } else {
+        // Called for every hidden sample: an empty run stays as it is (a fresh OutlinePath
+        // assigned here each time was a third of a render's time under ASan).
+        run.points.clear(), run.depth.clear();
       }
-      run = OutlinePath();
     };
     for (size_t i = 0; i + 1 < vertices.size(); ++i) {
       const MeshEdge& edge = edges[chain.path.edges[i]];
