@@ -74,6 +74,20 @@ TEST(Diffusion, CarbonIsConservedAndWaterIsAccountedFor) {
   }
 }
 
+// Ink in each corner of the sheet: the tiles at the paper's edges read their border's
+// neighbours (the top-left one read the papel before the grid; ASan's make test-sanitize
+// reported it), and nothing leaves the paper.
+TEST(Diffusion, InkInTheCornersStaysOnThePaper) {
+  const int n = 100;
+  const double corners[4][2] = {{0.5, 0.5}, {n - 0.5, 0.5}, {0.5, n - 0.5}, {n - 0.5, n - 0.5}};
+  for (const auto& c : corners) {
+    Diffused r = run(preset("hsuan"), steps(30), drop(n, 6, 3, 1.5f, 0.3f, 0, 0, c[0], c[1]), n);
+    EXPECT_GT(r.stats.carbon_in, 10);
+    EXPECT_LT(std::abs(r.stats.carbon_out - r.stats.carbon_in) / r.stats.carbon_in, 1e-4)
+        << c[0] << ", " << c[1];
+  }
+}
+
 TEST(Diffusion, SamePixelsForOneAndTwoThreads) {
   auto once = [&](int threads) {
     Diffused* out = nullptr;

@@ -16,10 +16,13 @@ constexpr int kNeighbourDy[8] = {0, -1, -1, -1, 0, 1, 1, 1};
 
 struct PaperSheet {
   int width = 0, height = 0;
-  // Grids with a border of one papel all round (index = (y + 1) * stride + x + 1), so every
-  // papel's eight neighbours can be read without a test, and kSlack papels past the end, so
-  // a loop working several papels at once may read past the last row's end.
+  // Grids with a border of one papel all round (index = kLead + (y + 1) * stride + x + 1), so
+  // every papel's eight neighbours can be read without a test; kSlack papels past the end, so
+  // a loop working several papels at once may read past the last row's end, and kLead before
+  // the start, so one working the border column reads that column's neighbours too (the
+  // diffusion's tile at the top left read the papel before the grid: found by ASan).
   static constexpr size_t kSlack = 64;
+  static constexpr size_t kLead = 1;
   int stride = 0;
   std::vector<float> absorbency;  // eq. 4.1
   std::vector<float> hole;        // diameter, in fine particle diameters
@@ -30,8 +33,8 @@ struct PaperSheet {
   std::array<std::vector<float>, 8> pull;
   std::vector<float> pull_sum;  // over the eight directions
 
-  size_t index(int x, int y) const { return size_t(y + 1) * stride + size_t(x + 1); }
-  size_t grid_size() const { return size_t(stride) * (height + 2) + kSlack; }
+  size_t index(int x, int y) const { return kLead + size_t(y + 1) * stride + size_t(x + 1); }
+  size_t grid_size() const { return kLead + size_t(stride) * (height + 2) + kSlack; }
 };
 
 PaperSheet make_paper(const PaperParams& params, int width, int height, uint64_t seed);
