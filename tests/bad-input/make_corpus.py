@@ -229,6 +229,9 @@ case("render-own-outputs", put(s + "padding_2e9.yaml", SCENE + "output: {path: f
 case("render", put(s + "paper_unknown.yaml", SCENE + "paper: {preset: papyrus}\n"), "papyrus")
 case("render", put(s + "brush_preset_file_bad.yaml", SCENE + "brush: {preset: bad_brush.yaml}\n"), "bad_brush.yaml")
 put(s + "bad_brush.yaml", "wetness: [not, a, number]\n")
+# Found by the text fuzzer: a brush that is a scalar was indexed as a map (yaml-cpp's exception,
+# status 1).
+case("render", put(s + "brush_scalar.yaml", SCENE + "brush: just_a_word\n"), "brush_scalar.yaml:2:8: brush must be a map")
 case("render", put(s + "mask_missing.yaml", SCENE + "styles: [{style: hemp_fiber, mask: nothing.png}]\n"), "nothing.png")
 put(s + "junk_mask.png", "not a png\n")
 case("render", put(s + "mask_junk.yaml", SCENE + "styles: [{style: hemp_fiber, mask: junk_mask.png}]\n"), "junk_mask.png: cannot read the mask")

@@ -197,7 +197,7 @@ void read_rest(const YamlReader& r, const YAML::Node& root, Scene& s) {
       s.mist.push_back(band);
     }
   }
-  if (const YAML::Node n = root["brush"]) {
+  if (const YAML::Node n = root["brush"]; n && n.IsMap()) {  // not a map: read_preset_map says so
     if (n["ink_color"]) s.brush.ink_color = r.triple(n["ink_color"], "brush.ink_color", 0, 1);
   }
   if (const YAML::Node n = root["render"]) {

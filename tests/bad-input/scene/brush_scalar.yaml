@@ -1,0 +1,2 @@
+terrain: {source: dem.png}
+brush: just_a_word
