@@ -34,9 +34,8 @@ Sample& sample() {
   // Axe-cut on every slope: at its default min_slope this small frame of the Li River sees too
   // few chops for the tests of ids and widths between frames to mean much.
   static Sample s(
-      "[{style: outline}, {style: hemp_fiber}, {style: lotus_leaf}, {style: axe_cut, min_slope: "
-      "0}, "
-      "{style: raindrop}, {style: mi_dot}, {style: boneless}]");
+      "[{style: outline}, {style: hemp_fiber}, {style: lotus_leaf}, "
+      "{style: axe_cut, min_slope: 0}, {style: raindrop}, {style: mi_dot}, {style: boneless}]");
   return s;
 }
 

@@ -92,10 +92,10 @@ StyleInfo tsun_style_mi_dot() {
       "from_ridges", false,
       "dots only on the streamlines that start on a ridge (7.4.2); false: on every streamline, "
       "so the dots cover the hills as Mi Fu's do, darkest at each streamline's top"));
-  StyleInfo info{
-      "mi_dot", "mi_dot",
-      "Mi-dot ts'un: short level dabs down from the ridges, longest on the crests (7.4.2)", params,
-      [](const ParamSet& p) { return std::make_unique<MiDot>(p); }};
+  StyleInfo info{"mi_dot", "mi_dot",
+                 "Mi-dot ts'un: short level dabs in rows down the hills, longest and darkest at "
+                 "the top (7.4.2)",
+                 params, [](const ParamSet& p) { return std::make_unique<MiDot>(p); }};
   info.needs_surface = true;
   return info;
 }

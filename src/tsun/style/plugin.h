@@ -16,7 +16,7 @@
 
 // Bump whenever StyleInfo, Style, FrameView, Stroke or anything they hold changes meaning; the
 // fingerprint catches size changes and another compiler by itself.
-#define TSUN_PLUGIN_ABI 2
+#define TSUN_PLUGIN_ABI 3
 
 namespace tsun {
 
