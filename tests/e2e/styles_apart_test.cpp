@@ -84,9 +84,7 @@ void print_table(const Dem& dem, const std::map<std::string, Alone>& alone) {
 
 // Issue 15's goals not yet met, per DEM (the note on the issue says why). Each is reported
 // with its figures; meeting one fails the test until it is taken off this list.
-const std::set<std::string> kOpenGoals = {
-    "st_helens: axe_cut width",
-};
+const std::set<std::string> kOpenGoals = {};
 
 class Goals {
  public:

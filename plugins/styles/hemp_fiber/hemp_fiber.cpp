@@ -9,20 +9,22 @@ namespace {
 
 class HempFiber : public Style {
  public:
-  explicit HempFiber(const ParamSet& p) : p_(texture_params_from(p)) {}
+  explicit HempFiber(const ParamSet& p) : p_(texture_params_from(p)), min_gap_(p.real("min_gap")) {}
   std::vector<Stroke> strokes(const FrameView& f) const override {
     RunOptions o = run_options(p_);
+    o.min_gap = min_gap_ * width_scale(f);
     return strokes_along_runs(f, p_, o, Technique::Vertical);
   }
 
  private:
   TextureParams p_;
+  double min_gap_;
 };
 
 }  // namespace
 
 StyleInfo tsun_style_hemp_fiber() {
-  std::vector<ParamDecl> params = texture_params(1.6, 12, 0);
+  std::vector<ParamDecl> params = texture_params(2.2, 12, 0);
   // Pale lines on lit rock stay unbroken lines; fewer extra levels in shade, where long lines
   // soon merge into a mass.
   set_default(params, "light_ink", 0.6);
@@ -31,6 +33,10 @@ StyleInfo tsun_style_hemp_fiber() {
   // read as water, not rock.
   set_default(params, "min_slope", 8);
   set_default(params, "min_length", 14);  // a hemp fibre is a long line: no stubs
+  params.push_back(ParamDecl::real(
+      "min_gap", 3, 0, 1000,
+      "pixels at 1080 lines kept between strokes that run side by side (fall lines gather in "
+      "the gullies); crossings stay; 0: no limit"));
   params.push_back(ParamDecl::real(
       "wetness", 90, 0, 255,
       "the brush's wetness (mu, grey levels): a dry brush, so the lines stay thin (3.2)"));

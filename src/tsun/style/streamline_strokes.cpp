@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "tsun/core/error.h"
 #include "tsun/core/image_file.h"
@@ -141,6 +142,100 @@ void add_companion(const FrameView& f, const ScreenRun& run, uint32_t j, double 
   flush();
 }
 
+// The strokes placed so far on screen, as segments bucketed in square cells of `gap` pixels:
+// how near a point is to any of them, up to `gap`. A true distance, not a cell's, so a stroke's
+// end moves smoothly as the camera moves.
+class PlacedSegments {
+ public:
+  PlacedSegments(int width, int height, double gap)
+      : gap_(gap),
+        cw_(std::max(1, int(std::ceil(width / gap)))),
+        ch_(std::max(1, int(std::ceil(height / gap)))),
+        cells_(size_t(cw_) * size_t(ch_)) {}
+  void add(V2f p, V2f q) {
+    const uint32_t k = uint32_t(segments_.size());
+    segments_.push_back({p, q});
+    const int x0 = cell(std::min(p.x, q.x), cw_), x1 = cell(std::max(p.x, q.x), cw_);
+    const int y0 = cell(std::min(p.y, q.y), ch_), y1 = cell(std::max(p.y, q.y), ch_);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) cells_[size_t(y) * size_t(cw_) + size_t(x)].push_back(k);
+  }
+  // Whether a placed segment lies within `gap` of q.
+  bool near(V2f q) const {
+    const int cx = cell(q.x, cw_), cy = cell(q.y, ch_);
+    const float g2 = float(gap_ * gap_);
+    for (int y = std::max(0, cy - 1); y <= std::min(ch_ - 1, cy + 1); ++y)
+      for (int x = std::max(0, cx - 1); x <= std::min(cw_ - 1, cx + 1); ++x)
+        for (uint32_t k : cells_[size_t(y) * size_t(cw_) + size_t(x)]) {
+          const auto& [p, r] = segments_[k];
+          const V2f d = r - p;
+          const float l2 = d.dot(d);
+          const float t = l2 > 0 ? std::clamp((q - p).dot(d) / l2, 0.0f, 1.0f) : 0.0f;
+          const V2f e = q - (p + d * t);
+          if (e.dot(e) < g2) return true;
+        }
+    return false;
+  }
+
+ private:
+  int cell(float v, int n) const { return std::clamp(int(std::floor(v / gap_)), 0, n - 1); }
+  double gap_;
+  int cw_, ch_;
+  std::vector<std::vector<uint32_t>> cells_;
+  std::vector<std::pair<V2f, V2f>> segments_;
+};
+
+// RunOptions::min_gap: the runs, each taken in turn (coarser levels of detail first, a bundle's
+// own streamline before the strokes beside it, then by streamline: the same order on every
+// frame), end where they join a stroke placed before them, i.e. where they first run within `gap`
+// pixels of one for longer than `3 gap` (a crossing at more than about 40 degrees is shorter).
+// Only the end moves: a stroke keeps its start, so it changes little from frame to frame.
+std::vector<ScreenRun> thin_crowded(const FrameView& f, std::vector<ScreenRun> runs, double gap,
+                                    double min_length) {
+  PlacedSegments placed(f.camera.width(), f.camera.height(), gap);
+  std::vector<size_t> order(runs.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  const SurfaceAnalysis& a = *f.surface;
+  auto rank = [&](const ScreenRun& r) {
+    return std::tuple(a.level[r.streamline], r.companion > 0, r.streamline, r.companion);
+  };
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t i, size_t j) { return rank(runs[i]) < rank(runs[j]); });
+  std::vector<uint8_t> kept(runs.size(), 0);
+  for (size_t r : order) {
+    ScreenRun& run = runs[r];
+    // Each segment in steps of at most half the gap; the run ends at the first point of the
+    // stretch where it joins an earlier stroke.
+    size_t end = run.points.size(), crowd_start = 0;
+    double crowded = 0;
+    for (size_t i = 0; i + 1 < run.points.size() && end == run.points.size(); ++i) {
+      const V2f p = run.points[i], q = run.points[i + 1];
+      const double length = (q - p).length();
+      const int steps = 1 + int(2 * length / gap);
+      for (int k = 0; k < steps && end == run.points.size(); ++k) {
+        if (!placed.near(p + (q - p) * (float(k) / float(steps)))) {
+          crowded = 0;
+          continue;
+        }
+        if (crowded == 0) crowd_start = i;
+        crowded += length / steps;
+        if (crowded > 3 * gap) end = crowd_start + 1;
+      }
+    }
+    run.points.resize(end), run.depth.resize(end), run.index.resize(end);
+    double length = 0;
+    for (size_t i = 1; i < end; ++i) length += (run.points[i] - run.points[i - 1]).length();
+    if (end < 2 || length < min_length) continue;
+    kept[r] = 1;
+    for (size_t i = 0; i + 1 < end; ++i) placed.add(run.points[i], run.points[i + 1]);
+  }
+  // In the order they came, so the painting order is unchanged.
+  std::vector<ScreenRun> out;
+  for (size_t r = 0; r < runs.size(); ++r)
+    if (kept[r]) out.push_back(std::move(runs[r]));
+  return out;
+}
+
 }  // namespace
 
 std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region, const RunOptions& o) {
@@ -242,6 +337,7 @@ std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region, co
     }
     flush();
   }
+  if (o.min_gap > 0) return thin_crowded(f, std::move(out), o.min_gap, o.min_length);
   return out;
 }
 

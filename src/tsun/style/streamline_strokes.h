@@ -63,6 +63,11 @@ struct RunOptions {
   // than the strokes' spacing), a streamline stands for a bundle: up to this many strokes
   // beside it, parallel on screen, filling its cell. 0: none.
   int bundle = 2;
+  // Strokes kept at least this many pixels apart on screen (at this frame's size); 0: no limit.
+  // Streamlines down the fall line gather in every gully, so near ground would otherwise stack
+  // them into one black band. A run is cut where it runs beside a stroke placed before it (coarser
+  // levels of detail first) for longer than a crossing would; crossings stay.
+  double min_gap = 0;
 };
 
 std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region,
