@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include "tsun/core/path.h"
@@ -136,6 +137,13 @@ void check_declared_counts(const std::string& path) {
     std::istringstream w(text);
     std::string magic;
     w >> magic;
+    // [ST][C][N][4]OFF and nothing else: OpenMesh takes the counts from after the first few
+    // bytes, so "OFF\x14" + "4000000000" read as one word hid four billion vertices (fuzzing).
+    static const std::regex kMagic("(ST)?C?N?4?OFF");
+    if (!std::regex_match(magic, kMagic))
+      throw InputError({path, 1, 1},
+                       "bad OFF header: the file must start with OFF (or STOFF, COFF, NOFF, "
+                       "4OFF, ...) and a space");
     const bool binary = text.find("BINARY") != std::string::npos;
     if (binary) w >> magic;  // the word BINARY
     // Whole numbers only: OpenMesh reads "3-1" as 3 and then -1 as four billion faces.
