@@ -1,5 +1,6 @@
 // The ts'un styles on the sample at a small size, checked by their rules: where each puts ink,
 // how luminance sets its density, frame coherence.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include "tsun/output/colour.h"
 #include "tsun/render/frame.h"
 #include "tsun/surface/analysis.h"
+#include "tsun/surface/surface_cache.h"
 #include "tsun/terrain/registry.h"
 
 namespace tsun {
@@ -27,7 +29,13 @@ struct Sample {
                        {{"render.width", "480"}, {"render.height", "270"}, {"styles", style_list}},
                        styles, readers)),
         terrain(load_terrain(readers, scene.terrain, Log())),
-        surface(analyse_surface(terrain.mesh, surface_params_from(scene.surface))) {}
+        surface(cached_analysis(terrain.mesh, surface_params_from(scene.surface))) {}
+  // Through the tests' shared cache (tests/CMakeLists.txt): each test is a process of its own.
+  static SurfaceAnalysis cached_analysis(const TriangleMesh& mesh, const SurfaceParams& params) {
+    const std::string path = fmt::format("{}/surface-{:016x}.tsurf", TSUN_TEST_CACHE_DIR,
+                                         surface_cache_key(mesh, params));
+    return cached_surface_analysis(mesh, params, path, Log());
+  }
 };
 
 Sample& sample() {
@@ -101,6 +109,69 @@ TEST(Styles, HempFiberStrokesRunAlongTheProjectedStreamlines) {
     points -= 1;
   }
   EXPECT_GE(double(along), 0.98 * double(points));
+}
+
+// Fall lines gather in the gullies: hemp-fiber's `min_gap` ends a line where it joins one
+// painted before it. Only ends move (each kept stroke is a start of the same stroke without the
+// limit: same id, same first points), and far less of the lines' length lies beside another.
+TEST(Styles, HempFiberLinesEndWhereTheyJoinAnother) {
+  Sample& s = sample();
+  ColourManager colour(find_ocio_config(""));
+  Shot shot(s.scene, s.terrain, s.styles, colour);
+  shot.set_surface(&s.surface);
+  const ViewCamera camera = shot.camera(1);
+  ViewBuffers view = trace_view(s.terrain.mesh, camera);
+  const Shading shading = shot.shading(view, camera);
+  shade_view(view, camera, shading);
+  const StyleInfo* info = s.styles.find("hemp_fiber");
+  ASSERT_NE(info, nullptr);
+  const double gap_1080 = 16, gap = gap_1080 * 270 / 1080.0;  // 4 px in this 480x270 frame
+  auto paint = [&](double min_gap) {
+    ParamSet p = info->defaults();
+    p.set("min_gap", min_gap);
+    FrameView fv{s.terrain,  camera,  view, s.scene.seed, 1, 0, shot.styles()[0].brush,
+                 &s.surface, &shading};
+    return info->create(p)->strokes(fv);
+  };
+  const std::vector<Stroke> free = paint(0), thinned = paint(gap_1080);
+  ASSERT_GE(thinned.size(), 20u);
+  for (const Stroke& t : thinned) {
+    bool prefix = false;
+    for (const Stroke& f : free)
+      if (f.id == t.id && f.points.size() >= t.points.size()) {
+        bool same = true;
+        for (size_t i = 0; i < t.points.size(); ++i)
+          same = same && (f.points[i].position - t.points[i].position).length() < 1e-4f;
+        prefix = prefix || same;
+      }
+    EXPECT_TRUE(prefix) << "stroke " << t.id << " is not a start of its unlimited self";
+  }
+  // The share of the lines' length (sampled every half pixel) within half the gap of another.
+  auto beside = [&](const std::vector<Stroke>& strokes) {
+    double near = 0, all = 0;
+    for (size_t a = 0; a < strokes.size(); ++a)
+      for (size_t i = 0; i + 1 < strokes[a].points.size(); ++i) {
+        const V2f p = strokes[a].points[i].position, q = strokes[a].points[i + 1].position;
+        const int steps = 1 + int(2 * (q - p).length());
+        for (int k = 0; k < steps; ++k) {
+          const V2f x = p + (q - p) * (float(k) / float(steps));
+          bool close = false;
+          for (size_t b = 0; b < strokes.size() && !close; ++b) {
+            if (strokes[b].id == strokes[a].id) continue;
+            for (size_t j = 0; j + 1 < strokes[b].points.size() && !close; ++j) {
+              const V2f u = strokes[b].points[j].position,
+                        d = strokes[b].points[j + 1].position - u;
+              const float t = std::clamp((x - u).dot(d) / std::max(1e-9f, d.dot(d)), 0.0f, 1.0f);
+              close = (x - (u + d * t)).length() < 0.5 * gap;
+            }
+          }
+          near += close, all += 1;
+        }
+      }
+    return near / std::max(1.0, all);
+  };
+  const double before = beside(free), after = beside(thinned);
+  EXPECT_LT(after, 0.5 * before) << "beside another: " << before << " without the limit";
 }
 
 // Lotus-leaf strokes stand on the ridges: each starts on a ridge face (within its own half
