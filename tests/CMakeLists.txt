@@ -1,24 +1,34 @@
 include(GoogleTest)
+# One surface cache for every test of a ctest run: the sample DEMs are analysed once, not by
+# every test process (under ASan that analysis was most of the suite's time). It is emptied
+# when a ctest run starts (the fixture below), so a change to the analysis is always tested.
+set(TSUN_TEST_CACHE_DIR ${CMAKE_BINARY_DIR}/test-cache)
+add_test(NAME test_cache_emptied COMMAND ${CMAKE_COMMAND} -E rm -rf ${TSUN_TEST_CACHE_DIR})
+set_tests_properties(test_cache_emptied PROPERTIES FIXTURES_SETUP test_cache)
 file(GLOB _unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
 add_executable(tsun_unit_tests ${_unit_tests})
-target_compile_definitions(tsun_unit_tests PRIVATE TSUN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(tsun_unit_tests PRIVATE TSUN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  TSUN_TEST_CACHE_DIR="${TSUN_TEST_CACHE_DIR}")
 target_include_directories(tsun_unit_tests PRIVATE support)
 target_link_libraries(tsun_unit_tests PRIVATE tsun_styles tsun_core GTest::gtest GTest::gtest_main)
-gtest_discover_tests(tsun_unit_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(tsun_unit_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES FIXTURES_REQUIRED test_cache)
 
 # End to end: the tsun command on the sample and on bad input.
 add_executable(tsun_e2e_tests e2e/render_test.cpp e2e/bad_input_test.cpp e2e/stroke_test.cpp
   e2e/styles_test.cpp e2e/paint2d_test.cpp e2e/dcc_test.cpp e2e/look_test.cpp
   e2e/corpus_test.cpp e2e/faults_test.cpp e2e/styles_apart_test.cpp)
 target_compile_definitions(tsun_e2e_tests PRIVATE
-  TSUN_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TSUN_BINARY="$<TARGET_FILE:tsun>")
+  TSUN_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TSUN_BINARY="$<TARGET_FILE:tsun>"
+  TSUN_TEST_CACHE_DIR="${TSUN_TEST_CACHE_DIR}")
 target_include_directories(tsun_e2e_tests PRIVATE support)
 target_link_libraries(tsun_e2e_tests PRIVATE tsun_core GTest::gtest GTest::gtest_main
   nlohmann_json::nlohmann_json)
 add_dependencies(tsun_e2e_tests tsun)
 # Seconds an end-to-end test may take (the sanitize preset allows more: ASan is slower).
 set(TSUN_E2E_TIMEOUT 600 CACHE STRING "Seconds an end-to-end test may take")
-gtest_discover_tests(tsun_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${TSUN_E2E_TIMEOUT})
+gtest_discover_tests(tsun_e2e_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT ${TSUN_E2E_TIMEOUT} FIXTURES_REQUIRED test_cache)
 
 # The shipped OCIO config must pass OpenColorIO's own checker (its exit status and its report).
 add_test(NAME ocio_config_passes_ociocheck

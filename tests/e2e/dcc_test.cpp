@@ -17,9 +17,11 @@ namespace {
 namespace fs = std::filesystem;
 
 // Runs a script of tests/blender in Blender, headless, with `out` as its argument and this
-// build's tsun as $TSUN_BINARY (for the add-on).
+// build's tsun as $TSUN_BINARY (for the add-on), its surface caches in the tests' shared cache,
+// not the user's ~/.cache.
 void run_blender(const std::string& script, const fs::path& out) {
-  const std::string cmd = "TSUN_BINARY=" + std::string(TSUN_BINARY) +
+  const std::string cmd = "TSUN_BINARY=" + std::string(TSUN_BINARY) + " TSUN_CACHE_DIR='" +
+                          std::string(TSUN_TEST_CACHE_DIR) + "'" +
                           " blender -b --factory-startup -P " + std::string(TSUN_SOURCE_DIR) +
                           "/tests/blender/" + script + " -- " + out.string() + " > " +
                           (out / "blender.log").string() + " 2>&1";

@@ -35,9 +35,10 @@ inline std::vector<std::filesystem::path> temporaries_in(const std::filesystem::
 inline Result run(const std::string& args, const std::filesystem::path& dir,
                   int timeout_seconds = 0) {
   auto out = dir / "stdout.txt", err = dir / "stderr.txt";
-  // Surface caches go to the test's folder, not the user's ~/.cache (unless a test says).
+  // Surface caches go to the tests' shared cache (tests/CMakeLists.txt), not the user's
+  // ~/.cache (unless a test says): every test renders the same few DEMs.
   const std::string cache = args.find("--cache") == std::string::npos
-                                ? "TSUN_CACHE_DIR=" + (dir / "cache").string() + " "
+                                ? "TSUN_CACHE_DIR='" + std::string(TSUN_TEST_CACHE_DIR) + "' "
                                 : std::string();
   const std::string limit =
       timeout_seconds > 0 ? "timeout " + std::to_string(timeout_seconds) + " " : std::string();
