@@ -359,6 +359,10 @@ TEST(Styles, EveryDeclaredParameterChangesTheStrokes) {
         if (d.name == "min_height") to = median_height;
         if (d.name == "max_height") to = median_height;
         if (d.name == "min_slope") to = 20;
+        // Dots and chops are spaced in powers of two of the streamline's points (so a nearer
+        // camera keeps every one and adds more between): only a change past 2x is sure to show
+        // (closer: farther apart, the frame's few chops stay the same few).
+        if (d.name == "spacing" || d.name == "dot_spacing") to = v * 0.3;
         if (d.name == "max_slope") to = 20;
         changed.set(d.name, to);
       } else if (d.type == ParamType::Int) {

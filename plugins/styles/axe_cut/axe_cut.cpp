@@ -19,7 +19,8 @@ class AxeCut : public Style {
         spacing_(p.real("spacing")),
         lean_(p.real("lean") * M_PI / 180),
         bite_(p.real("bite")),
-        dry_out_(p.real("dry_out")) {}
+        dry_out_(p.real("dry_out")),
+        wet_steps_(int(p.integer("wet_steps"))) {}
   std::vector<Stroke> strokes(const FrameView& f) const override {
     RunOptions o = run_options(p_);
     o.min_length = 0;
@@ -45,6 +46,11 @@ class AxeCut : public Style {
       s.brush = f.brush;
       s.brush.wetness = float(p_.wetness);
       s.brush.dry_out = float(dry_out_);
+      // A dry side brush hardly spreads on the paper: the chop lands `wet_steps` before the
+      // diffusion ends, so its bristle streaks and flying white stay (a chop left to flow for
+      // the whole diffusion blurred into a grey patch with dark rims).
+      s.start = uint32_t(std::max(0, f.diffusion_steps - wet_steps_));
+      s.at_once = true;
       // The slanted pressure (eqs. 5.7, 5.8) scaled: above 1 it saturates, so the chop lands at
       // full breadth at once and keeps it, then lifts ragged.
       s.brush.k1 *= float(bite_), s.brush.k2 *= float(bite_), s.brush.k3 *= float(bite_);
@@ -119,12 +125,13 @@ class AxeCut : public Style {
  private:
   TextureParams p_;
   double length_, spacing_, lean_, bite_, dry_out_;
+  int wet_steps_;
 };
 
 }  // namespace
 
 StyleInfo tsun_style_axe_cut() {
-  std::vector<ParamDecl> params = texture_params(46, 28, 0.2);
+  std::vector<ParamDecl> params = texture_params(52, 28, 0.2);
   // Broad chops overlap soon: fewer extra levels in shade, so shaded rock shows its planes
   // rather than one black mass.
   set_default(params, "dark_detail", 0.5);
@@ -135,7 +142,10 @@ StyleInfo tsun_style_axe_cut() {
   set_default(params, "light_ink", 0.8);
   // Axe-cut is for hard, steep rock faces: none on glaciers, valley floors and gentle slopes.
   set_default(params, "min_slope", 12);
-  params.push_back(ParamDecl::real("length", 1.3, 0.2, 20,
+  params.push_back(ParamDecl::integer(
+      "wet_steps", 7, 0, 100000,
+      "diffusion steps a chop stays wet: it lands that many before the diffusion ends"));
+  params.push_back(ParamDecl::real("length", 1.2, 0.2, 20,
                                    "wedge length along the streamline, in wedge widths"));
   params.push_back(ParamDecl::real(
       "spacing", 3, 0.1, 100,

@@ -33,10 +33,7 @@ StyleInfo tsun_style_hemp_fiber() {
   // read as water, not rock.
   set_default(params, "min_slope", 8);
   set_default(params, "min_length", 14);  // a hemp fibre is a long line: no stubs
-  params.push_back(ParamDecl::real(
-      "min_gap", 3, 0, 1000,
-      "pixels at 1080 lines kept between strokes that run side by side (fall lines gather in "
-      "the gullies); crossings stay; 0: no limit"));
+  params.push_back(min_gap_param(3));
   params.push_back(ParamDecl::real(
       "wetness", 90, 0, 255,
       "the brush's wetness (mu, grey levels): a dry brush, so the lines stay thin (3.2)"));

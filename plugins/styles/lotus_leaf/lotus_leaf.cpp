@@ -9,17 +9,20 @@ namespace {
 
 class LotusLeaf : public Style {
  public:
-  explicit LotusLeaf(const ParamSet& p) : p_(texture_params_from(p)), reach_(p.real("reach")) {}
+  explicit LotusLeaf(const ParamSet& p)
+      : p_(texture_params_from(p)), reach_(p.real("reach")), min_gap_(p.real("min_gap")) {}
   std::vector<Stroke> strokes(const FrameView& f) const override {
     RunOptions o = run_options(p_);
     o.ridges_only = true;
     o.reach = reach_;
+    // Veins fan out from the ridge; where two meet in a ravine the later one ends.
+    o.min_gap = min_gap_ * width_scale(f);
     return strokes_along_runs(f, p_, o, Technique::Vertical);
   }
 
  private:
   TextureParams p_;
-  double reach_;
+  double reach_, min_gap_;
 };
 
 }  // namespace
@@ -30,6 +33,7 @@ StyleInfo tsun_style_lotus_leaf() {
   params.push_back(
       ParamDecl::real("wetness", 110, 0, 255, "the brush's wetness (mu, grey levels)"));
   params.push_back(reach_param(0));
+  params.push_back(min_gap_param(0));
   StyleInfo info{
       "lotus_leaf", "lotus_leaf",
       "lotus-leaf ts'un: vein-like strokes down from the ridge faces, vertical brush (7.4.2)",

@@ -33,6 +33,13 @@ ParamDecl reach_param(double metres) {
                          "metres along the streamline from the ridge a stroke runs (0: all of it)");
 }
 
+ParamDecl min_gap_param(double pixels) {
+  return ParamDecl::real("min_gap", pixels, 0, 1000,
+                         "pixels at 1080 lines kept between strokes that run side by side (fall "
+                         "lines gather in the gullies): a stroke ends where it joins one painted "
+                         "before it; crossings stay; 0: no limit");
+}
+
 Region region_from(const ParamSet& p) {
   Region r;
   r.min_height = p.real("min_height"), r.max_height = p.real("max_height");

@@ -49,6 +49,8 @@ struct Region {
 std::vector<ParamDecl> region_params();
 // The ridge styles' `reach`: how far down its streamline from the ridge a stroke runs.
 ParamDecl reach_param(double metres);
+// `min_gap` (RunOptions::min_gap), in pixels at 1080 lines, for the styles of long lines.
+ParamDecl min_gap_param(double pixels);
 Region region_from(const ParamSet& p);
 
 struct RunOptions {
