@@ -50,8 +50,9 @@ target_compile_definitions(tsun_e2e_tests PRIVATE TSUN_BUILD_DIR="${CMAKE_BINARY
 
 # The farm: a real one-node Slurm (munged, slurmctld, slurmd started and stopped by the test).
 add_test(NAME farm_slurm_shot COMMAND ${CMAKE_SOURCE_DIR}/tests/farm/slurm_test.sh
-         $<TARGET_FILE:tsun> ${CMAKE_SOURCE_DIR})
-set_tests_properties(farm_slurm_shot PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+         $<TARGET_FILE:tsun> ${CMAKE_SOURCE_DIR} ${TSUN_TEST_CACHE_DIR})
+set_tests_properties(farm_slurm_shot PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE
+                     FIXTURES_REQUIRED test_cache)
 add_test(NAME farm_submit_plans_and_refuses COMMAND ${CMAKE_SOURCE_DIR}/tests/farm/submit_args_test.sh
          $<TARGET_FILE:tsun> ${CMAKE_SOURCE_DIR})
 

@@ -6,7 +6,8 @@
 # the prepare job ran once, before the frames; that a resubmission after deleting two frames
 # renders only those two; and that a task killed in the middle of a frame leaves nothing at the
 # frame's final path while the rerun completes the sequence. Stops the daemons it started.
-#   tests/farm/slurm_test.sh TSUN_BINARY SOURCE_DIR     (as root: it starts daemons)
+#   tests/farm/slurm_test.sh TSUN_BINARY SOURCE_DIR [CACHE_DIR]   (as root: it starts daemons)
+# CACHE_DIR: the farm's surface caches (the tests' shared cache under ctest; else its own).
 set -euo pipefail
 tsun=$(realpath "$1") src=$(realpath "$2")
 submit="$src/pipeline/slurm/tsun-submit"
@@ -20,6 +21,7 @@ for c in munged slurmctld slurmd sbatch squeue idiff; do
 done
 work=$(mktemp -d /tmp/tsun_slurm.XXXXXX)
 chmod 755 "$work"
+cache=${3:-$work/cache}
 pids=()
 cleanup() {
   for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
@@ -80,7 +82,7 @@ echo "slurm is up (port $port)"
 scene="$src/samples/li_river/li_river_tsun.yaml"
 submit_sets=(--set render.width=160 --set render.height=90 --set output.preview=)
 run_shot() {
-  timeout 600 "$submit" "$scene" --tsun "$tsun" --logs "$work/logs" --cache-dir "$work/cache" \
+  timeout 600 "$submit" "$scene" --tsun "$tsun" --logs "$work/logs" --cache-dir "$cache" \
     "${submit_sets[@]}" "$@" --wait
 }
 
@@ -91,7 +93,7 @@ echo "$out1"
 for f in 1 2 3 4 5 6; do
   n=$(printf "%04d" $f)
   [ -f "$work/farm/f.$n.exr" ] || fail "frame $f is missing"
-  TSUN_CACHE_DIR="$work/cache" "$tsun" render "$scene" "${submit_sets[@]}" -f $f --threads 1 \
+  TSUN_CACHE_DIR="$cache" "$tsun" render "$scene" "${submit_sets[@]}" -f $f --threads 1 \
     --progress none -o "$work/local/f.$n.exr" > /dev/null
   idiff -fail 0 -failpercent 0 "$work/local/f.$n.exr" "$work/farm/f.$n.exr" > "$work/idiff.log" \
     || { cat "$work/idiff.log"; fail "frame $f differs from the one-thread local render"; }
@@ -122,7 +124,7 @@ echo "the resubmission rendered only frames 2 and 5"
 # 3. Kill a task in the middle of a frame (a frame big enough to take a few seconds).
 mkdir -p "$work/big"
 submit_sets=(--set render.width=1280 --set render.height=720 --set output.preview=)
-"$submit" "$scene" --tsun "$tsun" --logs "$work/logs3" --cache-dir "$work/cache" \
+"$submit" "$scene" --tsun "$tsun" --logs "$work/logs3" --cache-dir "$cache" \
   "${submit_sets[@]}" -f 1-2 --chunk 1 -o "$work/big/f.####.exr" > "$work/submit3.out"
 for i in $(seq 300); do  # until a task reports progress inside a frame
   grep -lq "% done" "$work"/logs3/tsun-frames_*.log 2>/dev/null && break
@@ -154,7 +156,7 @@ for f in "$work"/big/*; do
 done
 shopt -u dotglob nullglob
 echo "the killed task left no file at the frame's final path ($(basename "$victim"); $temporaries temporaries)"
-"$submit" "$scene" --tsun "$tsun" --logs "$work/logs3" --cache-dir "$work/cache" \
+"$submit" "$scene" --tsun "$tsun" --logs "$work/logs3" --cache-dir "$cache" \
   "${submit_sets[@]}" -f 1-2 --chunk 1 -o "$work/big/f.####.exr" --wait > /dev/null \
   || fail "the rerun failed"
 for f in 1 2; do "$tsun" info "$work/big/f.000$f.exr" > /dev/null || fail "frame $f is not complete after the rerun"; done
