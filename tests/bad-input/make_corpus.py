@@ -151,6 +151,14 @@ case("render", put(t + "fuzz_ply_property_first.ply", base64.b64decode("cGx5CmZv
 case("render", put(t + "fuzz_off_negative_count.off", base64.b64decode("T0ZGCjMtMSAwCjAgMCAwCjEgMCAwCg==")), "fuzz_off_negative_count.off: bad OFF header")
 # Found by tsun_fuzz_mesh: a control character glued the magic to four billion vertices.
 case("render", put(t + "fuzz_off_control_char_magic.off", base64.b64decode("T0ZGFDQwMDAwMDAwMDAgMSAwCg==")), "fuzz_off_control_char_magic.off:1:1: bad OFF header")
+# Found by tsun_fuzz_mesh: OpenMesh reads a PLY version other than 1.0 for ever.
+case("render", put(t + "fuzz_ply_bad_version.ply", base64.b64decode("cGx5CmZvcm1hdCBhc2NpaSAmLjAKZWxlbWVudCB2ZXJ0ZXggMwpwcm9wZXJ0eSBmbG9hdCB4CnByb3BlcnR5IGZsb2F0IHkKcHJvcGVydHkgZmxvYXQgegplbGVtZW50IGZhY2UgMQpwcm9wZXJ0eSBsaXN0IHVjaGFyIGludCB2ZXJ0ZXhfaW5kaWMqcwplbmRfaGVhZGVyCjAgMCAwCjEgMA==")), "fuzz_ply_bad_version.ply:2:1: bad PLY header")
+# Found by tsun_fuzz_mesh: OpenMesh asserts on a face corner without its vertex.
+case("render", put(t + "fuzz_obj_corner_without_vertex.obj", base64.b64decode("diMvIHYyCjAwICAgMCAwCmYgLzEyIDMKCg==")), "fuzz_obj_corner_without_vertex.obj:3:3: face corner")
+# Found by tsun_fuzz_mesh: OpenMesh reads a property of an unknown type for ever.
+case("render", put(t + "fuzz_ply_unknown_type.ply", base64.b64decode("cGx5CmZvcm1hdCBhc2NpaSAxLjAKZWxlbWVudCB2ZXJ0ZXggMwpwcm9wZXJ0eSBmbG9hdCB4CnByb3BlcnR5IGZjb2FlbGVtZW4/cGVydHn/cwplbmRfaGVhZGVyCjUgMCAwCjEgMCAwCjAgMCAxCjMgMCAxIDIK")), "fuzz_ply_unknown_type.ply:5:1: bad PLY header")
+# Found by tsun_fuzz_mesh: OpenMesh sizes a face from past the end when there are no vertices.
+case("render", put(t + "fuzz_off_faces_without_vertices.off", base64.b64decode("T0ZGCzAgIDEK")), "fuzz_off_faces_without_vertices.off: bad OFF header")
 case("render", put(t + "ply_negative_count.ply", PLY.format(v=3, f=-1) + "0 0 0\n1 0 0\n0 0 1\n"), "ply_negative_count.ply:7:1: bad PLY header")
 case("render", put(t + "fuzz_png_chunk_past_end.png", base64.b64decode("iVBORw0KGgoAAAANSUhEUgAAABAAAAAQEAAAAABqCHz+AAAACW9GRnMAAAAAAAAAAADaKnRpZmYAbHRFWHQpRXhpZjpJbWFnZUhpc3RvcnkAb2lpb3Rvb2wgLS1wYXR0ZXJuIGNoZWNrZXI6d2lkdGg9ODpoZWlnaHQ9NCAxNngxNiAxIC1kIHVpbnQxNiAtbyAvdG1wcC83dG1fcnlxaTI3L2Jhc2UucG5nbEu2HAAAAHl0RVh0U28=")), "fuzz_png_chunk_past_end.png: cannot read height map: PNG chunk")
 

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include "tsun/core/path.h"
@@ -28,7 +29,21 @@ using OMesh = OpenMesh::PolyMesh_ArrayKernelT<>;
 void check_obj_coordinates(const std::string& path) {
   std::ifstream in(path);
   std::string line;
+  // A face's corners: v, v/vt, v//vn or v/vt/vn, each a whole number (negative: from the end).
+  // OpenMesh 9 asserts (aborts) on a corner without its vertex, such as "f /12 3" (fuzzing).
+  static const std::regex kCorner(R"(-?[0-9]+(/-?[0-9]*(/-?[0-9]*)?)?)");
   for (int line_no = 1; std::getline(in, line); ++line_no) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.size() >= 2 && line[0] == 'f' && (line[1] == ' ' || line[1] == '\t')) {
+      std::istringstream corners(line.substr(2));
+      for (std::string c; corners >> c;) {
+        if (c[0] == '#') break;
+        if (!std::regex_match(c, kCorner))
+          throw InputError({path, line_no, int(line.find(c, 2)) + 1},
+                           fmt::format("face corner '{}' has no vertex number", c));
+      }
+      continue;
+    }
     if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t')) continue;
     const char* p = line.c_str() + 1;
     for (int k = 0; k < 3; ++k) {
@@ -104,6 +119,11 @@ void check_declared_counts(const std::string& path) {
         w >> f;
         if (f != "ascii" && f != "binary_little_endian" && f != "binary_big_endian")
           throw bad_line(fmt::format("unknown format '{}'", f));
+        // OpenMesh 9 reads any other version for ever, printing "Unsupported keyword"
+        // (tsun_fuzz_mesh: "format ascii &.0").
+        std::string version, more;
+        if (!(w >> version) || version != "1.0" || (w >> more))
+          throw bad_line("the format line must be 'format <ascii|binary_...> 1.0'");
         binary = f != "ascii";
       } else if (word == "element") {
         close_element();
@@ -114,9 +134,20 @@ void check_declared_counts(const std::string& path) {
         count = std::stod(n);
         bytes = 0;
       } else if (word == "property") {
-        std::string type;
+        // Only PLY's own types, and a name: OpenMesh 9 reads any other type for ever (fuzzing).
+        static const std::set<std::string> kTypes = {
+            "char", "uchar", "short", "ushort", "int",   "uint",   "float",   "double",
+            "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};
+        std::string type, count_type, name, more;
         w >> type;
-        const std::string t = type == "list" ? (w >> type, type) : type;
+        if (type == "list") w >> count_type >> type;
+        if (!(w >> name) || (w >> more) || !kTypes.count(type) ||
+            (!count_type.empty() && !kTypes.count(count_type)))
+          throw bad_line(
+              fmt::format("bad property line '{}': 'property TYPE NAME' or "
+                          "'property list TYPE TYPE NAME', TYPE one of PLY's",
+                          line));
+        const std::string t = type;
         bytes += t.find("char") != std::string::npos || t.find("int8") != std::string::npos   ? 1
                  : t.find("short") != std::string::npos || t.find("16") != std::string::npos  ? 2
                  : t.find("double") != std::string::npos || t.find("64") != std::string::npos ? 8
@@ -151,6 +182,9 @@ void check_declared_counts(const std::string& path) {
     if (!(w >> v >> f) || !whole_number(v) || !whole_number(f))
       throw InputError({path, 0, 0},
                        "bad OFF header: the vertex and face counts must be whole numbers");
+    // OpenMesh 9 reads a face of a mesh without vertices from past the end: sizes from garbage.
+    if (std::stod(f) > 0 && std::stod(v) < 3)
+      throw InputError({path, 0, 0}, fmt::format("bad OFF header: {} faces on {} vertices", f, v));
     refuse("vertices", std::stod(v), binary ? 12 : 6);
     refuse("faces", std::stod(f), binary ? 16 : 8);
   } else if (ext == ".stl" && head.rfind("solid", 0) != 0 && size >= 84) {
