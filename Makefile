@@ -34,9 +34,8 @@ test: build
 # float-cast-overflow, and _GLIBCXX_ASSERTIONS. Every test of `make test` runs under it (ctest,
 # with the sanitize test preset's ASAN_OPTIONS and UBSAN_OPTIONS), then each libFuzzer target for
 # FUZZ_SECONDS, two at a time. (`make test`'s release build has _GLIBCXX_ASSERTIONS too.)
-# Measured from a fresh clone on 2 cores shared with other work: build 9 min, the tests about
-# 50 (ASan: a render takes about 5x the CPU), fuzzers 3; with make test (26 min) past CI's 40
-# minutes there (docs/building.md).
+# Measured on a quiet 2-core machine: the tests 20 min (185, clean), fuzzers 3; with make test and
+# both builds about 45 min, past CI's 40 (docs/building.md).
 FUZZ_SECONDS ?= 60
 SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 test-sanitize: deps
