@@ -52,22 +52,47 @@ struct Frame {
   std::vector<std::vector<Stroke>> strokes;  // per style
 };
 
-// `fog` false: the frame without mist, for tests of how a style follows depth or silhouettes
-// alone (with it, far marks also pale and thin out with the mist).
+// The sample's frame `number` traced and shaded, ready for styles to paint. `fog` false: the
+// frame without mist, for tests of how a style follows depth or silhouettes alone (with it, far
+// marks also pale and thin out with the mist).
+struct ShadedView {
+  Sample& s;
+  ColourManager colour{find_ocio_config("")};
+  Shot shot;
+  int number;
+  ViewCamera camera;
+  ViewBuffers view;
+  Shading shading;
+  ShadedView(Sample& sample, int frame, bool fog = true)
+      : s(sample),
+        shot(s.scene, s.terrain, s.styles, colour),
+        number(frame),
+        camera(shot.camera(frame)),
+        view(trace_view(s.terrain.mesh, camera)),
+        shading(shot.shading(view, camera)) {
+    shot.set_surface(&s.surface);
+    shading.fog = shading.fog && fog;
+    shade_view(view, camera, shading);
+  }
+  // What style `info` with `params` paints on it, as the scene's style `index` would.
+  std::vector<Stroke> paint(const StyleInfo& info, const ParamSet& params, int index = 0,
+                            int diffusion_steps = 40) const {
+    FrameView fv{
+        s.terrain,  camera,  view, s.scene.seed, number, index, shot.styles()[size_t(index)].brush,
+        &s.surface, &shading};
+    fv.diffusion_steps = diffusion_steps;
+    return info.create(params)->strokes(fv);
+  }
+};
+
 Frame frame(int number, bool fog = true) {
-  Sample& s = sample();
-  ColourManager colour(find_ocio_config(""));
-  Shot shot(s.scene, s.terrain, s.styles, colour);
-  shot.set_surface(&s.surface);
-  const ViewCamera camera = shot.camera(number);
-  Frame f{trace_view(s.terrain.mesh, camera), {}};
-  Shading shading = shot.shading(f.view, camera);
-  shading.fog = fog;
-  shade_view(f.view, camera, shading);
-  for (size_t i = 0; i < shot.styles().size(); ++i) {
-    FrameView fv{s.terrain,  camera,  f.view, s.scene.seed, number, int(i), shot.styles()[i].brush,
-                 &s.surface, &shading};
-    f.strokes.push_back(shot.styles()[i].style->strokes(fv));
+  const ShadedView v(sample(), number, fog);
+  Frame f{v.view, {}};
+  for (size_t i = 0; i < v.shot.styles().size(); ++i) {
+    FrameView fv{
+        v.s.terrain,  v.camera,  v.view, v.s.scene.seed, number, int(i), v.shot.styles()[i].brush,
+        &v.s.surface, &v.shading};
+    f.strokes.push_back(v.shot.styles()[i].style->strokes(fv));
   }
   return f;
 }
@@ -115,23 +140,14 @@ TEST(Styles, HempFiberStrokesRunAlongTheProjectedStreamlines) {
 // painted before it. Only ends move (each kept stroke is a start of the same stroke without the
 // limit: same id, same first points), and far less of the lines' length lies beside another.
 TEST(Styles, HempFiberLinesEndWhereTheyJoinAnother) {
-  Sample& s = sample();
-  ColourManager colour(find_ocio_config(""));
-  Shot shot(s.scene, s.terrain, s.styles, colour);
-  shot.set_surface(&s.surface);
-  const ViewCamera camera = shot.camera(1);
-  ViewBuffers view = trace_view(s.terrain.mesh, camera);
-  const Shading shading = shot.shading(view, camera);
-  shade_view(view, camera, shading);
-  const StyleInfo* info = s.styles.find("hemp_fiber");
+  const ShadedView v(sample(), 1);
+  const StyleInfo* info = v.s.styles.find("hemp_fiber");
   ASSERT_NE(info, nullptr);
   const double gap_1080 = 16, gap = gap_1080 * 270 / 1080.0;  // 4 px in this 480x270 frame
   auto paint = [&](double min_gap) {
     ParamSet p = info->defaults();
     p.set("min_gap", min_gap);
-    FrameView fv{s.terrain,  camera,  view, s.scene.seed, 1, 0, shot.styles()[0].brush,
-                 &s.surface, &shading};
-    return info->create(p)->strokes(fv);
+    return v.paint(*info, p);
   };
   const std::vector<Stroke> free = paint(0), thinned = paint(gap_1080);
   ASSERT_GE(thinned.size(), 20u);
@@ -306,25 +322,15 @@ TEST(Styles, DarkerRockGetsMoreInkPerStroke) {
 // strokes must differ in count, place, width or ink. The mask (a file) is tested by its own test.
 TEST(Styles, EveryDeclaredParameterChangesTheStrokes) {
   Sample& s = sample();
-  ColourManager colour(find_ocio_config(""));
-  Shot shot(s.scene, s.terrain, s.styles, colour);
-  shot.set_surface(&s.surface);
-  const ViewCamera camera = shot.camera(1);
-  ViewBuffers view = trace_view(s.terrain.mesh, camera);
-  const Shading shading = shot.shading(view, camera);
-  shade_view(view, camera, shading);
+  // Painted as the scene's first style, 40 diffusion steps (the default max_steps: when the
+  // wash lands depends on it).
+  const ShadedView v(s, 1);
   // Heights of the terrain in view, for the region's limits.
   std::vector<float> heights;
   for (const V3f& p : s.terrain.mesh.positions) heights.push_back(p.y);
   std::sort(heights.begin(), heights.end());
   const double median_height = heights[heights.size() / 2];
-  auto paint = [&](const StyleInfo& info, const ParamSet& params) {
-    const std::unique_ptr<Style> style = info.create(params);
-    const BrushParams brush = shot.styles()[0].brush;
-    FrameView fv{s.terrain, camera, view, s.scene.seed, 1, 0, brush, &s.surface, &shading};
-    fv.diffusion_steps = 40;  // the default max_steps: when the wash lands depends on it
-    return style->strokes(fv);
-  };
+  auto paint = [&](const StyleInfo& info, const ParamSet& params) { return v.paint(info, params); };
   auto same = [](const std::vector<Stroke>& a, const std::vector<Stroke>& b) {
     if (a.size() != b.size()) return false;
     for (size_t i = 0; i < a.size(); ++i) {

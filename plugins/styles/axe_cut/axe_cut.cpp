@@ -49,8 +49,7 @@ class AxeCut : public Style {
       // A dry side brush hardly spreads on the paper: the chop lands `wet_steps` before the
       // diffusion ends, so its bristle streaks and flying white stay (a chop left to flow for
       // the whole diffusion blurred into a grey patch with dark rims).
-      s.start = uint32_t(std::max(0, f.diffusion_steps - wet_steps_));
-      s.at_once = true;
+      lay_before_end(s, f, wet_steps_);
       // The slanted pressure (eqs. 5.7, 5.8) scaled: above 1 it saturates, so the chop lands at
       // full breadth at once and keeps it, then lifts ragged.
       s.brush.k1 *= float(bite_), s.brush.k2 *= float(bite_), s.brush.k3 *= float(bite_);

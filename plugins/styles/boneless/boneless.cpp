@@ -139,10 +139,6 @@ class Boneless : public Style {
     const double scale = width_scale(f);
     const int band = std::max(1, int(std::lround(band_ * scale)));
     const int step = std::max(2, band);
-    // The wash lands at once, `wash_steps` before the diffusion ends: long enough for the bands
-    // to run together, not so long that the paper gathers the carbon into its absorbent papels
-    // (the longer a wash stays wet on Hsuan paper, the more it mottles).
-    const uint32_t lands = uint32_t(std::max(0, f.diffusion_steps - wash_steps_));
     std::vector<Stroke> out;
     for (int y = band / 2; y < H; y += band) {
       Stroke s;
@@ -163,7 +159,10 @@ class Boneless : public Style {
           s.brush.wetness = float(wetness_);
           s.brush.dry_out = 0;
           s.brush.ink_decreasing = 0;  // the tone comes from D alone, not from the band's length
-          s.start = lands, s.at_once = true;
+          // The wash lands at once, `wash_steps` before the diffusion ends: long enough for the
+          // bands to run together, not so long that the paper gathers the carbon into its
+          // absorbent papels (the longer a wash stays wet on Hsuan paper, the more it mottles).
+          lay_before_end(s, f, wash_steps_);
         }
         const float lum = v.luminance.at(x, y);
         // Far ranges keep a pale wash: the flat silhouettes of atmospheric perspective.

@@ -9,16 +9,13 @@ namespace {
 
 class HempFiber : public Style {
  public:
-  explicit HempFiber(const ParamSet& p) : p_(texture_params_from(p)), min_gap_(p.real("min_gap")) {}
+  explicit HempFiber(const ParamSet& p) : p_(texture_params_from(p)) {}
   std::vector<Stroke> strokes(const FrameView& f) const override {
-    RunOptions o = run_options(p_);
-    o.min_gap = min_gap_ * width_scale(f);
-    return strokes_along_runs(f, p_, o, Technique::Vertical);
+    return strokes_along_runs(f, p_, run_options(p_), Technique::Vertical);
   }
 
  private:
   TextureParams p_;
-  double min_gap_;
 };
 
 }  // namespace

@@ -9,20 +9,17 @@ namespace {
 
 class LotusLeaf : public Style {
  public:
-  explicit LotusLeaf(const ParamSet& p)
-      : p_(texture_params_from(p)), reach_(p.real("reach")), min_gap_(p.real("min_gap")) {}
+  explicit LotusLeaf(const ParamSet& p) : p_(texture_params_from(p)), reach_(p.real("reach")) {}
   std::vector<Stroke> strokes(const FrameView& f) const override {
     RunOptions o = run_options(p_);
     o.ridges_only = true;
     o.reach = reach_;
-    // Veins fan out from the ridge; where two meet in a ravine the later one ends.
-    o.min_gap = min_gap_ * width_scale(f);
     return strokes_along_runs(f, p_, o, Technique::Vertical);
   }
 
  private:
   TextureParams p_;
-  double reach_, min_gap_;
+  double reach_;
 };
 
 }  // namespace

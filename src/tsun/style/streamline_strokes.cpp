@@ -99,13 +99,17 @@ double seed_luminance(const FrameView& f, size_t s) {
 
 namespace {
 
+// Pixels along a run's points.
+double screen_length(const std::vector<V2f>& points) {
+  double length = 0;
+  for (size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).length();
+  return length;
+}
+
 // A stretch of a run ends: it is kept when it is long enough on screen, with its luminance the
 // mean over its points (`lum` their sum).
 bool keep_stretch(ScreenRun& run, double lum, double min_length, std::vector<ScreenRun>& out) {
-  double length = 0;
-  for (size_t i = 1; i < run.points.size(); ++i)
-    length += (run.points[i] - run.points[i - 1]).length();
-  if (run.points.size() < 2 || length < min_length) return false;
+  if (run.points.size() < 2 || screen_length(run.points) < min_length) return false;
   run.luminance = float(lum / double(run.points.size()));
   out.push_back(run);
   return true;
@@ -230,9 +234,7 @@ std::vector<ScreenRun> thin_crowded(const FrameView& f, std::vector<ScreenRun> r
       }
     }
     run.points.resize(end), run.depth.resize(end), run.index.resize(end);
-    double length = 0;
-    for (size_t i = 1; i < end; ++i) length += (run.points[i] - run.points[i - 1]).length();
-    if (end < 2 || length < min_length) continue;
+    if (end < 2 || screen_length(run.points) < min_length) continue;
     kept[r] = 1;
     for (size_t i = 0; i + 1 < end; ++i) placed.add(run.points[i], run.points[i + 1]);
   }

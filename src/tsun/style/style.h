@@ -1,6 +1,8 @@
 // A style decides which lines of a frame to paint and with what width and ink; the brush
 // paints them. Each style is one folder under plugins/styles/.
 #pragma once
+#include <algorithm>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -28,6 +30,13 @@ struct FrameView {
   // ink can flow at most (0: the ink is not diffused).
   int diffusion_steps = 0;
 };
+
+// Lays stroke `s` all at once, `steps` diffusion steps before the frame's diffusion ends (at
+// this style's first step when that is shorter): its ink flows that long and no longer.
+inline void lay_before_end(Stroke& s, const FrameView& f, int steps) {
+  s.start = uint32_t(std::max(0, f.diffusion_steps - steps));
+  s.at_once = true;
+}
 
 // The mist's share of the tone at a distance in this frame (0 for a frame without shading).
 inline double fog_at(const FrameView& f, double depth) {

@@ -54,6 +54,7 @@ TextureParams texture_params_from(const ParamSet& p) {
   t.dark_detail = p.real("dark_detail");
   t.perturb = p.real("perturb"), t.point_step = int(p.integer("point_step"));
   t.min_length = real("min_length", 0);
+  t.min_gap = real("min_gap", 0);
   t.fog_limit = p.real("fog_limit");
   t.dark_width = p.real("dark_width");
   t.wetness = real("wetness", -1);
@@ -148,8 +149,10 @@ RunOptions run_options(const TextureParams& p) {
 std::vector<Stroke> strokes_along_runs(const FrameView& f, const TextureParams& p,
                                        const RunOptions& options, Technique technique) {
   const DepthRange depths = depth_range(f.terrain);
+  RunOptions o = options;
+  o.min_gap = p.min_gap * width_scale(f);
   std::vector<Stroke> out;
-  for (const ScreenRun& run : visible_runs(f, p.region, options))
+  for (const ScreenRun& run : visible_runs(f, p.region, o))
     if (keep_run(f, p, run)) out.push_back(run_stroke(f, p, run, technique, depths));
   return out;
 }

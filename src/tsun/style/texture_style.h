@@ -14,6 +14,7 @@ struct TextureParams {
   double wetness;  // the brush's wetness for this style; negative: the scene's brush as it is
   int point_step;
   double min_length;
+  double min_gap;  // pixels at 1080 lines (min_gap_param); 0 for a style that does not declare it
   Region region;
 };
 
@@ -47,7 +48,8 @@ Stroke run_stroke(const FrameView& f, const TextureParams& p, const ScreenRun& r
 // The run options the parameters give (level of detail, point step, shortest run).
 RunOptions run_options(const TextureParams& p);
 
-// One stroke along each kept run (hemp-fiber, lotus-leaf).
+// One stroke along each kept run (hemp-fiber, lotus-leaf); a run ends where it joins another,
+// by the style's min_gap.
 std::vector<Stroke> strokes_along_runs(const FrameView& f, const TextureParams& p,
                                        const RunOptions& options, Technique technique);
 
