@@ -1,7 +1,6 @@
 #include "tsun/terrain/mesh.h"
 
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <cmath>
@@ -76,35 +75,55 @@ TriangleMesh triangulate(const PolygonMesh& mesh, MeshReport* report) {
 }
 
 std::vector<MeshEdge> build_edges(const TriangleMesh& mesh) {
-  // Each half-edge as (min vertex, max vertex, face); sorting brings the two sides together.
+  // Each half-edge as (min vertex, max vertex, face), bucketed by its min vertex (a counting
+  // sort: linear, where a comparison sort of millions of half-edges was the largest cost of
+  // loading a terrain), then each small bucket sorted by (max vertex, face). Edges come out
+  // ordered by (v0, v1), the faces of each in face order.
+  const size_t vertices = mesh.positions.size();
+  std::vector<uint32_t> bucket_start(vertices + 1, 0);
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) ++bucket_start[size_t(std::min(t[k], t[(k + 1) % 3])) + 1];
+  for (size_t v = 0; v < vertices; ++v) bucket_start[v + 1] += bucket_start[v];
   struct Half {
-    uint64_t key;
+    int other;  // the max vertex
     int face;
-    bool operator<(const Half& o) const { return key != o.key ? key < o.key : face < o.face; }
-  };
-  std::vector<Half> halves(mesh.triangles.size() * 3);
-  tbb::parallel_for(size_t(0), mesh.triangles.size(), [&](size_t f) {
-    const auto& t = mesh.triangles[f];
-    for (int k = 0; k < 3; ++k) {
-      uint64_t a = uint32_t(t[k]), b = uint32_t(t[(k + 1) % 3]);
-      if (a > b) std::swap(a, b);
-      halves[f * 3 + k] = {(a << 32) | b, int(f)};
+    bool operator<(const Half& o) const {
+      return other != o.other ? other < o.other : face < o.face;
     }
+  };
+  std::vector<Half> halves(bucket_start[vertices]);
+  {
+    std::vector<uint32_t> fill(bucket_start.begin(), bucket_start.end() - 1);
+    for (size_t f = 0; f < mesh.triangles.size(); ++f) {
+      const auto& t = mesh.triangles[f];
+      for (int k = 0; k < 3; ++k) {
+        int a = t[k], b = t[(k + 1) % 3];
+        if (a > b) std::swap(a, b);
+        halves[fill[size_t(a)]++] = {b, int(f)};
+      }
+    }
+  }
+  tbb::parallel_for(size_t(0), vertices, [&](size_t v) {
+    // Faces went in in increasing order, so a stable sort by the other vertex would do; the
+    // full key keeps it obviously right.
+    std::sort(halves.begin() + bucket_start[v], halves.begin() + bucket_start[v + 1]);
   });
-  tbb::parallel_sort(halves.begin(), halves.end());
   std::vector<MeshEdge> edges;
   edges.reserve(halves.size() / 2 + 16);
-  for (size_t i = 0; i < halves.size();) {
-    size_t j = i + 1;
-    while (j < halves.size() && halves[j].key == halves[i].key) ++j;
-    int v0 = int(halves[i].key >> 32), v1 = int(halves[i].key & 0xffffffffu);
-    if (j - i == 2) {
-      edges.push_back({v0, v1, halves[i].face, halves[i + 1].face});
-    } else {
-      // A border (one face) or a non-manifold edge (three or more): each face sees a border.
-      for (size_t k = i; k < j; ++k) edges.push_back({v0, v1, halves[k].face, -1});
+  for (size_t v = 0; v < vertices; ++v) {
+    const size_t end = bucket_start[v + 1];
+    for (size_t i = bucket_start[v]; i < end;) {
+      size_t j = i + 1;
+      while (j < end && halves[j].other == halves[i].other) ++j;
+      const int v0 = int(v), v1 = halves[i].other;
+      if (j - i == 2) {
+        edges.push_back({v0, v1, halves[i].face, halves[i + 1].face});
+      } else {
+        // A border (one face) or a non-manifold edge (three or more): each face sees a border.
+        for (size_t k = i; k < j; ++k) edges.push_back({v0, v1, halves[k].face, -1});
+      }
+      i = j;
     }
-    i = j;
   }
   return edges;
 }
