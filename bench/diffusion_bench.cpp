@@ -19,7 +19,7 @@ constexpr double kBytesPerUpdate = 4 * (1 + 2 + 4 + 9 + 8 + 2) + 4 * (8 + 1 + 2 
 
 struct Frame {
   BenchShot shot;
-  std::vector<InkDeposit> deposits;
+  TiledDeposits deposits;
   Frame() {
     const Scene& scene = shot.scene;
     const ViewCamera camera = shot.shot.camera(1);

@@ -567,9 +567,9 @@ TEST(HairyBrush, EveryDeclaredParameterChangesTheStrokes) {
     v.id = 1;
     Stroke s = stroke_through({V2f(20, 110), V2f(160, 95), V2f(300, 115)}, 6, 20, 1, brush);
     s.id = 2, s.technique = Technique::Slanted;
-    std::vector<InkDeposit> deposits;
+    TiledDeposits deposits;
     paint_strokes({v, s}, 4, 320, 150, 16, deposits);
-    return deposits;
+    return deposits.flat();
   };
   auto same = [](const std::vector<InkDeposit>& a, const std::vector<InkDeposit>& b) {
     if (a.size() != b.size()) return false;

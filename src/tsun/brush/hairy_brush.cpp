@@ -526,7 +526,7 @@ BrushStats paint_tiles(const std::vector<Stroke>& strokes, uint64_t seed, int W,
                     [&](size_t i) { prepared[i] = brush.prepare(strokes[order[i]], W, H); });
 
   // Tiles of the canvas, each with the strokes that touch it, in paint order.
-  constexpr int kTile = 64;
+  constexpr int kTile = TiledDeposits::kTile;  // the diffusion lays these tiles in parallel
   const int tx = (W + kTile - 1) / kTile, ty = (H + kTile - 1) / kTile;
   std::vector<std::vector<uint32_t>> tiles(size_t(tx) * ty);
   for (size_t i = 0; i < prepared.size(); ++i) {
@@ -563,20 +563,14 @@ BrushStats paint_strokes(const std::vector<Stroke>& strokes, uint64_t seed, Canv
 }
 
 BrushStats paint_strokes(const std::vector<Stroke>& strokes, uint64_t seed, int W, int H,
-                         float segment_pixels, std::vector<InkDeposit>& deposits) {
-  const int tiles = ((W + 63) / 64) * ((H + 63) / 64);
-  std::vector<std::vector<InkDeposit>> per_tile{size_t(tiles)};
+                         float segment_pixels, TiledDeposits& deposits) {
+  deposits = TiledDeposits(W, H);
   return paint_tiles(
       strokes, seed, W, H,
       [&](size_t t) {
-        return PaintTarget{nullptr, &per_tile[t], segment_pixels};
+        return PaintTarget{nullptr, &deposits.tiles[t], segment_pixels};
       },
-      [&] {
-        size_t n = deposits.size();
-        for (const auto& d : per_tile) n += d.size();
-        deposits.reserve(n);
-        for (const auto& d : per_tile) deposits.insert(deposits.end(), d.begin(), d.end());
-      });
+      [] {});
 }
 
 }  // namespace tsun

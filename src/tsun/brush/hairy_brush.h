@@ -83,8 +83,8 @@ struct BrushStats {
 // a tile, so the pixels are the same for any thread count.
 BrushStats paint_strokes(const std::vector<Stroke>& strokes, uint64_t seed, Canvas& canvas);
 
-// The same, as deposits for ink diffusion (in tile order, then stroke order: deterministic).
+// The same, as deposits for ink diffusion: each tile's in stroke order (deterministic).
 BrushStats paint_strokes(const std::vector<Stroke>& strokes, uint64_t seed, int width, int height,
-                         float segment_pixels, std::vector<InkDeposit>& deposits);
+                         float segment_pixels, TiledDeposits& deposits);
 
 }  // namespace tsun

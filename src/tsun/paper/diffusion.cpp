@@ -5,8 +5,11 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstring>
+#include <limits>
+#include <stdexcept>
 
 namespace tsun {
 
@@ -101,9 +104,17 @@ class InkFlow {
   }
 
   // A deposit: the paper takes `uptake` of it at once, the rest waits on the surface.
+  // Makes the buffers of a carbon plane before ink of its layer and size first arrives (in
+  // one thread: lay() then runs in parallel and only writes into them).
+  void use_plane(int plane) {
+    carbon(cur_, plane), carbon(1 - cur_, plane), surface_carbon(plane), inked(plane);
+  }
+  // One deposit, on planes made by use_plane(). Deposits of different 64x64 tiles touch
+  // different papels and different diffusion tiles, so tiles may be laid in parallel.
   void lay(const InkDeposit& d) {
     const int x = int(d.papel % uint32_t(W_)), y = int(d.papel / uint32_t(W_));
     const size_t i = paper_.index(x, y);
+    const size_t t = tile_of(x, y);
     const float now = params_.uptake, later = 1 - params_.uptake;
     water_[cur_][i] += d.water * now;
     surface_water_[i] += d.water * later;
@@ -111,13 +122,11 @@ class InkFlow {
     for (int c = 0; c < kClasses; ++c) {
       if (amount[c] <= 0) continue;
       const int plane = int(d.layer) * kClasses + c;
-      carbon(cur_, plane)[i] += amount[c] * now;
-      surface_carbon(plane)[i] += amount[c] * later;
-      on_surface_[plane][tile_of(x, y)] = 1;
-      carbon(1 - cur_, plane);  // both buffers exist from now on
-      inked(plane)[tile_of(x, y)] = 1;
+      carbon_[cur_][plane][i] += amount[c] * now;
+      surface_carbon_[plane][i] += amount[c] * later;
+      on_surface_[plane][t] = 1;
+      inked_[plane][t] = 1;
     }
-    const size_t t = tile_of(x, y);
     wet_[t] = 1, surface_[t] = 1;
   }
 
@@ -573,31 +582,92 @@ class InkFlow {
 
 }  // namespace
 
+TiledDeposits::TiledDeposits(int width, int height)
+    : width(width), height(height), tiles_x((width + kTile - 1) / kTile) {
+  tiles.resize(size_t(tiles_x) * size_t((height + kTile - 1) / kTile));
+}
+
+size_t TiledDeposits::tile_of(uint32_t papel) const {
+  const uint32_t x = papel % uint32_t(width), y = papel / uint32_t(width);
+  return size_t(y / kTile) * size_t(tiles_x) + x / kTile;
+}
+
+size_t TiledDeposits::size() const {
+  size_t n = 0;
+  for (const auto& t : tiles) n += t.size();
+  return n;
+}
+
+std::vector<InkDeposit> TiledDeposits::flat() const {
+  std::vector<InkDeposit> all;
+  all.reserve(size());
+  for (const auto& t : tiles) all.insert(all.end(), t.begin(), t.end());
+  return all;
+}
+
 DiffusionStats diffuse(const PaperSheet& paper, const PaperParams& params,
-                       const DiffusionSettings& settings, std::vector<InkDeposit> deposits,
+                       const DiffusionSettings& settings, const std::vector<InkDeposit>& deposits,
                        Canvas& canvas) {
+  TiledDeposits tiled(paper.width, paper.height);
+  for (const InkDeposit& d : deposits) tiled.add(d);
+  return diffuse(paper, params, settings, std::move(tiled), canvas);
+}
+
+DiffusionStats diffuse(const PaperSheet& paper, const PaperParams& params,
+                       const DiffusionSettings& settings, TiledDeposits deposits, Canvas& canvas) {
+  static_assert(TiledDeposits::kTile % kTile == 0, "a deposit tile holds whole diffusion tiles");
+  if (deposits.width != paper.width || deposits.height != paper.height)
+    throw std::logic_error("diffuse: the deposits are for a sheet of another size");
   DiffusionStats stats;
-  // Deposits by step, keeping their given order within a step.
-  std::stable_sort(deposits.begin(), deposits.end(),
-                   [](const InkDeposit& a, const InkDeposit& b) { return a.step < b.step; });
-  for (const InkDeposit& d : deposits) {
-    stats.water_in += d.water;
-    stats.carbon_in += double(d.fine) + d.coarse;
-  }
+  std::vector<std::vector<InkDeposit>>& tiles = deposits.tiles;
+  // Each tile's deposits by step, keeping their painted order within a step.
+  tbb::parallel_for(size_t(0), tiles.size(), [&](size_t t) {
+    std::stable_sort(tiles[t].begin(), tiles[t].end(),
+                     [](const InkDeposit& a, const InkDeposit& b) { return a.step < b.step; });
+    tiles[t].shrink_to_fit();
+  });
   InkFlow flow(paper, params, settings, int(canvas.layer_names().size()));
-  size_t next = 0;
+  std::vector<size_t> next(tiles.size(), 0), until(tiles.size(), 0);
+  size_t left = deposits.size();
+  std::vector<uint8_t> planes_used;
+  // Lays every deposit not yet laid of the steps up to `step`. First, in one thread, step by
+  // step and tile after tile (the order in which one list sorted by step would be laid), the
+  // sums and the carbon planes they need; then the tiles in parallel. Adds the water laid to
+  // `laid` when given.
+  auto lay_until = [&](uint32_t step, double* laid) {
+    for (size_t t = 0; t < tiles.size(); ++t) {
+      size_t i = next[t];
+      for (; i < tiles[t].size() && tiles[t][i].step <= step; ++i) {
+        const InkDeposit& d = tiles[t][i];
+        if (laid) *laid += d.water;
+        stats.water_in += d.water;
+        stats.carbon_in += double(d.fine) + d.coarse;
+        const size_t plane = size_t(d.layer) * kClasses;
+        if (planes_used.size() < plane + kClasses) planes_used.resize(plane + kClasses, 0);
+        if (d.fine > 0 && !planes_used[plane]) flow.use_plane(int(plane)), planes_used[plane] = 1;
+        if (d.coarse > 0 && !planes_used[plane + 1])
+          flow.use_plane(int(plane + 1)), planes_used[plane + 1] = 1;
+      }
+      until[t] = i;
+      left -= i - next[t];
+    }
+    tbb::parallel_for(size_t(0), tiles.size(), [&](size_t t) {
+      for (size_t i = next[t]; i < until[t]; ++i) {
+        assert(deposits.tile_of(tiles[t][i].papel) == t);
+        flow.lay(tiles[t][i]);
+      }
+      next[t] = until[t];
+    });
+  };
   double laid_water = 0;
   int step = 0;
   for (; step < settings.max_steps; ++step) {
-    for (; next < deposits.size() && deposits[next].step <= uint32_t(step); ++next) {
-      flow.lay(deposits[next]);
-      laid_water += deposits[next].water;
-    }
+    lay_until(uint32_t(step), &laid_water);
     flow.refill();
     flow.step();
     stats.papel_updates += flow.papels_ran();
     stats.water_evaporated += flow.take_evaporated();
-    const bool all_laid = next == deposits.size() && !flow.surface_left();
+    const bool all_laid = left == 0 && !flow.surface_left();
     // Done when the water is nearly gone, or when none of it moves any more (what is left
     // only evaporates, and the carbon stays where it is).
     if (all_laid && (flow.water() <= settings.stop_water * laid_water || !flow.flowed())) {
@@ -606,7 +676,7 @@ DiffusionStats diffuse(const PaperSheet& paper, const PaperParams& params,
     }
   }
   // Segments not yet laid when the steps ran out land as they are.
-  for (; next < deposits.size(); ++next) flow.lay(deposits[next]);
+  lay_until(std::numeric_limits<uint32_t>::max(), nullptr);
   stats.steps = step;
   flow.finish(canvas, stats);
   return stats;

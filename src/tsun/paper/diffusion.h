@@ -40,10 +40,31 @@ struct DiffusionStats {
   uint64_t papel_updates = 0;  // papels simulated, summed over the steps
 };
 
+// A frame's deposits as the brush paints them: one list per 64x64-papel tile of the sheet
+// (row-major), each in the order its strokes were painted. A tile's deposits land only on its
+// own papels, so the diffusion lays the tiles in parallel and every papel still receives its
+// ink in the same order; nothing is copied into one long list.
+struct TiledDeposits {
+  static constexpr int kTile = 64;
+  int width = 0, height = 0, tiles_x = 0;
+  std::vector<std::vector<InkDeposit>> tiles;
+
+  TiledDeposits() = default;
+  TiledDeposits(int width, int height);
+  size_t tile_of(uint32_t papel) const;
+  void add(const InkDeposit& d) { tiles[tile_of(d.papel)].push_back(d); }  // after the others
+  size_t size() const;
+  std::vector<InkDeposit> flat() const;  // tile after tile, each as painted
+};
+
 // Lays the deposits on the paper over time and lets them diffuse; the canvas receives each
-// layer's ink density (carbon over capacity, 4.4.4) and the water left.
+// layer's ink density (carbon over capacity, 4.4.4) and the water left. Deposits of one step
+// land in the order given (for a papel, the only order that matters).
 DiffusionStats diffuse(const PaperSheet& paper, const PaperParams& params,
-                       const DiffusionSettings& settings, std::vector<InkDeposit> deposits,
+                       const DiffusionSettings& settings, TiledDeposits deposits, Canvas& canvas);
+// The same for any list of deposits (a drop, a test), put in their tiles first.
+DiffusionStats diffuse(const PaperSheet& paper, const PaperParams& params,
+                       const DiffusionSettings& settings, const std::vector<InkDeposit>& deposits,
                        Canvas& canvas);
 
 }  // namespace tsun

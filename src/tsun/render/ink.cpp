@@ -21,7 +21,7 @@ InkResult lay_ink(const std::vector<Stroke>& strokes, uint64_t seed,
     out.brush_seconds = since(t0);
     return out;
   }
-  std::vector<InkDeposit> deposits;
+  TiledDeposits deposits;
   out.brush = paint_strokes(strokes, seed, W, H, settings.segment_pixels, deposits);
   out.brush_seconds = since(t0);
   t0 = std::chrono::steady_clock::now();
