@@ -32,7 +32,7 @@ BristleSums sum_bristles_reference(const BristleArrays& b, size_t i0, size_t i1,
         b.share[i];
     // The centre was at sigma when this bristle passed over the pixel.
     const float sigma = px.s - px.short_axis * b.along[i];
-    const float passes = (sigma >= 0) & (sigma <= px.length) ? footprint : 0.0f;
+    const float passes = ((sigma >= 0) & (sigma <= px.length)) ? footprint : 0.0f;
     // In a dry-out gap (the row's 0-255: how dry).
     const uint8_t* row = px.dry + b.dry_offset[i] + j;
     const float wet = 1 - (row[0] + float(row[1] - row[0]) * frac) * kDryScale;
