@@ -11,7 +11,7 @@ target_compile_definitions(tsun_unit_tests PRIVATE TSUN_SOURCE_DIR="${CMAKE_SOUR
   TSUN_TEST_CACHE_DIR="${TSUN_TEST_CACHE_DIR}")
 target_include_directories(tsun_unit_tests PRIVATE support)
 target_link_libraries(tsun_unit_tests PRIVATE tsun_styles tsun_core GTest::gtest GTest::gtest_main)
-gtest_discover_tests(tsun_unit_tests DISCOVERY_TIMEOUT 60
+gtest_discover_tests(tsun_unit_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
   PROPERTIES FIXTURES_REQUIRED test_cache)
 
 # End to end: the tsun command on the sample and on bad input.
@@ -27,8 +27,15 @@ target_link_libraries(tsun_e2e_tests PRIVATE tsun_core GTest::gtest GTest::gtest
 add_dependencies(tsun_e2e_tests tsun)
 # Seconds an end-to-end test may take (the sanitize preset allows more: ASan is slower).
 set(TSUN_E2E_TIMEOUT 600 CACHE STRING "Seconds an end-to-end test may take")
-gtest_discover_tests(tsun_e2e_tests DISCOVERY_TIMEOUT 60
+gtest_discover_tests(tsun_e2e_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
   PROPERTIES TIMEOUT ${TSUN_E2E_TIMEOUT} FIXTURES_REQUIRED test_cache)
+# (NO_PRETTY_VALUES: a name with " # GetParam() = ..." in it has spaces, which ctest's record of
+# each test's time cannot hold, so those tests were always started last.)
+
+# How long the longest tests take (seconds, release; test_costs.cmake): ctest starts the longest
+# first even on a fresh clone, which has no record of its own yet, so the run does not end on
+# one long test while the other core idles.
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/test_costs.cmake)
 
 # The shipped OCIO config must pass OpenColorIO's own checker (its exit status and its report).
 add_test(NAME ocio_config_passes_ociocheck
@@ -51,8 +58,8 @@ target_compile_definitions(tsun_e2e_tests PRIVATE TSUN_BUILD_DIR="${CMAKE_BINARY
 # The farm: a real one-node Slurm (munged, slurmctld, slurmd started and stopped by the test).
 add_test(NAME farm_slurm_shot COMMAND ${CMAKE_SOURCE_DIR}/tests/farm/slurm_test.sh
          $<TARGET_FILE:tsun> ${CMAKE_SOURCE_DIR} ${TSUN_TEST_CACHE_DIR})
-set_tests_properties(farm_slurm_shot PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE
-                     FIXTURES_REQUIRED test_cache)
+set_tests_properties(farm_slurm_shot PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77
+                     FIXTURES_REQUIRED test_cache COST 190)  # seconds under the sanitizers
 add_test(NAME farm_submit_plans_and_refuses COMMAND ${CMAKE_SOURCE_DIR}/tests/farm/submit_args_test.sh
          $<TARGET_FILE:tsun> ${CMAKE_SOURCE_DIR})
 
