@@ -93,7 +93,7 @@ target_link_libraries(tsun_core PUBLIC
 # parsers and readers. The rasteriser, brush, diffusion and styles stay without its comparison
 # tracing, so the sanitized test suite runs at ASan's speed.
 if(TSUN_FUZZ)
-  set_property(SOURCE
+  set(_tsun_fuzzed_sources
     src/tsun/core/error.cpp src/tsun/core/path.cpp src/tsun/core/image_file.cpp
     src/tsun/core/budget.cpp src/tsun/core/params.cpp src/tsun/core/yaml_reader.cpp
     src/tsun/core/config_path.cpp src/tsun/core/presets.cpp src/tsun/style/registry.cpp
@@ -103,9 +103,24 @@ if(TSUN_FUZZ)
     src/tsun/terrain/mesh_file_reader.cpp src/tsun/terrain/registry.cpp
     src/tsun/surface/surface_cache.cpp src/tsun/brush/brush_params.cpp
     src/tsun/brush/strokes_file.cpp src/tsun/paper/paper_params.cpp
-    src/tsun/picture/painting_file.cpp
-    APPEND PROPERTY COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+    src/tsun/picture/painting_file.cpp)
+  set_property(SOURCE ${_tsun_fuzzed_sources} APPEND PROPERTY COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+  # A precompiled header must be compiled with the same instrumentation as the file using it.
+  set_property(SOURCE ${_tsun_fuzzed_sources} PROPERTY SKIP_PRECOMPILE_HEADERS ON)
 endif()
+
+# Precompiled headers (src/tsun/precompiled.h): the standard library, fmt, TBB and Imath are
+# parsed once per target rather than once per file. Files built with options of their own
+# (-fno-math-errno above, the fuzzers' coverage) parse them as usual.
+option(TSUN_PRECOMPILED_HEADERS "Precompile the common headers (faster builds)" ON)
+function(tsun_precompile target)
+  if(TSUN_PRECOMPILED_HEADERS)
+    target_precompile_headers(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src/tsun/precompiled.h ${ARGN})
+  endif()
+endfunction()
+tsun_precompile(tsun_core)
+set_source_files_properties(src/tsun/brush/hairy_brush.cpp src/tsun/brush/bristle_sums.cpp
+                            PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 
 add_subdirectory(plugins/styles)
 
@@ -113,6 +128,7 @@ add_executable(tsun src/cmd/main.cpp src/cmd/info.cpp src/cmd/progress.cpp src/c
   src/cmd/stroke.cpp src/cmd/drop.cpp src/cmd/paint2d.cpp
   src/cmd/stats_json.cpp)
 target_compile_options(tsun PRIVATE -Wall -Wextra)
+tsun_precompile(tsun)
 target_link_libraries(tsun PRIVATE tsun_styles tsun_core CLI11::CLI11 nlohmann_json::nlohmann_json
   ${CMAKE_DL_LIBS})
 # Plugins (plugins/loadable) take tsun's symbols from the executable.

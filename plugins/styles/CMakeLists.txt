@@ -8,6 +8,7 @@ endfunction()
 
 add_library(tsun_styles STATIC)
 target_link_libraries(tsun_styles PUBLIC tsun_core)
+tsun_precompile(tsun_styles)
 file(GLOB _style_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*")
 list(SORT _style_dirs)
 foreach(_dir IN LISTS _style_dirs)

@@ -1,5 +1,7 @@
 #include "drop.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <fmt/format.h>
 
 #include <cmath>

@@ -1,5 +1,7 @@
 #include "tsun/brush/strokes_file.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include "tsun/brush/bristles.h"
 #include "tsun/core/budget.h"
 

@@ -1,5 +1,7 @@
 #include "tsun/core/presets.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <fmt/format.h>
 
 #include <algorithm>

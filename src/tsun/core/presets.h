@@ -5,10 +5,9 @@
 #include <string>
 #include <vector>
 
-#include <yaml-cpp/yaml.h>
-
 #include "tsun/core/error.h"
 #include "tsun/core/params.h"
+#include "tsun/core/yaml_fwd.h"
 
 namespace tsun {
 

@@ -1,5 +1,7 @@
 #include "tsun/core/yaml_reader.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <fmt/format.h>
 
 #include <cmath>

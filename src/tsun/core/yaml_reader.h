@@ -2,8 +2,6 @@
 // checked with the place it came from, a line and column in the file or the --set that gave
 // it, so a typo fails loudly at its position instead of rendering the wrong picture.
 #pragma once
-#include <yaml-cpp/yaml.h>
-
 #include <array>
 #include <cstdint>
 #include <initializer_list>
@@ -13,6 +11,7 @@
 #include "tsun/core/error.h"
 #include "tsun/core/math.h"
 #include "tsun/core/params.h"
+#include "tsun/core/yaml_fwd.h"
 
 namespace tsun {
 

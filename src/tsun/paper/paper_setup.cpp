@@ -1,5 +1,7 @@
 #include "tsun/paper/paper_setup.h"
 
+#include <yaml-cpp/yaml.h>
+
 namespace tsun {
 
 PaperSetup read_paper_setup(const YamlReader& r, const YAML::Node& root, const std::string& folder,

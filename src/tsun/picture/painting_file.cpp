@@ -1,5 +1,7 @@
 #include "tsun/picture/painting_file.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include "tsun/core/budget.h"
 
 #include <fmt/format.h>
