@@ -34,8 +34,7 @@ test: build
 # float-cast-overflow, and _GLIBCXX_ASSERTIONS. Every test of `make test` runs under it (ctest,
 # with the sanitize test preset's ASAN_OPTIONS and UBSAN_OPTIONS), then each libFuzzer target for
 # FUZZ_SECONDS, two at a time. (`make test`'s release build has _GLIBCXX_ASSERTIONS too.)
-# Measured on a quiet 2-core machine: the tests 20 min (185, clean), fuzzers 3; with make test and
-# both builds about 45 min, past CI's 40 (docs/building.md).
+# .ci/run runs it after `make test` (docs/building.md has the times).
 FUZZ_SECONDS ?= 60
 SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 test-sanitize: deps
