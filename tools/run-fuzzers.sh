@@ -39,11 +39,13 @@ seed text 01 "$b"/strokes/*.yaml "$src"/samples/strokes/*.yaml
 seed text 02 "$b"/camera/*.chan
 printf '\x031-24x2,5,10-12' > "$work/text/frames"
 seed cache "" "$b"/cache/*.tsurf
-# FUZZ_JOBS fuzzers at a time (default 1).
-jobs=${FUZZ_JOBS:-1}
+# FUZZ_JOBS fuzzers at a time (default 1). FUZZ_SEED (default 1) fixes libFuzzer's mutations, so
+# CI tries the same inputs on every run of a commit and fails only where the code changed; give
+# another seed by hand to explore further.
+jobs=${FUZZ_JOBS:-1} fuzz_seed=${FUZZ_SEED:-1}
 fuzz() {
   local name=$1
-  if ! (cd "$work" && "$bin/tsun_fuzz_$name" -max_total_time="$seconds" -timeout=20 \
+  if ! (cd "$work" && "$bin/tsun_fuzz_$name" -max_total_time="$seconds" -timeout=20 -seed="$fuzz_seed" \
           -rss_limit_mb=3072 -print_final_stats=0 -artifact_prefix="$artifacts/$name-" \
           "$work/$name" > "$work/$name.log" 2>&1); then
     tail -40 "$work/$name.log" >&2

@@ -155,6 +155,7 @@ case("render", put(t + "fuzz_off_control_char_magic.off", base64.b64decode("T0ZG
 case("render", put(t + "fuzz_ply_bad_version.ply", base64.b64decode("cGx5CmZvcm1hdCBhc2NpaSAmLjAKZWxlbWVudCB2ZXJ0ZXggMwpwcm9wZXJ0eSBmbG9hdCB4CnByb3BlcnR5IGZsb2F0IHkKcHJvcGVydHkgZmxvYXQgegplbGVtZW50IGZhY2UgMQpwcm9wZXJ0eSBsaXN0IHVjaGFyIGludCB2ZXJ0ZXhfaW5kaWMqcwplbmRfaGVhZGVyCjAgMCAwCjEgMA==")), "fuzz_ply_bad_version.ply:2:1: bad PLY header")
 # Found by tsun_fuzz_mesh: OpenMesh asserts on a face corner without its vertex.
 case("render", put(t + "fuzz_obj_corner_without_vertex.obj", base64.b64decode("diMvIHYyCjAwICAgMCAwCmYgLzEyIDMKCg==")), "fuzz_obj_corner_without_vertex.obj:3:3: face corner")
+case("render", put(t + "fuzz_obj_indented_corner.obj", base64.b64decode("diMvIHYxCjBGCjEgMTAKIGYgLzEyIDMKCg==")), "fuzz_obj_indented_corner.obj:4:4: face corner")
 # Found by tsun_fuzz_mesh: OpenMesh reads a property of an unknown type for ever.
 case("render", put(t + "fuzz_ply_unknown_type.ply", base64.b64decode("cGx5CmZvcm1hdCBhc2NpaSAxLjAKZWxlbWVudCB2ZXJ0ZXggMwpwcm9wZXJ0eSBmbG9hdCB4CnByb3BlcnR5IGZjb2FlbGVtZW4/cGVydHn/cwplbmRfaGVhZGVyCjUgMCAwCjEgMCAwCjAgMCAxCjMgMCAxIDIK")), "fuzz_ply_unknown_type.ply:5:1: bad PLY header")
 # Found by tsun_fuzz_mesh: OpenMesh sizes a face from past the end when there are no vertices.

@@ -34,18 +34,25 @@ void check_obj_coordinates(const std::string& path) {
   static const std::regex kCorner(R"(-?[0-9]+(/-?[0-9]*(/-?[0-9]*)?)?)");
   for (int line_no = 1; std::getline(in, line); ++line_no) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.size() >= 2 && line[0] == 'f' && (line[1] == ' ' || line[1] == '\t')) {
-      std::istringstream corners(line.substr(2));
+    // OpenMesh skips the white space before a keyword (" f /12 3" too, fuzzing).
+    const size_t lead = line.find_first_not_of(" \t");
+    if (lead == std::string::npos) continue;
+    auto keyword = [&](char k) {
+      return line.size() >= lead + 2 && line[lead] == k &&
+             (line[lead + 1] == ' ' || line[lead + 1] == '\t');
+    };
+    if (keyword('f')) {
+      std::istringstream corners(line.substr(lead + 2));
       for (std::string c; corners >> c;) {
         if (c[0] == '#') break;
         if (!std::regex_match(c, kCorner))
-          throw InputError({path, line_no, int(line.find(c, 2)) + 1},
+          throw InputError({path, line_no, int(line.find(c, lead + 2)) + 1},
                            fmt::format("face corner '{}' has no vertex number", c));
       }
       continue;
     }
-    if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t')) continue;
-    const char* p = line.c_str() + 1;
+    if (!keyword('v')) continue;
+    const char* p = line.c_str() + lead + 1;
     for (int k = 0; k < 3; ++k) {
       while (*p == ' ' || *p == '\t') ++p;
       const char* start = p;
