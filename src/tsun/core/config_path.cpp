@@ -18,15 +18,19 @@ std::vector<fs::path> config_folders() {
 
 }  // namespace
 
+// The error_code overloads: a name the file system refuses (too long, say) is not there, and the
+// caller reports it where the name was written; the throwing ones would end with no location.
 std::string find_config_file(const std::string& relative) {
+  std::error_code ec;
   for (const fs::path& f : config_folders())
-    if (fs::is_regular_file(f / relative)) return (f / relative).string();
+    if (fs::is_regular_file(f / relative, ec)) return (f / relative).string();
   return {};
 }
 
 std::string find_config_folder(const std::string& relative) {
+  std::error_code ec;
   for (const fs::path& f : config_folders())
-    if (fs::is_directory(f / relative)) return (f / relative).string();
+    if (fs::is_directory(f / relative, ec)) return (f / relative).string();
   return {};
 }
 

@@ -42,7 +42,8 @@ Preset find_preset(const PresetKind& kind, const std::string& name, const std::s
   if (fs::path(name).extension() == ".yaml") {
     fs::path p(name);
     if (p.is_relative()) p = fs::path(base) / p;
-    if (!fs::exists(p))
+    std::error_code ec;  // a name the file system refuses (too long) is not there either
+    if (!fs::exists(p, ec))
       throw InputError(where, fmt::format("no {} file '{}'", kind.what, p.string()));
     return load_preset(kind, p.lexically_normal().string());
   }

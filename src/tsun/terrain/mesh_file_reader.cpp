@@ -194,6 +194,22 @@ void check_declared_counts(const std::string& path) {
       throw InputError({path, 0, 0}, fmt::format("bad OFF header: {} faces on {} vertices", f, v));
     refuse("vertices", std::stod(v), binary ? 12 : 6);
     refuse("faces", std::stod(f), binary ? 16 : 8);
+    // OpenMesh 9 waits for ever at the end of a text file that stops before its vertices and
+    // faces ("OFF 1 0", fuzzing): the numbers must be there, x y z a vertex and at least
+    // "3 a b c" a face, after the magic word and the counts.
+    if (!binary) {
+      const double need = 3 + 3 * std::stod(v) + 4 * std::stod(f);
+      std::ifstream in(path, std::ios::binary);
+      double words = 0;
+      for (std::string line; words < need && std::getline(in, line);) {
+        std::istringstream ws(line.substr(0, line.find('#')));
+        for (std::string word; words < need && ws >> word;) ++words;
+      }
+      if (words < need)
+        throw InputError({path, 0, 0}, fmt::format("the OFF file ends before its {} vertices and "
+                                                   "{} faces (truncated?)",
+                                                   v, f));
+    }
   } else if (ext == ".stl" && head.rfind("solid", 0) != 0 && size >= 84) {
     uint32_t triangles = 0;
     std::memcpy(&triangles, head.data() + 80, 4);
