@@ -178,7 +178,12 @@ void check_declared_counts(const std::string& path) {
     // [ST][C][N][4]OFF and nothing else: OpenMesh takes the counts from after the first few
     // bytes, so "OFF\x14" + "4000000000" read as one word hid four billion vertices (fuzzing).
     static const std::regex kMagic("(ST)?C?N?4?OFF");
-    if (!std::regex_match(magic, kMagic))
+    // ...followed by a space or a line's end: after "OFF\v" OpenMesh reads other counts than
+    // these (fuzzing: it reserved for billions of vertices).
+    const size_t after = head.find(magic) + magic.size();
+    const bool separated =
+        after < head.size() && (head[after] == ' ' || head[after] == '\n' || head[after] == '\r');
+    if (!std::regex_match(magic, kMagic) || !separated)
       throw InputError({path, 1, 1},
                        "bad OFF header: the file must start with OFF (or STOFF, COFF, NOFF, "
                        "4OFF, ...) and a space");
