@@ -156,13 +156,14 @@ case("render", put(t + "fuzz_ply_bad_version.ply", base64.b64decode("cGx5CmZvcm1
 # Found by tsun_fuzz_mesh: OpenMesh asserts on a face corner without its vertex.
 case("render", put(t + "fuzz_obj_corner_without_vertex.obj", base64.b64decode("diMvIHYyCjAwICAgMCAwCmYgLzEyIDMKCg==")), "fuzz_obj_corner_without_vertex.obj:3:3: face corner")
 case("render", put(t + "fuzz_obj_indented_corner.obj", base64.b64decode("diMvIHYxCjBGCjEgMTAKIGYgLzEyIDMKCg==")), "fuzz_obj_indented_corner.obj:4:4: face corner")
-case("render", put(t + "fuzz_off_ends_before_its_vertices.off", "OFF 1 0\n"), "fuzz_off_ends_before_its_vertices.off: the OFF file ends before")
+case("render", put(t + "fuzz_off_ends_before_its_vertices.off", "OFF 1 0 0\n"), "fuzz_off_ends_before_its_vertices.off: the OFF file ends before")
 case("render", put(t + "fuzz_off_vertical_tab_after_magic.off", "OFF\x0b0  0\n"), "fuzz_off_vertical_tab_after_magic.off:1:1: bad OFF header")
+case("render", put(t + "fuzz_off_no_edge_count.off", "OFF 0 0\n"), "fuzz_off_no_edge_count.off: bad OFF header")
 case("render", put("scene/fuzz_preset_name_too_long.yaml", "terrain: {source: dem.png}\npaper: {preset: " + "x" * 300 + "}\n"), "fuzz_preset_name_too_long.yaml:2:17: no paper preset")
 # Found by tsun_fuzz_mesh: OpenMesh reads a property of an unknown type for ever.
 case("render", put(t + "fuzz_ply_unknown_type.ply", base64.b64decode("cGx5CmZvcm1hdCBhc2NpaSAxLjAKZWxlbWVudCB2ZXJ0ZXggMwpwcm9wZXJ0eSBmbG9hdCB4CnByb3BlcnR5IGZjb2FlbGVtZW4/cGVydHn/cwplbmRfaGVhZGVyCjUgMCAwCjEgMCAwCjAgMCAxCjMgMCAxIDIK")), "fuzz_ply_unknown_type.ply:5:1: bad PLY header")
 # Found by tsun_fuzz_mesh: OpenMesh sizes a face from past the end when there are no vertices.
-case("render", put(t + "fuzz_off_faces_without_vertices.off", base64.b64decode("T0ZGCzAgIDEK")), "fuzz_off_faces_without_vertices.off: bad OFF header")
+case("render", put(t + "fuzz_off_faces_without_vertices.off", "OFF 0 1 0\n3 0 0 0\n"), "fuzz_off_faces_without_vertices.off: bad OFF header")
 case("render", put(t + "ply_negative_count.ply", PLY.format(v=3, f=-1) + "0 0 0\n1 0 0\n0 0 1\n"), "ply_negative_count.ply:7:1: bad PLY header")
 case("render", put(t + "fuzz_png_chunk_past_end.png", base64.b64decode("iVBORw0KGgoAAAANSUhEUgAAABAAAAAQEAAAAABqCHz+AAAACW9GRnMAAAAAAAAAAADaKnRpZmYAbHRFWHQpRXhpZjpJbWFnZUhpc3RvcnkAb2lpb3Rvb2wgLS1wYXR0ZXJuIGNoZWNrZXI6d2lkdGg9ODpoZWlnaHQ9NCAxNngxNiAxIC1kIHVpbnQxNiAtbyAvdG1wcC83dG1fcnlxaTI3L2Jhc2UucG5nbEu2HAAAAHl0RVh0U28=")), "fuzz_png_chunk_past_end.png: cannot read height map: PNG chunk")
 

@@ -190,10 +190,12 @@ void check_declared_counts(const std::string& path) {
     const bool binary = text.find("BINARY") != std::string::npos;
     if (binary) w >> magic;  // the word BINARY
     // Whole numbers only: OpenMesh reads "3-1" as 3 and then -1 as four billion faces.
-    std::string v, f;
-    if (!(w >> v >> f) || !whole_number(v) || !whole_number(f))
+    // All three counts: without the edge count OpenMesh 9 reserves for garbage ("OFF 0 0",
+    // fuzzing: 37 GB).
+    std::string v, f, e;
+    if (!(w >> v >> f >> e) || !whole_number(v) || !whole_number(f) || !whole_number(e))
       throw InputError({path, 0, 0},
-                       "bad OFF header: the vertex and face counts must be whole numbers");
+                       "bad OFF header: the vertex, face and edge counts must be whole numbers");
     // OpenMesh 9 reads a face of a mesh without vertices from past the end: sizes from garbage.
     if (std::stod(f) > 0 && std::stod(v) < 3)
       throw InputError({path, 0, 0}, fmt::format("bad OFF header: {} faces on {} vertices", f, v));
