@@ -159,6 +159,7 @@ case("render", put(t + "fuzz_obj_indented_corner.obj", base64.b64decode("diMvIHY
 case("render", put(t + "fuzz_off_ends_before_its_vertices.off", "OFF 1 0 0\n"), "fuzz_off_ends_before_its_vertices.off: the OFF file ends before")
 case("render", put(t + "fuzz_off_vertical_tab_after_magic.off", "OFF\x0b0  0\n"), "fuzz_off_vertical_tab_after_magic.off:1:1: bad OFF header")
 case("render", put(t + "fuzz_off_no_edge_count.off", "OFF 0 0\n"), "fuzz_off_no_edge_count.off: bad OFF header")
+case("render", put(t + "fuzz_off_no_vertices_no_faces.off", "OFF 0 0 00 0"), "fuzz_off_no_vertices_no_faces.off: bad OFF header")
 case("render", put("scene/fuzz_preset_name_too_long.yaml", "terrain: {source: dem.png}\npaper: {preset: " + "x" * 300 + "}\n"), "fuzz_preset_name_too_long.yaml:2:17: no paper preset")
 # Found by tsun_fuzz_mesh: OpenMesh reads a property of an unknown type for ever.
 case("render", put(t + "fuzz_ply_unknown_type.ply", base64.b64decode("cGx5CmZvcm1hdCBhc2NpaSAxLjAKZWxlbWVudCB2ZXJ0ZXggMwpwcm9wZXJ0eSBmbG9hdCB4CnByb3BlcnR5IGZjb2FlbGVtZW4/cGVydHn/cwplbmRfaGVhZGVyCjUgMCAwCjEgMCAwCjAgMCAxCjMgMCAxIDIK")), "fuzz_ply_unknown_type.ply:5:1: bad PLY header")

@@ -196,7 +196,11 @@ void check_declared_counts(const std::string& path) {
     if (!(w >> v >> f >> e) || !whole_number(v) || !whole_number(f) || !whole_number(e))
       throw InputError({path, 0, 0},
                        "bad OFF header: the vertex, face and edge counts must be whole numbers");
-    // OpenMesh 9 reads a face of a mesh without vertices from past the end: sizes from garbage.
+    // A mesh with no vertices or no faces is no terrain, and OpenMesh 9 reserves for garbage on
+    // some such headers ("OFF 0 0 00 0", fuzzing); one reading faces on fewer than three
+    // vertices sizes them from past the end.
+    if (std::stod(f) == 0 || std::stod(v) == 0)
+      throw InputError({path, 0, 0}, fmt::format("bad OFF header: {} faces on {} vertices", f, v));
     if (std::stod(f) > 0 && std::stod(v) < 3)
       throw InputError({path, 0, 0}, fmt::format("bad OFF header: {} faces on {} vertices", f, v));
     refuse("vertices", std::stod(v), binary ? 12 : 6);
