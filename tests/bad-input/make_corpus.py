@@ -156,7 +156,7 @@ case("render", put(t + "fuzz_ply_bad_version.ply", base64.b64decode("cGx5CmZvcm1
 # Found by tsun_fuzz_mesh: OpenMesh asserts on a face corner without its vertex.
 case("render", put(t + "fuzz_obj_corner_without_vertex.obj", base64.b64decode("diMvIHYyCjAwICAgMCAwCmYgLzEyIDMKCg==")), "fuzz_obj_corner_without_vertex.obj:3:3: face corner")
 case("render", put(t + "fuzz_obj_indented_corner.obj", base64.b64decode("diMvIHYxCjBGCjEgMTAKIGYgLzEyIDMKCg==")), "fuzz_obj_indented_corner.obj:4:4: face corner")
-case("render", put(t + "fuzz_off_ends_before_its_vertices.off", "OFF 1 0 0\n"), "fuzz_off_ends_before_its_vertices.off: the OFF file ends before")
+case("render", put(t + "fuzz_off_ends_before_its_vertices.off", "OFF 3 1 0\n# a file that stops after its first vertex\n0 0 0\n"), "fuzz_off_ends_before_its_vertices.off: the OFF file ends before")
 case("render", put(t + "fuzz_off_vertical_tab_after_magic.off", "OFF\x0b0  0\n"), "fuzz_off_vertical_tab_after_magic.off:1:1: bad OFF header")
 case("render", put(t + "fuzz_off_no_edge_count.off", "OFF 0 0\n"), "fuzz_off_no_edge_count.off: bad OFF header")
 case("render", put(t + "fuzz_off_no_vertices_no_faces.off", "OFF 0 0 00 0"), "fuzz_off_no_vertices_no_faces.off: bad OFF header")
