@@ -511,9 +511,9 @@ uint64_t HairyBrush::paint(const PreparedStroke& p, const PixelBox& box, BrushSc
 namespace {
 
 // Prepares the strokes and paints them tile by tile into one target per tile.
-template <typename MakeTarget, typename Finish>
+template <typename MakeTarget>
 BrushStats paint_tiles(const std::vector<Stroke>& strokes, uint64_t seed, int W, int H,
-                       MakeTarget&& make_target, Finish&& finish) {
+                       MakeTarget&& make_target) {
   std::vector<size_t> order(strokes.size());
   std::iota(order.begin(), order.end(), size_t(0));
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
@@ -544,7 +544,6 @@ BrushStats paint_tiles(const std::vector<Stroke>& strokes, uint64_t seed, int W,
     PaintTarget target = make_target(t);
     for (uint32_t i : tiles[t]) deposits[t] += brush.paint(prepared[i], box, scratch, target);
   });
-  finish();
   BrushStats stats;
   stats.strokes = strokes.size();
   for (uint64_t d : deposits) stats.bristle_deposits += d;
@@ -554,23 +553,17 @@ BrushStats paint_tiles(const std::vector<Stroke>& strokes, uint64_t seed, int W,
 }  // namespace
 
 BrushStats paint_strokes(const std::vector<Stroke>& strokes, uint64_t seed, Canvas& canvas) {
-  return paint_tiles(
-      strokes, seed, canvas.width(), canvas.height(),
-      [&](size_t) {
-        return PaintTarget{&canvas, nullptr, 1};
-      },
-      [] {});
+  return paint_tiles(strokes, seed, canvas.width(), canvas.height(), [&](size_t) {
+    return PaintTarget{&canvas, nullptr, 1};
+  });
 }
 
 BrushStats paint_strokes(const std::vector<Stroke>& strokes, uint64_t seed, int W, int H,
                          float segment_pixels, TiledDeposits& deposits) {
   deposits = TiledDeposits(W, H);
-  return paint_tiles(
-      strokes, seed, W, H,
-      [&](size_t t) {
-        return PaintTarget{nullptr, &deposits.tiles[t], segment_pixels};
-      },
-      [] {});
+  return paint_tiles(strokes, seed, W, H, [&](size_t t) {
+    return PaintTarget{nullptr, &deposits.tiles[t], segment_pixels};
+  });
 }
 
 }  // namespace tsun

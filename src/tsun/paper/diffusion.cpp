@@ -103,13 +103,13 @@ class InkFlow {
     return c;
   }
 
-  // A deposit: the paper takes `uptake` of it at once, the rest waits on the surface.
   // Makes the buffers of a carbon plane before ink of its layer and size first arrives (in
   // one thread: lay() then runs in parallel and only writes into them).
   void use_plane(int plane) {
     carbon(cur_, plane), carbon(1 - cur_, plane), surface_carbon(plane), inked(plane);
   }
-  // One deposit, on planes made by use_plane(). Deposits of different 64x64 tiles touch
+  // A deposit: the paper takes `uptake` of it at once, the rest waits on the surface. It goes
+  // on planes made by use_plane(). Deposits of different 64x64 tiles touch
   // different papels and different diffusion tiles, so tiles may be laid in parallel.
   void lay(const InkDeposit& d) {
     const int x = int(d.papel % uint32_t(W_)), y = int(d.papel / uint32_t(W_));

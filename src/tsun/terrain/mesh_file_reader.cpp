@@ -199,17 +199,16 @@ void check_declared_counts(const std::string& path) {
     // A mesh with no vertices or no faces is no terrain, and OpenMesh 9 reserves for garbage on
     // some such headers ("OFF 0 0 00 0", fuzzing); one reading faces on fewer than three
     // vertices sizes them from past the end.
-    if (std::stod(f) == 0 || std::stod(v) == 0)
+    const double vertices = std::stod(v), faces = std::stod(f);
+    if (faces == 0 || vertices < 3)
       throw InputError({path, 0, 0}, fmt::format("bad OFF header: {} faces on {} vertices", f, v));
-    if (std::stod(f) > 0 && std::stod(v) < 3)
-      throw InputError({path, 0, 0}, fmt::format("bad OFF header: {} faces on {} vertices", f, v));
-    refuse("vertices", std::stod(v), binary ? 12 : 6);
-    refuse("faces", std::stod(f), binary ? 16 : 8);
+    refuse("vertices", vertices, binary ? 12 : 6);
+    refuse("faces", faces, binary ? 16 : 8);
     // OpenMesh 9 waits for ever at the end of a text file that stops before its vertices and
-    // faces ("OFF 1 0", fuzzing): the numbers must be there, x y z a vertex and at least
-    // "3 a b c" a face, after the magic word and the counts.
+    // faces (fuzzing): the numbers must be there, x y z a vertex and at least "3 a b c" a face,
+    // after the magic word and the three counts.
     if (!binary) {
-      const double need = 3 + 3 * std::stod(v) + 4 * std::stod(f);
+      const double need = 4 + 3 * vertices + 4 * faces;
       std::ifstream in(path, std::ios::binary);
       double words = 0;
       for (std::string line; words < need && std::getline(in, line);) {
