@@ -103,6 +103,8 @@ std::vector<Override> overrides_of(const RenderOptions& o) {
 }
 
 int run_render(const RenderOptions& o) {
+  const double before_main = seconds_since_process_start();
+  SetupTimer setup;
   const Log log = make_log();
   const StyleRegistry styles = all_styles(o.plugin_paths);
   const TerrainReaderRegistry readers = builtin_terrain_readers();
@@ -157,11 +159,14 @@ int run_render(const RenderOptions& o) {
 
   const ColourManager colour(ocio);
   Progress progress(Progress::parse(o.progress, isatty(STDOUT_FILENO)));
+  setup.done("scene");
   auto t0 = std::chrono::steady_clock::now();
   const Terrain terrain = load_terrain(readers, scene.terrain, log);
   double terrain_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  setup.done("terrain");
   Shot shot(scene, terrain, styles, colour);
+  setup.done("shot");
   SurfaceAnalysis surface;
   if (shot.needs_surface()) {
     const SurfaceParams sp = surface_params_from(scene.surface);
@@ -170,15 +175,14 @@ int run_render(const RenderOptions& o) {
     surface = cached_surface_analysis(terrain.mesh, sp, cache, log);
     shot.set_surface(&surface);
   }
+  setup.done("surface");
 
   nlohmann::json stats;
   stats["tsun_version"] = TSUN_VERSION;
   stats["scene"] = scene.file;
   stats["scene_hash"] = shot.scene_hash();
-  stats["terrain"] = {{"source", scene.terrain.source},
-                      {"vertices", terrain.mesh.positions.size()},
-                      {"triangles", terrain.mesh.triangles.size()},
-                      {"seconds", terrain_seconds}};
+  stats["terrain"] = terrain_json(terrain, terrain_seconds);
+  stats["terrain"]["source"] = scene.terrain.source;
   stats["frames"] = nlohmann::json::array();
   for (size_t i = 0; i < frames.size(); ++i) {
     const int frame = frames[i];
@@ -227,6 +231,12 @@ int run_render(const RenderOptions& o) {
   }
   progress.finish();
   if (!o.stats.empty()) {
+    // Where a one-frame farm task spends its time outside the frames: before main (the
+    // dynamic loader), reading the scene, the terrain, the shot's shadow map and paper sheet,
+    // the surface analysis or its cache. `process` runs from process start to here.
+    stats["setup_seconds"] = setup.seconds();
+    stats["setup_seconds"]["before_main"] = before_main;
+    stats["process_seconds"] = seconds_since_process_start();
     write_stats(o.stats, stats);
   }
   return 0;
@@ -295,6 +305,7 @@ int run_styles(const std::string& name, const std::vector<std::string>& plugin_p
 
 // `tsun prepare`: the surface analysis of a scene's terrain, into its cache.
 int run_prepare(const RenderOptions& o) {
+  const double before_main = seconds_since_process_start();
   const Log log = make_log();
   const StyleRegistry styles = all_styles(o.plugin_paths);
   const TerrainReaderRegistry readers = builtin_terrain_readers();
@@ -337,9 +348,7 @@ int run_prepare(const RenderOptions& o) {
     j["tsun_version"] = TSUN_VERSION;
     j["scene"] = scene.file;
     j["cache"] = path;
-    j["terrain"] = {{"vertices", terrain.mesh.positions.size()},
-                    {"triangles", terrain.mesh.triangles.size()},
-                    {"seconds", terrain_seconds}};
+    j["terrain"] = terrain_json(terrain, terrain_seconds);
     j["surface"] = {{"streamlines", a.streamline_count()},
                     {"points", a.points.size()},
                     {"average_segments", a.average_segments},
@@ -350,7 +359,12 @@ int run_prepare(const RenderOptions& o) {
                     {"bytes_per_triangle", per_triangle},
                     {"seconds", analysis_seconds},
                     {"write_seconds", write_seconds},
+                    {"cache_bytes", fs::file_size(path)},
+                    {"cache_bytes_per_triangle",
+                     double(fs::file_size(path)) / double(terrain.mesh.triangles.size())},
                     {"peak_memory_mb", peak_memory_mb()}};
+    j["before_main_seconds"] = before_main;
+    j["process_seconds"] = seconds_since_process_start();
     write_stats(o.stats, j);
   }
   return 0;

@@ -2,9 +2,11 @@
 #pragma once
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <string>
 
 #include "tsun/paper/diffusion.h"
+#include "tsun/terrain/terrain.h"
 
 namespace tsun {
 
@@ -17,6 +19,37 @@ inline nlohmann::json diffusion_json(const DiffusionStats& d) {
           {"water_evaporated", d.water_evaporated},
           {"papel_updates", d.papel_updates}};
 }
+
+// The terrain's size and where its loading went.
+inline nlohmann::json terrain_json(const Terrain& t, double seconds) {
+  return {{"vertices", t.mesh.positions.size()},
+          {"triangles", t.mesh.triangles.size()},
+          {"seconds", seconds},
+          {"read_seconds", t.seconds.read},
+          {"subdivide_seconds", t.seconds.subdivide},
+          {"mesh_seconds", t.seconds.mesh}};
+}
+
+// Seconds since this process started (the kernel's start time, to its 10 ms tick): what the
+// dynamic loader and static constructors cost before main, and the whole command as a farm
+// pays for it. NaN where /proc does not say.
+double seconds_since_process_start();
+
+// Seconds between the checkpoints of a command's set-up (scene, terrain, surface, ...).
+class SetupTimer {
+ public:
+  SetupTimer() : last_(std::chrono::steady_clock::now()) {}
+  void done(const char* stage) {
+    const auto now = std::chrono::steady_clock::now();
+    seconds_[stage] = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+  }
+  const nlohmann::json& seconds() const { return seconds_; }
+
+ private:
+  std::chrono::steady_clock::time_point last_;
+  nlohmann::json seconds_ = nlohmann::json::object();
+};
 
 // Writes a --stats file atomically.
 void write_stats(const std::string& path, const nlohmann::json& stats);

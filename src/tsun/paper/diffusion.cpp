@@ -77,10 +77,11 @@ class InkFlow {
     on_surface_.assign(size_t(layers) * kClasses, {});
     const size_t tiles = size_t(tiles_x_) * tiles_y_;
     wet_.assign(tiles, 0), surface_.assign(tiles, 0);
-    flowing_.assign(tiles, 0);
+    flowing_.assign(tiles, 0), synced_.assign(tiles, 0);
     ran_.assign(tiles, 0), ran_before_.assign(tiles, 0);
     tile_water_.assign(tiles, 0), tile_evaporated_.assign(tiles, 0);
     evaporation_ = params.evaporation * (1 - settings.humidity);
+    still_tiles_ = settings.still_tiles;
     for (int k = 0; k < 8; ++k) offset_[k] = long(kNeighbourDy[k]) * S_ + kNeighbourDx[k];
   }
 
@@ -126,6 +127,7 @@ class InkFlow {
       surface_carbon_[plane][i] += amount[c] * later;
       on_surface_[plane][t] = 1;
       inked_[plane][t] = 1;
+      synced_[t] = 0;
     }
     wet_[t] = 1, surface_[t] = 1;
   }
@@ -135,6 +137,7 @@ class InkFlow {
   void refill() {
     tbb::parallel_for(size_t(0), surface_.size(), [&](size_t t) {
       if (!surface_[t]) return;
+      synced_[t] = 0;  // surface carbon sinks into this buffer's papels
       bool left = false;
       std::vector<uint8_t> plane_left(surface_carbon_.size(), 0);
       for_rows(t, [&](size_t row, int w) {
@@ -418,6 +421,24 @@ class InkFlow {
   // One step of tile t: the flows, then every papel gathers from its eight neighbours, loses
   // what it sent, evaporates; the carbon goes with the water.
   void flow_tile(size_t t) {
+    // The carbon planes that can be non-zero here: held by this tile or a neighbour.
+    std::vector<uint8_t> planes(carbon_[cur_].size(), 0);
+    const int tx = int(t % tiles_x_), ty = int(t / tiles_x_);
+    for (size_t plane = 0; plane < planes.size(); ++plane) {
+      if (plane >= inked_.size() || inked_[plane].empty()) continue;
+      for (int dy = -1; dy <= 1 && !planes[plane]; ++dy)
+        for (int dx = -1; dx <= 1 && !planes[plane]; ++dx) {
+          const int x = tx + dx, y = ty + dy;
+          planes[plane] = x >= 0 && y >= 0 && x < tiles_x_ && y < tiles_y_ &&
+                          inked_[plane][size_t(y) * tiles_x_ + x];
+        }
+      if (planes[plane]) inked_next_[plane * wet_.size() + t] = 1;
+    }
+    if (still_tiles_ && still(t)) {
+      still_tile(t, planes);
+      return;
+    }
+    synced_[t] = 0;
     TileFlows f;
     tile_flows(t, f);
     flowing_[t] = f.flowing;
@@ -432,19 +453,6 @@ class InkFlow {
     for (int k = 0; k < 8; ++k) local_offset[k] = long(kNeighbourDy[k]) * kLocal + kNeighbourDx[k];
     double tile_water = 0, tile_evaporated = 0;
     float sent[kTile];
-    // The carbon planes that can be non-zero here: held by this tile or a neighbour.
-    std::vector<uint8_t> planes(carbon_[cur_].size(), 0);
-    const int tx = int(t % tiles_x_), ty = int(t / tiles_x_);
-    for (size_t plane = 0; plane < planes.size(); ++plane) {
-      if (plane >= inked_.size() || inked_[plane].empty()) continue;
-      for (int dy = -1; dy <= 1 && !planes[plane]; ++dy)
-        for (int dx = -1; dx <= 1 && !planes[plane]; ++dx) {
-          const int x = tx + dx, y = ty + dy;
-          planes[plane] = x >= 0 && y >= 0 && x < tiles_x_ && y < tiles_y_ &&
-                          inked_[plane][size_t(y) * tiles_x_ + x];
-        }
-      if (planes[plane]) inked_next_[plane * wet_.size() + t] = 1;
-    }
     bool used[kClasses] = {};
     for (size_t plane = 0; plane < planes.size(); ++plane)
       used[plane % kClasses] =
@@ -534,6 +542,57 @@ class InkFlow {
     tile_evaporated_[t] += tile_evaporated;
   }
 
+  // Whether no papel of tile t or of the ring around it holds more water than the paper keeps
+  // (eq. 4.2's free water): then none sends any, and the step only evaporates.
+  bool still(size_t t) const {
+    const int x0 = int(t % tiles_x_) * kTile, y0 = int(t / tiles_x_) * kTile;
+    const int w = tile_width(t), h = tile_height(t);
+    const int lo = x0 == 0 ? 1 : 0, hi = std::min(w + 2, W_ - x0 + 1);
+    const float* water = water_[cur_].data();
+    const float* holds = paper_.holds.data();
+    int free = 0;
+    for (int ly = 0; ly < h + 2; ++ly) {
+      const int y = y0 - 1 + ly;
+      if (y < 0 || y >= H_) continue;
+      const size_t i0 = paper_.index(x0 - 1, y);
+      for (int m = lo; m < hi; ++m) free += water[i0 + m] > holds[i0 + m];
+    }
+    return free == 0;
+  }
+
+  // flow_tile() of a still tile, with what its flows would be (all zero) put in: the water
+  // evaporates, nothing moves (in exact arithmetic and in floats: w * (1 - 0) + 0 is w, and
+  // c * 1 + 0 is c). Its carbon is copied to the other buffer, unless the buffers already
+  // agree (a still tile that nothing has laid or refilled since its last still step).
+  void still_tile(size_t t, const std::vector<uint8_t>& planes) {
+    const int next = 1 - cur_;
+    const float* water = water_[cur_].data();
+    float* water_next = water_[next].data();
+    double tile_water = 0, tile_evaporated = 0;
+    for_rows(t, [&](size_t row, int w) {
+      for (int x = 0; x < w; ++x) {
+        const size_t i = row + size_t(x);
+        float wn = water[i];
+        float e = evaporation_ * wn;
+        wn -= e;
+        if (wn < kDry) e += wn, wn = 0;
+        water_next[i] = wn;
+        tile_water += wn, tile_evaporated += e;
+      }
+      std::fill_n(mx_[next].data() + row, w, 0.0f);
+      std::fill_n(my_[next].data() + row, w, 0.0f);
+      if (synced_[t]) return;
+      for (size_t plane = 0; plane < planes.size(); ++plane) {
+        const std::vector<float>& c = carbon_[cur_][plane];
+        if (c.empty() || !planes[plane]) continue;
+        std::memcpy(carbon_[next][plane].data() + row, c.data() + row, sizeof(float) * size_t(w));
+      }
+    });
+    synced_[t] = 1;
+    tile_water_[t] = tile_water;
+    tile_evaporated_[t] += tile_evaporated;
+  }
+
   void copy_tile(size_t t) {
     const int next = 1 - cur_;
     auto copy = [&](const std::vector<float>& from, std::vector<float>& to) {
@@ -567,6 +626,7 @@ class InkFlow {
   const PaperParams& params_;
   const int W_, H_, S_, layers_, tiles_x_, tiles_y_;
   float evaporation_ = 0;
+  bool still_tiles_ = true;
   long offset_[8];  // index step to each neighbour in the bordered grids
   int cur_ = 0;
   std::vector<float> water_[2], mx_[2], my_[2];
@@ -575,6 +635,9 @@ class InkFlow {
   std::vector<std::vector<float>> surface_carbon_;
   std::vector<std::vector<uint8_t>> on_surface_;  // [plane][tile]: surface carbon may be there
   std::vector<uint8_t> wet_, surface_, flowing_, ran_, ran_before_;
+  // Per tile: both buffers hold the same carbon (set by a still step that copied it; cleared
+  // by a step that moved it, and by ink laid or refilled there).
+  std::vector<uint8_t> synced_;
   std::vector<double> tile_water_, tile_evaporated_;
   std::vector<std::vector<uint8_t>> inked_;  // [plane][tile]
   std::vector<uint8_t> inked_next_;          // [plane * tiles + tile], this step's

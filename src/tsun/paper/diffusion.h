@@ -19,6 +19,9 @@ struct DiffusionSettings {
   float stop_water = 0.02f;   // ...or once the paper holds less than this share of the water
   float segment_pixels = 16;  // stroke segmentation: pixels of a stroke laid down per step
   int style_delay = 0;        // steps from one style's strokes to the next's
+  // Tiles where no papel holds free water only evaporate, without working out their flows
+  // (the result is the same to the bit; tests turn it off to check that).
+  bool still_tiles = true;
 };
 
 const std::vector<ParamDecl>& diffusion_param_decls();

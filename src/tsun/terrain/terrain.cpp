@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
+
 #include "tsun/scene/scene.h"
 #include "tsun/terrain/subdivision.h"
 
@@ -10,13 +12,22 @@ namespace tsun {
 Terrain load_terrain(const TerrainReaderRegistry& readers, const TerrainSettings& settings,
                      const Log& log) {
   Terrain t;
+  auto last = std::chrono::steady_clock::now();
+  auto lap = [&last] {
+    const auto now = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(now - last).count();
+    last = now;
+    return s;
+  };
   t.source = read_terrain(readers, settings, log);
+  t.seconds.read = lap();
   PolygonMesh refined;
   try {
     refined = subdivide(t.source.mesh, settings);
   } catch (const InputError& e) {
     throw InputError(settings.source_location, fmt::format("{}: {}", settings.source, e.what()));
   }
+  t.seconds.subdivide = lap();
   MeshReport report;
   t.mesh = triangulate(refined, &report);
   if (t.mesh.triangles.empty())
@@ -26,6 +37,7 @@ Terrain load_terrain(const TerrainReaderRegistry& readers, const TerrainSettings
                             report.degenerate_faces_removed));
   t.source.mesh = PolygonMesh();  // the refined triangles are what frames use
   t.edges = build_edges(t.mesh);
+  t.seconds.mesh = lap();
   return t;
 }
 

@@ -8,6 +8,11 @@ struct Terrain {
   TerrainData source;  // what the reader found (the mesh inside is the unrefined one)
   TriangleMesh mesh;
   std::vector<MeshEdge> edges;
+  // Where the loading went: reading the file, OpenSubdiv's refinement, and making the
+  // triangle mesh and its edges.
+  struct Seconds {
+    double read = 0, subdivide = 0, mesh = 0;
+  } seconds;
 };
 
 Terrain load_terrain(const TerrainReaderRegistry& readers, const TerrainSettings& settings,
