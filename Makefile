@@ -47,13 +47,14 @@ test-sanitize: deps
 install: build
 	cmake --install build --prefix $(PREFIX)
 
-# The brush benchmark; the outline benchmark and the side-by-side with Blender's Freestyle
-# (installs Blender).
+# One table of the whole command, stage by stage, at three sizes and three subdivision levels,
+# with 1 against 2 threads, Blender Freestyle's outlines (installs Blender) and the diffusion's
+# bandwidth against a copy; kept in bench/out/table.md and bench/out/history.jsonl. About ten
+# minutes; BENCH_ARGS=--quick skips 4K and level 2. The stage benchmarks run alone too:
+# build/bin/tsun_bench_{brush,diffusion,outline,painting,prepare}, bench/freestyle/compare.sh.
 bench: build
-	build/bin/tsun_bench_brush --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
-	build/bin/tsun_bench_diffusion
 	@tools/install-deps.sh blender
-	bench/freestyle/compare.sh
+	bench/table.py $(BENCH_ARGS)
 
 # The Blender add-on as a zip Blender installs (Edit > Preferences > Add-ons > Install...).
 blender-addon:

@@ -1,0 +1,258 @@
+#!/usr/bin/env python3
+"""make bench: the whole tsun command, stage by stage, as a farm pays for it.
+
+Runs `tsun render` (and `tsun prepare`) from process start to exit on the Li River samples, at
+960x540, 1920x1080 and 3840x2160 and at subdivision levels 0-2, once each, and prints one table:
+seconds per stage (from --stats), the whole command (/usr/bin/time) and peak memory. Then the
+fitted growth of each stage against pixels and against triangles, 1 against 2 threads, the
+share of a one-frame task spent outside the frame, Blender Freestyle's outline time on the same
+mesh, camera and resolution, and the diffusion's bandwidth against a plain copy
+(build/bin/tsun_bench_diffusion).
+
+The table is kept in bench/out/table.md, and every run is appended to bench/out/history.jsonl:
+the `before` column is the previous run's whole-command time for the same case, so a slower
+change shows.
+
+Run from the project root after a release build:  bench/table.py [--quick] [--no-freestyle]
+  --quick         skip 3840x2160 and subdivision level 2 (a few minutes instead of about ten)
+  --no-freestyle  do not run Blender
+"""
+import argparse
+import datetime
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+TSUN = os.path.join(ROOT, "build", "bin", "tsun")
+OUT = os.path.join(ROOT, "bench", "out")
+FOUR = os.path.join(ROOT, "samples", "li_river", "li_river_tsun.yaml")
+OUTLINE = os.path.join(ROOT, "samples", "li_river", "li_river.yaml")
+
+SETUP = ["before_main", "scene", "read", "subdivide", "mesh", "shot", "surface"]
+FRAME = ["view", "strokes", "brush", "diffusion", "compose"]
+STAGES = SETUP + FRAME + ["write"]
+
+
+def size(w, h):
+    return ["--set", f"render.width={w}", "--set", f"render.height={h}"]
+
+
+def level(n):
+    return ["--set", f"terrain.subdivision.level={n}"]
+
+
+def timed(cmd, env):
+    """Runs cmd under /usr/bin/time: (elapsed seconds, peak resident MiB)."""
+    with tempfile.NamedTemporaryFile("r", suffix=".time") as t:
+        r = subprocess.run(["/usr/bin/time", "-o", t.name, "-f", "%e %M"] + cmd, env=env,
+                           stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        if r.returncode != 0:
+            sys.exit(f"bench/table.py: {' '.join(cmd)} failed:\n{r.stderr}")
+        elapsed, kb = t.read().split()[-2:]
+        return float(elapsed), int(kb) / 1024.0
+
+
+def render(name, scene, args, cache, fresh=False, threads=0):
+    """One whole `tsun render` of frame 1; returns its row."""
+    if fresh and os.path.isdir(cache):
+        shutil.rmtree(cache)
+    os.makedirs(cache, exist_ok=True)
+    env = dict(os.environ, TSUN_CACHE_DIR=cache)
+    work = tempfile.mkdtemp(prefix="tsun-bench-")
+    try:
+        stats = os.path.join(work, "stats.json")
+        cmd = [TSUN, "render", scene, "-f", "1", "-o", os.path.join(work, "f.####.exr"),
+               "--stats", stats, "--progress", "none", "--threads", str(threads)] + args
+        whole, peak = timed(cmd, env)
+        s = json.load(open(stats))
+    finally:
+        shutil.rmtree(work)
+    f = s["frames"][0]["seconds"]
+    setup = s["setup_seconds"]
+    t = s["terrain"]
+    row = {"case": name, "triangles": t["triangles"], "whole": whole, "peak_mib": peak,
+           "before_main": setup["before_main"], "scene": setup["scene"],
+           "read": t["read_seconds"], "subdivide": t["subdivide_seconds"],
+           "mesh": t["mesh_seconds"], "shot": setup["shot"], "surface": setup["surface"]}
+    for k in FRAME + ["write"]:
+        row[k] = f.get(k, 0.0)
+    row["frame"] = sum(row[k] for k in FRAME)
+    row["outside"] = (whole - row["frame"]) / whole
+    return row
+
+
+def prepare(name, scene, args, cache):
+    if os.path.isdir(cache):
+        shutil.rmtree(cache)
+    os.makedirs(cache)
+    work = tempfile.mkdtemp(prefix="tsun-bench-")
+    try:
+        stats = os.path.join(work, "stats.json")
+        whole, peak = timed([TSUN, "prepare", scene, "--stats", stats] + args,
+                            dict(os.environ, TSUN_CACHE_DIR=cache))
+        s = json.load(open(stats))
+    finally:
+        shutil.rmtree(work)
+        shutil.rmtree(cache)
+    return {"case": name, "triangles": s["terrain"]["triangles"], "whole": whole,
+            "peak_mib": peak, "analysis": s["surface"]["seconds"],
+            "write": s["surface"]["write_seconds"],
+            "cache_bytes_per_triangle": s["surface"]["cache_bytes_per_triangle"]}
+
+
+def slope(xs, ys):
+    """Least-squares exponent b of y = a x^b (None where a stage took no time)."""
+    pts = [(math.log(x), math.log(y)) for x, y in zip(xs, ys) if y > 1e-4]
+    if len(pts) < 2:
+        return None
+    mx = sum(p[0] for p in pts) / len(pts)
+    my = sum(p[1] for p in pts) / len(pts)
+    sxx = sum((p[0] - mx) ** 2 for p in pts)
+    return sum((p[0] - mx) * (p[1] - my) for p in pts) / sxx if sxx > 0 else None
+
+
+def freestyle():
+    """Blender's Freestyle outline time on the outline benchmark's mesh, camera, 1920x1080."""
+    if not shutil.which("blender"):
+        return None
+    subprocess.run([os.path.join(ROOT, "build", "bin", "tsun_bench_export"),
+                    os.path.join(OUT, "li_river.obj"), os.path.join(OUT, "camera.json")],
+                   check=True)
+    log = os.path.join(OUT, "blender.log")
+    with open(log, "w") as out:
+        r = subprocess.run(["blender", "-b", "--factory-startup", "-P",
+                            os.path.join(ROOT, "bench", "freestyle", "render_freestyle.py"),
+                            "--", os.path.join(OUT, "li_river.obj"),
+                            os.path.join(OUT, "camera.json"), OUT], stdout=out,
+                           stderr=subprocess.STDOUT)
+    for line in open(log):
+        if line.startswith("FREESTYLE_RESULT"):
+            fields = dict(kv.split("=") for kv in line.split()[1:])
+            return float(fields["freestyle_only"])
+    print(f"bench/table.py: Blender gave no result (exit {r.returncode}); see {log}")
+    return None
+
+
+def diffusion_bandwidth():
+    """The diffusion benchmark's bytes a second and the copy's, from the same run."""
+    out = subprocess.run([os.path.join(ROOT, "build", "bin", "tsun_bench_diffusion"),
+                          "--benchmark_format=json"], capture_output=True, text=True,
+                         check=True).stdout
+    runs = {b["name"]: b for b in json.loads(out)["benchmarks"]}
+    d = runs["BM_DiffuseSampleFrame1080p/real_time"]
+    c = runs["BM_CopySameArrays/real_time"]
+    return {"diffusion_seconds": d["real_time"] / 1000, "diffusion_bytes_per_s": d["bytes_per_s"],
+            "copy_bytes_per_s": c["bytes_per_s"],
+            "fraction": d["bytes_per_s"] / c["bytes_per_s"],
+            "bytes_per_update": d.get("bytes_per_update")}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--no-freestyle", action="store_true")
+    a = ap.parse_args()
+    if not os.access(TSUN, os.X_OK):
+        sys.exit("bench/table.py: no build/bin/tsun (make build first)")
+    os.makedirs(OUT, exist_ok=True)
+    caches = os.path.join(OUT, "cache")
+
+    rows = []
+
+    def run(*args, **kw):
+        row = render(*args, **kw)
+        print(f"  {row['case']}: {row['whole']:.2f} s, {row['peak_mib']:.0f} MiB", flush=True)
+        rows.append(row)
+        return row
+
+    print("whole commands, frame 1 (one run each):", flush=True)
+    c0 = os.path.join(caches, "level0")
+    first = run("four-style 1920x1080 L0, first render", FOUR, size(1920, 1080), c0, fresh=True)
+    sizes = [(960, 540), (1920, 1080)] + ([] if a.quick else [(3840, 2160)])
+    by_size = [run(f"four-style {w}x{h} L0", FOUR, size(w, h), c0) for w, h in sizes]
+    one = run("four-style 1920x1080 L0, 1 thread", FOUR, size(1920, 1080), c0, threads=1)
+    two = by_size[1]
+    outline = run("outline 1920x1080 L0", OUTLINE, size(1920, 1080), c0)
+    levels = [first]
+    for n in [1] + ([] if a.quick else [2]):
+        levels.append(run(f"four-style 1920x1080 L{n}, first render", FOUR,
+                          size(1920, 1080) + level(n), os.path.join(caches, f"level{n}"),
+                          fresh=True))
+    prep = prepare("prepare L1", FOUR, level(1), os.path.join(caches, "prepare"))
+    print(f"  {prep['case']}: {prep['whole']:.2f} s", flush=True)
+    shutil.rmtree(caches, ignore_errors=True)
+
+    fs = None if a.no_freestyle else freestyle()
+    bw = diffusion_bandwidth()
+
+    history = os.path.join(OUT, "history.jsonl")
+    before = {}
+    if os.path.exists(history):
+        lines = [json.loads(l) for l in open(history) if l.strip()]
+        if lines:
+            before = {r["case"]: r["whole"] for r in lines[-1]["rows"]}
+
+    lines = []
+    head = ["case", "triangles"] + STAGES + ["frame", "whole", "before", "peak GiB", "outside"]
+    lines.append("| " + " | ".join(head) + " |")
+    lines.append("|" + "---|" * len(head))
+    for r in rows:
+        cells = [r["case"], f"{r['triangles'] / 1e6:.2f} M"]
+        cells += [f"{r[k]:.2f}" for k in STAGES]
+        b = before.get(r["case"])
+        cells += [f"{r['frame']:.2f}", f"**{r['whole']:.2f}**", f"{b:.2f}" if b else "",
+                  f"{r['peak_mib'] / 1024:.2f}", f"{r['outside']:.0%}"]
+        lines.append("| " + " | ".join(cells) + " |")
+    lines.append("")
+    lines.append("Seconds; `outside` is the share of the whole command spent outside the frame "
+                 "itself (view, strokes, brush, diffusion, compose).")
+    lines.append("")
+    lines.append(f"- `tsun prepare` at level 1 ({prep['triangles'] / 1e6:.2f} M triangles): "
+                 f"{prep['whole']:.2f} s whole (analysis {prep['analysis']:.2f} s, cache write "
+                 f"{prep['write']:.2f} s), {prep['cache_bytes_per_triangle']:.0f} B a triangle "
+                 f"on disk, peak {prep['peak_mib'] / 1024:.2f} GiB (goals: 6 s, 150 B).")
+    lines.append(f"- 2 threads against 1 (four-style 1920x1080): whole "
+                 f"{one['whole'] / two['whole']:.2f}x, frame {one['frame'] / two['frame']:.2f}x "
+                 f"(goal 1.7x).")
+    px = [w * h for w, h in sizes]
+    tris = [r["triangles"] for r in levels]
+    for label, xs, rs in (("pixels", px, by_size), ("triangles", tris, levels)):
+        if len(xs) < 2:
+            continue
+        exps = []
+        for k in STAGES + ["frame", "whole"]:
+            e = slope(xs, [r[k] for r in rs])
+            if e is not None:
+                exps.append(f"{k} {e:.2f}")
+        lines.append(f"- Growth against {label} (exponent of a power-law fit, goal 1.1 at "
+                     f"most): " + ", ".join(exps) + ".")
+    if fs:
+        lines.append(f"- Blender Freestyle's outlines alone, same mesh, camera and 1920x1080: "
+                     f"{fs:.2f} s. tsun whole command: four-style {two['whole'] / fs:.2f}x "
+                     f"(goal 0.25), outline {outline['whole'] / fs:.2f}x (goal 0.10).")
+    lines.append(f"- Diffusion benchmark (outline sample, 1920x1080): "
+                 f"{bw['diffusion_seconds']:.2f} s, {bw['diffusion_bytes_per_s'] / 2**30:.1f} "
+                 f"GiB/s against a copy's {bw['copy_bytes_per_s'] / 2**30:.1f} GiB/s in the same "
+                 f"run: {bw['fraction']:.2f} (goal 0.5; bytes counted as bench/diffusion_bench.cpp "
+                 f"states).")
+    table = "\n".join(lines)
+    stamp = datetime.datetime.now().isoformat(timespec="seconds")
+    commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"],
+                            capture_output=True, text=True).stdout.strip()
+    text = f"# tsun benchmark, {stamp}, commit {commit}, {os.cpu_count()} cores\n\n{table}\n"
+    print("\n" + text)
+    open(os.path.join(OUT, "table.md"), "w").write(text)
+    with open(history, "a") as h:
+        h.write(json.dumps({"time": stamp, "commit": commit, "rows": rows, "prepare": prep,
+                            "freestyle": fs, "diffusion": bw}) + "\n")
+    print(f"(kept in {os.path.relpath(os.path.join(OUT, 'table.md'), ROOT)} and "
+          f"{os.path.relpath(history, ROOT)})")
+
+
+if __name__ == "__main__":
+    main()
