@@ -136,5 +136,37 @@ TEST(Silhouette, HiddenBordersAreCut) {
           << "a line drawn through the wall at " << p;
 }
 
+// Borders far longer than the frame is wide, crossing it: each line runs from the frame's left
+// edge to its right (only the part near the frame is sampled; that must not cut into it), for
+// a level camera and a rolled one whose lines cross the top and bottom edges too.
+TEST(Silhouette, LinesCrossingTheFrameRunEdgeToEdge) {
+  PolygonMesh quad;
+  quad.positions = {V3f(-400, -0.2f, -8), V3f(400, -0.2f, -8), V3f(400, -0.2f, -18),
+                    V3f(-400, -0.2f, -18)};
+  quad.face_sizes = {4};
+  quad.face_indices = {0, 1, 2, 3};
+  TriangleMesh plane = triangulate(quad);
+  auto edges = build_edges(plane);
+  OutlineOptions opt;
+  opt.silhouettes = false;
+  const int W = 300, H = 200;
+  for (const V3d up : {V3d(0, 1, 0), V3d(0.5, 1, 0)}) {
+    CameraPose pose{V3d(0, 0, 0), V3d(0, -0.2, -10), 60, up.normalized()};
+    ViewCamera cam(pose, W, H, 0.01);
+    ViewBuffers view = render_view(plane, cam, Shading());
+    std::vector<OutlinePath> runs = find_outline_paths(plane, edges, cam, view, opt);
+    ASSERT_EQ(runs.size(), 2u) << "the near and the far border, each one run";
+    for (const OutlinePath& run : runs) {
+      const V2f a = run.points.front(), b = run.points.back();
+      // Each end within a sample (half a pixel) and a pixel of where the line leaves the frame.
+      for (const V2f& end : {a, b}) {
+        const float to_edge = std::min({end.x, W - end.x, end.y, H - end.y});
+        EXPECT_LT(to_edge, 1.5f) << "a line ends inside the frame at " << end;
+      }
+      EXPECT_GT((b - a).length(), W * 0.9f);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace tsun

@@ -142,6 +142,39 @@ bool visible(const ViewBuffers& view, const MeshEdge& e, double px, double py, d
   return false;
 }
 
+// The part [t0, t1] of the camera-space segment a + (b - a) t, 0 <= t <= 1, that projects
+// within the frame widened by `margin` pixels (empty when t0 > t1). Both ends are in front of
+// the camera, so each frame edge is a plane through the eye and its test is linear in t.
+void clip_to_frame(const ViewCamera& cam, const V3d& a, const V3d& b, double margin, double& t0,
+                   double& t1) {
+  const double kx =
+      (1 + 2 * margin / cam.width()) * cam.tan_half_fov_y() * cam.width() / cam.height();  // tan_x
+  const double ky = (1 + 2 * margin / cam.height()) * cam.tan_half_fov_y();
+  // Inside where each of these is >= 0: x >= -kx (-z), x <= kx (-z), and the same for y.
+  auto side = [&](const V3d& c, int k) {
+    switch (k) {
+      case 0:
+        return c.x - kx * c.z;
+      case 1:
+        return -c.x - kx * c.z;
+      case 2:
+        return c.y - ky * c.z;
+      default:
+        return -c.y - ky * c.z;
+    }
+  };
+  t0 = 0, t1 = 1;
+  for (int k = 0; k < 4; ++k) {
+    const double fa = side(a, k), fb = side(b, k);
+    if (fa < 0 && fb < 0) {
+      t0 = 1, t1 = 0;
+      return;
+    }
+    if (fa < 0) t0 = std::max(t0, fa / (fa - fb));
+    if (fb < 0) t1 = std::min(t1, fa / (fa - fb));
+  }
+}
+
 }  // namespace
 
 std::vector<OutlinePath> find_outline_paths(const TriangleMesh& mesh,
@@ -202,7 +235,19 @@ std::vector<OutlinePath> find_outline_paths(const TriangleMesh& mesh,
       V2d pa = cam.camera_to_pixel(a), pb = cam.camera_to_pixel(b);
       int steps = std::max(1, int(std::ceil((pb - pa).length() / options.sample_spacing)));
       steps = std::min(steps, 100000);
-      for (int s = 0; s <= steps; ++s) {
+      // Only the samples near the frame are looked at: the others are off it, so hidden, and
+      // one close_run() does what each of theirs would (an edge that starts off the frame
+      // cannot continue a run, whose last point would be that same vertex).
+      double t0, t1;
+      clip_to_frame(cam, a, b, 2.0, t0, t1);
+      if (t0 > t1) {
+        close_run();
+        continue;
+      }
+      const int first = std::max(0, int(std::floor(t0 * steps)) - 1);
+      const int last = std::min(steps, int(std::ceil(t1 * steps)) + 1);
+      if (first > 0) close_run();
+      for (int s = first; s <= last; ++s) {
         if (s == 0 && !run.points.empty()) continue;  // the previous segment's end, already in
         double t = double(s) / steps;
         // Lerp in camera space, then project: the exact point of the 3D edge.
@@ -225,6 +270,7 @@ std::vector<OutlinePath> find_outline_paths(const TriangleMesh& mesh,
           pending_depth = d;
         }
       }
+      if (last < steps) close_run();
     }
     close_run();
   });
