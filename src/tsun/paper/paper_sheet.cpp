@@ -83,7 +83,11 @@ FibreHit nearest_fibre(const FibreCells& cells, int x, int y) {
         const float along =
             std::clamp((px - fib->fx) * fib->dx + (py - fib->fy) * fib->dy, -fib->half, fib->half);
         const float ex = px - (fib->fx + along * fib->dx), ey = py - (fib->fy + along * fib->dy);
-        const float strength = 1 - std::sqrt(ex * ex + ey * ey) / 0.75f;
+        // 0.75 papel away or more the strength is 0 or less, and never the best: sqrt is
+        // exact at 0.5625 and monotonic, so skipping these changes nothing.
+        const float d2 = ex * ex + ey * ey;
+        if (d2 >= 0.5625f) continue;
+        const float strength = 1 - std::sqrt(d2) / 0.75f;
         if (strength > best.strength) best = {strength, fib->angle};
       }
     }
@@ -138,6 +142,10 @@ PaperSheet make_paper(const PaperParams& pp, int W, int H, uint64_t seed) {
     }
   });
 
+  // The angle of each neighbour direction (y down), worked out once rather than per papel.
+  float direction_angle[8];
+  for (int k = 0; k < 8; ++k)
+    direction_angle[k] = std::atan2(float(-kNeighbourDy[k]), float(kNeighbourDx[k]));
   tbb::parallel_for(0, H, [&](int y) {
     for (int x = 0; x < W; ++x) {
       const size_t i = p.index(x, y);
@@ -157,8 +165,7 @@ PaperSheet make_paper(const PaperParams& pp, int W, int H, uint64_t seed) {
         const bool inside = nx >= 0 && ny >= 0 && nx < W && ny < H;
         float along;
         if (pp.fibres == FibreLayout::Random) {
-          const float angle = std::atan2(float(-kNeighbourDy[k]), float(kNeighbourDx[k]));
-          const float c = std::cos(angle - theta);
+          const float c = std::cos(direction_angle[k] - theta);
           along = c * c;
         } else {
           const bool horizontal = kNeighbourDy[k] == 0, vertical = kNeighbourDx[k] == 0;
