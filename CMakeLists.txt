@@ -21,6 +21,7 @@ configure_file(src/tsun/version.h.in ${CMAKE_BINARY_DIR}/generated/tsun/version.
 add_library(tsun_core STATIC
   src/tsun/core/error.cpp
   src/tsun/core/hash.cpp
+  src/tsun/core/huge_pages.cpp
   src/tsun/core/path.cpp
   src/tsun/core/image_file.cpp
   src/tsun/core/budget.cpp

@@ -21,6 +21,7 @@
 #include "stats_json.h"
 #include "stroke.h"
 #include "tsun/brush/brush_params.h"
+#include "tsun/core/huge_pages.h"
 #include "tsun/core/image_file.h"
 #include "tsun/output/atomic_file.h"
 #include "tsun/output/colour.h"
@@ -403,6 +404,7 @@ int fail(int status, std::string message) {
 
 int main(int argc, char** argv) {
   using namespace tsun;
+  use_huge_pages_for_large_blocks();
   install_temporary_cleanup();
   CLI::App app{"tsun: Chinese landscape painting of 3D terrain, as multi-layer OpenEXR"};
   app.require_subcommand(1);

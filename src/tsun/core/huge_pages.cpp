@@ -1,0 +1,103 @@
+#include "tsun/core/huge_pages.h"
+
+#include <malloc.h>
+#include <sys/mman.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <new>
+
+#if defined(__SANITIZE_ADDRESS__)
+#define TSUN_OWN_OPERATOR_NEW 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TSUN_OWN_OPERATOR_NEW 0
+#endif
+#endif
+#ifndef TSUN_OWN_OPERATOR_NEW
+#define TSUN_OWN_OPERATOR_NEW 1
+#endif
+
+namespace tsun {
+namespace {
+constexpr size_t kHugePage = size_t(2) << 20;
+constexpr size_t kLarge = 2 * kHugePage;
+}  // namespace
+
+void use_huge_pages_for_large_blocks() {
+  if (TSUN_OWN_OPERATOR_NEW) mallopt(M_MMAP_THRESHOLD, int(kLarge));
+}
+
+bool huge_page_advice_built_in() {
+  return TSUN_OWN_OPERATOR_NEW;
+}
+
+}  // namespace tsun
+
+#if TSUN_OWN_OPERATOR_NEW
+namespace {
+
+// A large block starts on a 2 MiB boundary (it is a fresh mapping, so the slack before it is
+// address space, not memory), and its whole 2 MiB pages are advised: the advice is taken at
+// their first touch.
+void* allocate_large(size_t n) {
+  constexpr size_t kPage = tsun::kHugePage;
+  void* p = nullptr;
+  if (posix_memalign(&p, kPage, n) != 0) return nullptr;
+  if (const size_t whole = n & ~(kPage - 1)) madvise(p, whole, MADV_HUGEPAGE);
+  return p;
+}
+
+void* allocate(size_t n) {
+  if (n == 0) n = 1;
+  for (;;) {
+    if (void* p = n >= tsun::kLarge ? allocate_large(n) : std::malloc(n)) return p;
+    std::new_handler handler = std::get_new_handler();
+    if (!handler) throw std::bad_alloc();
+    handler();
+  }
+}
+
+void* allocate_nothrow(size_t n) noexcept {
+  try {
+    return allocate(n);
+  } catch (...) {
+    return nullptr;
+  }
+}
+
+}  // namespace
+
+// The replaceable allocation functions ([new.delete]): malloc and free, as the library's own
+// are, with the advice above. The aligned forms stay the library's.
+void* operator new(size_t n) {
+  return allocate(n);
+}
+void* operator new[](size_t n) {
+  return allocate(n);
+}
+void* operator new(size_t n, const std::nothrow_t&) noexcept {
+  return allocate_nothrow(n);
+}
+void* operator new[](size_t n, const std::nothrow_t&) noexcept {
+  return allocate_nothrow(n);
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, size_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, size_t) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, const std::nothrow_t&) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, const std::nothrow_t&) noexcept {
+  std::free(p);
+}
+#endif
