@@ -533,9 +533,14 @@ int main(int argc, char** argv) {
 
   try {
     std::unique_ptr<tbb::global_control> limit;
-    if (threads > 0)
+    if (threads > 0) {
       limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                     threads);
+      // OpenImageIO's and OpenEXR's own pools (EXR compression) keep to the count too: a farm
+      // slot of one core gets one.
+      OIIO::attribute("threads", threads);
+      OIIO::attribute("exr_threads", threads);
+    }
     // Refuse absurd images before a decoder allocates them (OpenEXR 3.1 has heap CVEs).
     OIIO::attribute("limits:imagesize_MB", 8192);
     if (*render) return run_render(ro);
