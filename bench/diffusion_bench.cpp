@@ -1,6 +1,7 @@
 // The diffusion's speed goals (issue 4), on the sample's frame 1 at 1920x1080: the whole
 // diffusion under 2 s on the 2-core machine, and each step moving its data at no less than half
-// the bandwidth of a plain copy of the same arrays (BM_CopySameArrays, in the same run).
+// the bandwidth of a plain copy of as many bytes (BM_CopySameArrays, in the same run; issue 17
+// counts the bytes honestly: bytes_moved below).
 // Run: build/bin/tsun_bench_diffusion [--benchmark_repetitions=3]
 #include <benchmark/benchmark.h>
 
@@ -12,10 +13,23 @@
 namespace tsun::bench {
 namespace {
 
-// Bytes one papel update reads and writes: pass 1 reads water, inflow momentum, four paper
-// grids, the nine pull planes and writes eight flow and two mobility planes; pass 2 reads the
-// flows, water, mobility and two carbon planes and writes water, momentum and carbon.
-constexpr double kBytesPerUpdate = 4 * (1 + 2 + 4 + 9 + 8 + 2) + 4 * (8 + 1 + 2 + 2 + 3 + 2);
+// The bytes a run moves through main memory, counted from what it did (DiffusionStats):
+// - a papel of a tile that flows reads water and the inflow momentum (3 floats) and six paper
+//   grids (holds, pull_sum, out_rate, hole, absorbency and the eight pull planes: 13 floats),
+//   and writes water and momentum (3): 76 bytes. Its flows and mobilities live in a per-tile
+//   stack buffer and never reach memory; the one-papel halo around a tile is counted once,
+//   with the tile that owns it (a lower bound);
+// - a papel of a still tile (no free water) reads water and holds and writes water and
+//   momentum: 20 bytes;
+// - a carbon plane updated or copied: 8 bytes a papel (read one buffer, write the other);
+// - a papel refilled from the surface: water and surface water read and written, 16 bytes, and
+//   16 more for each carbon plane refilled.
+// Writes are counted once (as the copy's are), though a cache line written is also read first.
+double bytes_moved(const DiffusionStats& s) {
+  const double full = double(s.papel_updates - s.still_papel_updates);
+  return 76 * full + 20 * double(s.still_papel_updates) + 8 * double(s.carbon_plane_updates) +
+         16 * double(s.refill_papel_updates) + 16 * double(s.refill_plane_updates);
+}
 
 struct Frame {
   BenchShot shot;
@@ -59,8 +73,10 @@ void BM_DiffuseSampleFrame1080p(benchmark::State& state) {
   state.counters["updates_per_s"] = benchmark::Counter(
       double(stats.papel_updates) * state.iterations(), benchmark::Counter::kIsRate);
   state.counters["bytes_per_s"] =
-      benchmark::Counter(kBytesPerUpdate * double(stats.papel_updates) * state.iterations(),
-                         benchmark::Counter::kIsRate, benchmark::Counter::kIs1024);
+      benchmark::Counter(bytes_moved(stats) * state.iterations(), benchmark::Counter::kIsRate,
+                         benchmark::Counter::kIs1024);
+  state.counters["bytes_per_update"] = bytes_moved(stats) / double(stats.papel_updates);
+  state.counters["still_share"] = double(stats.still_papel_updates) / double(stats.papel_updates);
 }
 BENCHMARK(BM_DiffuseSampleFrame1080p)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -73,8 +89,7 @@ void BM_CopySameArrays(benchmark::State& state) {
     last_run = diffuse(f.shot.shot.sheet(), scene.paper.params(), scene.paper.diffusion_settings(),
                        f.deposits, canvas);
   }
-  const size_t bytes =
-      size_t(kBytesPerUpdate * double(last_run.papel_updates) / std::max(1, last_run.steps));
+  const size_t bytes = size_t(bytes_moved(last_run) / std::max(1, last_run.steps));
   std::vector<char> from(bytes / 2, 1), to(bytes / 2, 0);
   for (auto _ : state) {
     std::memcpy(to.data(), from.data(), from.size());

@@ -17,7 +17,11 @@ inline nlohmann::json diffusion_json(const DiffusionStats& d) {
           {"water_in", d.water_in},
           {"water_left", d.water_left},
           {"water_evaporated", d.water_evaporated},
-          {"papel_updates", d.papel_updates}};
+          {"papel_updates", d.papel_updates},
+          {"still_papel_updates", d.still_papel_updates},
+          {"carbon_plane_updates", d.carbon_plane_updates},
+          {"refill_papel_updates", d.refill_papel_updates},
+          {"refill_plane_updates", d.refill_plane_updates}};
 }
 
 // The terrain's size and where its loading went.

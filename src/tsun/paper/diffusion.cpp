@@ -78,6 +78,7 @@ class InkFlow {
     const size_t tiles = size_t(tiles_x_) * tiles_y_;
     wet_.assign(tiles, 0), surface_.assign(tiles, 0);
     flowing_.assign(tiles, 0), synced_.assign(tiles, 0);
+    traffic_.assign(tiles, {});
     ran_.assign(tiles, 0), ran_before_.assign(tiles, 0);
     tile_water_.assign(tiles, 0), tile_evaporated_.assign(tiles, 0);
     evaporation_ = params.evaporation * (1 - settings.humidity);
@@ -138,6 +139,7 @@ class InkFlow {
     tbb::parallel_for(size_t(0), surface_.size(), [&](size_t t) {
       if (!surface_[t]) return;
       synced_[t] = 0;  // surface carbon sinks into this buffer's papels
+      Traffic& traffic = traffic_[t];
       bool left = false;
       std::vector<uint8_t> plane_left(surface_carbon_.size(), 0);
       for_rows(t, [&](size_t row, int w) {
@@ -153,8 +155,10 @@ class InkFlow {
           wet += surface_water[x] > 0;
         }
         left = left || wet > 0;
+        traffic.refill += uint32_t(w);
         for (size_t plane = 0; plane < surface_carbon_.size(); ++plane) {
           if (surface_carbon_[plane].empty() || !on_surface_[plane][t]) continue;
+          traffic.refill_planes += uint32_t(w);
           float* surface = surface_carbon_[plane].data() + row;
           float* carbon = carbon_[cur_][plane].data() + row;
           int inked = 0;
@@ -221,6 +225,14 @@ class InkFlow {
     for (size_t t = 0; t < tile_evaporated_.size(); ++t)
       sum += tile_evaporated_[t], tile_evaporated_[t] = 0;
     return sum;
+  }
+  // Adds this step's traffic to the stats and starts the next step's count.
+  void take_traffic(DiffusionStats& stats) {
+    for (Traffic& t : traffic_) {
+      stats.still_papel_updates += t.still, stats.carbon_plane_updates += t.carbon;
+      stats.refill_papel_updates += t.refill, stats.refill_plane_updates += t.refill_planes;
+      t = {};
+    }
   }
   uint64_t papels_ran() const {
     uint64_t n = 0;
@@ -453,6 +465,10 @@ class InkFlow {
     for (int k = 0; k < 8; ++k) local_offset[k] = long(kNeighbourDy[k]) * kLocal + kNeighbourDx[k];
     double tile_water = 0, tile_evaporated = 0;
     float sent[kTile];
+    uint32_t carbon_planes = 0;
+    for (size_t plane = 0; plane < planes.size(); ++plane)
+      carbon_planes += planes[plane] && !carbon_[cur_][plane].empty();
+    traffic_[t].carbon += carbon_planes * uint32_t(w * tile_height(t));
     bool used[kClasses] = {};
     for (size_t plane = 0; plane < planes.size(); ++plane)
       used[plane % kClasses] =
@@ -581,11 +597,13 @@ class InkFlow {
       }
       std::fill_n(mx_[next].data() + row, w, 0.0f);
       std::fill_n(my_[next].data() + row, w, 0.0f);
+      traffic_[t].still += uint32_t(w);
       if (synced_[t]) return;
       for (size_t plane = 0; plane < planes.size(); ++plane) {
         const std::vector<float>& c = carbon_[cur_][plane];
         if (c.empty() || !planes[plane]) continue;
         std::memcpy(carbon_[next][plane].data() + row, c.data() + row, sizeof(float) * size_t(w));
+        traffic_[t].carbon += uint32_t(w);
       }
     });
     synced_[t] = 1;
@@ -638,6 +656,11 @@ class InkFlow {
   // Per tile: both buffers hold the same carbon (set by a still step that copied it; cleared
   // by a step that moved it, and by ink laid or refilled there).
   std::vector<uint8_t> synced_;
+  // Per tile, this step's papel updates by kind (DiffusionStats' traffic figures).
+  struct Traffic {
+    uint32_t still = 0, carbon = 0, refill = 0, refill_planes = 0;
+  };
+  std::vector<Traffic> traffic_;
   std::vector<double> tile_water_, tile_evaporated_;
   std::vector<std::vector<uint8_t>> inked_;  // [plane][tile]
   std::vector<uint8_t> inked_next_;          // [plane * tiles + tile], this step's
@@ -729,6 +752,7 @@ DiffusionStats diffuse(const PaperSheet& paper, const PaperParams& params,
     flow.refill();
     flow.step();
     stats.papel_updates += flow.papels_ran();
+    flow.take_traffic(stats);
     stats.water_evaporated += flow.take_evaporated();
     const bool all_laid = left == 0 && !flow.surface_left();
     // Done when the water is nearly gone, or when none of it moves any more (what is left

@@ -41,6 +41,11 @@ struct DiffusionStats {
   double carbon_in = 0, carbon_out = 0;  // deposited; in the paper at the end
   double water_in = 0, water_left = 0, water_evaporated = 0;
   uint64_t papel_updates = 0;  // papels simulated, summed over the steps
+  // What those updates moved, for the benchmark's byte count: of papel_updates, those in still
+  // tiles (no free water: they only evaporate); carbon planes updated or copied, a papel each;
+  // papels and carbon planes refilled from the surface.
+  uint64_t still_papel_updates = 0, carbon_plane_updates = 0;
+  uint64_t refill_papel_updates = 0, refill_plane_updates = 0;
 };
 
 // A frame's deposits as the brush paints them: one list per 64x64-papel tile of the sheet
