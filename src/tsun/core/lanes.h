@@ -5,6 +5,17 @@
 #include <cstdint>
 #include <cstring>
 
+// A hot loop's function built twice, for AVX2 and for the baseline, the CPU choosing at load
+// time (GCC's function multi-versioning, x86-64 only). AVX2 alone, not FMA: each element gets
+// the same IEEE operations in the same order, so the pixels do not depend on the machine.
+// What such a function calls must be inlined into it to share its version (TSUN_INLINE).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define TSUN_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define TSUN_AVX2_CLONES
+#endif
+#define TSUN_INLINE inline __attribute__((always_inline))
+
 namespace tsun::lanes {
 
 constexpr int kWidth = 4;

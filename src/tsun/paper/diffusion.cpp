@@ -323,7 +323,7 @@ class InkFlow {
   // sizes go with it. Papels off the paper send nothing. Worked a row at a time, four papels
   // at once, every quantity for every papel and then chosen, with no branches; what a
   // condition rules out is never used. (Lanes past the paper's edge read the grids' slack.)
-  void tile_flows(size_t t, TileFlows& f) const {
+  TSUN_INLINE void tile_flows(size_t t, TileFlows& f) const {
     using lanes::f4, lanes::i4, lanes::load, lanes::select, lanes::splat;
     const int x0 = int(t % tiles_x_) * kTile, y0 = int(t / tiles_x_) * kTile;
     const int w = tile_width(t), h = tile_height(t);
@@ -432,7 +432,7 @@ class InkFlow {
 
   // One step of tile t: the flows, then every papel gathers from its eight neighbours, loses
   // what it sent, evaporates; the carbon goes with the water.
-  void flow_tile(size_t t) {
+  TSUN_AVX2_CLONES void flow_tile(size_t t) {
     // The carbon planes that can be non-zero here: held by this tile or a neighbour.
     std::vector<uint8_t> planes(carbon_[cur_].size(), 0);
     const int tx = int(t % tiles_x_), ty = int(t / tiles_x_);
@@ -560,7 +560,7 @@ class InkFlow {
 
   // Whether no papel of tile t or of the ring around it holds more water than the paper keeps
   // (eq. 4.2's free water): then none sends any, and the step only evaporates.
-  bool still(size_t t) const {
+  TSUN_INLINE bool still(size_t t) const {
     const int x0 = int(t % tiles_x_) * kTile, y0 = int(t / tiles_x_) * kTile;
     const int w = tile_width(t), h = tile_height(t);
     const int lo = x0 == 0 ? 1 : 0, hi = std::min(w + 2, W_ - x0 + 1);
@@ -580,7 +580,7 @@ class InkFlow {
   // evaporates, nothing moves (in exact arithmetic and in floats: w * (1 - 0) + 0 is w, and
   // c * 1 + 0 is c). Its carbon is copied to the other buffer, unless the buffers already
   // agree (a still tile that nothing has laid or refilled since its last still step).
-  void still_tile(size_t t, const std::vector<uint8_t>& planes) {
+  TSUN_INLINE void still_tile(size_t t, const std::vector<uint8_t>& planes) {
     const int next = 1 - cur_;
     const float* water = water_[cur_].data();
     float* water_next = water_[next].data();
@@ -628,14 +628,14 @@ class InkFlow {
   }
 
   // Whether n papels from p hold no water.
-  static bool dry(const float* p, int n) {
+  TSUN_INLINE static bool dry(const float* p, int n) {
     int wet = 0;
     for (int i = 0; i < n; ++i) wet += p[i] != 0;
     return wet == 0;
   }
 
   template <typename F>
-  void for_rows(size_t t, F&& f) const {
+  TSUN_INLINE void for_rows(size_t t, F&& f) const {
     const int x0 = int(t % tiles_x_) * kTile, y0 = int(t / tiles_x_) * kTile;
     for (int y = y0; y < y0 + tile_height(t); ++y) f(paper_.index(x0, y), tile_width(t));
   }
