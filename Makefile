@@ -53,7 +53,7 @@ install: build
 # minutes; BENCH_ARGS=--quick skips 4K and level 2. The stage benchmarks run alone too:
 # build/bin/tsun_bench_{brush,diffusion,outline,painting,prepare}, bench/freestyle/compare.sh.
 bench: build
-	@tools/install-deps.sh blender
+	@tools/install-deps.sh blender time  # /usr/bin/time gives the whole command and its peak memory
 	bench/table.py $(BENCH_ARGS)
 
 # The Blender add-on as a zip Blender installs (Edit > Preferences > Add-ons > Install...).
