@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <sys/resource.h>
 #include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
@@ -11,7 +12,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <future>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "drop.h"
 #include "info.h"
@@ -185,6 +189,36 @@ int run_render(const RenderOptions& o) {
   stats["terrain"] = terrain_json(terrain, terrain_seconds);
   stats["terrain"]["source"] = scene.terrain.source;
   stats["frames"] = nlohmann::json::array();
+  // The progress only rises (a frame's write finishes while the next one renders).
+  double reached = -1;
+  auto advance = [&](double fraction, const std::string& label) {
+    if (fraction <= reached) return;
+    reached = fraction;
+    progress.update(fraction, label);
+  };
+  // A frame's EXR and preview are written while the next frame renders, when more than one
+  // thread is allowed: the write is about a sixth of a 1080p frame's time, most of it zip
+  // compression. Lines and stats stay in frame order; a failed write fails the render.
+  const bool overlap_writes = tbb::this_task_arena::max_concurrency() > 1;
+  struct PendingWrite {
+    std::future<double> seconds;
+    nlohmann::json stats;
+    std::string path, preview, label;
+    double done;
+  };
+  std::optional<PendingWrite> pending;
+  auto finish_write = [&] {
+    if (!pending) return;
+    PendingWrite w = std::move(*pending);
+    pending.reset();
+    const double seconds = w.seconds.get();  // rethrows the write's error
+    w.stats["seconds"]["write"] = seconds;
+    w.stats["seconds"]["total"] = w.stats["seconds"]["total"].get<double>() + seconds;
+    advance(w.done, w.label);
+    progress.line(fmt::format("wrote {}", w.path));
+    if (!w.preview.empty()) progress.line(fmt::format("wrote {}", w.preview));
+    stats["frames"].push_back(std::move(w.stats));
+  };
   for (size_t i = 0; i < frames.size(); ++i) {
     const int frame = frames[i];
     const std::string path = expand_frame_pattern(pattern, frame);
@@ -194,21 +228,15 @@ int run_render(const RenderOptions& o) {
     // the EXR alone, and the frame was never finished).
     if (o.skip_existing && complete_exr(path) &&
         (preview_path.empty() || complete_preview(preview_path))) {
+      finish_write();
       progress.line(fmt::format("skipped {} (exists)", path));
-      progress.update(double(i + 1) / frames.size(), label);
+      advance(double(i + 1) / frames.size(), label);
       continue;
     }
     FrameStats fs;
-    RenderedFrame image = render_frame(shot, frame, fs, [&](double done) {
-      progress.update((i + done * 0.9) / frames.size(), label);
-    });
-    auto tw = std::chrono::steady_clock::now();
-    write_frame(shot, image, frame, path, preview_path);
-    fs.seconds.emplace_back(
-        "write", std::chrono::duration<double>(std::chrono::steady_clock::now() - tw).count());
-    progress.update(double(i + 1) / frames.size(), label);
-    progress.line(fmt::format("wrote {}", path));
-    if (!preview_path.empty()) progress.line(fmt::format("wrote {}", preview_path));
+    auto image = std::make_shared<RenderedFrame>(render_frame(
+        shot, frame, fs, [&](double done) { advance((i + done * 0.9) / frames.size(), label); }));
+    finish_write();
     nlohmann::json fj;
     fj["frame"] = frame;
     fj["output"] = path;
@@ -228,8 +256,21 @@ int run_render(const RenderOptions& o) {
     fj["diffusion"] = diffusion_json(fs.diffusion);
     fj["bristle_deposits"] = fs.bristle_deposits;
     fj["peak_memory_mb"] = peak_memory_mb();
-    stats["frames"].push_back(fj);
+    auto write = [&shot, image, frame, path, preview_path] {
+      const auto tw = std::chrono::steady_clock::now();
+      write_frame(shot, *image, frame, path, preview_path);
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - tw).count();
+    };
+    pending = PendingWrite{
+        std::async(overlap_writes ? std::launch::async : std::launch::deferred, std::move(write)),
+        std::move(fj),
+        path,
+        preview_path,
+        label,
+        double(i + 1) / frames.size()};
+    if (!overlap_writes || i + 1 == frames.size()) finish_write();
   }
+  finish_write();
   progress.finish();
   if (!o.stats.empty()) {
     // Where a one-frame farm task spends its time outside the frames: before main (the
