@@ -14,8 +14,8 @@ namespace tsun::bench {
 namespace {
 
 // The bytes a run moves through main memory, counted from what it did (DiffusionStats):
-// - a papel of a tile that flows reads water and the inflow momentum (3 floats) and six paper
-//   grids (holds, pull_sum, out_rate, hole, absorbency and the eight pull planes: 13 floats),
+// - a papel of a tile that flows reads water and the inflow momentum (3 floats) and the paper's
+//   planes (holds, pull_sum, out_rate, hole, absorbency and the eight pull planes: 13 floats),
 //   and writes water and momentum (3): 76 bytes. Its flows and mobilities live in a per-tile
 //   stack buffer and never reach memory; the one-papel halo around a tile is counted once,
 //   with the tile that owns it (a lower bound);

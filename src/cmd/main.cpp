@@ -165,10 +165,7 @@ int run_render(const RenderOptions& o) {
   const ColourManager colour(ocio);
   Progress progress(Progress::parse(o.progress, isatty(STDOUT_FILENO)));
   setup.done("scene");
-  auto t0 = std::chrono::steady_clock::now();
   const Terrain terrain = load_terrain(readers, scene.terrain, log);
-  double terrain_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   setup.done("terrain");
   Shot shot(scene, terrain, styles, colour);
   setup.done("shot");
@@ -186,7 +183,7 @@ int run_render(const RenderOptions& o) {
   stats["tsun_version"] = TSUN_VERSION;
   stats["scene"] = scene.file;
   stats["scene_hash"] = shot.scene_hash();
-  stats["terrain"] = terrain_json(terrain, terrain_seconds);
+  stats["terrain"] = terrain_json(terrain);
   stats["terrain"]["source"] = scene.terrain.source;
   stats["frames"] = nlohmann::json::array();
   // The progress only rises (a frame's write finishes while the next one renders).
@@ -268,7 +265,7 @@ int run_render(const RenderOptions& o) {
         preview_path,
         label,
         double(i + 1) / frames.size()};
-    if (!overlap_writes || i + 1 == frames.size()) finish_write();
+    if (!overlap_writes) finish_write();
   }
   finish_write();
   progress.finish();
@@ -359,15 +356,12 @@ int run_prepare(const RenderOptions& o) {
     check_folder(o.cache, "cache");
     refuse_to_overwrite(o.cache, inputs);
   }
-  auto t0 = std::chrono::steady_clock::now();
   const Terrain terrain = load_terrain(readers, scene.terrain, log);
-  const double terrain_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const SurfaceParams params = surface_params_from(scene.surface);
   const uint64_t key = surface_cache_key(terrain.mesh, params);
   const std::string path = surface_cache_path(o.cache, key);
   refuse_to_overwrite(path, inputs);
-  t0 = std::chrono::steady_clock::now();
+  auto t0 = std::chrono::steady_clock::now();
   const SurfaceAnalysis a = analyse_surface(terrain.mesh, params);
   const double analysis_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -386,25 +380,26 @@ int run_prepare(const RenderOptions& o) {
       path, a.streamline_count(), a.average_segments, a.smoothing_passes, ridges, a.skipped_faces,
       analysis_seconds, per_triangle);
   if (!o.stats.empty()) {
+    const uintmax_t cache_bytes = fs::file_size(path);
     nlohmann::json j;
     j["tsun_version"] = TSUN_VERSION;
     j["scene"] = scene.file;
     j["cache"] = path;
-    j["terrain"] = terrain_json(terrain, terrain_seconds);
-    j["surface"] = {{"streamlines", a.streamline_count()},
-                    {"points", a.points.size()},
-                    {"average_segments", a.average_segments},
-                    {"smoothing_passes", a.smoothing_passes},
-                    {"ridge_faces", ridges},
-                    {"skipped_faces", a.skipped_faces},
-                    {"lod_levels", a.lod_levels},
-                    {"bytes_per_triangle", per_triangle},
-                    {"seconds", analysis_seconds},
-                    {"write_seconds", write_seconds},
-                    {"cache_bytes", fs::file_size(path)},
-                    {"cache_bytes_per_triangle",
-                     double(fs::file_size(path)) / double(terrain.mesh.triangles.size())},
-                    {"peak_memory_mb", peak_memory_mb()}};
+    j["terrain"] = terrain_json(terrain);
+    j["surface"] = {
+        {"streamlines", a.streamline_count()},
+        {"points", a.points.size()},
+        {"average_segments", a.average_segments},
+        {"smoothing_passes", a.smoothing_passes},
+        {"ridge_faces", ridges},
+        {"skipped_faces", a.skipped_faces},
+        {"lod_levels", a.lod_levels},
+        {"bytes_per_triangle", per_triangle},
+        {"seconds", analysis_seconds},
+        {"write_seconds", write_seconds},
+        {"cache_bytes", cache_bytes},
+        {"cache_bytes_per_triangle", double(cache_bytes) / double(terrain.mesh.triangles.size())},
+        {"peak_memory_mb", peak_memory_mb()}};
     j["before_main_seconds"] = before_main;
     j["process_seconds"] = seconds_since_process_start();
     write_stats(o.stats, j);

@@ -25,10 +25,10 @@ inline nlohmann::json diffusion_json(const DiffusionStats& d) {
 }
 
 // The terrain's size and where its loading went.
-inline nlohmann::json terrain_json(const Terrain& t, double seconds) {
+inline nlohmann::json terrain_json(const Terrain& t) {
   return {{"vertices", t.mesh.positions.size()},
           {"triangles", t.mesh.triangles.size()},
-          {"seconds", seconds},
+          {"seconds", t.seconds.read + t.seconds.subdivide + t.seconds.mesh},
           {"read_seconds", t.seconds.read},
           {"subdivide_seconds", t.seconds.subdivide},
           {"mesh_seconds", t.seconds.mesh}};

@@ -465,14 +465,13 @@ class InkFlow {
     for (int k = 0; k < 8; ++k) local_offset[k] = long(kNeighbourDy[k]) * kLocal + kNeighbourDx[k];
     double tile_water = 0, tile_evaporated = 0;
     float sent[kTile];
+    // The particle sizes with a plane here, and how many planes (for the traffic count).
+    bool used[kClasses] = {};
     uint32_t carbon_planes = 0;
     for (size_t plane = 0; plane < planes.size(); ++plane)
-      carbon_planes += planes[plane] && !carbon_[cur_][plane].empty();
+      if (planes[plane] && !carbon_[cur_][plane].empty())
+        used[plane % kClasses] = true, ++carbon_planes;
     traffic_[t].carbon += carbon_planes * uint32_t(w * tile_height(t));
-    bool used[kClasses] = {};
-    for (size_t plane = 0; plane < planes.size(); ++plane)
-      used[plane % kClasses] =
-          used[plane % kClasses] || (planes[plane] && !carbon_[cur_][plane].empty());
     for (int y = y0; y < y0 + tile_height(t); ++y) {
       const size_t row = paper_.index(x0, y);
       const size_t local_row = size_t(y - y0 + 1) * kLocal + 1;
