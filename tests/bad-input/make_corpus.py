@@ -135,10 +135,13 @@ case("render", put(t + "ply_binary_huge.ply", PLY.format(v=100000000, f=1).repla
 case("render", put(t + "ply_truncated.ply", PLY.format(v=3, f=1) + "0 0 0\n1 0"), "ply_truncated.ply")
 case("render", put(t + "ply_no_header_end.ply", "ply\nformat ascii 1.0\nelement vertex 3\n"), "ply_no_header_end.ply")
 case("render", put(t + "ply_bad_element.ply", "ply\nformat ascii 1.0\nelement vertex lots\nend_header\n"), "ply_bad_element.ply")
-case("render", put(t + "off_4e9.off", "OFF 4000000000 1 0\n"), "off_4e9.off: the header declares 4000000000 vertices")
-case("render", put(t + "off_4e9_next_line.off", "OFF\n# a comment\n3 4000000000 0\n0 0 0\n1 0 0\n0 0 1\n"), "off_4e9_next_line.off: the header declares 4000000000 faces")
+case("render", put(t + "off_4e9.off", "OFF\n4000000000 1 0\n"), "off_4e9.off: the header declares 4000000000 vertices")
+case("render", put(t + "off_4e9_next_line.off", "OFF\n3 4000000000 0\n0 0 0\n1 0 0\n0 0 1\n"), "off_4e9_next_line.off: the header declares 4000000000 faces")
 case("render", put(t + "off_truncated.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n"), "off_truncated.off")
 case("render", put(t + "off_bad_index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 0 1\n3 0 1 7\n"), "off_bad_index.off")
+case("render", put(t + "off_counts_on_first_line.off", "OFF 4 2 0\n0 0 0\n1 0 0\n0 0 1\n1 0 1\n3 0 1 2\n3 1 3 2\n"), "off_counts_on_first_line.off:1:5: bad OFF header: OpenMesh reads the vertex, face and edge counts from the line after OFF")
+case("render", put(t + "off_comment_in_vertices.off", "OFF\n3 1 0\n0 0 0\n# the second vertex\n1 0 0\n0 0 1\n3 0 1 2\n"), "off_comment_in_vertices.off:4:1: '#' is not a number")
+case("render", put(t + "fuzz_off_face_count_minus_110.off", "OFF\n 1 -110&\n f\n"), "fuzz_off_face_count_minus_110.off:2:1: bad OFF header")
 case("render", put(t + "stl_4e9.stl", b"\0" * 80 + struct.pack("<I", 4000000000)), "stl_4e9.stl: the header declares 4000000000 triangles")
 case("render", put(t + "stl_no_triangles.stl", b"\0" * 80 + struct.pack("<I", 0)), "stl_no_triangles.stl")
 case("render", put(t + "stl_ascii_garbage.stl", "solid x\n facet normal what\nendsolid\n"), "stl_ascii_garbage.stl")
@@ -148,7 +151,7 @@ case("render", put(t + "stl_ascii_garbage.stl", "solid x\n facet normal what\nen
 # so a property comes before any element (OpenMesh's can_u_read crashed), and a PNG whose
 # chunk lengths run past the file (libpng spun past a 20 s timeout).
 case("render", put(t + "fuzz_ply_property_first.ply", base64.b64decode("cGx5CmZvcm1hdCBhc2NpaSAxLjAKZWwBAGVudCB2ZXJ0ZXggMwpwcm9wZXJ0eSBmbG9hdCB4CnByb3BlcnR5IGZsb2F0IHkKcHJvcGVydHkgZmxvYXQgegplbGVtZW50IGZhY2UgMQpwcm9wZXJ0eSBsaXN0IHVjaGFyIGludCB2ZXJ0ZXhfaW5kaWNlcwplbmRfaGVhZGVyCjAgMCAwCjEgMA==")), "fuzz_ply_property_first.ply:3:1: bad PLY header")
-case("render", put(t + "fuzz_off_negative_count.off", base64.b64decode("T0ZGCjMtMSAwCjAgMCAwCjEgMCAwCg==")), "fuzz_off_negative_count.off: bad OFF header")
+case("render", put(t + "fuzz_off_negative_count.off", base64.b64decode("T0ZGCjMtMSAwCjAgMCAwCjEgMCAwCg==")), "fuzz_off_negative_count.off:2:1: bad OFF header")
 # Found by tsun_fuzz_mesh: a control character glued the magic to four billion vertices.
 case("render", put(t + "fuzz_off_control_char_magic.off", base64.b64decode("T0ZGFDQwMDAwMDAwMDAgMSAwCg==")), "fuzz_off_control_char_magic.off:1:1: bad OFF header")
 # Found by tsun_fuzz_mesh: OpenMesh reads a PLY version other than 1.0 for ever.
@@ -156,15 +159,16 @@ case("render", put(t + "fuzz_ply_bad_version.ply", base64.b64decode("cGx5CmZvcm1
 # Found by tsun_fuzz_mesh: OpenMesh asserts on a face corner without its vertex.
 case("render", put(t + "fuzz_obj_corner_without_vertex.obj", base64.b64decode("diMvIHYyCjAwICAgMCAwCmYgLzEyIDMKCg==")), "fuzz_obj_corner_without_vertex.obj:3:3: face corner")
 case("render", put(t + "fuzz_obj_indented_corner.obj", base64.b64decode("diMvIHYxCjBGCjEgMTAKIGYgLzEyIDMKCg==")), "fuzz_obj_indented_corner.obj:4:4: face corner")
-case("render", put(t + "fuzz_off_ends_before_its_vertices.off", "OFF 3 1 0\n# a file that stops after its first vertex\n0 0 0\n"), "fuzz_off_ends_before_its_vertices.off: the OFF file ends before")
+case("render", put(t + "fuzz_obj_corner_in_comment.obj", base64.b64decode("IAogZiAKMEYKMSAxMAogZiAKMEYKMSAxMAogZiAjIGYgLzEKCg==")), "fuzz_obj_corner_in_comment.obj:8:8: '/1' in the face line")
+case("render", put(t + "fuzz_off_ends_before_its_vertices.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n"), "fuzz_off_ends_before_its_vertices.off: the OFF file ends before")
 case("render", put(t + "fuzz_off_vertical_tab_after_magic.off", "OFF\x0b0  0\n"), "fuzz_off_vertical_tab_after_magic.off:1:1: bad OFF header")
-case("render", put(t + "fuzz_off_no_edge_count.off", "OFF 0 0\n"), "fuzz_off_no_edge_count.off: bad OFF header")
-case("render", put(t + "fuzz_off_no_vertices_no_faces.off", "OFF 0 0 00 0"), "fuzz_off_no_vertices_no_faces.off: bad OFF header")
+case("render", put(t + "fuzz_off_no_edge_count.off", "OFF\n0 0\n"), "fuzz_off_no_edge_count.off:2:1: bad OFF header")
+case("render", put(t + "fuzz_off_no_vertices_no_faces.off", "OFF\n0 0 00 0"), "fuzz_off_no_vertices_no_faces.off: bad OFF header: 0 faces on 0 vertices")
 case("render", put("scene/fuzz_preset_name_too_long.yaml", "terrain: {source: dem.png}\npaper: {preset: " + "x" * 300 + "}\n"), "fuzz_preset_name_too_long.yaml:2:17: no paper preset")
 # Found by tsun_fuzz_mesh: OpenMesh reads a property of an unknown type for ever.
 case("render", put(t + "fuzz_ply_unknown_type.ply", base64.b64decode("cGx5CmZvcm1hdCBhc2NpaSAxLjAKZWxlbWVudCB2ZXJ0ZXggMwpwcm9wZXJ0eSBmbG9hdCB4CnByb3BlcnR5IGZjb2FlbGVtZW4/cGVydHn/cwplbmRfaGVhZGVyCjUgMCAwCjEgMCAwCjAgMCAxCjMgMCAxIDIK")), "fuzz_ply_unknown_type.ply:5:1: bad PLY header")
 # Found by tsun_fuzz_mesh: OpenMesh sizes a face from past the end when there are no vertices.
-case("render", put(t + "fuzz_off_faces_without_vertices.off", "OFF 0 1 0\n3 0 0 0\n"), "fuzz_off_faces_without_vertices.off: bad OFF header")
+case("render", put(t + "fuzz_off_faces_without_vertices.off", "OFF\n0 1 0\n3 0 0 0\n"), "fuzz_off_faces_without_vertices.off: bad OFF header: 1 faces on 0 vertices")
 case("render", put(t + "ply_negative_count.ply", PLY.format(v=3, f=-1) + "0 0 0\n1 0 0\n0 0 1\n"), "ply_negative_count.ply:7:1: bad PLY header")
 case("render", put(t + "fuzz_png_chunk_past_end.png", base64.b64decode("iVBORw0KGgoAAAANSUhEUgAAABAAAAAQEAAAAABqCHz+AAAACW9GRnMAAAAAAAAAAADaKnRpZmYAbHRFWHQpRXhpZjpJbWFnZUhpc3RvcnkAb2lpb3Rvb2wgLS1wYXR0ZXJuIGNoZWNrZXI6d2lkdGg9ODpoZWlnaHQ9NCAxNngxNiAxIC1kIHVpbnQxNiAtbyAvdG1wcC83dG1fcnlxaTI3L2Jhc2UucG5nbEu2HAAAAHl0RVh0U28=")), "fuzz_png_chunk_past_end.png: cannot read height map: PNG chunk")
 

@@ -6,6 +6,7 @@
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -33,26 +34,39 @@ void check_obj_coordinates(const std::string& path) {
   // OpenMesh 9 asserts (aborts) on a corner without its vertex, such as "f /12 3" (fuzzing).
   static const std::regex kCorner(R"(-?[0-9]+(/-?[0-9]*(/-?[0-9]*)?)?)");
   for (int line_no = 1; std::getline(in, line); ++line_no) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    // OpenMesh skips the white space before a keyword (" f /12 3" too, fuzzing).
-    const size_t lead = line.find_first_not_of(" \t");
-    if (lead == std::string::npos) continue;
-    auto keyword = [&](char k) {
-      return line.size() >= lead + 2 && line[lead] == k &&
-             (line[lead + 1] == ' ' || line[lead + 1] == '\t');
-    };
-    if (keyword('f')) {
-      std::istringstream corners(line.substr(lead + 2));
+    // Lines as OpenMesh reads them: trimmed of " \t\r\n" at both ends, skipped when they
+    // then start with '#' or other white space, the keyword the first word (any white space
+    // ends it: " \r f /1" and "f\v/1" are faces too, fuzzing).
+    const size_t lead = line.find_first_not_of(" \t\r\n");
+    if (lead == std::string::npos || line[lead] == '#' || std::isspace((unsigned char)line[lead]))
+      continue;
+    const size_t last = line.find_last_not_of(" \t\r\n");
+    size_t key_end = lead;
+    while (key_end <= last && !std::isspace((unsigned char)line[key_end])) ++key_end;
+    const std::string keyword = line.substr(lead, key_end - lead);
+    if (keyword == "f") {
+      // OpenMesh reads every word of a face line as a corner, a comment's words too: a word
+      // without '/' that is not a number is skipped, but one with '/' ("# f /1", fuzzing)
+      // reaches the same assertion. Words after '#' are held only to that.
+      std::istringstream corners(line.substr(key_end, last + 1 - key_end));
+      bool in_comment = false;
+      size_t from = key_end;
       for (std::string c; corners >> c;) {
-        if (c[0] == '#') break;
-        if (!std::regex_match(c, kCorner))
-          throw InputError({path, line_no, int(line.find(c, lead + 2)) + 1},
-                           fmt::format("face corner '{}' has no vertex number", c));
+        const size_t column = line.find(c, from);
+        from = column + c.size();
+        in_comment = in_comment || c[0] == '#';
+        if (std::regex_match(c, kCorner) || (in_comment && c.find('/') == std::string::npos))
+          continue;
+        throw InputError({path, line_no, int(column) + 1},
+                         in_comment ? fmt::format("'{}' in the face line's comment would be read "
+                                                  "as a face corner without a vertex number",
+                                                  c)
+                                    : fmt::format("face corner '{}' has no vertex number", c));
       }
       continue;
     }
-    if (!keyword('v')) continue;
-    const char* p = line.c_str() + lead + 1;
+    if (keyword != "v") continue;
+    const char* p = line.c_str() + key_end;
     for (int k = 0; k < 3; ++k) {
       while (*p == ' ' || *p == '\t') ++p;
       const char* start = p;
@@ -168,13 +182,12 @@ void check_declared_counts(const std::string& path) {
     if (head.find("end_header") == std::string::npos)
       throw InputError({path, 0, 0}, "the PLY header has no end_header (in its first 64 KB)");
   } else if (ext == ".off") {
-    // "[ST][C][N][4]OFF [BINARY]", then (on that line or the next) vertex, face and edge counts.
-    std::string text;
-    std::istringstream h(head);
-    for (std::string line; std::getline(h, line);) text += line.substr(0, line.find('#')) + " ";
-    std::istringstream w(text);
-    std::string magic;
-    w >> magic;
+    // "[ST][C][N][4]OFF [BINARY]" alone on the first line. OpenMesh 9 skips the rest of that line
+    // and reads the vertex, face and edge counts from what follows it, with no comments.
+    const size_t first_end = std::min(head.find('\n'), head.size());
+    std::istringstream first(head.substr(0, first_end));
+    std::string magic, word;
+    first >> magic;
     // [ST][C][N][4]OFF and nothing else: OpenMesh takes the counts from after the first few
     // bytes, so "OFF\x14" + "4000000000" read as one word hid four billion vertices (fuzzing).
     static const std::regex kMagic("(ST)?C?N?4?OFF");
@@ -187,33 +200,60 @@ void check_declared_counts(const std::string& path) {
       throw InputError({path, 1, 1},
                        "bad OFF header: the file must start with OFF (or STOFF, COFF, NOFF, "
                        "4OFF, ...) and a space");
-    const bool binary = text.find("BINARY") != std::string::npos;
-    if (binary) w >> magic;  // the word BINARY
-    // Whole numbers only: OpenMesh reads "3-1" as 3 and then -1 as four billion faces.
-    // All three counts: without the edge count OpenMesh 9 reserves for garbage ("OFF 0 0",
-    // fuzzing: 37 GB).
-    std::string v, f, e;
-    if (!(w >> v >> f >> e) || !whole_number(v) || !whole_number(f) || !whole_number(e))
-      throw InputError({path, 0, 0},
-                       "bad OFF header: the vertex, face and edge counts must be whole numbers");
+    const bool binary = bool(first >> word) && word == "BINARY";
+    if (!word.empty() && (!binary || (first >> word)))
+      throw InputError({path, 1, int(head.find(word, after)) + 1},
+                       "bad OFF header: OpenMesh reads the vertex, face and edge counts from the "
+                       "line after OFF, not from its first line: move them there");
+    double vertices = 0, faces = 0;
+    std::string v, f;
+    if (binary) {
+      uint32_t counts[3] = {};
+      if (head.size() < first_end + 1 + sizeof counts)
+        throw InputError({path, 0, 0}, "the binary OFF file ends before its counts");
+      std::memcpy(counts, head.data() + first_end + 1, sizeof counts);
+      vertices = counts[0], faces = counts[1];
+      v = std::to_string(counts[0]), f = std::to_string(counts[1]);
+    } else {
+      // Whole numbers only: OpenMesh reads "3-1" as 3 and then -1 as four billion faces, and a
+      // word that is no number (a comment) leaves its counts unset. All three counts: without
+      // the edge count OpenMesh 9 reserves for garbage ("OFF 0 0", fuzzing: 37 GB).
+      std::istringstream w(head.substr(std::min(first_end + 1, head.size())));
+      std::string e;
+      if (!(w >> v >> f >> e) || !whole_number(v) || !whole_number(f) || !whole_number(e))
+        throw InputError({path, 2, 1},
+                         "bad OFF header: the line after OFF must hold the vertex, face and edge "
+                         "counts, whole numbers");
+      vertices = std::stod(v), faces = std::stod(f);
+    }
     // A mesh with no vertices or no faces is no terrain, and OpenMesh 9 reserves for garbage on
     // some such headers ("OFF 0 0 00 0", fuzzing); one reading faces on fewer than three
     // vertices sizes them from past the end.
-    const double vertices = std::stod(v), faces = std::stod(f);
     if (faces == 0 || vertices < 3)
       throw InputError({path, 0, 0}, fmt::format("bad OFF header: {} faces on {} vertices", f, v));
     refuse("vertices", vertices, binary ? 12 : 6);
     refuse("faces", faces, binary ? 16 : 8);
     // OpenMesh 9 waits for ever at the end of a text file that stops before its vertices and
-    // faces (fuzzing): the numbers must be there, x y z a vertex and at least "3 a b c" a face,
-    // after the magic word and the three counts.
+    // faces (fuzzing), and a word that is no number (a comment) stops its reading there and
+    // leaves the faces' corners unset: the numbers must be there, x y z a vertex and at least
+    // "3 a b c" a face, after the first line.
     if (!binary) {
-      const double need = 4 + 3 * vertices + 4 * faces;
+      const double need = 3 + 3 * vertices + 4 * faces;
       std::ifstream in(path, std::ios::binary);
+      std::string line;
+      std::getline(in, line);
       double words = 0;
-      for (std::string line; words < need && std::getline(in, line);) {
-        std::istringstream ws(line.substr(0, line.find('#')));
-        for (std::string word; words < need && ws >> word;) ++words;
+      for (int line_no = 2; words < need && std::getline(in, line); ++line_no) {
+        std::istringstream ws(line);
+        for (std::string word; words < need && ws >> word; ++words) {
+          char* end = nullptr;
+          std::strtod(word.c_str(), &end);
+          if (*end != '\0')
+            throw InputError({path, line_no, int(line.find(word)) + 1},
+                             fmt::format("'{}' is not a number (OpenMesh reads no comments or "
+                                         "words in an OFF file's vertices and faces)",
+                                         word));
+        }
       }
       if (words < need)
         throw InputError({path, 0, 0}, fmt::format("the OFF file ends before its {} vertices and "
