@@ -27,11 +27,15 @@ void BM_PrepareSampleRefinedOnce(benchmark::State& state) {
   SurfaceAnalysis a;
   for (auto _ : state) {
     a = analyse_surface(r.terrain.mesh, params);
-    benchmark::DoNotOptimize(a.points.data());
+    benchmark::DoNotOptimize(a.point_count.data());
   }
   const double F = double(r.terrain.mesh.triangles.size());
-  const double bytes = double(a.field.size()) * (sizeof(V3f) + 4 + 1 + 4 + 4 + 1) +
-                       double(a.points.size()) * sizeof(V3f) + double(a.start.size()) * 4;
+  // What the analysis keeps in memory: per face the field, its rates, the counts, level, flags
+  // and neighbours; per vertex its one-ring and its faces.
+  const double bytes =
+      F * (2 * sizeof(V3f) + 4 + 1 + 4 + 4 + 1 + 12 + 1 + 3 * 4) +
+      double(a.topology.ring.size() + a.topology.ring_start.size() + a.vertex_face_start.size()) *
+          4;
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   state.counters["triangles"] = F;

@@ -39,6 +39,24 @@ seed text 01 "$b"/strokes/*.yaml "$src"/samples/strokes/*.yaml
 seed text 02 "$b"/camera/*.chan
 printf '\x031-24x2,5,10-12' > "$work/text/frames"
 seed cache "" "$b"/cache/*.tsurf
+# And a small sound cache to mutate: the corpus holds only broken ones.
+if [ -x "$bin/tsun" ]; then
+  python3 -c '
+import math, sys
+n = 8
+with open(sys.argv[1], "w") as f:
+    for z in range(n):
+        for x in range(n):
+            f.write(f"v {x} {3 * math.sin(x / 2) * math.cos(z / 3):.4f} {z}\n")
+    for z in range(n - 1):
+        for x in range(n - 1):
+            a = z * n + x + 1
+            f.write(f"f {a} {a + n} {a + 1}\nf {a + 1} {a + n} {a + n + 1}\n")
+' "$work/tiny.obj"
+  printf 'terrain: {source: tiny.obj}\ncamera: {keys: [{frame: 1, position: [4, 9, -8], look_at: [4, 0, 4], fov: 40}]}\nstyles: [{style: hemp_fiber}]\n' > "$work/tiny.yaml"
+  "$bin/tsun" prepare "$work/tiny.yaml" --cache "$work/cache/tiny.tsurf" > /dev/null ||
+    echo "tools/run-fuzzers.sh: no sound cache to start from (tsun prepare failed)" >&2
+fi
 # FUZZ_JOBS fuzzers at a time (default 1). FUZZ_SEED (default 1) fixes libFuzzer's mutations, so
 # CI tries the same inputs on every run of a commit and fails only where the code changed; give
 # another seed by hand to explore further.

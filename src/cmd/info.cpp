@@ -68,8 +68,10 @@ int run_info(const std::string& path) {
     fmt::print("surface cache {} (checksum good, key {:016x})\n", path,
                surface_cache_file_key(path));
     fmt::print("faces       {} ({} skipped by the topology)\n", a.field.size(), a.skipped_faces);
+    size_t points = 0;
+    for (uint32_t n : a.point_count) points += n;
     fmt::print("streamlines {} ({} points, AVG(S) {:.1f} faces, {} smoothing passes)\n",
-               a.streamline_count(), a.points.size(), a.average_segments, a.smoothing_passes);
+               a.streamline_count(), points, a.average_segments, a.smoothing_passes);
     fmt::print("ridge faces {}\nLOD levels  {}\n", ridges, a.lod_levels);
     return 0;
   }

@@ -369,10 +369,11 @@ int run_prepare(const RenderOptions& o) {
   write_surface_cache(path, key, a);
   const double write_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  size_t ridges = 0;
+  size_t ridges = 0, points = 0;
   for (uint8_t r : a.ridge) ridges += r;
-  const double bytes = double(a.field.size()) * (sizeof(V3f) + 4 + 1 + 4 + 4 + 1) +
-                       double(a.points.size()) * sizeof(V3f);
+  for (uint32_t n : a.point_count) points += n;
+  std::error_code size_error;
+  const double bytes = double(std::filesystem::file_size(path, size_error));
   const double per_triangle = a.field.empty() ? 0 : bytes / double(a.field.size());
   fmt::print(
       "wrote {}: {} streamlines (AVG(S) {:.1f} faces, {} smoothing passes), {} ridge faces,"
@@ -388,7 +389,7 @@ int run_prepare(const RenderOptions& o) {
     j["terrain"] = terrain_json(terrain);
     j["surface"] = {
         {"streamlines", a.streamline_count()},
-        {"points", a.points.size()},
+        {"points", points},
         {"average_segments", a.average_segments},
         {"smoothing_passes", a.smoothing_passes},
         {"ridge_faces", ridges},

@@ -307,7 +307,9 @@ for name, text, mention in [
 # ---------------------------------------------------------------- surface caches
 case("info", put("cache/junk.tsurf", "not a cache at all, just words\n"), "junk.tsurf: not a usable surface cache")
 case("info", put("cache/short.tsurf", b"TSUNSURF" + b"\1\0\0\0"), "short.tsurf: not a usable surface cache")
-case("info", put("cache/huge_counts.tsurf", b"TSUNSURF" + struct.pack("<II", 1, 0) + struct.pack("<QQQQ", 1, 1 << 40, 1 << 40, 0) + b"\0" * 24), "huge_counts.tsurf: not a usable surface cache")
+# Format 3's header (88 bytes): magic, version, lod levels, key, faces, vertices, ring entries,
+# skipped faces, AVG(S), smoothing passes, max_segments, the lod grid (3 floats), padding.
+case("info", put("cache/huge_counts.tsurf", b"TSUNSURF" + struct.pack("<II", 3, 0) + struct.pack("<QQQQQ", 1, 1 << 40, 1 << 40, 0, 0) + struct.pack("<dii", 1.0, 1, 400) + b"\0" * 16), "huge_counts.tsurf: not a usable surface cache: its header promises more than any terrain holds")
 
 # ---------------------------------------------------------------- strokes files
 k = "strokes/"

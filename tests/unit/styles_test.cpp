@@ -112,10 +112,9 @@ TEST(Styles, HempFiberStrokesRunAlongTheProjectedStreamlines) {
   size_t points = 0, along = 0;
   for (const Stroke& st : f.strokes[kHemp]) {
     const size_t line = st.id >> 20;
-    const uint32_t begin = s.surface.start[line], end = s.surface.start[line + 1];
     std::vector<V2d> projected;
-    for (uint32_t k = begin; k < end; ++k)
-      projected.push_back(camera.camera_to_pixel(camera.to_camera(to_d(s.surface.points[k]))));
+    for (const V3f& q : trace_streamline(s.surface, s.terrain.mesh, line))
+      projected.push_back(camera.camera_to_pixel(camera.to_camera(to_d(q))));
     std::vector<size_t> nearest;
     for (const StrokePoint& p : st.points) {
       double best = INFINITY;

@@ -17,11 +17,14 @@ using testing::height_field;
 // Angle in degrees between a streamline's first segment and the downhill direction of the
 // shape at its seed (given as a horizontal direction).
 template <typename Downhill>
-double worst_angle(const SurfaceAnalysis& a, Downhill&& downhill, double skip_radius = 0) {
+double worst_angle(const SurfaceAnalysis& a, const TriangleMesh& mesh, Downhill&& downhill,
+                   double skip_radius = 0) {
   double worst = 0;
   for (size_t s = 0; s < a.streamline_count(); ++s) {
     if (a.segments(s) == 0) continue;
-    const V3f p0 = a.points[a.start[s]], p1 = a.points[a.start[s] + 1];
+    const std::vector<V3f> line = trace_streamline(a, mesh, s);
+    if (line.size() < 2) continue;
+    const V3f p0 = line[0], p1 = line[1];
     if (std::hypot(p0.x, p0.z) < skip_radius) continue;
     const V3f d = p1 - p0;
     const V2f want = downhill(p0.x, p0.z), got(d.x, d.z);
@@ -39,12 +42,12 @@ TEST(Surface, ConeStreamlinesRunStraightDownItsSlope) {
   p.alpha = 1;  // gravity alone
   SurfaceAnalysis a = analyse_surface(cone, p);
   auto outwards = [](float x, float z) { return V2f(x, z); };
-  EXPECT_LT(worst_angle(a, outwards, 3), 5.0);
+  EXPECT_LT(worst_angle(a, cone, outwards, 3), 5.0);
   // With the curvature directions mixed in (the cone's least curvature runs down its
   // generators too), still down the slope.
   p.alpha = 0.5f;
   SurfaceAnalysis b = analyse_surface(cone, p);
-  EXPECT_LT(worst_angle(b, outwards, 3), 10.0);
+  EXPECT_LT(worst_angle(b, cone, outwards, 3), 10.0);
   EXPECT_GT(b.average_segments, 3);
 }
 
@@ -52,10 +55,10 @@ TEST(Surface, PlaneStreamlinesAreParallel) {
   TriangleMesh plane = height_field(41, 1, [](float x, float z) { return 0.3f * x + 0.1f * z; });
   SurfaceAnalysis a = analyse_surface(plane, SurfaceParams{});
   auto downhill = [](float, float) { return V2f(-0.3f, -0.1f); };
-  EXPECT_LT(worst_angle(a, downhill), 1.0);
+  EXPECT_LT(worst_angle(a, plane, downhill), 1.0);
   // Every streamline ends at the border: nothing on a plane stops it.
   for (size_t s = 0; s < a.streamline_count(); s += 37) {
-    const V3f end = a.points[a.start[s + 1] - 1];
+    const V3f end = trace_streamline(a, plane, s).back();
     EXPECT_TRUE(std::abs(std::abs(end.x) - 20) < 1e-3 || std::abs(std::abs(end.z) - 20) < 1e-3)
         << end.x << "," << end.z;
   }
@@ -129,7 +132,8 @@ TEST(Surface, BowlStreamlinesEndAtTheBottom) {
   SurfaceAnalysis a = analyse_surface(bowl, p);
   size_t checked = 0;
   for (size_t s = 0; s < a.streamline_count(); s += 13) {
-    const V3f seed = a.points[a.start[s]], end = a.points[a.start[s + 1] - 1];
+    const std::vector<V3f> line = trace_streamline(a, bowl, s);
+    const V3f seed = line.front(), end = line.back();
     if (std::hypot(seed.x, seed.z) < 8 || std::hypot(seed.x, seed.z) > 28) continue;
     EXPECT_LT(std::hypot(end.x, end.z), 3.0) << "from " << seed.x << "," << seed.z;
     ++checked;
@@ -145,9 +149,10 @@ TEST(Surface, SameAnalysisForOneAndTwoThreads) {
     return a;
   };
   SurfaceAnalysis one = analyse(1), two = analyse(2);
-  EXPECT_EQ(one.points.size(), two.points.size());
-  EXPECT_TRUE(one.points == two.points);
-  EXPECT_EQ(one.start, two.start);
+  EXPECT_EQ(one.point_count, two.point_count);
+  EXPECT_EQ(one.crossings, two.crossings);
+  for (size_t s = 0; s < one.streamline_count(); s += 7)
+    EXPECT_TRUE(trace_streamline(one, terrain, s) == trace_streamline(two, terrain, s));
   EXPECT_EQ(one.ridge, two.ridge);
   EXPECT_EQ(one.level, two.level);
   EXPECT_TRUE(one.field == two.field);
@@ -158,7 +163,10 @@ TEST(Surface, DegenerateNonManifoldAndFlatMeshesFinish) {
   TriangleMesh flat = height_field(20, 1, [](float, float) { return 0.0f; });
   SurfaceAnalysis a = analyse_surface(flat, SurfaceParams{});
   EXPECT_EQ(a.average_segments, 1);
-  EXPECT_EQ(a.points.size(), flat.triangles.size());
+  for (size_t s = 0; s < a.streamline_count(); ++s) {
+    ASSERT_EQ(a.point_count[s], 1u);
+    ASSERT_EQ(trace_streamline(a, flat, s).size(), 1u);
+  }
   // Non-manifold: a third face on an edge that already has two.
   TriangleMesh m = height_field(10, 1, [](float x, float z) { return 0.1f * x * z; });
   m.positions.push_back(V3f(0, 5, 0));
@@ -205,8 +213,16 @@ TEST(SurfaceCache, RoundTripsExactlyAndCatchesAFlippedByte) {
   CacheRead r = read_surface_cache(path, key);
   ASSERT_EQ(r.state, CacheState::Valid) << r.why;
   EXPECT_TRUE(r.analysis.field == a.field);
-  EXPECT_TRUE(r.analysis.points == a.points);
-  EXPECT_EQ(r.analysis.start, a.start);
+  EXPECT_EQ(r.analysis.point_count, a.point_count);
+  EXPECT_EQ(r.analysis.topology.across, a.topology.across);
+  EXPECT_EQ(r.analysis.topology.ring, a.topology.ring);
+  // Prepared with the mesh, it walks every streamline to the same points as the analysis.
+  prepare_tracing(r.analysis, terrain);
+  for (size_t s = 0; s < a.streamline_count(); ++s) {
+    const std::vector<V3f> line = trace_streamline(r.analysis, terrain, s);
+    ASSERT_EQ(line.size(), a.point_count[s]) << s;
+    ASSERT_TRUE(line == trace_streamline(a, terrain, s)) << s;
+  }
   EXPECT_EQ(r.analysis.crossings, a.crossings);
   EXPECT_EQ(r.analysis.crossed, a.crossed);
   EXPECT_EQ(r.analysis.ridge, a.ridge);
@@ -246,24 +262,42 @@ TEST(SurfaceCache, EveryFieldIsValidatedNotOnlyTheChecksum) {
   EXPECT_EQ(read_surface_cache(path, key, terrain.triangles.size()).state, CacheState::Valid);
   // Made for another face count than the terrain has.
   EXPECT_EQ(read_surface_cache(path, key, terrain.triangles.size() + 1).state, CacheState::Corrupt);
-  ASSERT_GT(good.start.size(), 3u);
+  ASSERT_GT(good.streamline_count(), 3u);
+  // Made for another vertex count.
+  EXPECT_EQ(
+      read_surface_cache(path, key, terrain.triangles.size(), terrain.positions.size() + 1).state,
+      CacheState::Corrupt);
   auto expect_corrupt = [&](const char* what, auto&& spoil) {
     SurfaceAnalysis a = good;
     spoil(a);
     write_surface_cache(path, key, a);
-    const CacheRead r = read_surface_cache(path, key, terrain.triangles.size());
+    const CacheRead r =
+        read_surface_cache(path, key, terrain.triangles.size(), terrain.positions.size());
     EXPECT_EQ(r.state, CacheState::Corrupt) << what;
   };
-  expect_corrupt("offsets go backwards", [](SurfaceAnalysis& a) { a.start[1] = a.start[2] + 1; });
-  expect_corrupt("an offset past the points",
-                 [](SurfaceAnalysis& a) { a.start[1] = uint32_t(a.points.size() + 5); });
-  expect_corrupt("first offset not 0", [](SurfaceAnalysis& a) { a.start[0] = 1; });
+  expect_corrupt("ring offsets go backwards", [](SurfaceAnalysis& a) {
+    a.topology.ring_start[1] = a.topology.ring_start[2] + 1;
+  });
+  expect_corrupt("first ring offset not 0",
+                 [](SurfaceAnalysis& a) { a.topology.ring_start[0] = 1; });
+  expect_corrupt("a ring vertex past the mesh", [&](SurfaceAnalysis& a) {
+    a.topology.ring[3] = int32_t(terrain.positions.size());
+  });
+  expect_corrupt("a neighbour past the faces", [&](SurfaceAnalysis& a) {
+    a.topology.across[2][1] = int32_t(terrain.triangles.size());
+  });
+  expect_corrupt("a negative neighbour", [](SurfaceAnalysis& a) { a.topology.across[2][0] = -5; });
+  expect_corrupt("face flag", [](SurfaceAnalysis& a) { a.topology.face_ok[1] = 2; });
+  expect_corrupt("a streamline without its seed", [](SurfaceAnalysis& a) { a.point_count[4] = 0; });
+  expect_corrupt("more faces than max_segments",
+                 [](SurfaceAnalysis& a) { a.crossed[4] = uint32_t(a.max_segments + 9); });
+  expect_corrupt("max_segments", [](SurfaceAnalysis& a) { a.max_segments = 0; });
   expect_corrupt("level past the tree",
                  [](SurfaceAnalysis& a) { a.level[0] = uint8_t(a.lod_levels + 1); });
   expect_corrupt("lod depth", [](SurfaceAnalysis& a) { a.lod_levels = 40; });
   expect_corrupt("lod size", [](SurfaceAnalysis& a) { a.lod_size = NAN; });
   expect_corrupt("ridge flag", [](SurfaceAnalysis& a) { a.ridge[0] = 7; });
-  expect_corrupt("a NaN point", [](SurfaceAnalysis& a) { a.points[0].x = NAN; });
+  expect_corrupt("a NaN direction", [](SurfaceAnalysis& a) { a.field[0].x = NAN; });
 }
 
 // Without $TSUN_CACHE_DIR and $HOME, the cache folder is the user's own, 0700, not a folder
@@ -301,7 +335,7 @@ TEST(SurfaceLod, ComingCloserAddsStreamlinesAndKeepsScreenDensityEven) {
     std::vector<uint8_t> chosen(a.streamline_count());
     size_t count = 0;
     for (size_t s = 0; s < chosen.size(); ++s)
-      count += chosen[s] = lod_selects(a, s, terrain.face_normals[s], camera, 12);
+      count += chosen[s] = lod_selects(a, terrain, s, camera, 12);
     // The nearer the more; a streamline chosen before stays, but for the few whose face is now
     // seen at a more grazing angle (the spacing allows for foreshortening). These dolly steps
     // are large (the distance shrinks by up to 40%); a frame's step is far smaller.
@@ -321,8 +355,8 @@ TEST(SurfaceLod, ComingCloserAddsStreamlinesAndKeepsScreenDensityEven) {
   ViewCamera camera(pose, 640, 360, 0.01);
   std::vector<std::pair<double, bool>> by_distance;
   for (size_t s = 0; s < a.streamline_count(); ++s)
-    by_distance.emplace_back((to_d(a.points[a.start[s]]) - camera.position()).length(),
-                             lod_selects(a, s, terrain.face_normals[s], camera, 12));
+    by_distance.emplace_back((to_d(streamline_seed(terrain, s)) - camera.position()).length(),
+                             lod_selects(a, terrain, s, camera, 12));
   std::sort(by_distance.begin(), by_distance.end());
   const size_t fifth = by_distance.size() / 5;
   double near = 0, far = 0;
@@ -341,8 +375,8 @@ TEST(SurfaceLod, ComingCloserAddsStreamlinesAndKeepsScreenDensityEven) {
   const ViewCamera again(pose, 640, 360, 0.01);
   size_t differ = 0;
   for (size_t s = 0; s < a.streamline_count(); ++s)
-    differ += lod_selects(a, s, terrain.face_normals[s], camera, 12) !=
-              lod_selects(one_thread, s, terrain.face_normals[s], again, 12);
+    differ +=
+        lod_selects(a, terrain, s, camera, 12) != lod_selects(one_thread, terrain, s, again, 12);
   EXPECT_EQ(differ, 0u);
 }
 

@@ -223,7 +223,8 @@ RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
   for (const std::string& layer : scene.render.debug_layers) {
     if (!shot.surface()) break;
     if (layer == "streamline")
-      out.debug.emplace_back("streamline.Y", draw_streamlines(*shot.surface(), camera, out.view));
+      out.debug.emplace_back(
+          "streamline.Y", draw_streamlines(*shot.surface(), shot.terrain().mesh, camera, out.view));
     if (layer == "ridge") out.debug.emplace_back("ridge.Y", ridge_map(*shot.surface(), out.view));
   }
   out.world_to_camera = camera.camera_from_world();

@@ -2,6 +2,7 @@
 
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -92,7 +93,7 @@ DepthRange depth_range(const Terrain& terrain) {
 
 double seed_luminance(const FrameView& f, size_t s) {
   if (!f.shading || !f.surface) return 0.5;
-  const V3d seed = to_d(f.surface->points[f.surface->start[s]]);
+  const V3d seed = to_d(streamline_seed(f.terrain.mesh, s));
   return shaded_luminance(*f.shading, seed, to_d(f.terrain.mesh.face_normals[s]),
                           (seed - f.camera.position()).length());
 }
@@ -248,8 +249,7 @@ std::vector<ScreenRun> thin_crowded(const FrameView& f, std::vector<ScreenRun> r
 }  // namespace
 
 std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region, const RunOptions& o) {
-  std::vector<ScreenRun> out;
-  if (!f.surface) return out;
+  if (!f.surface) return {};
   const SurfaceAnalysis& a = *f.surface;
   const ViewCamera& cam = f.camera;
   const int W = cam.width(), H = cam.height();
@@ -262,90 +262,106 @@ std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region, co
     for (uint8_t r : a.ridge) ridges += r;
     if (ridges > 0) ridge_levels = 0.5 * std::log2(double(a.ridge.size()) / double(ridges));
   }
-  for (size_t s = 0; s < a.streamline_count(); ++s) {
-    if (a.start[s + 1] - a.start[s] < 2) continue;
-    if (o.ridges_only && !a.ridge[s]) continue;
-    if (!region.contains(a, f.terrain.mesh, s)) continue;
-    // Thesis 6.2: dense strokes where the rock is dark, so finer levels there.
-    const double extra =
-        ridge_levels + (o.dark_levels > 0 ? o.dark_levels * (1 - seed_luminance(f, s)) : 0);
-    const double level = lod_camera_level(a, s, f.terrain.mesh.face_normals[s], cam, o.lod_spacing);
-    if (double(a.level[s]) > level + extra) continue;
-    // Past the surface's finest level each level wanted doubles the strokes across a cell.
-    const double deficit = level + extra - a.lod_levels;
-    const int companions = o.bundle > 0 && deficit >= 1
-                               ? std::min(o.bundle, int(std::exp2(std::min(deficit, 8.0))) - 1)
-                               : 0;
-    // The finest cell's width on screen, shared evenly by the bundle's strokes.
-    const double gap =
-        companions > 0 ? o.lod_spacing * std::exp2(level - a.lod_levels) / double(companions + 1)
-                       : 0;
-    // Project, keeping the visible stretches. Each is named by its streamline alone: however
-    // much of it is seen, and from where, it is the same stroke on every frame (a streamline
-    // seen in two stretches gives both the name; ties keep their order, so painting stays
-    // deterministic).
-    ScreenRun run{uint64_t(s) << 20, s, {}, {}, {}, 0, 0, 0};
-    double lum = 0;
-    auto flush = [&] {
-      if (keep_stretch(run, lum, o.min_length, out))
-        for (int j = 1; j <= companions; ++j)
-          add_companion(f, run, uint32_t(j), (j % 2 ? 1 : -1) * ((j + 1) / 2) * gap, o, out);
-      run.points.clear(), run.depth.clear(), run.index.clear(), lum = 0;
-    };
-    // A reach: only the stretch that far along the streamline from its seed, measured on the
-    // surface, so it is the same from every camera.
-    uint32_t end = a.start[s + 1];
-    if (o.reach > 0) {
-      double along = 0;
-      for (uint32_t i = a.start[s] + 1; i < end; ++i) {
-        along += double((a.points[i] - a.points[i - 1]).length());
-        if (along > o.reach) {
-          end = i;
-          break;
+  // Blocks of streamlines in parallel, joined in streamline order: the same runs in the same
+  // order on any thread count. Each streamline is traced again here, so this is most of the work.
+  constexpr size_t kBlock = 1024;
+  const size_t count = a.streamline_count();
+  std::vector<std::vector<ScreenRun>> blocks((count + kBlock - 1) / kBlock);
+  tbb::parallel_for(size_t(0), blocks.size(), [&](size_t block) {
+    std::vector<ScreenRun>& out = blocks[block];
+    std::vector<V3f> points;  // of the streamline being projected
+    for (size_t s = block * kBlock; s < std::min(count, (block + 1) * kBlock); ++s) {
+      if (a.point_count[s] < 2) continue;
+      if (o.ridges_only && !a.ridge[s]) continue;
+      if (!region.contains(a, f.terrain.mesh, s)) continue;
+      // Thesis 6.2: dense strokes where the rock is dark, so finer levels there.
+      const double extra =
+          ridge_levels + (o.dark_levels > 0 ? o.dark_levels * (1 - seed_luminance(f, s)) : 0);
+      const double level = lod_camera_level(a, f.terrain.mesh, s, cam, o.lod_spacing);
+      if (double(a.level[s]) > level + extra) continue;
+      // Past the surface's finest level each level wanted doubles the strokes across a cell.
+      const double deficit = level + extra - a.lod_levels;
+      const int companions = o.bundle > 0 && deficit >= 1
+                                 ? std::min(o.bundle, int(std::exp2(std::min(deficit, 8.0))) - 1)
+                                 : 0;
+      // The finest cell's width on screen, shared evenly by the bundle's strokes.
+      const double gap =
+          companions > 0 ? o.lod_spacing * std::exp2(level - a.lod_levels) / double(companions + 1)
+                         : 0;
+      // Project, keeping the visible stretches. Each is named by its streamline alone: however
+      // much of it is seen, and from where, it is the same stroke on every frame (a streamline
+      // seen in two stretches gives both the name; ties keep their order, so painting stays
+      // deterministic).
+      ScreenRun run{uint64_t(s) << 20, s, {}, {}, {}, 0, 0, 0};
+      double lum = 0;
+      auto flush = [&] {
+        if (keep_stretch(run, lum, o.min_length, out))
+          for (int j = 1; j <= companions; ++j)
+            add_companion(f, run, uint32_t(j), (j % 2 ? 1 : -1) * ((j + 1) / 2) * gap, o, out);
+        run.points.clear(), run.depth.clear(), run.index.clear(), lum = 0;
+      };
+      // A reach: only the stretch that far along the streamline from its seed, measured on the
+      // surface, so it is the same from every camera.
+      trace_streamline(a, f.terrain.mesh, s, points);
+      uint32_t end = uint32_t(points.size());
+      if (o.reach > 0) {
+        double along = 0;
+        for (uint32_t i = 1; i < end; ++i) {
+          along += double((points[i] - points[i - 1]).length());
+          if (along > o.reach) {
+            end = i;
+            break;
+          }
         }
       }
-    }
-    if (end - a.start[s] < 2) continue;
-    run.length = end - a.start[s];
-    for (uint32_t i = a.start[s]; i < end; i += uint32_t(std::max(1, o.point_step))) {
-      const uint32_t k = std::min(i, end - 1);
-      const V3d p = to_d(a.points[k]);
-      const V3d c = cam.to_camera(p);
-      bool seen = c.z < -cam.near_clip();
-      V2d q(0, 0);
-      float depth = 0;
-      if (seen) {
-        q = cam.camera_to_pixel(c);
-        const int x = int(std::floor(q.x)), y = int(std::floor(q.y));
-        seen = x >= 0 && y >= 0 && x < W && y < H;
+      if (end < 2) continue;
+      run.length = end;
+      for (uint32_t i = 0; i < end; i += uint32_t(std::max(1, o.point_step))) {
+        const uint32_t k = std::min(i, end - 1);
+        const V3d p = to_d(points[k]);
+        const V3d c = cam.to_camera(p);
+        bool seen = c.z < -cam.near_clip();
+        V2d q(0, 0);
+        float depth = 0;
         if (seen) {
-          depth = float((p - cam.position()).length());
-          // Against the farthest surface around the pixel: a point on a slope seen edge-on
-          // lies deeper than the pixel's centre, and one pixel's sample would make it flicker.
-          float d = f.view.depth.at(x, y);
-          if (std::isfinite(d))
-            for (int dy = -1; dy <= 1; ++dy)
-              for (int dx = -1; dx <= 1; ++dx) {
-                const int nx = x + dx, ny = y + dy;
-                if (nx < 0 || ny < 0 || nx >= W || ny >= H) continue;
-                const float n = f.view.depth.at(nx, ny);
-                if (std::isfinite(n)) d = std::max(d, n);
-              }
-          seen = std::isfinite(d) && depth <= d * (1 + o.visibility_tolerance) + 1e-6f;
-          if (seen) lum += f.view.luminance.at(x, y);
+          q = cam.camera_to_pixel(c);
+          const int x = int(std::floor(q.x)), y = int(std::floor(q.y));
+          seen = x >= 0 && y >= 0 && x < W && y < H;
+          if (seen) {
+            depth = float((p - cam.position()).length());
+            // Against the farthest surface around the pixel: a point on a slope seen edge-on
+            // lies deeper than the pixel's centre, and one pixel's sample would make it flicker.
+            float d = f.view.depth.at(x, y);
+            if (std::isfinite(d))
+              for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                  const int nx = x + dx, ny = y + dy;
+                  if (nx < 0 || ny < 0 || nx >= W || ny >= H) continue;
+                  const float n = f.view.depth.at(nx, ny);
+                  if (std::isfinite(n)) d = std::max(d, n);
+                }
+            seen = std::isfinite(d) && depth <= d * (1 + o.visibility_tolerance) + 1e-6f;
+            if (seen) lum += f.view.luminance.at(x, y);
+          }
         }
+        if (seen) {
+          run.points.push_back(V2f(float(q.x), float(q.y)));
+          run.depth.push_back(depth);
+          run.index.push_back(k);
+        } else {
+          flush();
+        }
+        if (k == end - 1) break;
       }
-      if (seen) {
-        run.points.push_back(V2f(float(q.x), float(q.y)));
-        run.depth.push_back(depth);
-        run.index.push_back(k - a.start[s]);
-      } else {
-        flush();
-      }
-      if (k == end - 1) break;
+      flush();
     }
-    flush();
-  }
+  });
+  std::vector<ScreenRun> out;
+  size_t total = 0;
+  for (const std::vector<ScreenRun>& runs : blocks) total += runs.size();
+  out.reserve(total);
+  for (std::vector<ScreenRun>& runs : blocks)
+    for (ScreenRun& r : runs) out.push_back(std::move(r));
   if (o.min_gap > 0) return thin_crowded(f, std::move(out), o.min_gap, o.min_length);
   return out;
 }

@@ -90,7 +90,7 @@ bool keep_run(const FrameView& f, const TextureParams& p, const ScreenRun& run) 
   double keep = p.lit_density + (1 - p.lit_density) * (1 - lit);
   if (f.shading && f.surface) {
     // The seed's distance, not a pixel's, so the thinning moves smoothly with the camera.
-    const V3d seed = to_d(f.surface->points[f.surface->start[run.streamline]]);
+    const V3d seed = to_d(streamline_seed(f.terrain.mesh, run.streamline));
     const double fog = fog_at(f, (seed - f.camera.position()).length());
     keep *= std::clamp(2 * (p.fog_limit - fog) / std::max(1e-9, p.fog_limit), 0.0, 1.0);
   }

@@ -1,11 +1,14 @@
 #include "tsun/surface/analysis.h"
 
+#include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <stdexcept>
+#include <utility>
 
 #include "tsun/core/random.h"
 #include "tsun/scene/camera.h"
@@ -169,79 +172,58 @@ std::vector<V3f> principal_directions(const TriangleMesh& m, const VertexFaces& 
   return dir;
 }
 
-}  // namespace
+// Where S lies in face f (barycentric, by vertex) and how each coordinate changes per unit of
+// travel along d; false for a face of no area.
+bool face_rates(const TriangleMesh& m, int f, const V3f& d, float lambda_of[3], const V3f& S,
+                float rate[3]) {
+  const auto& tri = m.triangles[f];
+  const V3f p[3] = {m.positions[tri[0]], m.positions[tri[1]], m.positions[tri[2]]};
+  const V3f N = m.face_normals[f];
+  const float twice_area = (p[1] - p[0]).cross(p[2] - p[0]).dot(N);
+  if (twice_area <= 0) return false;
+  for (int i = 0; i < 3; ++i) {
+    const V3f grad = N.cross(p[(i + 2) % 3] - p[(i + 1) % 3]) / twice_area;
+    lambda_of[i] = std::max(0.0f, (S - p[(i + 1) % 3]).dot(grad));
+    rate[i] = d.dot(grad);
+  }
+  return true;
+}
 
-SurfaceAnalysis analyse_surface(const TriangleMesh& m, const SurfaceParams& params) {
-  SurfaceAnalysis out;
-  const size_t V = m.positions.size(), F = m.triangles.size();
-  const MeshTopology topo = build_topology(m);
-  out.skipped_faces = topo.skipped_faces;
-
-  // Vertex directions, without sign: each turned to run with gravity on its tangent plane.
-  const VertexFaces around = vertex_faces(m);
-  std::vector<V3f> t = principal_directions(m, around);
-  tbb::parallel_for(size_t(0), V, [&](size_t v) {
-    const V3f g = on_plane(kGravity, m.vertex_normals[v]);
-    if (t[v].dot(g) < 0) t[v] = -t[v];
+// How each barycentric coordinate changes per unit of travel along each face's field, worked
+// out once for a field: a step across a face is then a few multiplications.
+std::vector<std::array<float, 3>> field_rates_of(const TriangleMesh& m,
+                                                 const std::vector<V3f>& field) {
+  std::vector<std::array<float, 3>> out(m.triangles.size());
+  tbb::parallel_for(size_t(0), out.size(), [&](size_t f) {
+    float lambda[3];
+    const V3f& p0 = m.positions[m.triangles[f][0]];
+    if (!face_rates(m, int(f), field[f], lambda, p0, out[f].data())) out[f] = {0, 0, 0};
   });
+  return out;
+}
 
-  // G_ref per face (Fig 7.1), unit, and the face field from the vertex directions.
-  std::vector<V3f> gref(F);
-  tbb::parallel_for(size_t(0), F, [&](size_t f) {
-    gref[f] = unit_or_zero(on_plane(kGravity, m.face_normals[f]));
-  });
-  auto face_field = [&](const std::vector<V3f>& vertex_dir, std::vector<V3f>& field) {
-    field.resize(F);
-    tbb::parallel_for(size_t(0), F, [&](size_t f) {
-      V3f sum(0, 0, 0);
-      for (int v : m.triangles[f]) {
-        V3f d = vertex_dir[v];
-        if (d.dot(gref[f]) < 0) d = -d;  // no sign: run with gravity
-        sum += d;
-      }
-      const V3f mix = gref[f] * params.alpha + unit_or_zero(sum) * (1 - params.alpha);
-      field[f] = topo.face_ok[f] ? unit_or_zero(on_plane(mix, m.face_normals[f])) : V3f(0, 0, 0);
-    });
-  };
+// Tracing (7.3.1): from the seed, straight across each face along t(F) to an edge, into the
+// face beyond, until the next face's direction turns back against ours (a ravine), a border,
+// a face without a direction, or max_segments. Where the fields of two faces both run into
+// their shared edge (a valley line), the streamline follows the edge down to its lower end
+// and goes on from that vertex into whichever face the field there leads.
+struct Tracer {
+  const TriangleMesh& m;
+  const MeshTopology& topo;
+  const std::vector<uint32_t>& around_first;  // the faces around each vertex
+  const std::vector<uint32_t>& around_faces;
+  const std::vector<V3f>& field;
+  const std::vector<std::array<float, 3>>& face_rates;
+  int max_segments;
 
-  // Tracing (7.3.1): from the seed, straight across each face along t(F) to an edge, into the
-  // face beyond, until the next face's direction turns back against ours (a ravine), a border,
-  // a face without a direction, or max_segments. Where the fields of two faces both run into
-  // their shared edge (a valley line), the streamline follows the edge down to its lower end
-  // and goes on from that vertex into whichever face the field there leads.
-  auto rates = [&](int f, const V3f& d, float lambda_of[3], const V3f& S, float rate[3]) {
-    const auto& tri = m.triangles[f];
-    const V3f p[3] = {m.positions[tri[0]], m.positions[tri[1]], m.positions[tri[2]]};
-    const V3f N = m.face_normals[f];
-    const float twice_area = (p[1] - p[0]).cross(p[2] - p[0]).dot(N);
-    if (twice_area <= 0) return false;
-    for (int i = 0; i < 3; ++i) {
-      const V3f grad = N.cross(p[(i + 2) % 3] - p[(i + 1) % 3]) / twice_area;
-      lambda_of[i] = std::max(0.0f, (S - p[(i + 1) % 3]).dot(grad));
-      rate[i] = d.dot(grad);
-    }
-    return true;
-  };
-  // How each barycentric coordinate changes per unit of travel along the face's field, worked
-  // out once per face for a field: a step across a face is then a few multiplications.
-  std::vector<std::array<float, 3>> face_rates;
-  auto prepare_rates = [&](const std::vector<V3f>& field) {
-    face_rates.resize(F);
-    tbb::parallel_for(size_t(0), F, [&](size_t f) {
-      float lambda[3];
-      const V3f& p0 = m.positions[m.triangles[f][0]];
-      if (!rates(int(f), field[f], lambda, p0, face_rates[f].data())) face_rates[f] = {0, 0, 0};
-    });
-  };
-  auto trace = [&](const std::vector<V3f>& field, size_t seed, std::vector<V3f>& pts,
-                   std::vector<uint32_t>* through) {
-    const auto& t0 = m.triangles[seed];
-    V3f S = (m.positions[t0[0]] + m.positions[t0[1]] + m.positions[t0[2]]) / 3.0f;
+  // Appends the streamline's points to pts, and the faces it crosses to *through.
+  void operator()(size_t seed, std::vector<V3f>& pts, std::vector<uint32_t>* through) const {
+    V3f S = streamline_seed(m, seed);
     pts.push_back(S);
     if (!topo.face_ok[seed]) return;
     int f = int(seed);
     float lambda[3] = {1.0f / 3, 1.0f / 3, 1.0f / 3};  // S in f, by vertex
-    for (int step = 0; step < params.max_segments; ++step) {
+    for (int step = 0; step < max_segments; ++step) {
       if (through) through->push_back(uint32_t(f));
       const V3f d = field[f];
       if (d.length2() == 0) return;
@@ -281,15 +263,15 @@ SurfaceAnalysis analyse_surface(const TriangleMesh& m, const SurfaceParams& para
       // ...and from vertex to vertex along it, until some face around the vertex has a field
       // that leads away into it (the valley opens out) or no lower neighbour lies ahead.
       int next = -1;
-      for (; step < params.max_segments && next < 0; ++step) {
+      for (; step < max_segments && next < 0; ++step) {
         S = m.positions[vertex];
         pts.push_back(S);
         float best_dot = 0;
-        for (uint32_t i = around.first[vertex]; i < around.first[vertex + 1]; ++i) {
-          const int h = int(around.faces[i]);
+        for (uint32_t i = around_first[vertex]; i < around_first[vertex + 1]; ++i) {
+          const int h = int(around_faces[i]);
           if (!topo.face_ok[h] || field[h].length2() == 0) continue;
           float lh[3], rh[3];
-          if (!rates(h, field[h], lh, S, rh)) continue;
+          if (!tsun::face_rates(m, h, field[h], lh, S, rh)) continue;
           bool inside = true;
           for (int k = 0; k < 3; ++k) inside = inside && !(lh[k] < 1e-5f && rh[k] < 0);
           const float ahead = field[h].dot(along);
@@ -312,21 +294,63 @@ SurfaceAnalysis analyse_surface(const TriangleMesh& m, const SurfaceParams& para
       f = next;
       for (int i = 0; i < 3; ++i) lambda[i] = m.triangles[f][i] == vertex ? 1.0f : 0.0f;
     }
+  }
+};
+
+}  // namespace
+
+V3f streamline_seed(const TriangleMesh& m, size_t s) {
+  const auto& t0 = m.triangles[s];
+  return (m.positions[t0[0]] + m.positions[t0[1]] + m.positions[t0[2]]) / 3.0f;
+}
+
+SurfaceAnalysis analyse_surface(const TriangleMesh& m, const SurfaceParams& params) {
+  SurfaceAnalysis out;
+  const size_t V = m.positions.size(), F = m.triangles.size();
+  MeshTopology topo = build_topology(m);
+  out.skipped_faces = topo.skipped_faces;
+
+  // Vertex directions, without sign: each turned to run with gravity on its tangent plane.
+  VertexFaces around = vertex_faces(m);
+  std::vector<V3f> t = principal_directions(m, around);
+  tbb::parallel_for(size_t(0), V, [&](size_t v) {
+    const V3f g = on_plane(kGravity, m.vertex_normals[v]);
+    if (t[v].dot(g) < 0) t[v] = -t[v];
+  });
+
+  // G_ref per face (Fig 7.1), unit, and the face field from the vertex directions.
+  std::vector<V3f> gref(F);
+  tbb::parallel_for(size_t(0), F, [&](size_t f) {
+    gref[f] = unit_or_zero(on_plane(kGravity, m.face_normals[f]));
+  });
+  auto face_field = [&](const std::vector<V3f>& vertex_dir, std::vector<V3f>& field) {
+    field.resize(F);
+    tbb::parallel_for(size_t(0), F, [&](size_t f) {
+      V3f sum(0, 0, 0);
+      for (int v : m.triangles[f]) {
+        V3f d = vertex_dir[v];
+        if (d.dot(gref[f]) < 0) d = -d;  // no sign: run with gravity
+        sum += d;
+      }
+      const V3f mix = gref[f] * params.alpha + unit_or_zero(sum) * (1 - params.alpha);
+      field[f] = topo.face_ok[f] ? unit_or_zero(on_plane(mix, m.face_normals[f])) : V3f(0, 0, 0);
+    });
   };
 
   // AVG(S), estimated with the unsmoothed field on every 61st face, sets the passes.
   std::vector<V3f> field;
   face_field(t, field);
-  prepare_rates(field);
+  std::vector<std::array<float, 3>> rates = field_rates_of(m, field);
   int passes = params.smoothing;
   if (passes < 0) {
+    const Tracer trace{m, topo, around.first, around.faces, field, rates, params.max_segments};
     double sum = 0;
     size_t n = 0;
     std::vector<V3f> pts;
     std::vector<uint32_t> through;
     for (size_t f = 0; f < F; f += 61, ++n) {
       pts.clear(), through.clear();
-      trace(field, f, pts, &through);
+      trace(f, pts, &through);
       sum += double(through.size());
     }
     passes = n ? std::clamp(int(std::lround(sum / double(n))), 1, 50) : 1;
@@ -357,51 +381,32 @@ SurfaceAnalysis analyse_surface(const TriangleMesh& m, const SurfaceParams& para
     std::swap(t, next);
   }
   face_field(t, field);
-  prepare_rates(field);
-  out.field = field;
+  rates = field_rates_of(m, field);
 
-  // One streamline per face, in blocks traced in parallel and joined in face order.
-  constexpr size_t kBlock = 4096;
-  const size_t blocks = (F + kBlock - 1) / kBlock;
-  std::vector<std::vector<V3f>> block_points(blocks);
-  std::vector<std::vector<uint32_t>> block_counts(blocks), block_crossed(blocks);
+  // One streamline per face, traced in parallel: only how many points and faces each has, and
+  // how many streamlines cross each face, are kept.
+  const Tracer trace{m, topo, around.first, around.faces, field, rates, params.max_segments};
+  out.point_count.resize(F);
+  out.crossed.resize(F);
   tbb::enumerable_thread_specific<std::vector<uint32_t>> crossings_per_thread(
       [&] { return std::vector<uint32_t>(F, 0); });
-  tbb::parallel_for(size_t(0), blocks, [&](size_t b) {
-    std::vector<uint32_t> through;
-    // Room for streamlines of about AVG(S) faces, so the block seldom grows.
-    block_points[b].reserve(kBlock * size_t(passes + 3));
-    for (size_t f = b * kBlock; f < std::min(F, (b + 1) * kBlock); ++f) {
-      const size_t before = block_points[b].size();
-      through.clear();
-      trace(field, f, block_points[b], &through);
-      block_counts[b].push_back(uint32_t(block_points[b].size() - before));
-      block_crossed[b].push_back(uint32_t(through.size()));
-      // S_total counts a streamline once per face it passes; per thread, then summed (integer
-      // sums are exact in any order).
-      std::vector<uint32_t>& crossings = crossings_per_thread.local();
-      for (uint32_t g : through) ++crossings[g];
-    }
-  });
-  out.start.assign(F + 1, 0);
-  out.crossed.resize(F);
-  std::vector<size_t> block_start(blocks + 1, 0);
-  size_t f = 0;
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, F, 4096),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      std::vector<V3f> pts;
+                      std::vector<uint32_t> through;
+                      // S_total counts a streamline once per face it passes; per thread, then
+                      // summed (integer sums are exact in any order).
+                      std::vector<uint32_t>& crossings = crossings_per_thread.local();
+                      for (size_t f = r.begin(); f < r.end(); ++f) {
+                        pts.clear(), through.clear();
+                        trace(f, pts, &through);
+                        out.point_count[f] = uint32_t(pts.size());
+                        out.crossed[f] = uint32_t(through.size());
+                        for (uint32_t g : through) ++crossings[g];
+                      }
+                    });
   double segments = 0;
-  for (size_t b = 0; b < blocks; ++b) {
-    block_start[b + 1] = block_start[b] + block_points[b].size();
-    for (size_t i = 0; i < block_counts[b].size(); ++i) {
-      out.start[f + 1] = out.start[f] + block_counts[b][i];
-      out.crossed[f] = block_crossed[b][i];
-      segments += block_crossed[b][i];
-      ++f;
-    }
-  }
-  out.points.resize(block_start[blocks]);
-  tbb::parallel_for(size_t(0), blocks, [&](size_t b) {
-    std::copy(block_points[b].begin(), block_points[b].end(), out.points.begin() + block_start[b]);
-    std::vector<V3f>().swap(block_points[b]);
-  });
+  for (uint32_t c : out.crossed) segments += c;
   out.average_segments = F ? segments / double(F) : 0;
 
   // Ridge faces (7.3.2): crossed by at most S_threshold streamlines.
@@ -429,19 +434,24 @@ SurfaceAnalysis analyse_surface(const TriangleMesh& m, const SurfaceParams& para
   while (levels < 12 && (size_t(1) << (2 * levels)) < F) ++levels;
   out.lod_levels = levels;
   out.level.assign(F, uint8_t(levels));
-  auto seed_of = [&](size_t s) { return out.points[out.start[s]]; };
-  auto cell = [&](size_t s, int k) {
-    const V3f p = seed_of(s);
-    const int n = 1 << k;
+  // A streamline's cell at the finest level; at level k it is that cell's index shifted down
+  // (the scaling by a power of two is exact in floats, so this is floor(x 2^k) exactly).
+  auto finest_cell = [&](size_t s) {
+    const V3f p = streamline_seed(m, s);
+    const int n = 1 << levels;
     const int cx = std::clamp(int((p.x - out.lod_min.x) / out.lod_size * float(n)), 0, n - 1);
     const int cz = std::clamp(int((p.z - out.lod_min.y) / out.lod_size * float(n)), 0, n - 1);
-    return size_t(cz) * size_t(n) + size_t(cx);
+    return std::pair<size_t, size_t>(size_t(cx), size_t(cz));
+  };
+  auto cell = [&](const std::pair<size_t, size_t>& finest, int k) {
+    const int shift = levels - k;
+    return (finest.second >> shift) * (size_t(1) << k) + (finest.first >> shift);
   };
   std::vector<std::vector<uint64_t>> lowest(size_t(levels) + 1);
   for (int k = 0; k <= levels; ++k) lowest[k].assign(size_t(1) << (2 * k), UINT64_MAX);
   for (size_t s = 0; s < F; ++s) {
     const uint64_t h = mix64(s);
-    uint64_t& slot = lowest[levels][cell(s, levels)];
+    uint64_t& slot = lowest[levels][cell(finest_cell(s), levels)];
     slot = std::min(slot, h);
   }
   for (int k = levels - 1; k >= 0; --k) {
@@ -456,18 +466,49 @@ SurfaceAnalysis analyse_surface(const TriangleMesh& m, const SurfaceParams& para
   }
   tbb::parallel_for(size_t(0), F, [&](size_t s) {
     const uint64_t h = mix64(s);
+    const std::pair<size_t, size_t> finest = finest_cell(s);
     for (int k = 0; k <= levels; ++k)
-      if (lowest[k][cell(s, k)] == h) {
+      if (lowest[k][cell(finest, k)] == h) {
         out.level[s] = uint8_t(k);
         return;
       }
   });
+  out.field = std::move(field);
+  out.field_rates = std::move(rates);
+  out.topology = std::move(topo);
+  out.vertex_face_start = std::move(around.first);
+  out.vertex_faces = std::move(around.faces);
+  out.max_segments = params.max_segments;
   return out;
 }
 
-double lod_camera_level(const SurfaceAnalysis& a, size_t s, const V3f& normal,
+void prepare_tracing(SurfaceAnalysis& a, const TriangleMesh& m) {
+  VertexFaces around = vertex_faces(m);
+  a.vertex_face_start = std::move(around.first);
+  a.vertex_faces = std::move(around.faces);
+  a.field_rates = field_rates_of(m, a.field);
+}
+
+void trace_streamline(const SurfaceAnalysis& a, const TriangleMesh& m, size_t s,
+                      std::vector<V3f>& points) {
+  if (a.field_rates.size() != m.triangles.size() || s >= m.triangles.size())
+    throw std::logic_error("trace_streamline: the analysis is not prepared for this mesh");
+  points.clear();
+  const Tracer trace{m,       a.topology,    a.vertex_face_start, a.vertex_faces,
+                     a.field, a.field_rates, a.max_segments};
+  trace(s, points, nullptr);
+}
+
+std::vector<V3f> trace_streamline(const SurfaceAnalysis& a, const TriangleMesh& m, size_t s) {
+  std::vector<V3f> points;
+  trace_streamline(a, m, s, points);
+  return points;
+}
+
+double lod_camera_level(const SurfaceAnalysis& a, const TriangleMesh& mesh, size_t s,
                         const ViewCamera& camera, double spacing_pixels) {
-  const V3d seed = to_d(a.points[a.start[s]]);
+  const V3d seed = to_d(streamline_seed(mesh, s));
+  const V3f& normal = mesh.face_normals[s];
   const V3d to_seed = seed - camera.position();
   const double distance = to_seed.length();
   // World size of `spacing_pixels` at that distance, and the level whose cells are that big.
@@ -484,10 +525,9 @@ double lod_camera_level(const SurfaceAnalysis& a, size_t s, const V3f& normal,
   return std::log2(double(a.lod_size) / world);
 }
 
-bool lod_selects(const SurfaceAnalysis& a, size_t s, const V3f& normal, const ViewCamera& camera,
-                 double spacing_pixels, double extra_levels) {
-  return double(a.level[s]) <=
-         lod_camera_level(a, s, normal, camera, spacing_pixels) + extra_levels;
+bool lod_selects(const SurfaceAnalysis& a, const TriangleMesh& mesh, size_t s,
+                 const ViewCamera& camera, double spacing_pixels, double extra_levels) {
+  return double(a.level[s]) <= lod_camera_level(a, mesh, s, camera, spacing_pixels) + extra_levels;
 }
 
 }  // namespace tsun

@@ -26,11 +26,13 @@ struct CacheRead {
   SurfaceAnalysis analysis;
 };
 
-// Valid only if whole (checksum), of this format and key, made for `faces` faces (unless
-// kAnyFaceCount) and sound in every field (offsets within the points, levels within the tree,
-// finite numbers); anything else is Corrupt, never indexed.
+// Valid only if whole (checksum), of this format and key, made for `faces` faces and `vertices`
+// vertices (unless kAnyFaceCount) and sound in every field (neighbours within the mesh, levels
+// within the tree, finite numbers); anything else is Corrupt, never indexed. The analysis read
+// is not yet prepared for tracing (prepare_tracing, with its mesh).
 constexpr size_t kAnyFaceCount = ~size_t(0);
-CacheRead read_surface_cache(const std::string& path, uint64_t key, size_t faces = kAnyFaceCount);
+CacheRead read_surface_cache(const std::string& path, uint64_t key, size_t faces = kAnyFaceCount,
+                             size_t vertices = kAnyFaceCount);
 
 // The cache's own key (from its header), to read a cache without knowing its terrain; 0 when
 // it is not a tsun surface cache.
@@ -39,7 +41,8 @@ uint64_t surface_cache_file_key(const std::string& path);
 // Written under a temporary name and renamed into place; the folder is made if missing.
 void write_surface_cache(const std::string& path, uint64_t key, const SurfaceAnalysis& analysis);
 
-// The analysis from a valid cache, or made afresh and cached (saying why on the log).
+// The analysis from a valid cache, or made afresh and cached (saying why on the log), ready
+// for tracing.
 SurfaceAnalysis cached_surface_analysis(const TriangleMesh& mesh, const SurfaceParams& params,
                                         const std::string& path, const Log& log);
 

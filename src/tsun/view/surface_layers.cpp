@@ -6,8 +6,8 @@
 
 namespace tsun {
 
-Grid<float> draw_streamlines(const SurfaceAnalysis& a, const ViewCamera& camera,
-                             const ViewBuffers& view) {
+Grid<float> draw_streamlines(const SurfaceAnalysis& a, const TriangleMesh& mesh,
+                             const ViewCamera& camera, const ViewBuffers& view) {
   const int W = camera.width(), H = camera.height();
   Grid<float> out(W, H, 0.0f);
   // Marks are all 1, so the order they land in cannot change the result.
@@ -15,9 +15,11 @@ Grid<float> draw_streamlines(const SurfaceAnalysis& a, const ViewCamera& camera,
     const float d = view.depth.at(x, y);
     return std::isfinite(d) && (world - camera.position()).length() <= d * 1.01 + 1e-6;
   };
+  std::vector<V3f> points;
   for (size_t s = 0; s < a.streamline_count(); ++s) {
-    for (uint32_t i = a.start[s]; i + 1 < a.start[s + 1]; ++i) {
-      const V3d p0 = to_d(a.points[i]), p1 = to_d(a.points[i + 1]);
+    trace_streamline(a, mesh, s, points);
+    for (size_t i = 0; i + 1 < points.size(); ++i) {
+      const V3d p0 = to_d(points[i]), p1 = to_d(points[i + 1]);
       const V3d c0 = camera.to_camera(p0), c1 = camera.to_camera(p1);
       if (c0.z > -camera.near_clip() || c1.z > -camera.near_clip()) continue;
       const V2d q0 = camera.camera_to_pixel(c0), q1 = camera.camera_to_pixel(c1);

@@ -9,8 +9,8 @@
 namespace tsun {
 
 // 1 along every visible streamline, 0 elsewhere.
-Grid<float> draw_streamlines(const SurfaceAnalysis& surface, const ViewCamera& camera,
-                             const ViewBuffers& view);
+Grid<float> draw_streamlines(const SurfaceAnalysis& surface, const TriangleMesh& mesh,
+                             const ViewCamera& camera, const ViewBuffers& view);
 
 // 1 where the visible face is a ridge face.
 Grid<float> ridge_map(const SurfaceAnalysis& surface, const ViewBuffers& view);
