@@ -75,8 +75,10 @@ add_library(tsun_core STATIC
   src/tsun/output/colour.cpp
   src/tsun/output/atomic_file.cpp
   src/tsun/output/exr_writer.cpp
+  src/tsun/output/cryptomatte.cpp
   src/tsun/output/painting.cpp
   src/tsun/render/ink.cpp
+  src/tsun/render/mattes.cpp
   src/tsun/render/mist.cpp
   src/tsun/render/frame.cpp
 )
@@ -89,7 +91,7 @@ set_source_files_properties(src/tsun/brush/hairy_brush.cpp src/tsun/brush/bristl
                             PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 target_link_libraries(tsun_core PUBLIC
   fmt::fmt yaml-cpp TBB::tbb Imath::Imath OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO
-  tsun_opensubdiv tsun_openmesh TIFF::TIFF TinyGLTF::TinyGLTF)
+  tsun_opensubdiv tsun_openmesh TIFF::TIFF TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 # libFuzzer's coverage (TSUN_FUZZ, the sanitize preset) only where the fuzzers read input: the
 # parsers and readers. The rasteriser, brush, diffusion and styles stay without its comparison
 # tracing, so the sanitized test suite runs at ASan's speed.

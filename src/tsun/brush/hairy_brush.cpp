@@ -502,6 +502,7 @@ uint64_t HairyBrush::paint(const PreparedStroke& p, const PixelBox& box, BrushSc
         const float coarse = laid * p.brush.coarseness;
         target.deposits->push_back({uint32_t(y) * uint32_t(p.canvas_width) + uint32_t(x), step,
                                     uint32_t(p.layer), water, laid - coarse, coarse});
+        if (target.sources) target.sources->push_back(p.source);
       }
     }
   }
@@ -522,8 +523,10 @@ BrushStats paint_tiles(const std::vector<Stroke>& strokes, uint64_t seed, int W,
   });
   const HairyBrush brush(seed);
   std::vector<PreparedStroke> prepared(strokes.size());
-  tbb::parallel_for(size_t(0), order.size(),
-                    [&](size_t i) { prepared[i] = brush.prepare(strokes[order[i]], W, H); });
+  tbb::parallel_for(size_t(0), order.size(), [&](size_t i) {
+    prepared[i] = brush.prepare(strokes[order[i]], W, H);
+    prepared[i].source = uint32_t(order[i]);
+  });
 
   // Tiles of the canvas, each with the strokes that touch it, in paint order.
   constexpr int kTile = TiledDeposits::kTile;  // the diffusion lays these tiles in parallel
@@ -559,10 +562,12 @@ BrushStats paint_strokes(const std::vector<Stroke>& strokes, uint64_t seed, Canv
 }
 
 BrushStats paint_strokes(const std::vector<Stroke>& strokes, uint64_t seed, int W, int H,
-                         float segment_pixels, TiledDeposits& deposits) {
+                         float segment_pixels, TiledDeposits& deposits, bool sources) {
   deposits = TiledDeposits(W, H);
+  if (sources) deposits.sources.resize(deposits.tiles.size());
   return paint_tiles(strokes, seed, W, H, [&](size_t t) {
-    return PaintTarget{nullptr, &deposits.tiles[t], segment_pixels};
+    return PaintTarget{nullptr, &deposits.tiles[t], segment_pixels,
+                       sources ? &deposits.sources[t] : nullptr};
   });
 }
 

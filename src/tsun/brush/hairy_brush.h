@@ -24,6 +24,7 @@ struct PixelBox {
 // and the seed, so it is the same on every frame and thread.
 struct PreparedStroke {
   int layer = 0;
+  uint32_t source = 0;   // its index in the list painted (for the stroke mattes)
   uint32_t start = 0;    // diffusion step at which the stroke begins
   bool at_once = false;  // every segment arrives at `start`
   int canvas_width = 0;  // for the deposits' papel index
@@ -51,6 +52,7 @@ struct PaintTarget {
   Canvas* canvas = nullptr;
   std::vector<InkDeposit>* deposits = nullptr;
   float segment_pixels = 16;
+  std::vector<uint32_t>* sources = nullptr;  // beside deposits: each one's stroke, when asked
 };
 
 // Per-thread working memory of HairyBrush::paint, reused between strokes.
@@ -83,8 +85,9 @@ struct BrushStats {
 // a tile, so the pixels are the same for any thread count.
 BrushStats paint_strokes(const std::vector<Stroke>& strokes, uint64_t seed, Canvas& canvas);
 
-// The same, as deposits for ink diffusion: each tile's in stroke order (deterministic).
+// The same, as deposits for ink diffusion: each tile's in stroke order (deterministic). With
+// `sources`, deposits.sources holds beside each deposit the index of its stroke in `strokes`.
 BrushStats paint_strokes(const std::vector<Stroke>& strokes, uint64_t seed, int width, int height,
-                         float segment_pixels, TiledDeposits& deposits);
+                         float segment_pixels, TiledDeposits& deposits, bool sources = false);
 
 }  // namespace tsun

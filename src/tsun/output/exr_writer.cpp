@@ -65,6 +65,7 @@ void write_exr(const std::string& path, int width, int height,
   spec.attribute("tsun:sceneHash", h.scene_hash);
   spec.attribute("tsun:sceneFile", h.scene_file);
   spec.attribute("Software", fmt::format("tsun {}", TSUN_VERSION));
+  for (const auto& [name, value] : h.string_attributes) spec.attribute(name, value);
 
   std::vector<float> pixels(size_t(width) * height * channels.size());
   const size_t nc = channels.size();

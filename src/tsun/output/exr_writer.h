@@ -27,6 +27,7 @@ struct ExrHeader {
   std::string scene_file;
   std::string compression = "zip";
   std::vector<std::string> ink_layers;  // the layers that add up to ink.Y (tsun:inkLayers)
+  std::vector<std::pair<std::string, std::string>> string_attributes;  // cryptomatte/...
 };
 
 void write_exr(const std::string& path, int width, int height,

@@ -56,6 +56,8 @@ struct TiledDeposits {
   static constexpr int kTile = 64;
   int width = 0, height = 0, tiles_x = 0;
   std::vector<std::vector<InkDeposit>> tiles;
+  // When the brush was asked (the stroke mattes): per tile, beside each deposit, its stroke.
+  std::vector<std::vector<uint32_t>> sources;
 
   TiledDeposits() = default;
   TiledDeposits(int width, int height);

@@ -205,15 +205,25 @@ RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
   }
   timer.done("strokes");
 
-  InkResult ink = lay_ink(strokes, scene.seed, layers, W, H, scene.paper, shot.sheet());
+  const std::vector<std::string>& matte_types = scene.output.cryptomatte;
+  const bool stroke_mattes =
+      std::find(matte_types.begin(), matte_types.end(), "stroke") != matte_types.end();
+  InkResult ink =
+      lay_ink(strokes, scene.seed, layers, W, H, scene.paper, shot.sheet(), stroke_mattes);
   stats.bristle_deposits = ink.brush.bristle_deposits;
   stats.diffusion = ink.diffusion;
   timer.done({{"brush", ink.brush_seconds}, {"diffusion", ink.diffusion_seconds}});
   Canvas& canvas = ink.canvas;
   apply_mist(scene.mist, view, camera, canvas);
 
-  RenderedFrame out{
-      std::move(view), compose(std::move(canvas), shot.paper_rgb(), shot.ink_rgb()), {}, {}, {}};
+  std::vector<MatteImage> mattes =
+      frame_mattes(matte_types, canvas, strokes, stroke_mattes ? &ink.shares : nullptr);
+  RenderedFrame out{std::move(view),
+                    compose(std::move(canvas), shot.paper_rgb(), shot.ink_rgb()),
+                    {},
+                    std::move(mattes),
+                    {},
+                    {}};
   for (size_t i = 0; i < layers.size(); ++i) {
     double sum = 0;
     const Grid<float>& l = out.painting.canvas.layer(int(i));
@@ -249,6 +259,14 @@ void write_frame(const Shot& shot, const RenderedFrame& f, int frame, const std:
   std::vector<ExrChannel> extra{{"luminance.Y", f.view.luminance.data()},
                                 {"depth.Z", f.view.depth.data()}};
   for (const auto& [name, grid] : f.debug) extra.push_back({name, grid.data()});
+  for (const MatteImage& m : f.mattes) {
+    for (const auto& [name, pixels] : m.channels()) extra.push_back({name, pixels});
+    const std::string key = "cryptomatte/" + m.key() + "/";
+    h.string_attributes.emplace_back(key + "name", m.type_name());
+    h.string_attributes.emplace_back(key + "hash", "MurmurHash3_32");
+    h.string_attributes.emplace_back(key + "conversion", "uint32_to_float32");
+    h.string_attributes.emplace_back(key + "manifest", m.manifest());
+  }
   write_painting(f.painting, extra, h, path, preview_path, shot.colour());
 }
 

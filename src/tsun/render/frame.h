@@ -9,6 +9,7 @@
 #include "tsun/brush/stroke.h"
 #include "tsun/core/log.h"
 #include "tsun/output/colour.h"
+#include "tsun/output/cryptomatte.h"
 #include "tsun/output/painting.h"
 #include "tsun/paper/diffusion.h"
 #include "tsun/paper/paper_sheet.h"
@@ -91,6 +92,7 @@ struct RenderedFrame {
   ViewBuffers view;
   Painting painting;
   std::vector<std::pair<std::string, Grid<float>>> debug;  // streamline.Y, ridge.Y
+  std::vector<MatteImage> mattes;                          // output.cryptomatte
   M44d world_to_camera, world_to_ndc;
 };
 

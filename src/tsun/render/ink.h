@@ -8,6 +8,7 @@
 #include "tsun/paper/diffusion.h"
 #include "tsun/paper/paper_setup.h"
 #include "tsun/paper/paper_sheet.h"
+#include "tsun/render/mattes.h"
 
 namespace tsun {
 
@@ -16,13 +17,14 @@ struct InkResult {
   BrushStats brush;
   DiffusionStats diffusion;
   double brush_seconds = 0, diffusion_seconds = 0;
+  DepositShares shares;  // which strokes laid the carbon where, when asked (stroke mattes)
 };
 
 // `sheet` is the paper made for this size from `setup` (see make_sheet); it is not read when
-// diffusion is off.
+// diffusion is off. With `shares`, the result says which strokes laid the ink where.
 InkResult lay_ink(const std::vector<Stroke>& strokes, uint64_t seed,
                   std::vector<std::string> layer_names, int width, int height,
-                  const PaperSetup& setup, const PaperSheet& sheet);
+                  const PaperSetup& setup, const PaperSheet& sheet, bool shares = false);
 
 // The sheet for a setup (an empty one when diffusion is off: nothing to make).
 PaperSheet make_sheet(const PaperSetup& setup, int width, int height);

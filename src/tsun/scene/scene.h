@@ -100,6 +100,8 @@ struct OutputSettings {
   std::string path;     // pattern; empty: <scene name>.####.exr in the current folder
   std::string preview;  // pattern of a PNG or JPEG; empty: none
   std::string compression = "zip";
+  // Cryptomatte types written into the frame ("style", "stroke"), in this order; none by default.
+  std::vector<std::string> cryptomatte;
 };
 
 struct StyleInstance {

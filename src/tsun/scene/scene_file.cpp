@@ -230,7 +230,20 @@ void read_rest(const YamlReader& r, const YAML::Node& root, Scene& s) {
     }
   }
   if (const YAML::Node n = root["output"]) {
-    r.keys(n, "output", {"path", "preview", "compression"});
+    r.keys(n, "output", {"path", "preview", "compression", "cryptomatte"});
+    if (const YAML::Node c = n["cryptomatte"]) {
+      if (!c.IsSequence())
+        r.fail(c, "output.cryptomatte", "output.cryptomatte must be a list: [style, stroke]");
+      for (size_t i = 0; i < c.size(); ++i) {
+        const std::string type =
+            r.choice(c[i], fmt::format("output.cryptomatte[{}]", i), {"style", "stroke"});
+        if (std::find(s.output.cryptomatte.begin(), s.output.cryptomatte.end(), type) !=
+            s.output.cryptomatte.end())
+          r.fail(c[i], fmt::format("output.cryptomatte[{}]", i),
+                 fmt::format("output.cryptomatte lists '{}' twice", type));
+        s.output.cryptomatte.push_back(type);
+      }
+    }
     if (n["path"]) s.output.path = r.string(n["path"], "output.path");
     if (n["preview"]) s.output.preview = r.string(n["preview"], "output.preview");
     if (n["compression"])

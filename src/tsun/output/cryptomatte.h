@@ -1,0 +1,57 @@
+// Cryptomatte (Psyop's specification 1.2.0): named, anti-aliased mattes a compositor keys by
+// name in Nuke, Blender, Fusion or Houdini. Per matte type ("CryptoStyle"), ranks of (id,
+// coverage) pairs, the largest coverage first, in layers NAME00, NAME01, ... (.R .G .B .A: id,
+// coverage, id, coverage), and in the header the type's name, hash, conversion and manifest
+// (JSON, name to the hex of its id).
+#pragma once
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "tsun/core/grid.h"
+
+namespace tsun {
+
+// MurmurHash3_x86_32 of the bytes (UTF-8 for names), as the specification requires.
+uint32_t murmur3_32(std::string_view bytes, uint32_t seed = 0);
+
+// A name's id as the pixels hold it: the hash's bits as a float, its exponent moved off 0 and
+// 255 (no denormals, zeros, infinities or NaNs).
+float cryptomatte_id(std::string_view name);
+// The manifest's spelling of an id: the float's bits, 8 lower-case hex digits.
+std::string cryptomatte_hex(float id);
+
+// One matte type's pixels: for each pixel up to `ranks` (name index, coverage) pairs.
+class MatteImage {
+ public:
+  MatteImage(std::string type_name, std::vector<std::string> names, int width, int height,
+             int ranks = 6);
+
+  const std::string& type_name() const { return type_; }
+  const std::vector<std::string>& names() const { return names_; }
+  int ranks() const { return ranks_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+  // Sets pixel (x, y) from (name index, coverage) pairs, any order: the `ranks` largest are
+  // kept, largest first (ties: the lower index first, so it is deterministic); zero coverages
+  // are dropped.
+  void set(int x, int y, std::vector<std::pair<uint32_t, float>>& coverage);
+
+  // The EXR channels, NAME00.R ... in rank order (ranks / 2 layers, rounded up).
+  std::vector<std::pair<std::string, const float*>> channels() const;
+  // The header's key (the first 7 hex digits of the type name's hash) and its four entries.
+  std::string key() const;
+  std::string manifest() const;  // {"name":"hex",...}, names sorted
+
+ private:
+  std::string type_;
+  std::vector<std::string> names_;
+  std::vector<float> ids_;  // per name
+  int width_, height_, ranks_;
+  std::vector<Grid<float>> planes_;  // per layer: R G B A
+};
+
+}  // namespace tsun

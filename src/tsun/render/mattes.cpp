@@ -1,0 +1,179 @@
+#include "tsun/render/mattes.h"
+
+#include <fmt/format.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <limits>
+#include <map>
+
+namespace tsun {
+
+namespace {
+
+// Per papel, the nearest papel (chamfer distance, 3 straight and 4 diagonal) for which
+// `is_source` holds, or DepositShares::kNone; two raster passes, so exact enough for a
+// nearest-deposit rule and the same on every run.
+template <typename IsSource>
+std::vector<uint32_t> nearest_source(int W, int H, IsSource&& is_source) {
+  const size_t n = size_t(W) * H;
+  std::vector<uint32_t> source(n, DepositShares::kNone);
+  std::vector<uint32_t> dist(n, std::numeric_limits<uint32_t>::max());
+  for (size_t i = 0; i < n; ++i)
+    if (is_source(i)) source[i] = uint32_t(i), dist[i] = 0;
+  auto relax = [&](size_t i, int x, int y, int dx, int dy, uint32_t step) {
+    const int nx = x + dx, ny = y + dy;
+    if (nx < 0 || ny < 0 || nx >= W || ny >= H) return;
+    const size_t j = size_t(ny) * W + nx;
+    if (source[j] != DepositShares::kNone && dist[j] + step < dist[i])
+      dist[i] = dist[j] + step, source[i] = source[j];
+  };
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const size_t i = size_t(y) * W + x;
+      relax(i, x, y, -1, 0, 3), relax(i, x, y, 0, -1, 3);
+      relax(i, x, y, -1, -1, 4), relax(i, x, y, 1, -1, 4);
+    }
+  for (int y = H - 1; y >= 0; --y)
+    for (int x = W - 1; x >= 0; --x) {
+      const size_t i = size_t(y) * W + x;
+      relax(i, x, y, 1, 0, 3), relax(i, x, y, 0, 1, 3);
+      relax(i, x, y, 1, 1, 4), relax(i, x, y, -1, 1, 4);
+    }
+  return source;
+}
+
+}  // namespace
+
+DepositShares deposit_shares(const TiledDeposits& deposits) {
+  constexpr int K = DepositShares::kSlots;
+  DepositShares out;
+  out.width = deposits.width, out.height = deposits.height;
+  const size_t n = size_t(out.width) * out.height;
+  out.stroke.assign(n * K, DepositShares::kNone);
+  out.carbon.assign(n * K, 0.0f);
+  // A tile's deposits land on its own papels only: the tiles in parallel.
+  tbb::parallel_for(size_t(0), deposits.tiles.size(), [&](size_t t) {
+    const std::vector<InkDeposit>& tile = deposits.tiles[t];
+    const std::vector<uint32_t>& from = deposits.sources.at(t);
+    for (size_t i = 0; i < tile.size(); ++i) {
+      const InkDeposit& d = tile[i];
+      const float c = d.fine + d.coarse;
+      if (!(c > 0)) continue;
+      uint32_t* s = &out.stroke[size_t(d.papel) * K];
+      float* a = &out.carbon[size_t(d.papel) * K];
+      int slot = 0, smallest = 0;
+      while (slot < K && s[slot] != from[i] && s[slot] != DepositShares::kNone) {
+        if (a[slot] < a[smallest]) smallest = slot;
+        ++slot;
+      }
+      if (slot < K) {
+        s[slot] = from[i];
+        a[slot] += c;
+      } else if (c > a[smallest]) {  // all slots taken by others: the least of them gives way
+        s[smallest] = from[i];
+        a[smallest] = c;
+      }
+    }
+  });
+  return out;
+}
+
+std::string stroke_matte_name(const std::string& layer, uint64_t id) {
+  return fmt::format("{}/{}", layer, id);
+}
+
+std::string matte_type_name(const std::string& type) {
+  if (type == "style") return "CryptoStyle";
+  if (type == "region") return "CryptoRegion";
+  return "CryptoStroke";
+}
+
+std::vector<MatteImage> frame_mattes(const std::vector<std::string>& types, const Canvas& canvas,
+                                     const std::vector<Stroke>& strokes,
+                                     const DepositShares* shares) {
+  const int W = canvas.width(), H = canvas.height();
+  const int L = int(canvas.layer_names().size());
+  const Grid<float> ink = canvas.total_ink();
+  std::vector<MatteImage> out;
+  for (const std::string& type : types) {
+    if (type == "style") {
+      MatteImage m(matte_type_name(type), canvas.layer_names(), W, H);
+      tbb::parallel_for(0, H, [&](int y) {
+        std::vector<std::pair<uint32_t, float>> c;
+        for (int x = 0; x < W; ++x) {
+          c.clear();
+          const float total = ink.at(x, y);
+          if (total > 0)
+            for (int l = 0; l < L; ++l)
+              if (const float v = canvas.layer(l).at(x, y); v > 0)
+                c.emplace_back(uint32_t(l), v / total);
+          m.set(x, y, c);
+        }
+      });
+      out.push_back(std::move(m));
+    } else if (type == "stroke" && shares) {
+      constexpr int K = DepositShares::kSlots;
+      // Names: one a stroke, "<layer>/<id>"; two strokes of one name share it.
+      std::vector<std::string> names;
+      std::map<std::string, uint32_t> index;
+      std::vector<uint32_t> name_of(strokes.size());
+      for (size_t s = 0; s < strokes.size(); ++s) {
+        const std::string name =
+            stroke_matte_name(canvas.layer_names().at(size_t(strokes[s].layer)), strokes[s].id);
+        auto [it, added] = index.emplace(name, uint32_t(names.size()));
+        if (added) names.push_back(name);
+        name_of[s] = it->second;
+      }
+      // Per layer, the nearest papel where that layer's strokes laid carbon.
+      std::vector<std::vector<uint32_t>> source(static_cast<size_t>(L));
+      tbb::parallel_for(0, L, [&](int l) {
+        source[size_t(l)] = nearest_source(W, H, [&](size_t p) {
+          for (int k = 0; k < K; ++k) {
+            const uint32_t s = shares->stroke[p * K + k];
+            if (s != DepositShares::kNone && strokes[s].layer == l) return true;
+          }
+          return false;
+        });
+      });
+      MatteImage m(matte_type_name(type), names, W, H);
+      tbb::parallel_for(0, H, [&](int y) {
+        std::vector<std::pair<uint32_t, float>> c;
+        for (int x = 0; x < W; ++x) {
+          c.clear();
+          const size_t p = size_t(y) * W + x;
+          const float total = ink.at(x, y);
+          if (total > 0)
+            for (int l = 0; l < L; ++l) {
+              const float v = canvas.layer(l).at(x, y);
+              const uint32_t q = source[size_t(l)][p];
+              if (!(v > 0) || q == DepositShares::kNone) continue;
+              double sum = 0;
+              for (int k = 0; k < K; ++k) {
+                const uint32_t s = shares->stroke[size_t(q) * K + k];
+                if (s != DepositShares::kNone && strokes[s].layer == l)
+                  sum += shares->carbon[size_t(q) * K + k];
+              }
+              for (int k = 0; k < K; ++k) {
+                const uint32_t s = shares->stroke[size_t(q) * K + k];
+                if (s == DepositShares::kNone || strokes[s].layer != l) continue;
+                const float share =
+                    float(double(v / total) * double(shares->carbon[size_t(q) * K + k]) / sum);
+                auto same = std::find_if(c.begin(), c.end(),
+                                         [&](const auto& e) { return e.first == name_of[s]; });
+                if (same != c.end())
+                  same->second += share;
+                else
+                  c.emplace_back(name_of[s], share);
+              }
+            }
+          m.set(x, y, c);
+        }
+      });
+      out.push_back(std::move(m));
+    }
+  }
+  return out;
+}
+
+}  // namespace tsun

@@ -1,0 +1,48 @@
+// The frame's Cryptomatte mattes (`output.cryptomatte`): per style, and per stroke, each name's
+// share of the ink in the pixel after diffusion.
+//
+// A style's share is exact: its layer over ink.Y. A stroke's share is attributed: each style's
+// ink in a pixel is split among that style's strokes by the carbon each laid, before diffusing,
+// on the nearest papel where that style laid any (the pixel itself, where it did). Ink that
+// diffused across the border between two strokes is so given to the nearer one; the figures
+// are in docs/compositing.md and tests/unit/mattes_test.cpp.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "tsun/brush/stroke.h"
+#include "tsun/core/grid.h"
+#include "tsun/output/cryptomatte.h"
+#include "tsun/paper/canvas.h"
+#include "tsun/paper/diffusion.h"
+
+namespace tsun {
+
+// Which strokes laid the carbon at each papel, before it diffuses: up to kSlots strokes a papel
+// with the carbon each laid (when more touch it, the ones that laid most, as far as the order
+// of the deposits lets a fixed number of slots tell).
+struct DepositShares {
+  static constexpr int kSlots = 6;
+  static constexpr uint32_t kNone = ~0u;
+  int width = 0, height = 0;
+  std::vector<uint32_t> stroke;  // (papel * kSlots + slot): the stroke's index, or kNone
+  std::vector<float> carbon;
+};
+
+// From deposits painted with their sources (paint_strokes(..., sources = true)).
+DepositShares deposit_shares(const TiledDeposits& deposits);
+
+// The mattes of the types asked for ("style", "stroke"), in that order. Strokes are named
+// "<layer>/<id>", styles by their layer.
+std::vector<MatteImage> frame_mattes(const std::vector<std::string>& types, const Canvas& canvas,
+                                     const std::vector<Stroke>& strokes,
+                                     const DepositShares* shares);
+
+// A stroke's name in the matte: its layer and its id, which it keeps from frame to frame.
+std::string stroke_matte_name(const std::string& layer, uint64_t id);
+
+// Cryptomatte type names, by the scene's matte type.
+std::string matte_type_name(const std::string& type);
+
+}  // namespace tsun
