@@ -4,8 +4,10 @@
 
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <map>
 
 #include "tsun/core/log.h"
 #include "tsun/core/path.h"
@@ -48,6 +50,33 @@ void print_exr(const std::string& path) {
     std::string value = s.metadata_val(p, true);
     if (value.size() > 200) value = value.substr(0, 200) + "...";
     fmt::print("  {:<22} {}\n", p.name().string(), value);
+  }
+  // Cryptomatte: each type's ranks (two a layer, NAME00 ...) and the names its manifest holds,
+  // counted by what comes before the first '/' (a stroke's style).
+  for (const auto& p : s.extra_attribs) {
+    const std::string n = p.name().string();
+    if (n.rfind("cryptomatte/", 0) != 0 || n.size() < 5 || n.substr(n.size() - 5) != "/name")
+      continue;
+    const std::string type = p.get_string(), key = n.substr(0, n.size() - 5);
+    int ranks = 0;
+    for (const std::string& c : s.channelnames)
+      if (c.size() == type.size() + 4 && c.rfind(type, 0) == 0 &&
+          (c.substr(c.size() - 2) == ".R" || c.substr(c.size() - 2) == ".B"))
+        ++ranks;
+    std::map<std::string, size_t> groups;
+    size_t names = 0;
+    if (const OIIO::ParamValue* m = s.find_attribute(key + "/manifest")) {
+      const nlohmann::json manifest = nlohmann::json::parse(m->get_string(), nullptr, false);
+      if (manifest.is_object())
+        for (const auto& [name, id] : manifest.items())
+          ++names, ++groups[name.substr(0, name.find('/'))];
+    }
+    std::string by;
+    if (groups.size() > 1 || (groups.size() == 1 && groups.begin()->second > 1))
+      for (const auto& [g, count] : groups)
+        by += fmt::format("{}{} {}", by.empty() ? " (" : ", ", g, count);
+    fmt::print("matte     {}: {} ranks, {} names{}\n", type, ranks, names,
+               by.empty() ? "" : by + ")");
   }
 }
 

@@ -225,5 +225,53 @@ TEST(Cryptomatte, AStrokeKeepsItsNameAndMatteFromFrameToFrame) {
   EXPECT_GE(double(steady), 0.8 * double(checked)) << steady << " of " << checked;
 }
 
+TEST(Cryptomatte, RegradeWithAMatteChangesOnlyThatStrokesInk) {
+  const Frames& f = frames();
+  ASSERT_GT(f.one.spec.width, 0);
+  std::string stroke;
+  for (const auto& [key, t] : matte_types(f.one))
+    if (t.name == "CryptoStroke")
+      for (const auto& [name, h] : t.manifest)
+        if (name.rfind("hemp_fiber/", 0) == 0) stroke = name;
+  ASSERT_FALSE(stroke.empty());
+  const std::string recipe = std::string(TSUN_SOURCE_DIR) + "/pipeline/comp/regrade.sh ";
+  const fs::path in = f.dir / "f.0001.exr", plain = f.dir / "plain.exr", less = f.dir / "less.exr";
+  ASSERT_EQ(std::system((recipe + in.string() + " " + plain.string() + " > /dev/null").c_str()), 0);
+  ASSERT_EQ(std::system((recipe + in.string() + " " + less.string() + " --matte '" + stroke +
+                         "=0.25' > /dev/null")
+                            .c_str()),
+            0);
+  const Exr a = read_exr(plain), b = read_exr(less);
+  const std::vector<float> c = coverage(f.one, "CryptoStroke", stroke);
+  const int ink = f.one.channel("ink.Y");
+  size_t changed = 0;
+  for (size_t p = 0; p < c.size(); ++p) {
+    const float before = a.at(p, a.channel("ink.Y")), after = b.at(p, b.channel("ink.Y"));
+    if (c[p] == 0) {
+      ASSERT_EQ(after, before) << "pixel " << p << " is not the stroke's";
+      for (const char* ch : {"R", "G", "B"})
+        ASSERT_EQ(b.at(p, b.channel(ch)), a.at(p, a.channel(ch)));
+    } else {
+      ASSERT_NEAR(after, before - 0.75 * c[p] * f.one.at(p, ink), 1e-5) << "pixel " << p;
+      changed += after != before;
+    }
+  }
+  EXPECT_GT(changed, 20u);
+  // A name the frame does not have is refused.
+  EXPECT_EQ(WEXITSTATUS(std::system((recipe + in.string() + " " + (f.dir / "x.exr").string() +
+                                     " --matte nosuch=0 2> /dev/null")
+                                        .c_str())),
+            2);
+}
+
+TEST(Cryptomatte, InfoListsTheMattes) {
+  const Frames& f = frames();
+  ASSERT_GT(f.one.spec.width, 0);
+  const Result r = run("info " + (f.dir / "f.0001.exr").string(), f.dir);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("matte     CryptoStyle: 6 ranks, 5 names"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("matte     CryptoStroke: 6 ranks, "), std::string::npos) << r.out;
+}
+
 }  // namespace
 }  // namespace tsun::e2e
