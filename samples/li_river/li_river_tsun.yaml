@@ -16,12 +16,14 @@ camera:
 fog: {start: 500}   # the mist spans the view: near banks clear, far towers pale
 paper: {preset: hsuan}
 diffusion: {humidity: 0.3, style_delay: 15, max_steps: 100}   # the wash first; each later style 15 steps on
+# `region:` names where a style paints in the CryptoRegion matte (output.cryptomatte), so a
+# compositor can key the cliffs' lotus-leaf and axe-cut together.
 styles:
-  - {style: boneless, ink: 0.3, wetness: 200}
+  - {style: boneless, ink: 0.3, wetness: 200, region: wash}
   - {style: outline, width: 2.5, brush: {preset: wolf, wetness: 70}}
-  - {style: hemp_fiber, lit_density: 0.25}
-  - {style: lotus_leaf, min_slope: 20}
-  - {style: axe_cut, min_slope: 35, lod_spacing: 22}
+  - {style: hemp_fiber, lit_density: 0.25, region: slopes}
+  - {style: lotus_leaf, min_slope: 20, region: cliffs}
+  - {style: axe_cut, min_slope: 35, lod_spacing: 22, region: cliffs}
 render: {width: 960, height: 540, frames: "1-481x240"}
 output: {path: out/li_river_tsun.####.exr, preview: out/li_river_tsun.####.jpg}
 seed: 1

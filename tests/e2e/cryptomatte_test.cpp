@@ -71,7 +71,7 @@ const Frames& frames() {
     const Result run_result =
         run("render " + scene +
                 " -f 1-2 --set render.width=480 --set render.height=270"
-                " --set 'output.cryptomatte=[style, stroke]' --progress none -o " +
+                " --set 'output.cryptomatte=[style, region, stroke]' --progress none -o " +
                 (r.dir / "f.####.exr").string(),
             r.dir);
     EXPECT_EQ(run_result.status, 0) << run_result.err;
@@ -121,7 +121,7 @@ TEST(Cryptomatte, LayersHeaderAndManifestFollowTheSpecification) {
       }
     EXPECT_GT(seen, 1000u) << t.name;
   }
-  EXPECT_EQ(names, (std::set<std::string>{"CryptoStyle", "CryptoStroke"}));
+  EXPECT_EQ(names, (std::set<std::string>{"CryptoStyle", "CryptoRegion", "CryptoStroke"}));
 }
 
 TEST(Cryptomatte, AStylesMatteTimesInkIsItsLayerAndStrokesAddUpToTheirStyle) {
@@ -151,6 +151,26 @@ TEST(Cryptomatte, AStylesMatteTimesInkIsItsLayerAndStrokesAddUpToTheirStyle) {
     EXPECT_LT(worst, 1e-5) << style;
     EXPECT_LT(worst_strokes, 1e-4) << style;
   }
+  // A region's matte times ink.Y is the sum of its styles' layers (the sample's cliffs:
+  // lotus-leaf and axe-cut; the outline has no region of its own name, so it is
+  // outline/region).
+  const std::map<std::string, std::vector<std::string>> regions{
+      {"cliffs", {"lotus_leaf", "axe_cut"}},
+      {"slopes", {"hemp_fiber"}},
+      {"wash", {"boneless"}},
+      {"outline/region", {"outline"}}};
+  for (const auto& [region, styles] : regions) {
+    const std::vector<float> c = coverage(e, "CryptoRegion", region);
+    double worst = 0, total = 0;
+    for (size_t p = 0; p < c.size(); ++p) {
+      double want = 0;
+      for (const std::string& st : styles) want += e.at(p, e.channel(st + ".Y"));
+      worst = std::max(worst, std::abs(double(c[p]) * e.at(p, ink) - want));
+      total += want;
+    }
+    EXPECT_GT(total, 10) << region;
+    EXPECT_LT(worst, 1e-5) << region;
+  }
 }
 
 TEST(Cryptomatte, BlendersCryptomatteNodeKeysTheSameMattes) {
@@ -173,12 +193,12 @@ TEST(Cryptomatte, BlendersCryptomatteNodeKeysTheSameMattes) {
   const std::string cmd = "blender -b --factory-startup -P " + std::string(TSUN_SOURCE_DIR) +
                           "/tests/blender/cryptomatte_matte.py -- " + out.string() + " " +
                           (f.dir / "f.0001.exr").string() +
-                          " CryptoStyle=hemp_fiber 'CryptoStroke=" + stroke + "' > " +
-                          (out / "blender.log").string() + " 2>&1";
+                          " CryptoStyle=hemp_fiber CryptoRegion=cliffs 'CryptoStroke=" + stroke +
+                          "' > " + (out / "blender.log").string() + " 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << testing::read_bytes(out / "blender.log");
-  const std::pair<std::string, std::string> mattes[] = {{"CryptoStyle", "hemp_fiber"},
-                                                        {"CryptoStroke", stroke}};
-  for (int i = 0; i < 2; ++i) {
+  const std::pair<std::string, std::string> mattes[] = {
+      {"CryptoStyle", "hemp_fiber"}, {"CryptoRegion", "cliffs"}, {"CryptoStroke", stroke}};
+  for (int i = 0; i < 3; ++i) {
     const Exr b = read_exr(out / ("matte" + std::to_string(i) + "_0001.exr"));
     ASSERT_EQ(b.spec.width, f.one.spec.width);
     const std::vector<float> want = coverage(f.one, mattes[i].first, mattes[i].second);
@@ -271,6 +291,7 @@ TEST(Cryptomatte, InfoListsTheMattes) {
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("matte     CryptoStyle: 6 ranks, 5 names"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("matte     CryptoStroke: 6 ranks, "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("matte     CryptoRegion: 6 ranks, 4 names"), std::string::npos) << r.out;
 }
 
 }  // namespace

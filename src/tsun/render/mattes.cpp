@@ -91,7 +91,8 @@ std::string matte_type_name(const std::string& type) {
 
 std::vector<MatteImage> frame_mattes(const std::vector<std::string>& types, const Canvas& canvas,
                                      const std::vector<Stroke>& strokes,
-                                     const DepositShares* shares) {
+                                     const DepositShares* shares,
+                                     const std::vector<std::string>& regions) {
   const int W = canvas.width(), H = canvas.height();
   const int L = int(canvas.layer_names().size());
   const Grid<float> ink = canvas.total_ink();
@@ -108,6 +109,35 @@ std::vector<MatteImage> frame_mattes(const std::vector<std::string>& types, cons
             for (int l = 0; l < L; ++l)
               if (const float v = canvas.layer(l).at(x, y); v > 0)
                 c.emplace_back(uint32_t(l), v / total);
+          m.set(x, y, c);
+        }
+      });
+      out.push_back(std::move(m));
+    } else if (type == "region") {
+      // Each layer's region, by name: layers of one region add up.
+      std::vector<std::string> names;
+      std::vector<uint32_t> region_of(static_cast<size_t>(L));
+      for (int l = 0; l < L; ++l) {
+        const std::string name = size_t(l) < regions.size() && !regions[size_t(l)].empty()
+                                     ? regions[size_t(l)]
+                                     : canvas.layer_names()[size_t(l)] + "/region";
+        auto at = std::find(names.begin(), names.end(), name);
+        region_of[size_t(l)] = uint32_t(at - names.begin());
+        if (at == names.end()) names.push_back(name);
+      }
+      MatteImage m(matte_type_name(type), names, W, H);
+      tbb::parallel_for(0, H, [&](int y) {
+        std::vector<std::pair<uint32_t, float>> c;
+        std::vector<float> sum(names.size());
+        for (int x = 0; x < W; ++x) {
+          c.clear();
+          std::fill(sum.begin(), sum.end(), 0.0f);
+          const float total = ink.at(x, y);
+          if (total > 0) {
+            for (int l = 0; l < L; ++l) sum[region_of[size_t(l)]] += canvas.layer(l).at(x, y);
+            for (size_t r = 0; r < names.size(); ++r)
+              if (sum[r] > 0) c.emplace_back(uint32_t(r), sum[r] / total);
+          }
           m.set(x, y, c);
         }
       });

@@ -33,11 +33,13 @@ struct DepositShares {
 // From deposits painted with their sources (paint_strokes(..., sources = true)).
 DepositShares deposit_shares(const TiledDeposits& deposits);
 
-// The mattes of the types asked for ("style", "stroke"), in that order. Strokes are named
-// "<layer>/<id>", styles by their layer.
+// The mattes of the types asked for ("style", "region", "stroke"), in that order. Styles are
+// named by their layer, regions by `regions` (one a layer; layers that share a name share its
+// matte), strokes "<layer>/<id>".
 std::vector<MatteImage> frame_mattes(const std::vector<std::string>& types, const Canvas& canvas,
                                      const std::vector<Stroke>& strokes,
-                                     const DepositShares* shares);
+                                     const DepositShares* shares,
+                                     const std::vector<std::string>& regions = {});
 
 // A stroke's name in the matte: its layer and its id, which it keeps from frame to frame.
 std::string stroke_matte_name(const std::string& layer, uint64_t id);

@@ -42,8 +42,10 @@ Grid<float> mist_factor(const std::vector<MistBand>& bands, const ViewBuffers& v
   for (int x = 0; x < W; ++x) {
     float below = 1;
     for (int y = H - 1; y >= 0; --y) {
-      if (std::isfinite(view.depth.at(x, y))) below = keep.at(x, y);
-      else keep.at(x, y) = below;
+      if (std::isfinite(view.depth.at(x, y)))
+        below = keep.at(x, y);
+      else
+        keep.at(x, y) = below;
     }
   }
   // Soften the band's edge over a couple of pixels (at 1080 lines), rows then columns.

@@ -100,12 +100,13 @@ struct OutputSettings {
   std::string path;     // pattern; empty: <scene name>.####.exr in the current folder
   std::string preview;  // pattern of a PNG or JPEG; empty: none
   std::string compression = "zip";
-  // Cryptomatte types written into the frame ("style", "stroke"), in this order; none by default.
+  // Cryptomatte types written into the frame ("style", "region", "stroke"); none by default.
   std::vector<std::string> cryptomatte;
 };
 
 struct StyleInstance {
   std::string style;
+  std::string region;  // its name in the CryptoRegion matte: `region:`, else "<style>/region"
   ParamSet params;
   ParamSet brush;  // the scene's brush, then this style's own `brush:` preset and values
   SourceLocation where;

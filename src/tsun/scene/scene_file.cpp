@@ -143,7 +143,11 @@ void read_styles(const YamlReader& r, const YAML::Node& n, const StyleRegistry& 
           fmt::format("unknown style '{}' (registered: {})", inst.style, join(registry.names())));
     inst.params = info->defaults();
     r.params(item, path, info->params, fmt::format("style '{}'", inst.style), inst.params,
-             {"style", "brush"});
+             {"style", "brush", "region"});
+    // The region's name in the CryptoRegion matte (styles may share one); by default the style's.
+    inst.region =
+        item["region"] ? r.string(item["region"], path + ".region") : inst.style + "/region";
+    if (inst.region.empty()) r.fail(item["region"], path + ".region", "a region needs a name");
     inst.brush = s.brush.params;
     if (item["brush"])
       inst.brush = read_preset_map(r, item["brush"], path + ".brush", brush_presets(), folder,
@@ -233,10 +237,11 @@ void read_rest(const YamlReader& r, const YAML::Node& root, Scene& s) {
     r.keys(n, "output", {"path", "preview", "compression", "cryptomatte"});
     if (const YAML::Node c = n["cryptomatte"]) {
       if (!c.IsSequence())
-        r.fail(c, "output.cryptomatte", "output.cryptomatte must be a list: [style, stroke]");
+        r.fail(c, "output.cryptomatte",
+               "output.cryptomatte must be a list of style, region, stroke");
       for (size_t i = 0; i < c.size(); ++i) {
         const std::string type =
-            r.choice(c[i], fmt::format("output.cryptomatte[{}]", i), {"style", "stroke"});
+            r.choice(c[i], fmt::format("output.cryptomatte[{}]", i), {"style", "region", "stroke"});
         if (std::find(s.output.cryptomatte.begin(), s.output.cryptomatte.end(), type) !=
             s.output.cryptomatte.end())
           r.fail(c[i], fmt::format("output.cryptomatte[{}]", i),
@@ -250,6 +255,15 @@ void read_rest(const YamlReader& r, const YAML::Node& root, Scene& s) {
       s.output.compression =
           r.choice(n["compression"], "output.compression",
                    {"none", "rle", "zip", "zips", "piz", "pxr24", "b44", "b44a", "dwaa", "dwab"});
+    // Cryptomatte ids are float bits: a lossy compression would turn them into other names.
+    const std::string& z = s.output.compression;
+    if (!s.output.cryptomatte.empty() && z != "none" && z != "rle" && z != "zip" && z != "zips" &&
+        z != "piz")
+      r.fail(n["compression"] ? n["compression"] : n, "output.compression",
+             fmt::format("output.compression '{}' is lossy for 32-bit floats, and "
+                         "output.cryptomatte's ids must stay exact: use none, rle, zip, zips "
+                         "or piz",
+                         z));
   }
   if (root["seed"]) s.seed = uint64_t(r.integer(root["seed"], "seed", 0, INT64_MAX));
 }

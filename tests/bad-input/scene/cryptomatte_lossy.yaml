@@ -1,0 +1,4 @@
+terrain: {source: dem.png}
+output:
+  cryptomatte: [stroke]
+  compression: b44

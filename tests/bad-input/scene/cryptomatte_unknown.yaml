@@ -1,0 +1,2 @@
+terrain: {source: dem.png}
+output: {cryptomatte: [style, object]}
