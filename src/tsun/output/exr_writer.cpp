@@ -2,6 +2,9 @@
 
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
 
 #include "tsun/core/error.h"
 #include "tsun/core/path.h"
@@ -67,17 +70,28 @@ void write_exr(const std::string& path, int width, int height,
   spec.attribute("Software", fmt::format("tsun {}", TSUN_VERSION));
   for (const auto& [name, value] : h.string_attributes) spec.attribute(name, value);
 
-  std::vector<float> pixels(size_t(width) * height * channels.size());
+  // Interleaved a strip of rows at a time: the whole frame interleaved would be another copy of
+  // every channel (400 MB at 1080p with the Cryptomatte layers). 128 rows are whole blocks of
+  // every EXR compression (16 or 32 rows), so OpenEXR still compresses them in parallel.
+  constexpr int kStrip = 128;
   const size_t nc = channels.size();
-  for (size_t i = 0; i < size_t(width) * height; ++i)
-    for (size_t c = 0; c < nc; ++c) pixels[i * nc + c] = channels[c].pixels[i];
-
+  std::vector<float> strip(size_t(width) * std::min(height, kStrip) * nc);
   write_atomically(path, [&](const std::string& tmp) {
     // The writer is chosen by name: the temporary's extension says nothing.
     auto out = OIIO::ImageOutput::create("openexr");
     if (!out) throw Failure("OpenImageIO has no OpenEXR writer");
-    if (!out->open(tmp, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) ||
-        !out->close())
+    bool ok = out->open(tmp, spec);
+    for (int y0 = 0; ok && y0 < height; y0 += kStrip) {
+      const int y1 = std::min(height, y0 + kStrip);
+      const size_t first = size_t(y0) * width;
+      tbb::parallel_for(y0, y1, [&](int y) {
+        const size_t row = size_t(y - y0) * width;
+        for (size_t i = row; i < row + size_t(width); ++i)
+          for (size_t c = 0; c < nc; ++c) strip[i * nc + c] = channels[c].pixels[first + i];
+      });
+      ok = out->write_scanlines(y0, y1, 0, OIIO::TypeDesc::FLOAT, strip.data());
+    }
+    if (!ok || !out->close())
       throw Failure(fmt::format("{}: cannot write EXR: {}", path, out->geterror()));
   });
 }
