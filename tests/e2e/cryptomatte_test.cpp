@@ -3,6 +3,8 @@
 // Cryptomatte node, and stroke names that persist from frame to frame.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -58,25 +60,40 @@ std::vector<float> coverage(const Exr& e, const std::string& type, const std::st
 }
 
 struct Frames {
-  fs::path dir;
+  fs::path dir;     // this test's own folder
+  fs::path frames;  // where f.0001.exr and f.0002.exr are
   Exr one, two;
 };
 
+// Frames 1 and 2 of the four-style sample with all three mattes, rendered once per test run:
+// each test is a process of its own, so the first renders into the tests' shared cache (under a
+// name of its own, then renamed into place) and the others read what it left.
 const Frames& frames() {
   static Frames f = [] {
     Frames r;
     r.dir = testing::temp_folder();
-    fs::create_directories(r.dir / "out");  // the sample's previews go there
-    const std::string scene = std::string(TSUN_SOURCE_DIR) + "/samples/li_river/li_river_tsun.yaml";
-    const Result run_result =
-        run("render " + scene +
-                " -f 1-2 --set render.width=480 --set render.height=270"
-                " --set 'output.cryptomatte=[style, region, stroke]' --progress none -o " +
-                (r.dir / "f.####.exr").string(),
-            r.dir);
-    EXPECT_EQ(run_result.status, 0) << run_result.err;
-    r.one = read_exr(r.dir / "f.0001.exr");
-    r.two = read_exr(r.dir / "f.0002.exr");
+    // Named after this build of tsun, so a rebuilt tsun renders them afresh.
+    const auto built = fs::last_write_time(TSUN_BINARY).time_since_epoch().count();
+    r.frames = fs::path(TSUN_TEST_CACHE_DIR) / ("cryptomatte-frames-" + std::to_string(built) +
+                                                "-" + std::to_string(fs::file_size(TSUN_BINARY)));
+    if (!fs::exists(r.frames / "f.0002.exr")) {
+      const fs::path mine = r.frames.string() + "." + std::to_string(::getpid());
+      fs::create_directories(mine / "out");  // the sample's previews go there
+      const std::string scene =
+          std::string(TSUN_SOURCE_DIR) + "/samples/li_river/li_river_tsun.yaml";
+      const Result run_result =
+          run("render " + scene +
+                  " -f 1-2 --set render.width=480 --set render.height=270"
+                  " --set 'output.cryptomatte=[style, region, stroke]' --progress none -o " +
+                  (mine / "f.####.exr").string(),
+              mine);
+      EXPECT_EQ(run_result.status, 0) << run_result.err;
+      std::error_code ec;
+      fs::rename(mine, r.frames, ec);  // another test may have got there first: use its
+      if (ec) r.frames = mine;
+    }
+    r.one = read_exr(r.frames / "f.0001.exr");
+    r.two = read_exr(r.frames / "f.0002.exr");
     return r;
   }();
   return f;
@@ -192,7 +209,7 @@ TEST(Cryptomatte, BlendersCryptomatteNodeKeysTheSameMattes) {
   fs::create_directories(out);
   const std::string cmd = "blender -b --factory-startup -P " + std::string(TSUN_SOURCE_DIR) +
                           "/tests/blender/cryptomatte_matte.py -- " + out.string() + " " +
-                          (f.dir / "f.0001.exr").string() +
+                          (f.frames / "f.0001.exr").string() +
                           " CryptoStyle=hemp_fiber CryptoRegion=cliffs 'CryptoStroke=" + stroke +
                           "' > " + (out / "blender.log").string() + " 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << testing::read_bytes(out / "blender.log");
@@ -255,7 +272,8 @@ TEST(Cryptomatte, RegradeWithAMatteChangesOnlyThatStrokesInk) {
         if (name.rfind("hemp_fiber/", 0) == 0) stroke = name;
   ASSERT_FALSE(stroke.empty());
   const std::string recipe = std::string(TSUN_SOURCE_DIR) + "/pipeline/comp/regrade.sh ";
-  const fs::path in = f.dir / "f.0001.exr", plain = f.dir / "plain.exr", less = f.dir / "less.exr";
+  const fs::path in = f.frames / "f.0001.exr", plain = f.dir / "plain.exr",
+                 less = f.dir / "less.exr";
   ASSERT_EQ(std::system((recipe + in.string() + " " + plain.string() + " > /dev/null").c_str()), 0);
   ASSERT_EQ(std::system((recipe + in.string() + " " + less.string() + " --matte '" + stroke +
                          "=0.25' > /dev/null")
@@ -287,7 +305,7 @@ TEST(Cryptomatte, RegradeWithAMatteChangesOnlyThatStrokesInk) {
 TEST(Cryptomatte, InfoListsTheMattes) {
   const Frames& f = frames();
   ASSERT_GT(f.one.spec.width, 0);
-  const Result r = run("info " + (f.dir / "f.0001.exr").string(), f.dir);
+  const Result r = run("info " + (f.frames / "f.0001.exr").string(), f.dir);
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("matte     CryptoStyle: 6 ranks, 5 names"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("matte     CryptoStroke: 6 ranks, "), std::string::npos) << r.out;
