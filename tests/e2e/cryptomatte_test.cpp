@@ -3,6 +3,8 @@
 // Cryptomatte node, and stroke names that persist from frame to frame.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -67,7 +69,7 @@ struct Frames {
 
 // Frames 1 and 2 of the four-style sample with all three mattes, rendered once per test run:
 // each test is a process of its own, so the first renders into the tests' shared cache (under a
-// name of its own, then renamed into place) and the others read what it left.
+// name of its own, then renamed into place, holding a lock) and the others read what it left.
 const Frames& frames() {
   static Frames f = [] {
     Frames r;
@@ -76,6 +78,10 @@ const Frames& frames() {
     const auto built = fs::last_write_time(TSUN_BINARY).time_since_epoch().count();
     r.frames = fs::path(TSUN_TEST_CACHE_DIR) / ("cryptomatte-frames-" + std::to_string(built) +
                                                 "-" + std::to_string(fs::file_size(TSUN_BINARY)));
+    // One test renders while the others wait (ctest runs them side by side).
+    fs::create_directories(TSUN_TEST_CACHE_DIR);
+    const int lock = ::open((r.frames.string() + ".lock").c_str(), O_CREAT | O_RDWR, 0644);
+    if (lock >= 0) ::flock(lock, LOCK_EX);
     if (!fs::exists(r.frames / "f.0002.exr")) {
       const fs::path mine = r.frames.string() + "." + std::to_string(::getpid());
       fs::create_directories(mine / "out");  // the sample's previews go there
@@ -92,6 +98,7 @@ const Frames& frames() {
       fs::rename(mine, r.frames, ec);  // another test may have got there first: use its
       if (ec) r.frames = mine;
     }
+    if (lock >= 0) ::close(lock);  // and with it the lock
     r.one = read_exr(r.frames / "f.0001.exr");
     r.two = read_exr(r.frames / "f.0002.exr");
     return r;
