@@ -57,9 +57,9 @@ TEST(Mattes, AStylesMatteTimesInkIsItsLayer) {
   StrokeSheet s = load();
   const PaperSheet sheet = make_sheet(s.paper, s.width, s.height);
   InkResult r = lay_ink(s.strokes, s.seed, s.layers, s.width, s.height, s.paper, sheet);
-  const std::vector<MatteImage> m = frame_mattes({"style"}, r.canvas, s.strokes, nullptr);
-  ASSERT_EQ(m.size(), 1u);
   const Grid<float> ink = r.canvas.total_ink();
+  const std::vector<MatteImage> m = frame_mattes({"style"}, r.canvas, ink, s.strokes, nullptr);
+  ASSERT_EQ(m.size(), 1u);
   for (size_t l = 0; l < s.layers.size(); ++l) {
     const Grid<float> c = coverage_of(m[0], s.layers[l]);
     double worst = 0, total = 0;
@@ -77,10 +77,10 @@ TEST(Mattes, AStrokesMatteTimesInkIsItsDiffusedInkWithinTheStatedError) {
   StrokeSheet s = load();
   const PaperSheet sheet = make_sheet(s.paper, s.width, s.height);
   InkResult r = lay_ink(s.strokes, s.seed, s.layers, s.width, s.height, s.paper, sheet, true);
-  const std::vector<MatteImage> m = frame_mattes({"stroke"}, r.canvas, s.strokes, &r.shares);
+  const Grid<float> ink = r.canvas.total_ink();
+  const std::vector<MatteImage> m = frame_mattes({"stroke"}, r.canvas, ink, s.strokes, &r.shares);
   ASSERT_EQ(m.size(), 1u);
   EXPECT_EQ(m[0].names().size(), s.strokes.size());
-  const Grid<float> ink = r.canvas.total_ink();
   // Within a layer, the strokes' coverages add up to the layer's share wherever it has ink.
   for (size_t l = 0; l < s.layers.size(); ++l) {
     Grid<float> sum(s.width, s.height, 0.0f);

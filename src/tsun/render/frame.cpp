@@ -216,16 +216,16 @@ RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
   Canvas& canvas = ink.canvas;
   apply_mist(scene.mist, view, camera, canvas);
 
-  std::vector<std::string> regions;
-  for (const StyleInstance& st : scene.styles) regions.push_back(st.region);
-  std::vector<MatteImage> mattes =
-      frame_mattes(matte_types, canvas, strokes, stroke_mattes ? &ink.shares : nullptr, regions);
   RenderedFrame out{std::move(view),
                     compose(std::move(canvas), shot.paper_rgb(), shot.ink_rgb()),
                     {},
-                    std::move(mattes),
+                    {},
                     {},
                     {}};
+  std::vector<std::string> regions;
+  for (const StyleInstance& st : scene.styles) regions.push_back(st.region);
+  out.mattes = frame_mattes(matte_types, out.painting.canvas, out.painting.ink, strokes,
+                            stroke_mattes ? &ink.shares : nullptr, regions);
   for (size_t i = 0; i < layers.size(); ++i) {
     double sum = 0;
     const Grid<float>& l = out.painting.canvas.layer(int(i));

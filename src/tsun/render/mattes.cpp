@@ -90,12 +90,11 @@ std::string matte_type_name(const std::string& type) {
 }
 
 std::vector<MatteImage> frame_mattes(const std::vector<std::string>& types, const Canvas& canvas,
-                                     const std::vector<Stroke>& strokes,
+                                     const Grid<float>& ink, const std::vector<Stroke>& strokes,
                                      const DepositShares* shares,
                                      const std::vector<std::string>& regions) {
   const int W = canvas.width(), H = canvas.height();
   const int L = int(canvas.layer_names().size());
-  const Grid<float> ink = canvas.total_ink();
   std::vector<MatteImage> out;
   for (const std::string& type : types) {
     if (type == "style") {

@@ -34,10 +34,11 @@ struct DepositShares {
 DepositShares deposit_shares(const TiledDeposits& deposits);
 
 // The mattes of the types asked for ("style", "region", "stroke"), in that order. Styles are
-// named by their layer, regions by `regions` (one a layer; layers that share a name share its
-// matte), strokes "<layer>/<id>".
+// named by their layer, regions by `regions` (one a layer, "<layer>/region" where it is empty
+// or missing; layers that share a name share its matte), strokes "<layer>/<id>".
+// `ink` is the canvas's total (canvas.total_ink(), as the painting holds it).
 std::vector<MatteImage> frame_mattes(const std::vector<std::string>& types, const Canvas& canvas,
-                                     const std::vector<Stroke>& strokes,
+                                     const Grid<float>& ink, const std::vector<Stroke>& strokes,
                                      const DepositShares* shares,
                                      const std::vector<std::string>& regions = {});
 

@@ -106,7 +106,7 @@ struct OutputSettings {
 
 struct StyleInstance {
   std::string style;
-  std::string region;  // its name in the CryptoRegion matte: `region:`, else "<style>/region"
+  std::string region;  // its name in the CryptoRegion matte (`region:`); empty: "<layer>/region"
   ParamSet params;
   ParamSet brush;  // the scene's brush, then this style's own `brush:` preset and values
   SourceLocation where;

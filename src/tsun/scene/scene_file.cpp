@@ -144,10 +144,12 @@ void read_styles(const YamlReader& r, const YAML::Node& n, const StyleRegistry& 
     inst.params = info->defaults();
     r.params(item, path, info->params, fmt::format("style '{}'", inst.style), inst.params,
              {"style", "brush", "region"});
-    // The region's name in the CryptoRegion matte (styles may share one); by default the style's.
-    inst.region =
-        item["region"] ? r.string(item["region"], path + ".region") : inst.style + "/region";
-    if (inst.region.empty()) r.fail(item["region"], path + ".region", "a region needs a name");
+    // The region's name in the CryptoRegion matte (styles may share one); without it the matte
+    // names the style's own (frame_mattes).
+    if (item["region"]) {
+      inst.region = r.string(item["region"], path + ".region");
+      if (inst.region.empty()) r.fail(item["region"], path + ".region", "a region needs a name");
+    }
     inst.brush = s.brush.params;
     if (item["brush"])
       inst.brush = read_preset_map(r, item["brush"], path + ".brush", brush_presets(), folder,
