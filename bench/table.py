@@ -6,8 +6,8 @@ Runs `tsun render` (and `tsun prepare`) from process start to exit on the Li Riv
 seconds per stage (from --stats), the whole command (/usr/bin/time) and peak memory. Then the
 fitted growth of each stage against pixels and against triangles, 1 against 2 threads, the
 share of a one-frame task spent outside the frame, Blender Freestyle's outline time on the same
-mesh, camera and resolution, and the diffusion's bandwidth against a plain copy
-(build/bin/tsun_bench_diffusion).
+mesh, camera and resolution, the diffusion's bandwidth against a plain copy
+(build/bin/tsun_bench_diffusion), and what the Cryptomatte mattes add to a frame.
 
 The table is kept in bench/out/table.md, and every run is appended to bench/out/history.jsonl:
 the `before` column is the previous run's whole-command time for the same case, so a slower
@@ -178,6 +178,19 @@ def main():
     one = run("four-style 1920x1080 L0, 1 thread", FOUR, size(1920, 1080), c0, threads=1)
     two = by_size[1]
     outline = run("outline 1920x1080 L0", OUTLINE, size(1920, 1080), c0)
+    # What the Cryptomatte mattes cost (issue 18): the frame without and with all three types,
+    # in alternating pairs, as one run each is within this machine's noise; the median of each.
+    mattes = ["--set", "output.cryptomatte=[style,region,stroke]"]
+    plain, matted = [], []
+    for _ in range(3):
+        plain.append(render("four-style 1920x1080 L0, no mattes", FOUR, size(1920, 1080), c0))
+        matted.append(render("four-style 1920x1080 L0, style, region and stroke mattes", FOUR,
+                             size(1920, 1080) + mattes, c0))
+    plain, matted = (sorted(rs, key=lambda r: r["whole"])[1] for rs in (plain, matted))
+    for r in (plain, matted):
+        print(f"  {r['case']} (median of 3): {r['whole']:.2f} s, {r['peak_mib']:.0f} MiB",
+              flush=True)
+        rows.append(r)
     levels = [first]
     for n in [1] + ([] if a.quick else [2]):
         levels.append(run(f"four-style 1920x1080 L{n}, first render", FOUR,
@@ -231,6 +244,13 @@ def main():
                 exps.append(f"{k} {e:.2f}")
         lines.append(f"- Growth against {label} (exponent of a power-law fit, goal 1.1 at "
                      f"most): " + ", ".join(exps) + ".")
+    lines.append(f"- Cryptomatte (style, region and stroke) on the four-style 1920x1080 frame, "
+                 f"medians of 3 alternating pairs: whole {matted['whole']:.2f} s against "
+                 f"{plain['whole']:.2f} s, {matted['whole'] / plain['whole'] - 1:+.0%}; frame and "
+                 f"write {matted['frame'] + matted['write']:.2f} s against "
+                 f"{plain['frame'] + plain['write']:.2f} s, "
+                 f"{(matted['frame'] + matted['write']) / (plain['frame'] + plain['write']) - 1:+.0%}"
+                 f"; peak {matted['peak_mib'] / plain['peak_mib'] - 1:+.0%} (goal +25% at most).")
     if fs:
         lines.append(f"- Blender Freestyle's outlines alone, same mesh, camera and 1920x1080: "
                      f"{fs:.2f} s. tsun whole command: four-style {two['whole'] / fs:.2f}x "

@@ -62,15 +62,17 @@ TEST(Cryptomatte, RanksKeepTheLargestCoveragesFirstAndTheManifestNamesEveryId) {
   m.set(0, 0, c);
   std::vector<std::pair<uint32_t, float>> none;
   m.set(1, 0, none);
-  const auto ch = m.channels();
-  ASSERT_EQ(ch.size(), 4u);
-  EXPECT_EQ(ch[0].first, "CryptoStyle00.R");
-  EXPECT_EQ(ch[3].first, "CryptoStyle00.A");
-  EXPECT_EQ(ch[0].second[0], cryptomatte_id("hemp_fiber"));
-  EXPECT_FLOAT_EQ(ch[1].second[0], 0.5f);
-  EXPECT_EQ(ch[2].second[0], cryptomatte_id("axe_cut"));
-  EXPECT_FLOAT_EQ(ch[3].second[0], 0.3f);
-  for (const auto& [name, p] : ch) EXPECT_EQ(p[1], 0.0f) << name;  // no ink: id 0
+  const std::vector<std::string> names = m.channel_names();
+  ASSERT_EQ(names.size(), 4u);
+  EXPECT_EQ(names[0], "CryptoStyle00.R");
+  EXPECT_EQ(names[3], "CryptoStyle00.A");
+  std::vector<float> p(2 * 4, -1.0f);  // the two pixels, their four channels each
+  m.fill(0, 1, p.data(), 4);
+  EXPECT_EQ(p[0], cryptomatte_id("hemp_fiber"));
+  EXPECT_FLOAT_EQ(p[1], 0.5f);
+  EXPECT_EQ(p[2], cryptomatte_id("axe_cut"));
+  EXPECT_FLOAT_EQ(p[3], 0.3f);
+  for (size_t c = 0; c < 4; ++c) EXPECT_EQ(p[4 + c], 0.0f) << names[c];  // no ink: id 0
   char hex[9];
   std::snprintf(hex, sizeof hex, "%08x", murmur3_32("CryptoStyle"));
   EXPECT_EQ(m.key(), std::string(hex, 7));
@@ -78,6 +80,45 @@ TEST(Cryptomatte, RanksKeepTheLargestCoveragesFirstAndTheManifestNamesEveryId) {
   ASSERT_EQ(manifest.size(), 3u);
   for (const std::string name : {"outline", "hemp_fiber", "axe_cut"})
     EXPECT_EQ(manifest.at(name).get<std::string>(), cryptomatte_hex(cryptomatte_id(name)));
+}
+
+TEST(Cryptomatte, AStripHoldsEveryPixelsRanksAtItsStrideAndUnsetRowsAreEmpty) {
+  // Three ranks: two layers, the last pair of the second always empty.
+  MatteImage m("CryptoStroke", {"a", "b", "c", "d"}, 3, 2, 3);
+  ASSERT_EQ(m.channel_names().size(), 8u);
+  EXPECT_EQ(m.channel_names()[7], "CryptoStroke01.A");
+  // Row 0 set right to left, pixel 1 twice (the second wins); row 1 never.
+  std::vector<std::pair<uint32_t, float>> c{{3, 0.1f}, {0, 0.6f}, {1, 0.2f}, {2, 0.1f}};
+  m.set(2, 0, c);
+  std::vector<std::pair<uint32_t, float>> first{{0, 1.0f}}, second{{1, 0.0f}, {2, 0.75f}};
+  m.set(1, 0, first);
+  m.set(1, 0, second);
+  std::vector<std::pair<uint32_t, float>> none;
+  m.set(0, 0, none);
+  const size_t stride = 10;  // two floats after each pixel's eight are not the matte's
+  std::vector<float> p(3 * 2 * stride, -1.0f);
+  m.fill(0, 2, p.data(), stride);
+  auto at = [&](int x, int y, size_t c) { return p[(size_t(y) * 3 + size_t(x)) * stride + c]; };
+  // Pixel 2: the three largest, largest first; ties (c and d at 0.1) by the lower index.
+  EXPECT_EQ(at(2, 0, 0), cryptomatte_id("a"));
+  EXPECT_FLOAT_EQ(at(2, 0, 1), 0.6f);
+  EXPECT_EQ(at(2, 0, 2), cryptomatte_id("b"));
+  EXPECT_EQ(at(2, 0, 4), cryptomatte_id("c"));
+  EXPECT_FLOAT_EQ(at(2, 0, 5), 0.1f);
+  EXPECT_EQ(at(2, 0, 6), 0.0f);
+  EXPECT_EQ(at(1, 0, 0), cryptomatte_id("c"));  // its zero coverage dropped
+  EXPECT_FLOAT_EQ(at(1, 0, 1), 0.75f);
+  for (size_t ch = 2; ch < 8; ++ch) EXPECT_EQ(at(1, 0, ch), 0.0f) << ch;
+  // Pixel 0 had no ink, row 1 was never set: zeros; past the eight channels nothing is written.
+  for (size_t ch = 0; ch < stride; ++ch) {
+    EXPECT_EQ(at(0, 0, ch), ch >= 8 ? -1.0f : 0.0f) << ch;
+    for (int x = 0; x < 3; ++x) EXPECT_EQ(at(x, 1, ch), ch >= 8 ? -1.0f : 0.0f) << x << " " << ch;
+  }
+  for (int x = 1; x < 3; ++x) EXPECT_EQ(at(x, 0, 8), -1.0f);
+  // One row of the strip alone lands at the strip's start.
+  std::vector<float> row(3 * stride, -1.0f);
+  m.fill(0, 1, row.data(), stride);
+  for (size_t i = 0; i < row.size(); ++i) EXPECT_EQ(row[i], p[i]) << i;
 }
 
 }  // namespace

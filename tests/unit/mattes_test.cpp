@@ -46,10 +46,12 @@ StrokeSheet load() {
 Grid<float> coverage_of(const MatteImage& m, const std::string& name) {
   const float id = cryptomatte_id(name);
   Grid<float> out(m.width(), m.height(), 0.0f);
-  const auto ch = m.channels();
+  const size_t nc = m.channel_names().size();
+  std::vector<float> pixels(out.size() * nc);
+  m.fill(0, m.height(), pixels.data(), nc);
   for (size_t i = 0; i < out.size(); ++i)
-    for (size_t c = 0; c + 1 < ch.size(); c += 2)
-      if (ch[c].second[i] == id) out.data()[i] += ch[c + 1].second[i];
+    for (size_t c = 0; c + 1 < nc; c += 2)
+      if (pixels[i * nc + c] == id) out.data()[i] += pixels[i * nc + c + 1];
   return out;
 }
 

@@ -118,6 +118,26 @@ TEST(SceneFile, OverridesApplyAndTheirErrorsNameTheSet) {
   EXPECT_THROW(parse_override("novalue"), InputError);
 }
 
+TEST(SceneFile, ZipTakesALevelAndTheDefaultIsTheFastest) {
+  const std::string base = "terrain: {source: dem.png}\nstyles:\n  - {style: outline}\n";
+  auto dir = temp_folder();
+  EXPECT_EQ(load(write_text(dir / "a.yaml", base)).output.compression, "zip:1");
+  EXPECT_EQ(
+      load(write_text(dir / "b.yaml", base + "output: {compression: zips:6}\n")).output.compression,
+      "zips:6");
+  EXPECT_EQ(
+      load(write_text(dir / "c.yaml", base + "output: {compression: piz}\n")).output.compression,
+      "piz");
+  EXPECT_EQ(error_of(base + "output: {compression: zip:0}\n"),
+            "s.yaml:4:23: output.compression = 'zip:0': only zip and zips take a level, and it is "
+            "1 to 9 (zip:1 is the fastest)");
+  EXPECT_EQ(error_of(base + "output: {compression: piz:3}\n").substr(0, 12), "s.yaml:4:23:");
+  EXPECT_NE(error_of(base + "output: {compression: lzma}\n").find("is not one of: none, rle"),
+            std::string::npos);
+  // A level keeps a lossless compression lossless for the Cryptomatte ids.
+  EXPECT_EQ(error_of(base + "output: {compression: zip:9, cryptomatte: [stroke]}\n"), "");
+}
+
 TEST(SceneFile, ABareTerrainFileIsAScene) {
   auto dir = temp_folder();
   auto dem = testing::write_image(dir / "dem.png", 4, 4, OIIO::TypeDesc::UINT16,

@@ -78,10 +78,9 @@ MatteImage::MatteImage(std::string type_name, std::vector<std::string> names, in
       names_(std::move(names)),
       width_(width),
       height_(height),
-      ranks_(ranks) {
+      ranks_(std::clamp(ranks, 1, 255)),
+      rows_(size_t(height)) {
   for (const std::string& n : names_) ids_.push_back(cryptomatte_id(n));
-  const int layers = (ranks_ + 1) / 2;
-  planes_.assign(size_t(4 * layers), Grid<float>(width, height, 0.0f));
 }
 
 void MatteImage::set(int x, int y, std::vector<std::pair<uint32_t, float>>& coverage) {
@@ -89,20 +88,44 @@ void MatteImage::set(int x, int y, std::vector<std::pair<uint32_t, float>>& cove
     return a.second != b.second ? a.second > b.second : a.first < b.first;
   };
   const size_t keep = std::min(coverage.size(), size_t(ranks_));
-  std::partial_sort(coverage.begin(), coverage.begin() + ptrdiff_t(keep), coverage.end(), larger);
-  for (size_t r = 0; r < size_t(ranks_); ++r) {
-    const bool has = r < keep && coverage[r].second > 0;
-    planes_[2 * r].at(x, y) = has ? ids_[coverage[r].first] : 0.0f;
-    planes_[2 * r + 1].at(x, y) = has ? coverage[r].second : 0.0f;
+  if (coverage.size() > 1)
+    std::partial_sort(coverage.begin(), coverage.begin() + ptrdiff_t(keep), coverage.end(), larger);
+  Row& row = rows_[size_t(y)];
+  if (row.count.empty()) {
+    row.begin.assign(size_t(width_), 0);
+    row.count.assign(size_t(width_), 0);
+    row.entries.reserve(size_t(width_));
   }
+  row.begin[size_t(x)] = uint32_t(row.entries.size());
+  uint8_t n = 0;
+  for (size_t r = 0; r < keep; ++r)
+    if (coverage[r].second > 0) row.entries.push_back({coverage[r].first, coverage[r].second}), ++n;
+  row.count[size_t(x)] = n;
 }
 
-std::vector<std::pair<std::string, const float*>> MatteImage::channels() const {
+std::vector<std::string> MatteImage::channel_names() const {
   static const char* kChannel[] = {"R", "G", "B", "A"};
-  std::vector<std::pair<std::string, const float*>> out;
-  for (size_t i = 0; i < planes_.size(); ++i)
-    out.emplace_back(fmt::format("{}{:02d}.{}", type_, i / 4, kChannel[i % 4]), planes_[i].data());
+  std::vector<std::string> out;
+  for (int i = 0; i < 4 * ((ranks_ + 1) / 2); ++i)
+    out.push_back(fmt::format("{}{:02d}.{}", type_, i / 4, kChannel[i % 4]));
   return out;
+}
+
+void MatteImage::fill(int y0, int y1, float* out, size_t stride) const {
+  const size_t channels = size_t(4 * ((ranks_ + 1) / 2));
+  for (int y = y0; y < y1; ++y) {
+    const Row& row = rows_[size_t(y)];
+    for (int x = 0; x < width_; ++x) {
+      float* p = out + (size_t(y - y0) * width_ + x) * stride;
+      std::fill_n(p, channels, 0.0f);
+      if (row.count.empty()) continue;
+      const Entry* e = row.entries.data() + row.begin[size_t(x)];
+      for (uint8_t r = 0; r < row.count[size_t(x)]; ++r) {
+        p[2 * r] = ids_[e[r].name];
+        p[2 * r + 1] = e[r].coverage;
+      }
+    }
+  }
 }
 
 std::string MatteImage::key() const {

@@ -10,8 +10,6 @@
 #include <utility>
 #include <vector>
 
-#include "tsun/core/grid.h"
-
 namespace tsun {
 
 // MurmurHash3_x86_32 of the bytes (UTF-8 for names), as the specification requires.
@@ -23,7 +21,8 @@ float cryptomatte_id(std::string_view name);
 // The manifest's spelling of an id: the float's bits, 8 lower-case hex digits.
 std::string cryptomatte_hex(float id);
 
-// One matte type's pixels: for each pixel up to `ranks` (name index, coverage) pairs.
+// One matte type's pixels: for each pixel up to `ranks` (name index, coverage) pairs, kept
+// compact (most pixels hold one or two) and laid out as the EXR's channels only when written.
 class MatteImage {
  public:
   MatteImage(std::string type_name, std::vector<std::string> names, int width, int height,
@@ -37,21 +36,32 @@ class MatteImage {
 
   // Sets pixel (x, y) from (name index, coverage) pairs, any order: the `ranks` largest are
   // kept, largest first (ties: the lower index first, so it is deterministic); zero coverages
-  // are dropped.
+  // are dropped. Rows may be set from several threads at once, one row by one thread.
   void set(int x, int y, std::vector<std::pair<uint32_t, float>>& coverage);
 
-  // The EXR channels, NAME00.R ... in rank order (ranks / 2 layers, rounded up).
-  std::vector<std::pair<std::string, const float*>> channels() const;
+  // The EXR channels' names, NAME00.R ... in rank order (ranks / 2 layers, rounded up), and
+  // their values for rows [y0, y1): pixel (x, y)'s first at out[((y - y0) * width + x) * stride].
+  std::vector<std::string> channel_names() const;
+  void fill(int y0, int y1, float* out, size_t stride) const;
   // The header's key (the first 7 hex digits of the type name's hash) and its four entries.
   std::string key() const;
   std::string manifest() const;  // {"name":"hex",...}, names sorted
 
  private:
+  struct Entry {
+    uint32_t name;
+    float coverage;
+  };
+  struct Row {                    // allocated when its first pixel is set
+    std::vector<uint32_t> begin;  // per pixel, its first entry
+    std::vector<uint8_t> count;   // per pixel, how many
+    std::vector<Entry> entries;
+  };
   std::string type_;
   std::vector<std::string> names_;
   std::vector<float> ids_;  // per name
   int width_, height_, ranks_;
-  std::vector<Grid<float>> planes_;  // per layer: R G B A
+  std::vector<Row> rows_;
 };
 
 }  // namespace tsun

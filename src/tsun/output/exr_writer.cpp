@@ -31,10 +31,15 @@ std::string format_for(const std::string& path) {
 }  // namespace
 
 void write_exr(const std::string& path, int width, int height,
-               const std::vector<ExrChannel>& channels, const ExrHeader& h) {
-  OIIO::ImageSpec spec(width, height, int(channels.size()), OIIO::TypeDesc::FLOAT);
+               const std::vector<ExrChannel>& channels, const ExrHeader& h,
+               const std::vector<ExrChannelGroup>& groups) {
+  size_t grouped = 0;
+  for (const ExrChannelGroup& g : groups) grouped += g.names.size();
+  OIIO::ImageSpec spec(width, height, int(channels.size() + grouped), OIIO::TypeDesc::FLOAT);
   spec.channelnames.clear();
   for (const ExrChannel& c : channels) spec.channelnames.push_back(c.name);
+  for (const ExrChannelGroup& g : groups)
+    for (const std::string& name : g.names) spec.channelnames.push_back(name);
   spec.alpha_channel = -1;
   spec.z_channel = -1;
   for (size_t i = 0; i < channels.size(); ++i) {
@@ -74,7 +79,7 @@ void write_exr(const std::string& path, int width, int height,
   // every channel (400 MB at 1080p with the Cryptomatte layers). 128 rows are whole blocks of
   // every EXR compression (16 or 32 rows), so OpenEXR still compresses them in parallel.
   constexpr int kStrip = 128;
-  const size_t nc = channels.size();
+  const size_t plain = channels.size(), nc = plain + grouped;
   std::vector<float> strip(size_t(width) * std::min(height, kStrip) * nc);
   write_atomically(path, [&](const std::string& tmp) {
     // The writer is chosen by name: the temporary's extension says nothing.
@@ -87,7 +92,12 @@ void write_exr(const std::string& path, int width, int height,
       tbb::parallel_for(y0, y1, [&](int y) {
         const size_t row = size_t(y - y0) * width;
         for (size_t i = row; i < row + size_t(width); ++i)
-          for (size_t c = 0; c < nc; ++c) strip[i * nc + c] = channels[c].pixels[first + i];
+          for (size_t c = 0; c < plain; ++c) strip[i * nc + c] = channels[c].pixels[first + i];
+        size_t c = plain;
+        for (const ExrChannelGroup& g : groups) {
+          g.fill(y, y + 1, &strip[row * nc + c], nc);
+          c += g.names.size();
+        }
       });
       ok = out->write_scanlines(y0, y1, 0, OIIO::TypeDesc::FLOAT, strip.data());
     }

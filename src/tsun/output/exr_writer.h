@@ -2,6 +2,7 @@
 // layers), and an optional display-referred preview. Both written atomically.
 #pragma once
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,15 @@ struct ExrChannel {
   const float* pixels;  // width * height floats, row-major
 };
 
+// Channels made a strip of rows at a time as they are written, rather than held whole: the
+// Cryptomatte ranks are 36 floats a pixel, mostly zeros, kept compact until then.
+struct ExrChannelGroup {
+  std::vector<std::string> names;
+  // For each pixel of rows [y0, y1), names.size() floats: pixel (x, y)'s first at
+  // out[((y - y0) * width + x) * stride]. Called for disjoint rows from several threads.
+  std::function<void(int y0, int y1, float* out, size_t stride)> fill;
+};
+
 struct ExrHeader {
   std::string colour_space;  // the working space the RGB is in
   V3f paper_rgb, ink_rgb;    // in the working space
@@ -25,13 +35,14 @@ struct ExrHeader {
   int frame = 0;
   std::string scene_hash;
   std::string scene_file;
-  std::string compression = "zip";
+  std::string compression = "zip:1";    // as OpenImageIO names it: zip:1 is zip at zlib's level 1
   std::vector<std::string> ink_layers;  // the layers that add up to ink.Y (tsun:inkLayers)
   std::vector<std::pair<std::string, std::string>> string_attributes;  // cryptomatte/...
 };
 
 void write_exr(const std::string& path, int width, int height,
-               const std::vector<ExrChannel>& channels, const ExrHeader& header);
+               const std::vector<ExrChannel>& channels, const ExrHeader& header,
+               const std::vector<ExrChannelGroup>& groups = {});
 
 // R, G, B in the working space -> the config's default display and view -> PNG or JPEG
 // (by the path's extension), tagged sRGB.

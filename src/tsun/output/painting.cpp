@@ -38,7 +38,8 @@ ExrHeader sheet_header(const ColourManager& colour, V3f paper_rgb, V3f ink_rgb,
 
 void write_painting(const Painting& p, const std::vector<ExrChannel>& extra,
                     const ExrHeader& header, const std::string& path,
-                    const std::string& preview_path, const ColourManager& colour) {
+                    const std::string& preview_path, const ColourManager& colour,
+                    const std::vector<ExrChannelGroup>& groups) {
   const size_t n = size_t(p.width()) * p.height();
   std::vector<float> alpha(n, 1.0f);
   std::vector<ExrChannel> channels{{"R", p.r.data()},
@@ -53,7 +54,7 @@ void write_painting(const Painting& p, const std::vector<ExrChannel>& extra,
   for (const ExrChannel& c : extra) channels.push_back(c);
   ExrHeader h = header;
   h.ink_layers = layers;
-  write_exr(path, p.width(), p.height(), channels, h);
+  write_exr(path, p.width(), p.height(), channels, h, groups);
   if (!preview_path.empty())
     write_preview(preview_path, p.width(), p.height(), p.r.data(), p.g.data(), p.b.data(), colour);
 }

@@ -22,11 +22,12 @@ struct Painting {
 // Colours in the working space.
 Painting compose(Canvas canvas, V3f paper_rgb, V3f ink_rgb);
 
-// Writes R G B A ink.Y <layer>.Y... water.Y, then `extra` channels, and the preview when
-// preview_path is not empty. Both atomically.
+// Writes R G B A ink.Y <layer>.Y... water.Y, then `extra` channels and `groups`, and the preview
+// when preview_path is not empty. Both atomically.
 void write_painting(const Painting& painting, const std::vector<ExrChannel>& extra,
                     const ExrHeader& header, const std::string& path,
-                    const std::string& preview_path, const ColourManager& colour);
+                    const std::string& preview_path, const ColourManager& colour,
+                    const std::vector<ExrChannelGroup>& groups = {});
 
 // The header of a painting on a sheet with no camera (the playgrounds): colours in the
 // working space, `source` and the hash of what it was made from.

@@ -261,15 +261,18 @@ void write_frame(const Shot& shot, const RenderedFrame& f, int frame, const std:
   std::vector<ExrChannel> extra{{"luminance.Y", f.view.luminance.data()},
                                 {"depth.Z", f.view.depth.data()}};
   for (const auto& [name, grid] : f.debug) extra.push_back({name, grid.data()});
+  std::vector<ExrChannelGroup> groups;
   for (const MatteImage& m : f.mattes) {
-    for (const auto& [name, pixels] : m.channels()) extra.push_back({name, pixels});
+    groups.push_back({m.channel_names(), [&m](int y0, int y1, float* out, size_t stride) {
+                        m.fill(y0, y1, out, stride);
+                      }});
     const std::string key = "cryptomatte/" + m.key() + "/";
     h.string_attributes.emplace_back(key + "name", m.type_name());
     h.string_attributes.emplace_back(key + "hash", "MurmurHash3_32");
     h.string_attributes.emplace_back(key + "conversion", "uint32_to_float32");
     h.string_attributes.emplace_back(key + "manifest", m.manifest());
   }
-  write_painting(f.painting, extra, h, path, preview_path, shot.colour());
+  write_painting(f.painting, extra, h, path, preview_path, shot.colour(), groups);
 }
 
 }  // namespace tsun

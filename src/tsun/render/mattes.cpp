@@ -17,28 +17,39 @@ namespace {
 template <typename IsSource>
 std::vector<uint32_t> nearest_source(int W, int H, IsSource&& is_source) {
   const size_t n = size_t(W) * H;
+  // Farther than any path, and far from overflowing when a step is added: a papel with no
+  // source yet never wins, without a test of its own.
+  constexpr uint32_t kFar = 1u << 30;
   std::vector<uint32_t> source(n, DepositShares::kNone);
-  std::vector<uint32_t> dist(n, std::numeric_limits<uint32_t>::max());
+  std::vector<uint32_t> dist(n, kFar);
   for (size_t i = 0; i < n; ++i)
     if (is_source(i)) source[i] = uint32_t(i), dist[i] = 0;
-  auto relax = [&](size_t i, int x, int y, int dx, int dy, uint32_t step) {
-    const int nx = x + dx, ny = y + dy;
-    if (nx < 0 || ny < 0 || nx >= W || ny >= H) return;
-    const size_t j = size_t(ny) * W + nx;
-    if (source[j] != DepositShares::kNone && dist[j] + step < dist[i])
-      dist[i] = dist[j] + step, source[i] = source[j];
+  auto relax = [&](size_t i, size_t j, uint32_t step) {
+    if (dist[j] + step < dist[i]) dist[i] = dist[j] + step, source[i] = source[j];
   };
+  // Forward: from the left, the upper left, above and the upper right.
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
       const size_t i = size_t(y) * W + x;
-      relax(i, x, y, -1, 0, 3), relax(i, x, y, 0, -1, 3);
-      relax(i, x, y, -1, -1, 4), relax(i, x, y, 1, -1, 4);
+      if (x > 0) relax(i, i - 1, 3);
+      if (y > 0) {
+        const size_t up = i - size_t(W);
+        relax(i, up, 3);
+        if (x > 0) relax(i, up - 1, 4);
+        if (x + 1 < W) relax(i, up + 1, 4);
+      }
     }
+  // Backward: from the right, the lower right, below and the lower left.
   for (int y = H - 1; y >= 0; --y)
     for (int x = W - 1; x >= 0; --x) {
       const size_t i = size_t(y) * W + x;
-      relax(i, x, y, 1, 0, 3), relax(i, x, y, 0, 1, 3);
-      relax(i, x, y, 1, 1, 4), relax(i, x, y, -1, 1, 4);
+      if (x + 1 < W) relax(i, i + 1, 3);
+      if (y + 1 < H) {
+        const size_t down = i + size_t(W);
+        relax(i, down, 3);
+        if (x + 1 < W) relax(i, down + 1, 4);
+        if (x > 0) relax(i, down - 1, 4);
+      }
     }
   return source;
 }
@@ -154,14 +165,22 @@ std::vector<MatteImage> frame_mattes(const std::vector<std::string>& types, cons
         if (added) names.push_back(name);
         name_of[s] = it->second;
       }
+      // Each slot's layer, or -1 (a canvas of 32768 layers would be 256 GB at 1080p): the
+      // per-pixel loops below read it for every slot, and a
+      // Stroke is too large to look up there.
+      std::vector<int> layer_of(strokes.size());
+      for (size_t s = 0; s < strokes.size(); ++s) layer_of[s] = strokes[s].layer;
+      std::vector<int16_t> slot_layer(shares->stroke.size());
+      tbb::parallel_for(size_t(0), slot_layer.size(), [&](size_t i) {
+        const uint32_t s = shares->stroke[i];
+        slot_layer[i] = s == DepositShares::kNone ? int16_t(-1) : int16_t(layer_of[s]);
+      });
       // Per layer, the nearest papel where that layer's strokes laid carbon.
       std::vector<std::vector<uint32_t>> source(static_cast<size_t>(L));
       tbb::parallel_for(0, L, [&](int l) {
         source[size_t(l)] = nearest_source(W, H, [&](size_t p) {
-          for (int k = 0; k < K; ++k) {
-            const uint32_t s = shares->stroke[p * K + k];
-            if (s != DepositShares::kNone && strokes[s].layer == l) return true;
-          }
+          for (int k = 0; k < K; ++k)
+            if (slot_layer[p * K + k] == l) return true;
           return false;
         });
       });
@@ -177,15 +196,13 @@ std::vector<MatteImage> frame_mattes(const std::vector<std::string>& types, cons
               const float v = canvas.layer(l).at(x, y);
               const uint32_t q = source[size_t(l)][p];
               if (!(v > 0) || q == DepositShares::kNone) continue;
+              const int16_t* at = &slot_layer[size_t(q) * K];
               double sum = 0;
+              for (int k = 0; k < K; ++k)
+                if (at[k] == l) sum += shares->carbon[size_t(q) * K + k];
               for (int k = 0; k < K; ++k) {
+                if (at[k] != l) continue;
                 const uint32_t s = shares->stroke[size_t(q) * K + k];
-                if (s != DepositShares::kNone && strokes[s].layer == l)
-                  sum += shares->carbon[size_t(q) * K + k];
-              }
-              for (int k = 0; k < K; ++k) {
-                const uint32_t s = shares->stroke[size_t(q) * K + k];
-                if (s == DepositShares::kNone || strokes[s].layer != l) continue;
                 const float share =
                     float(double(v / total) * double(shares->carbon[size_t(q) * K + k]) / sum);
                 auto same = std::find_if(c.begin(), c.end(),

@@ -99,7 +99,8 @@ struct RenderSettings {
 struct OutputSettings {
   std::string path;     // pattern; empty: <scene name>.####.exr in the current folder
   std::string preview;  // pattern of a PNG or JPEG; empty: none
-  std::string compression = "zip";
+  std::string compression =
+      "zip:1";  // zlib's fastest level: 0.6% larger than zip's default, 1.4x faster (docs/speed.md)
   // Cryptomatte types written into the frame ("style", "region", "stroke"); none by default.
   std::vector<std::string> cryptomatte;
 };

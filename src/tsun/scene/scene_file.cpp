@@ -1,6 +1,7 @@
 // The scene file reader. Every key is checked against what tsun knows, with the place it came
 // from, so a typo in a farm template fails loudly instead of rendering the wrong shot.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -23,6 +24,29 @@
 namespace tsun {
 namespace fs = std::filesystem;
 namespace {
+
+// An EXR compression as OpenImageIO names it; zip and zips may carry zlib's level, "zip:4".
+std::string compression(const YamlReader& r, const YAML::Node& n) {
+  const std::string v = r.string(n, "output.compression");
+  const std::vector<std::string> names{"none",  "rle", "zip",  "zips", "piz",
+                                       "pxr24", "b44", "b44a", "dwaa", "dwab"};
+  const size_t colon = v.find(':');
+  const std::string name = v.substr(0, colon);
+  if (std::find(names.begin(), names.end(), name) == names.end())
+    r.fail(n, "output.compression",
+           fmt::format("output.compression = '{}' is not one of: {} (zip and zips may add a "
+                       "level, zip:1 to zip:9)",
+                       v, fmt::join(names, ", ")));
+  if (colon != std::string::npos) {
+    const std::string level = v.substr(colon + 1);
+    if ((name != "zip" && name != "zips") || level.size() != 1 || level[0] < '1' || level[0] > '9')
+      r.fail(n, "output.compression",
+             fmt::format("output.compression = '{}': only zip and zips take a level, and it is "
+                         "1 to 9 (zip:1 is the fastest)",
+                         v));
+  }
+  return v;
+}
 
 void read_terrain(const YamlReader& r, const YAML::Node& n, const std::string& base, Scene& s) {
   r.keys(n, "terrain",
@@ -253,12 +277,9 @@ void read_rest(const YamlReader& r, const YAML::Node& root, Scene& s) {
     }
     if (n["path"]) s.output.path = r.string(n["path"], "output.path");
     if (n["preview"]) s.output.preview = r.string(n["preview"], "output.preview");
-    if (n["compression"])
-      s.output.compression =
-          r.choice(n["compression"], "output.compression",
-                   {"none", "rle", "zip", "zips", "piz", "pxr24", "b44", "b44a", "dwaa", "dwab"});
+    if (n["compression"]) s.output.compression = compression(r, n["compression"]);
     // Cryptomatte ids are float bits: a lossy compression would turn them into other names.
-    const std::string& z = s.output.compression;
+    const std::string z = s.output.compression.substr(0, s.output.compression.find(':'));
     if (!s.output.cryptomatte.empty() && z != "none" && z != "rle" && z != "zip" && z != "zips" &&
         z != "piz")
       r.fail(n["compression"] ? n["compression"] : n, "output.compression",
