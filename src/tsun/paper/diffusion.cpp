@@ -255,7 +255,7 @@ class InkFlow {
   // The end: what is still on the surface sinks in where it is; the canvas gets the density
   // of each layer and the water left.
   void finish(Canvas& canvas, DiffusionStats& stats) {
-    for (size_t t = 0; t < surface_.size(); ++t)
+    tbb::parallel_for(size_t(0), surface_.size(), [&](size_t t) {  // tiles share no papel
       if (surface_[t])
         for_papels(t, [&](size_t i) {
           water_[cur_][i] += surface_water_[i], surface_water_[i] = 0;
@@ -263,30 +263,37 @@ class InkFlow {
             if (!surface_carbon_[plane].empty())
               carbon_[cur_][plane][i] += surface_carbon_[plane][i], surface_carbon_[plane][i] = 0;
         });
+    });
     const float inv_capacity = 1 / params_.capacity;
-    double carbon = 0, water = 0;
+    // Rows in parallel, each row's sums kept apart and added in the order one thread would
+    // (layer, size, row), so the totals are the same to the bit on any number of threads.
+    std::vector<double> row_carbon(size_t(layers_) * kClasses * size_t(H_), 0.0);
     for (int l = 0; l < layers_; ++l) {
       Grid<float> density(W_, H_, 0.0f);
-      for (int c = 0; c < kClasses; ++c) {
-        const auto& plane = carbon_[cur_][l * kClasses + c];
-        if (plane.empty()) continue;
-        for (int y = 0; y < H_; ++y) {
+      tbb::parallel_for(0, H_, [&](int y) {
+        float* dst = density.row(y);
+        for (int c = 0; c < kClasses; ++c) {
+          const auto& plane = carbon_[cur_][l * kClasses + c];
+          if (plane.empty()) continue;
           const float* src = plane.data() + paper_.index(0, y);
-          float* dst = density.row(y);
           double row = 0;
           for (int x = 0; x < W_; ++x) dst[x] += src[x] * inv_capacity, row += src[x];
-          carbon += row;
+          row_carbon[(size_t(l) * kClasses + c) * H_ + y] = row;
         }
-      }
+      });
       canvas.set_layer(l, std::move(density));
     }
+    double carbon = 0, water = 0;
+    for (double row : row_carbon) carbon += row;
     Grid<float> left(W_, H_, 0.0f);
-    for (int y = 0; y < H_; ++y) {
+    std::vector<double> row_water(size_t(H_), 0.0);
+    tbb::parallel_for(0, H_, [&](int y) {
       const float* src = water_[cur_].data() + paper_.index(0, y);
       double row = 0;
       for (int x = 0; x < W_; ++x) left.row(y)[x] = src[x], row += src[x];
-      water += row;
-    }
+      row_water[size_t(y)] = row;
+    });
+    for (double row : row_water) water += row;
     canvas.set_water(std::move(left));
     stats.carbon_out = carbon;
     stats.water_left = water;
