@@ -4,19 +4,25 @@
 // tsun_look FRAME.exr --marks LAYER: the marks of one style's layer, in the numbers of issue 15's
 // goals (widths, lengths, directions, cover, a wash's smoothness, its tone at the silhouette; see
 // tests/support/mark_metrics.h), as one JSON object.
+// tsun_look --scale SMALL.exr LARGE.exr: whether SMALL is LARGE's painting at half its size, in
+// the numbers of issue 19's goals (tests/support/scale_metrics.h), as one JSON object. Render
+// both with --set "output.cryptomatte=[stroke]" for the stroke ids.
 #include <fmt/format.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 
 #include "look_metrics.h"
 #include "mark_metrics.h"
+#include "scale_metrics.h"
 
 namespace {
 
 int usage() {
   std::fprintf(stderr,
-               "usage: tsun_look FRAME.exr [LAYER]\n       tsun_look FRAME.exr --marks LAYER\n");
+               "usage: tsun_look FRAME.exr [LAYER]\n       tsun_look FRAME.exr --marks LAYER\n"
+               "       tsun_look --scale SMALL.exr LARGE.exr\n");
   return 2;
 }
 
@@ -24,6 +30,31 @@ int usage() {
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
+  if (!args.empty() && args[0] == "--scale") {
+    if (args.size() != 3) return usage();
+    try {
+      const tsun::look::ScaleComparison c = tsun::look::compare_scales(
+          tsun::look::read_frame(args[1]), tsun::look::read_frame(args[2]),
+          tsun::look::stroke_names(args[1]), tsun::look::stroke_names(args[2]));
+      // JSON has no NaN: null where there is nothing to measure (no ink, no manifest).
+      auto num = [](double v) {
+        return std::isnan(v) ? std::string("null") : fmt::format("{:.3f}", v);
+      };
+      std::string layers;
+      for (const auto& [name, ratio] : c.layer_mean_ratio)
+        layers += fmt::format("{}\"{}\": {}", layers.empty() ? "" : ", ", name, num(ratio));
+      fmt::print(
+          "{{\"small\": \"{}\", \"large\": \"{}\", \"layer_mean_ratio\": {{{}}}, "
+          "\"ink_mean\": {:.5f}, \"blurred_ink_mad\": {}, \"ids_small_in_large\": {}, "
+          "\"ids_large_in_small\": {}}}\n",
+          args[1], args[2], layers, c.ink_mean, num(c.blurred_ink_mad), num(c.ids_small_in_large),
+          num(c.ids_large_in_small));
+      return 0;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "tsun_look: error: %s\n", e.what());
+      return 2;
+    }
+  }
   std::string marks;
   for (size_t i = 0; i < args.size(); ++i)
     if (args[i] == "--marks") {
