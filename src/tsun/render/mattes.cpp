@@ -61,10 +61,20 @@ DepositShares deposit_shares(const TiledDeposits& deposits) {
   DepositShares out;
   out.width = deposits.width, out.height = deposits.height;
   const size_t n = size_t(out.width) * out.height;
-  out.stroke.assign(n * K, DepositShares::kNone);
-  out.carbon.assign(n * K, 0.0f);
-  // A tile's deposits land on its own papels only: the tiles in parallel.
+  out.stroke.reset(new uint32_t[n * K]);
+  out.carbon.reset(new float[n * K]);
+  // A tile's deposits land on its own papels only: the tiles in parallel, each first emptying
+  // its papels' slots.
+  constexpr int T = TiledDeposits::kTile;
   tbb::parallel_for(size_t(0), deposits.tiles.size(), [&](size_t t) {
+    const int x0 = int(t % size_t(deposits.tiles_x)) * T,
+              y0 = int(t / size_t(deposits.tiles_x)) * T;
+    const int x1 = std::min(out.width, x0 + T), y1 = std::min(out.height, y0 + T);
+    for (int y = y0; y < y1; ++y) {
+      const size_t first = (size_t(y) * out.width + size_t(x0)) * K, count = size_t(x1 - x0) * K;
+      std::fill_n(&out.stroke[first], count, DepositShares::kNone);
+      std::fill_n(&out.carbon[first], count, 0.0f);
+    }
     const std::vector<InkDeposit>& tile = deposits.tiles[t];
     const std::vector<uint32_t>& from = deposits.sources.at(t);
     for (size_t i = 0; i < tile.size(); ++i) {
@@ -170,8 +180,9 @@ std::vector<MatteImage> frame_mattes(const std::vector<std::string>& types, cons
       // Stroke is too large to look up there.
       std::vector<int> layer_of(strokes.size());
       for (size_t s = 0; s < strokes.size(); ++s) layer_of[s] = strokes[s].layer;
-      std::vector<int16_t> slot_layer(shares->stroke.size());
-      tbb::parallel_for(size_t(0), slot_layer.size(), [&](size_t i) {
+      const size_t slots = size_t(W) * H * K;
+      std::unique_ptr<int16_t[]> slot_layer(new int16_t[slots]);  // every one set just below
+      tbb::parallel_for(size_t(0), slots, [&](size_t i) {
         const uint32_t s = shares->stroke[i];
         slot_layer[i] = s == DepositShares::kNone ? int16_t(-1) : int16_t(layer_of[s]);
       });

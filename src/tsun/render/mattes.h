@@ -8,6 +8,7 @@
 // are in docs/compositing.md and tests/unit/mattes_test.cpp.
 #pragma once
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -26,8 +27,10 @@ struct DepositShares {
   static constexpr int kSlots = 6;
   static constexpr uint32_t kNone = ~0u;
   int width = 0, height = 0;
-  std::vector<uint32_t> stroke;  // (papel * kSlots + slot): the stroke's index, or kNone
-  std::vector<float> carbon;
+  // (papel * kSlots + slot): the stroke's index, or kNone, and the carbon it laid. Set by the
+  // tiles in parallel, each its own papels (100 MB at 1080p, which one thread would zero).
+  std::unique_ptr<uint32_t[]> stroke;
+  std::unique_ptr<float[]> carbon;
 };
 
 // From deposits painted with their sources (paint_strokes(..., sources = true)).
