@@ -78,7 +78,7 @@ MatteImage::MatteImage(std::string type_name, std::vector<std::string> names, in
       names_(std::move(names)),
       width_(width),
       height_(height),
-      ranks_(std::clamp(ranks, 1, 255)),
+      ranks_(std::clamp(ranks, 1, 255)),  // a pixel's count of pairs is a byte
       rows_(size_t(height)) {
   for (const std::string& n : names_) ids_.push_back(cryptomatte_id(n));
 }
