@@ -189,12 +189,18 @@ RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
   std::vector<Stroke> strokes;
   const DiffusionSettings diffusion = scene.paper.diffusion_settings();
   const uint32_t style_delay = uint32_t(diffusion.style_delay);
-  for (size_t i = 0; i < shot.styles().size(); ++i) {
+  // The styles side by side (each reads only the frame's views; see Style::strokes), their
+  // strokes then joined in the scene's order.
+  std::vector<std::vector<Stroke>> by_style(shot.styles().size());
+  tbb::parallel_for(size_t(0), by_style.size(), [&](size_t i) {
     FrameView fv{shot.terrain(),         camera,         view,    scene.seed, frame, int(i),
                  shot.styles()[i].brush, shot.surface(), &shading};
     if (diffusion.enabled)
       fv.diffusion_steps = std::max(0, diffusion.max_steps - int(style_delay * uint32_t(i)));
-    std::vector<Stroke> s = shot.styles()[i].style->strokes(fv);
+    by_style[i] = shot.styles()[i].style->strokes(fv);
+  });
+  for (size_t i = 0; i < shot.styles().size(); ++i) {
+    std::vector<Stroke>& s = by_style[i];
     stats.strokes[shot.styles()[i].info->name] = int(s.size());
     stats.stroke_sizes[shot.styles()[i].info->name] = stroke_sizes(s);
     const uint32_t delay = style_delay * uint32_t(i);

@@ -46,6 +46,8 @@ inline double fog_at(const FrameView& f, double depth) {
 class Style {
  public:
   virtual ~Style() = default;
+  // A frame's styles run side by side, each on its own object: a style reads the frame and its
+  // own parameters and keeps no state that another style's call could touch.
   virtual std::vector<Stroke> strokes(const FrameView& frame) const = 0;
 };
 
