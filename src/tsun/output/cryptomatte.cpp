@@ -106,13 +106,13 @@ void MatteImage::set(int x, int y, std::vector<std::pair<uint32_t, float>>& cove
 std::vector<std::string> MatteImage::channel_names() const {
   static const char* kChannel[] = {"R", "G", "B", "A"};
   std::vector<std::string> out;
-  for (int i = 0; i < 4 * ((ranks_ + 1) / 2); ++i)
+  for (size_t i = 0; i < channel_count(); ++i)
     out.push_back(fmt::format("{}{:02d}.{}", type_, i / 4, kChannel[i % 4]));
   return out;
 }
 
 void MatteImage::fill(int y0, int y1, float* out, size_t stride) const {
-  const size_t channels = size_t(4 * ((ranks_ + 1) / 2));
+  const size_t channels = channel_count();
   for (int y = y0; y < y1; ++y) {
     const Row& row = rows_[size_t(y)];
     for (int x = 0; x < width_; ++x) {

@@ -57,6 +57,8 @@ class MatteImage {
     std::vector<uint8_t> count;   // per pixel, how many
     std::vector<Entry> entries;
   };
+  size_t channel_count() const { return size_t(4 * ((ranks_ + 1) / 2)); }  // whole layers
+
   std::string type_;
   std::vector<std::string> names_;
   std::vector<float> ids_;  // per name

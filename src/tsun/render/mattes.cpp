@@ -175,9 +175,9 @@ std::vector<MatteImage> frame_mattes(const std::vector<std::string>& types, cons
         if (added) names.push_back(name);
         name_of[s] = it->second;
       }
-      // Each slot's layer, or -1 (a canvas of 32768 layers would be 256 GB at 1080p): the
-      // per-pixel loops below read it for every slot, and a
-      // Stroke is too large to look up there.
+      // Each slot's layer, or -1 (int16: a canvas of 32768 layers would be 256 GB at 1080p).
+      // The per-pixel loops below read it for every slot, and a Stroke is too large to look up
+      // there.
       std::vector<int> layer_of(strokes.size());
       for (size_t s = 0; s < strokes.size(); ++s) layer_of[s] = strokes[s].layer;
       const size_t slots = size_t(W) * H * K;

@@ -99,8 +99,9 @@ struct RenderSettings {
 struct OutputSettings {
   std::string path;     // pattern; empty: <scene name>.####.exr in the current folder
   std::string preview;  // pattern of a PNG or JPEG; empty: none
-  std::string compression =
-      "zip:1";  // zlib's fastest level: 0.6% larger than zip's default, 1.4x faster (docs/speed.md)
+  // zlib's fastest level: at 1080p 0.6% larger than zip's own level, its write 0.2-0.35 s
+  // sooner, 1.1-1.2 s with the Cryptomatte mattes (docs/scene.md)
+  std::string compression = "zip:1";
   // Cryptomatte types written into the frame ("style", "region", "stroke"); none by default.
   std::vector<std::string> cryptomatte;
 };
