@@ -24,7 +24,8 @@ constexpr float kDryGain = 5.0f;
 // A bristle's gap fades in as its noise falls this far below the threshold: its ends are soft,
 // and where the noise only just dips under, the track pales instead of breaking.
 constexpr float kDryEdge = 0.08f;
-// Smallest bristle footprint: the pixel-scale filter that keeps edges smooth.
+// Smallest bristle footprint, in pixels at 1080 lines (the brush's model); and, in the canvas's
+// own pixels, the filter that keeps edges smooth (a footprint is never narrower than this there).
 constexpr float kMinFootprint = 0.75f;
 // Path samples this far apart (pixels of chord) follow the spline to a twentieth of a pixel
 // on the curves strokes have; the nearest-sample search below leaves no gaps at any spacing.
@@ -32,6 +33,51 @@ constexpr float kPathStep = 5.0f;
 
 float lerp(float a, float b, float t) {
   return a + (b - a) * t;
+}
+
+// The width the bristles paint across a stroke, in footprints: the integral of the pixels'
+// cover, min(1, the footprints over the pixel), for the tracks at `tracks` (-1 to 1) times
+// `beta`, the tracks' half-width over the footprint. The painter averages overlapping
+// footprints, so tracks closer together than a footprint paint its whole width. Exact: the
+// footprints' sum is piecewise linear between its knots.
+float painted_footprints(const std::vector<float>& tracks, float beta) {
+  std::vector<std::pair<float, float>> knots;  // (u, change of slope)
+  for (float t : tracks) {
+    const float c = t * beta;
+    knots.push_back({c - 1, 1}), knots.push_back({c, -2}), knots.push_back({c + 1, 1});
+  }
+  std::sort(knots.begin(), knots.end());
+  double width = 0, cover = 0, slope = 0;
+  for (size_t i = 0; i + 1 < knots.size(); ++i) {
+    slope += knots[i].second;
+    const double du = knots[i + 1].first - knots[i].first, next = cover + slope * du;
+    if (cover >= 1 && next >= 1) {
+      width += du;
+    } else if (cover <= 1 && next <= 1) {
+      width += 0.5 * (cover + next) * du;
+    } else {  // crosses 1: the part under it as a trapezoid, the rest whole
+      const double at = (1 - cover) / (next - cover) * du;
+      width += cover < 1 ? 0.5 * (cover + 1) * at + (du - at) : at + 0.5 * (1 + next) * (du - at);
+    }
+    cover = next;
+  }
+  return float(width);
+}
+
+// painted_footprints at beta from 0 to kBetaTable, a sixteenth apart (past it, it grows as
+// 2 beta: a stroke that wide is covered all across).
+constexpr float kBetaStep = 1.0f / 16, kBetaTable = 16;
+std::vector<float> footprint_table(const std::vector<float>& tracks) {
+  std::vector<float> table;
+  for (int i = 0; float(i) * kBetaStep <= kBetaTable; ++i)
+    table.push_back(painted_footprints(tracks, float(i) * kBetaStep));
+  return table;
+}
+float footprints_from_table(const std::vector<float>& table, float beta) {
+  const float at = beta / kBetaStep;
+  const size_t cell = size_t(at);
+  if (cell + 1 >= table.size()) return table.back() + 2 * (beta - kBetaTable);
+  return lerp(table[cell], table[cell + 1], at - float(cell));
 }
 
 // An approximately normal number (sum of four uniforms), mean 0 and variance 1.
@@ -179,16 +225,40 @@ PreparedStroke HairyBrush::prepare(const Stroke& stroke, int W, int H) const {
     p.pressure.push_back(std::clamp(lerp(c0.pressure, c1.pressure, u), 0.0f, 1.0f));
     p.ink.push_back(std::clamp(lerp(c0.ink, c1.ink, u), 0.0f, 1.0f));
     p.along.push_back(along_given ? lerp(c0.along, c1.along, u) : 0.0f);
-    p.footprint.push_back(std::max(kMinFootprint, spread * p.b.back()));
+    // The model's footprint (at 1080 lines, in this canvas's pixels) places the tracks and
+    // shapes the contact; the canvas's pixels may need a wider one to sample it.
+    p.model_footprint.push_back(std::max(kMinFootprint * scale_, spread * p.b.back()));
+    p.footprint.push_back(std::max(kMinFootprint, p.model_footprint.back()));
   }
   if (p.position.size() < 2) {
     // All control points in one place: a dab, drawn as a stroke of no length going right.
     p.position.push_back(p.position[0] + V2f(1e-3f, 0));
     p.arc.push_back(1e-3f);
-    for (auto* v : {&p.a, &p.b, &p.pressure, &p.ink, &p.along, &p.footprint})
+    for (auto* v : {&p.a, &p.b, &p.pressure, &p.ink, &p.along, &p.footprint, &p.model_footprint})
       v->push_back(v->back());
   }
   p.length = p.arc.back();
+  // Where the canvas's footprint is wider than the model's, each sample lays the model's
+  // painted width over the wider one's of its pixels' cover, so a small canvas lays the ink a
+  // large one does.
+  std::vector<float> table;
+  for (size_t k = 0; k < p.b.size(); ++k) {
+    const float B = p.b[k], rm = p.model_footprint[k], rb = p.footprint[k];
+    float share = 1;
+    if (rb != rm) {
+      if (table.empty()) {
+        std::vector<float> unique;
+        for (float t : tracks)
+          if (unique.empty() || t - unique.back() >= 1e-4f) unique.push_back(t);
+        table = footprint_table(unique);
+      }
+      const float Be = std::max(0.0f, B - rm / 2);
+      const float painted = rb * footprints_from_table(table, Be / rb);
+      if (painted > 0)
+        share *= std::min(1.0f, rm * footprints_from_table(table, Be / rm) / painted);
+    }
+    p.coverage.push_back(share);
+  }
   if (!along_given)
     for (size_t k = 0; k < p.arc.size(); ++k) p.along[k] = p.arc[k] / p.length;
   // A slanted stroke's pressure is a function of its length (eqs. 5.7, 5.8).
@@ -384,9 +454,12 @@ uint64_t HairyBrush::paint(const PreparedStroke& p, const PixelBox& box, BrushSc
     const float len2 = d.length2(), len = std::sqrt(len2), inv_len2 = 1 / len2;
     const V2f dir = d / len;
     const float rb = std::max(p.footprint[k], p.footprint[k + 1]);
+    // The canvas's footprint past the model's (0 but on a canvas under 1080 lines).
+    const float wider = std::max(p.footprint[k] - p.model_footprint[k],
+                                 p.footprint[k + 1] - p.model_footprint[k + 1]);
     // Across: the widest bristle track plus its footprint. Along: past each joint by as much
     // as the outside of the turn there needs; the end segments reach the ellipse's caps.
-    const float half_width = std::max(p.b[k], p.b[k + 1]) + rb / 2 + 0.5f;
+    const float half_width = std::max(p.b[k], p.b[k + 1]) + rb / 2 + wider / 2 + 0.5f;
     const float cap = std::max(p.a[k], p.a[k + 1]) + rb + 0.5f;
     auto turn = [&](size_t joint) {  // how far the outer wedge of a joint reaches along
       const V2f u = p.position[joint] - p.position[joint - 1];
@@ -453,8 +526,10 @@ uint64_t HairyBrush::paint(const PreparedStroke& p, const PixelBox& box, BrushSc
       const float tc = std::clamp(t, 0.0f, 1.0f);
       const float B = lerp(p.b[k], p.b[k + 1], tc);
       const float rb = lerp(p.footprint[k], p.footprint[k + 1], tc);
-      // Bristle tracks sit inside the ellipse so the painted edge (half the footprint) is at B.
-      const float Be = std::max(0.0f, B - rb / 2);
+      const float rm = lerp(p.model_footprint[k], p.model_footprint[k + 1], tc);
+      // Bristle tracks sit inside the ellipse so the painted edge (half the model's footprint)
+      // is at B.
+      const float Be = std::max(0.0f, B - rm / 2);
       const float dist = std::sqrt(dist2);
       if (dist >= Be + rb) continue;  // past the outermost track's footprint
       const V2f p0 = p.position[k], d = p.position[k + 1] - p0;
@@ -474,8 +549,11 @@ uint64_t HairyBrush::paint(const PreparedStroke& p, const PixelBox& box, BrushSc
       const float q = 1 / (rb * pressure * reach);  // one division for three reciprocals
       const float inv_rb = q * pressure * reach, inv_pressure = q * rb * reach;
       const float tip_scale = Be * q * rb * pressure;
-      const float coverage = std::min(1.0f, 2 * B * inv_rb);
-      const float edge = reach * inv_rb;
+      // A footprint wider than 2B spreads the same ink (the model's; then the canvas's share).
+      const float coverage =
+          rm == rb ? std::min(1.0f, 2 * B * inv_rb)
+                   : std::min(1.0f, 2 * B / rm) * lerp(p.coverage[k], p.coverage[k + 1], tc);
+      const float edge = rm == rb ? reach * inv_rb : reach / rm;
       // Only bristles whose track passes within a footprint of this pixel can touch it.
       size_t i0 = 0, i1 = n;
       if (Be > 1e-6f) {
@@ -513,7 +591,7 @@ namespace {
 
 // Prepares the strokes and paints them tile by tile into one target per tile.
 template <typename MakeTarget>
-BrushStats paint_tiles(const std::vector<Stroke>& strokes, uint64_t seed, int W, int H,
+BrushStats paint_tiles(const std::vector<Stroke>& strokes, uint64_t seed, float scale, int W, int H,
                        MakeTarget&& make_target) {
   std::vector<size_t> order(strokes.size());
   std::iota(order.begin(), order.end(), size_t(0));
@@ -521,7 +599,7 @@ BrushStats paint_tiles(const std::vector<Stroke>& strokes, uint64_t seed, int W,
     return strokes[a].layer != strokes[b].layer ? strokes[a].layer < strokes[b].layer
                                                 : strokes[a].id < strokes[b].id;
   });
-  const HairyBrush brush(seed);
+  const HairyBrush brush(seed, scale);
   std::vector<PreparedStroke> prepared(strokes.size());
   tbb::parallel_for(size_t(0), order.size(), [&](size_t i) {
     prepared[i] = brush.prepare(strokes[order[i]], W, H);
@@ -555,17 +633,18 @@ BrushStats paint_tiles(const std::vector<Stroke>& strokes, uint64_t seed, int W,
 
 }  // namespace
 
-BrushStats paint_strokes(const std::vector<Stroke>& strokes, uint64_t seed, Canvas& canvas) {
-  return paint_tiles(strokes, seed, canvas.width(), canvas.height(), [&](size_t) {
+BrushStats paint_strokes(const std::vector<Stroke>& strokes, uint64_t seed, Canvas& canvas,
+                         float scale) {
+  return paint_tiles(strokes, seed, scale, canvas.width(), canvas.height(), [&](size_t) {
     return PaintTarget{&canvas, nullptr, 1};
   });
 }
 
 BrushStats paint_strokes(const std::vector<Stroke>& strokes, uint64_t seed, int W, int H,
-                         float segment_pixels, TiledDeposits& deposits, bool sources) {
+                         float segment_pixels, TiledDeposits& deposits, bool sources, float scale) {
   deposits = TiledDeposits(W, H);
   if (sources) deposits.sources.resize(deposits.tiles.size());
-  return paint_tiles(strokes, seed, W, H, [&](size_t t) {
+  return paint_tiles(strokes, seed, scale, W, H, [&](size_t t) {
     return PaintTarget{nullptr, &deposits.tiles[t], segment_pixels,
                        sources ? &deposits.sources[t] : nullptr};
   });

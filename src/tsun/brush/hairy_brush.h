@@ -33,6 +33,9 @@ struct PreparedStroke {
   std::vector<V2f> position;                          // path samples
   std::vector<float> arc;                             // arc length at each sample
   std::vector<float> a, b, pressure, ink, footprint;  // per sample; footprint = bristle radius
+  // Per sample: the footprint of the brush's model (footprint is never narrower than a pixel's
+  // filter), and where footprint is the wider, the share of its pixels' cover the sample lays.
+  std::vector<float> model_footprint, coverage;
   std::vector<float> along;  // per sample: the stroke's own length parameter (StrokePoint::along)
   float length = 0;
   BristleArrays bristles;  // sorted by `across`
@@ -63,7 +66,10 @@ struct BrushScratch {
 
 class HairyBrush {
  public:
-  explicit HairyBrush(uint64_t seed) : seed_(seed) {}
+  // `scale`: the canvas's pixels per pixel at 1080 lines, the brush's model. A frame paints
+  // the model of a 1080-line frame at its own size (widths are scaled by the styles), so a
+  // half-size proxy lays the same ink in the same places; `tsun stroke` and paint2d use 1.
+  explicit HairyBrush(uint64_t seed, float scale = 1) : seed_(seed), scale_(scale) {}
 
   PreparedStroke prepare(const Stroke& stroke, int canvas_width, int canvas_height) const;
 
@@ -74,6 +80,7 @@ class HairyBrush {
 
  private:
   uint64_t seed_;
+  float scale_;
 };
 
 struct BrushStats {
@@ -82,12 +89,14 @@ struct BrushStats {
 };
 
 // Paints strokes in (layer, id) order: tiles of the canvas in parallel, strokes in order within
-// a tile, so the pixels are the same for any thread count.
-BrushStats paint_strokes(const std::vector<Stroke>& strokes, uint64_t seed, Canvas& canvas);
+// a tile, so the pixels are the same for any thread count. `scale`: HairyBrush's.
+BrushStats paint_strokes(const std::vector<Stroke>& strokes, uint64_t seed, Canvas& canvas,
+                         float scale = 1);
 
 // The same, as deposits for ink diffusion: each tile's in stroke order (deterministic). With
 // `sources`, deposits.sources holds beside each deposit the index of its stroke in `strokes`.
 BrushStats paint_strokes(const std::vector<Stroke>& strokes, uint64_t seed, int width, int height,
-                         float segment_pixels, TiledDeposits& deposits, bool sources = false);
+                         float segment_pixels, TiledDeposits& deposits, bool sources = false,
+                         float scale = 1);
 
 }  // namespace tsun

@@ -214,8 +214,8 @@ RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
   const std::vector<std::string>& matte_types = scene.output.cryptomatte;
   const bool stroke_mattes =
       std::find(matte_types.begin(), matte_types.end(), "stroke") != matte_types.end();
-  InkResult ink =
-      lay_ink(strokes, scene.seed, layers, W, H, scene.paper, shot.sheet(), stroke_mattes);
+  InkResult ink = lay_ink(strokes, scene.seed, layers, W, H, scene.paper, shot.sheet(),
+                          stroke_mattes, float(H / 1080.0));
   stats.bristle_deposits = ink.brush.bristle_deposits;
   stats.diffusion = ink.diffusion;
   timer.done({{"brush", ink.brush_seconds}, {"diffusion", ink.diffusion_seconds}});

@@ -12,22 +12,22 @@ double since(std::chrono::steady_clock::time_point t0) {
 
 InkResult lay_ink(const std::vector<Stroke>& strokes, uint64_t seed,
                   std::vector<std::string> layer_names, int W, int H, const PaperSetup& setup,
-                  const PaperSheet& sheet, bool shares) {
+                  const PaperSheet& sheet, bool shares, float scale) {
   InkResult out{Canvas(W, H, std::move(layer_names)), {}, {}, 0, 0, {}};
   const DiffusionSettings settings = setup.diffusion_settings();
   auto t0 = std::chrono::steady_clock::now();
   if (!settings.enabled) {
-    out.brush = paint_strokes(strokes, seed, out.canvas);
+    out.brush = paint_strokes(strokes, seed, out.canvas, scale);
     if (shares) {  // the same marks once more, as deposits, to say whose they are
       TiledDeposits deposits;
-      paint_strokes(strokes, seed, W, H, settings.segment_pixels, deposits, true);
+      paint_strokes(strokes, seed, W, H, settings.segment_pixels, deposits, true, scale);
       out.shares = deposit_shares(deposits);
     }
     out.brush_seconds = since(t0);
     return out;
   }
   TiledDeposits deposits;
-  out.brush = paint_strokes(strokes, seed, W, H, settings.segment_pixels, deposits, shares);
+  out.brush = paint_strokes(strokes, seed, W, H, settings.segment_pixels, deposits, shares, scale);
   if (shares) {
     out.shares = deposit_shares(deposits);
     std::vector<std::vector<uint32_t>>().swap(deposits.sources);

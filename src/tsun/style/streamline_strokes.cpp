@@ -248,11 +248,17 @@ std::vector<ScreenRun> thin_crowded(const FrameView& f, std::vector<ScreenRun> r
 
 }  // namespace
 
-std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region, const RunOptions& o) {
+std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region,
+                                    const RunOptions& options) {
   if (!f.surface) return {};
   const SurfaceAnalysis& a = *f.surface;
   const ViewCamera& cam = f.camera;
   const int W = cam.width(), H = cam.height();
+  // The options' lengths are pixels at 1080 lines: in this frame's pixels, a proxy at half the
+  // size picks the same streamlines and keeps the same runs as the final frame.
+  RunOptions o = options;
+  const double scale = width_scale(f);
+  o.lod_spacing *= scale, o.min_length *= scale, o.min_gap *= scale;
   // The level of detail ranks all streamlines; a style on the ridges alone sees only their share
   // of each level, so it asks for finer levels until its strokes are as dense on screen (each
   // level quadruples the streamlines).

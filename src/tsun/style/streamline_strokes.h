@@ -53,6 +53,7 @@ ParamDecl reach_param(double metres);
 ParamDecl min_gap_param(double pixels);
 Region region_from(const ParamSet& p);
 
+// Its lengths on screen are pixels at 1080 lines: visible_runs scales them to the frame's size.
 struct RunOptions {
   double lod_spacing = 14;             // pixels between streamlines on screen
   double dark_levels = 0;              // finer levels of detail where the seed is black
@@ -65,7 +66,7 @@ struct RunOptions {
   // than the strokes' spacing), a streamline stands for a bundle: up to this many strokes
   // beside it, parallel on screen, filling its cell. 0: none.
   int bundle = 2;
-  // Strokes kept at least this many pixels apart on screen (at this frame's size); 0: no limit.
+  // Strokes kept at least this many pixels apart on screen; 0: no limit.
   // Streamlines down the fall line gather in every gully, so near ground would otherwise stack
   // them into one black band. A run is cut where it runs beside a stroke placed before it (coarser
   // levels of detail first) for longer than a crossing would; crossings stay.

@@ -16,8 +16,9 @@ std::vector<ParamDecl> texture_params(double width, double lod_spacing, double t
       ParamDecl::real("lit_density", 0.1, 0, 1,
                       "share of the strokes kept where the rock is lit (all where it is dark)"),
       ParamDecl::real("tension", tension, -1, 1, "Cardinal spline tension"),
-      ParamDecl::real("lod_spacing", lod_spacing, 1, 1000,
-                      "pixels between strokes on screen (the level of detail, 7.3.3)"),
+      ParamDecl::real(
+          "lod_spacing", lod_spacing, 1, 1000,
+          "pixels between strokes on screen at 1080 lines (the level of detail, 7.3.3)"),
       ParamDecl::real("dark_detail", 1, 0, 4,
                       "finer levels of detail on black rock, none on white (each level up to "
                       "four times the strokes)"),
@@ -27,7 +28,8 @@ std::vector<ParamDecl> texture_params(double width, double lod_spacing, double t
       ParamDecl::real("fog_limit", 0.5, 0, 1,
                       "no strokes where the fog takes this share of the tone; they thin out "
                       "from half of it"),
-      ParamDecl::real("min_length", 6, 0, 1e6, "strokes shorter than this (pixels) are dropped"),
+      ParamDecl::real("min_length", 6, 0, 1e6,
+                      "strokes shorter than this (pixels at 1080 lines) are dropped"),
   };
   for (ParamDecl& r : region_params()) d.push_back(std::move(r));
   return d;
@@ -150,7 +152,7 @@ std::vector<Stroke> strokes_along_runs(const FrameView& f, const TextureParams& 
                                        const RunOptions& options, Technique technique) {
   const DepthRange depths = depth_range(f.terrain);
   RunOptions o = options;
-  o.min_gap = p.min_gap * width_scale(f);
+  o.min_gap = p.min_gap;
   std::vector<Stroke> out;
   for (const ScreenRun& run : visible_runs(f, p.region, o))
     if (keep_run(f, p, run)) out.push_back(run_stroke(f, p, run, technique, depths));
