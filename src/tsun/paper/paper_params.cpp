@@ -83,4 +83,16 @@ PresetKind paper_presets() {
   return {"papers", "paper preset", paper_param_decls(), "hsuan"};
 }
 
+PaperParams paper_at_scale(PaperParams p, double scale) {
+  if (scale == 1 || !(scale > 0)) return p;
+  const float s = float(scale);
+  p.grain *= s, p.fibre_length *= s, p.weave_period *= s;
+  p.fibre_density /= s * s;  // per 100 papels: the same fibres over the picture
+  if (s < 1) {
+    p.flow_base *= s * s, p.flow_diff *= s * s;
+    p.mass_filter /= s * s;
+  }
+  return p;
+}
+
 }  // namespace tsun

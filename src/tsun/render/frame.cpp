@@ -104,7 +104,8 @@ Shot::Shot(const Scene& scene, const Terrain& terrain, const StyleRegistry& regi
   near_clip_ = std::max(1e-6, diagonal * 1e-5);
   shading_.fog_luminance = scene.fog.luminance;
   paper_rgb_ = colour.picked_to_working(scene.paper.params().color);
-  sheet_ = make_sheet(scene.paper, scene.render.width, scene.render.height);
+  sheet_ = make_sheet(scene.paper, scene.render.width, scene.render.height,
+                      scene.render.height / 1080.0);
   ink_rgb_ = colour.picked_to_working(scene.brush.ink_color);
   scene_hash_ = ContentHash().add(scene.canonical_text).hex();
 }

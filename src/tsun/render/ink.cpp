@@ -14,7 +14,8 @@ InkResult lay_ink(const std::vector<Stroke>& strokes, uint64_t seed,
                   std::vector<std::string> layer_names, int W, int H, const PaperSetup& setup,
                   const PaperSheet& sheet, bool shares, float scale) {
   InkResult out{Canvas(W, H, std::move(layer_names)), {}, {}, 0, 0, {}};
-  const DiffusionSettings settings = setup.diffusion_settings();
+  DiffusionSettings settings = setup.diffusion_settings();
+  settings.segment_pixels *= scale;  // pixels at 1080 lines
   auto t0 = std::chrono::steady_clock::now();
   if (!settings.enabled) {
     out.brush = paint_strokes(strokes, seed, out.canvas, scale);
@@ -34,14 +35,15 @@ InkResult lay_ink(const std::vector<Stroke>& strokes, uint64_t seed,
   }
   out.brush_seconds = since(t0);
   t0 = std::chrono::steady_clock::now();
-  out.diffusion = diffuse(sheet, setup.params(), settings, std::move(deposits), out.canvas);
+  out.diffusion = diffuse(sheet, paper_at_scale(setup.params(), scale), settings,
+                          std::move(deposits), out.canvas);
   out.diffusion_seconds = since(t0);
   return out;
 }
 
-PaperSheet make_sheet(const PaperSetup& setup, int W, int H) {
+PaperSheet make_sheet(const PaperSetup& setup, int W, int H, double scale) {
   if (!setup.diffusion_settings().enabled) return {};
-  return make_paper(setup.params(), W, H, setup.seed);
+  return make_paper(paper_at_scale(setup.params(), scale), W, H, setup.seed);
 }
 
 }  // namespace tsun

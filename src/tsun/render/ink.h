@@ -22,13 +22,14 @@ struct InkResult {
 
 // `sheet` is the paper made for this size from `setup` (see make_sheet); it is not read when
 // diffusion is off. With `shares`, the result says which strokes laid the ink where. `scale`:
-// the canvas's pixels per pixel of a 1080-line frame (HairyBrush's), 1 for a picture of its own.
+// the canvas's pixels per pixel of a 1080-line frame (HairyBrush's and paper_at_scale's), 1 for
+// a picture of its own.
 InkResult lay_ink(const std::vector<Stroke>& strokes, uint64_t seed,
                   std::vector<std::string> layer_names, int width, int height,
                   const PaperSetup& setup, const PaperSheet& sheet, bool shares = false,
                   float scale = 1);
 
-// The sheet for a setup (an empty one when diffusion is off: nothing to make).
-PaperSheet make_sheet(const PaperSetup& setup, int width, int height);
+// The sheet for a setup (an empty one when diffusion is off: nothing to make), at lay_ink's scale.
+PaperSheet make_sheet(const PaperSetup& setup, int width, int height, double scale = 1);
 
 }  // namespace tsun
