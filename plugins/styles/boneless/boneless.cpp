@@ -153,7 +153,8 @@ class Boneless : public Style {
           continue;
         }
         if (s.points.empty()) {
-          s.id = uint64_t(y) * 65536 + uint64_t(x);
+          // Named by band and column, which a frame of another size shares.
+          s.id = uint64_t(y / band) * 65536 + uint64_t(x / step);
           s.layer = f.layer;
           s.brush = f.brush;
           s.brush.wetness = float(wetness_);

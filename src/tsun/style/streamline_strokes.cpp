@@ -337,10 +337,15 @@ std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region,
             depth = float((p - cam.position()).length());
             // Against the farthest surface around the pixel: a point on a slope seen edge-on
             // lies deeper than the pixel's centre, and one pixel's sample would make it flicker.
+            // Around: the 3x3 pixels at 1080 lines and more; on a smaller frame, whose pixels
+            // are wider, the 2x2 whose centres surround the point, about as much of the picture.
             float d = f.view.depth.at(x, y);
+            const bool coarse = scale < 0.75;
+            const int bx = coarse ? int(std::floor(q.x - 0.5)) - x : -1,
+                      by = coarse ? int(std::floor(q.y - 0.5)) - y : -1, span = coarse ? 1 : 2;
             if (std::isfinite(d))
-              for (int dy = -1; dy <= 1; ++dy)
-                for (int dx = -1; dx <= 1; ++dx) {
+              for (int dy = by; dy <= by + span; ++dy)
+                for (int dx = bx; dx <= bx + span; ++dx) {
                   const int nx = x + dx, ny = y + dy;
                   if (nx < 0 || ny < 0 || nx >= W || ny >= H) continue;
                   const float n = f.view.depth.at(nx, ny);

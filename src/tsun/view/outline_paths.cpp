@@ -208,11 +208,21 @@ std::vector<OutlinePath> find_outline_paths(const TriangleMesh& mesh,
     bool pending = false;
     V2f pending_point;
     float pending_depth = 0;
+    // A run is named by its place among the chain's runs at least kNamedLength long (pixels at
+    // 1080 lines): the slivers a hidden sample more or less makes, at another frame size or on
+    // the next frame, do not rename the runs after them. Slivers count apart.
+    constexpr double kNamedLength = 4;
+    const double named_length = kNamedLength * cam.height() / 1080.0;
+    uint64_t named = 0, slivers = 0;
     auto close_run = [&]() {
       if (pending) run.points.push_back(pending_point), run.depth.push_back(pending_depth);
       pending = false;
       if (run.points.size() >= 2) {
-        run.id = random_bits({chain_key, per_chain[ci].size()});
+        double length = 0;
+        for (size_t k = 1; k < run.points.size(); ++k)
+          length += double((run.points[k] - run.points[k - 1]).length());
+        run.id = length >= named_length ? random_bits({chain_key, named++})
+                                        : random_bits({chain_key, slivers++, 0x736c69766572});
         run.border = chain.border;
         run.crease = chain.crease;
         per_chain[ci].push_back(std::move(run));
