@@ -31,8 +31,9 @@ test: build
 	ctest --preset release -j $(JOBS)
 
 # The sanitizer build (clang 14, build-sanitize/): ASan + UBSan without recovery, with
-# float-cast-overflow, and _GLIBCXX_ASSERTIONS. Every test of `make test` runs under it (ctest,
-# with the sanitize test preset's ASAN_OPTIONS and UBSAN_OPTIONS), then each libFuzzer target for
+# float-cast-overflow, and _GLIBCXX_ASSERTIONS. The tests of `make test` run under it but the
+# 1080p looks and the Slurm shot (ctest, with the sanitize test preset's filter, ASAN_OPTIONS and
+# UBSAN_OPTIONS; docs/building.md says why), then each libFuzzer target for
 # FUZZ_SECONDS, two at a time. (`make test`'s release build has _GLIBCXX_ASSERTIONS too.)
 # .ci/run runs it after `make test` (docs/building.md has the times).
 FUZZ_SECONDS ?= 60
