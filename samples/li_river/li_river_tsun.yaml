@@ -23,7 +23,7 @@ styles:
   - {style: outline, width: 2.5, brush: {preset: wolf, wetness: 70}}
   - {style: hemp_fiber, lit_density: 0.25, region: slopes}
   - {style: lotus_leaf, min_slope: 20, region: cliffs}
-  - {style: axe_cut, min_slope: 35, lod_spacing: 22, region: cliffs}
+  - {style: axe_cut, min_slope: 35, lod_spacing: 44, region: cliffs}
 render: {width: 960, height: 540, frames: "1-481x240"}
 output: {path: out/li_river_tsun.####.exr, preview: out/li_river_tsun.####.jpg}
 seed: 1

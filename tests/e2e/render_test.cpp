@@ -47,7 +47,7 @@ TEST(Render, SampleFrameHasEveryLayerAndFollowsTheRecombinationRule) {
     ASSERT_NEAR(e.at(i, B), rule.rgb(2, k), 1e-5);
     ASSERT_GE(e.at(i, L), 0.0f);
     ASSERT_LE(e.at(i, L), 1.0f);
-    inked += k > 0.2f;
+    inked += k > 0.05f;  // a sixth of 1080 lines: a line is a faint pixel or two wide
     terrain += std::isfinite(e.at(i, Z));
   }
   // The outline is lines, not fill and not nothing.

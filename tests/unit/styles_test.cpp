@@ -111,6 +111,10 @@ TEST(Styles, HempFiberStrokesRunAlongTheProjectedStreamlines) {
   const double slack = 1.5 * 270 / 1080.0 * std::sqrt(2.0) + 1e-3;
   size_t points = 0, along = 0;
   for (const Stroke& st : f.strokes[kHemp]) {
+    // A bundle's strokes beside its streamline (on this quarter-size frame the level of detail
+    // asks for more than the surface's finest level) run offset from it, so only the
+    // streamline's own stroke is checked.
+    if (st.id >> 56) continue;
     const size_t line = st.id >> 20;
     std::vector<V2d> projected;
     for (const V3f& q : trace_streamline(s.surface, s.terrain.mesh, line))
@@ -381,6 +385,17 @@ TEST(Styles, EveryDeclaredParameterChangesTheStrokes) {
       // The sample's shot sees none of its mesh's borders (Silhouette.HiddenBordersAreCut
       // draws them).
       if (std::string(name) == "outline" && d.name == "borders") continue;
+      if (d.name == "dark_detail") {
+        // Spacing is at 1080 lines: on this quarter-size frame lotus-leaf's finest spacing
+        // already asks for the surface's finest level, so finer levels in shade add nothing
+        // there. Four times the spacing is the same picture as the 1080-line frame has.
+        ParamSet coarse = defaults;
+        coarse.set("lod_spacing", 4 * defaults.real("lod_spacing"));
+        changed.set("lod_spacing", 4 * defaults.real("lod_spacing"));
+        EXPECT_FALSE(same(paint(*info, coarse), paint(*info, changed)))
+            << name << "." << d.name << " does nothing";
+        continue;
+      }
       EXPECT_FALSE(same(base, paint(*info, changed))) << name << "." << d.name << " does nothing";
     }
   }

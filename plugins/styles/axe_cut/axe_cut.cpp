@@ -130,7 +130,9 @@ class AxeCut : public Style {
 }  // namespace
 
 StyleInfo tsun_style_axe_cut() {
-  std::vector<ParamDecl> params = texture_params(52, 28, 0.2);
+  // Chops 56 px apart at 1080 lines (the 28 a 960x540 frame had in its own pixels, before
+  // spacing was measured at 1080 lines): closer, neighbouring wedges run into long bands.
+  std::vector<ParamDecl> params = texture_params(52, 56, 0.2);
   // Broad chops overlap soon: fewer extra levels in shade, so shaded rock shows its planes
   // rather than one black mass.
   set_default(params, "dark_detail", 0.5);
@@ -144,7 +146,7 @@ StyleInfo tsun_style_axe_cut() {
   params.push_back(ParamDecl::integer(
       "wet_steps", 7, 0, 100000,
       "diffusion steps a chop stays wet: it lands that many before the diffusion ends"));
-  params.push_back(ParamDecl::real("length", 1.2, 0.2, 20,
+  params.push_back(ParamDecl::real("length", 1.1, 0.2, 20,
                                    "wedge length along the streamline, in wedge widths"));
   params.push_back(ParamDecl::real(
       "spacing", 3, 0.1, 100,

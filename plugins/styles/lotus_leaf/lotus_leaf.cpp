@@ -25,7 +25,9 @@ class LotusLeaf : public Style {
 }  // namespace
 
 StyleInfo tsun_style_lotus_leaf() {
-  std::vector<ParamDecl> params = texture_params(5.5, 5, 0.2);
+  // 7 px wide at 1080 lines: a 960x540 frame's 3.5 px veins no longer lay the extra ink that
+  // a footprint wider than the line used to add, so they are drawn a little broader.
+  std::vector<ParamDecl> params = texture_params(7, 5, 0.2);
   leave_out(params, "ridges_only");  // always on the ridge streamlines
   params.push_back(
       ParamDecl::real("wetness", 110, 0, 255, "the brush's wetness (mu, grey levels)"));

@@ -65,7 +65,7 @@ StyleInfo tsun_style_raindrop() {
                                    "pixels between dots along a streamline (at 1080 lines)"));
   params.push_back(
       ParamDecl::real("wetness", 160, 0, 255, "the dots' brush wetness (mu, grey levels)"));
-  params.push_back(ParamDecl::real("length", 2.4, 0.5, 20, "dab length, in dab widths"));
+  params.push_back(ParamDecl::real("length", 2.1, 0.5, 20, "dab length, in dab widths"));
   params.push_back(ParamDecl::real("lean", 12, 0, 90,
                                    "dabs lean up to this many degrees from upright, either way"));
   StyleInfo info{"raindrop", "raindrop",
