@@ -24,7 +24,8 @@ gtest_discover_tests(tsun_unit_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
 # End to end: the tsun command on the sample and on bad input.
 add_executable(tsun_e2e_tests e2e/render_test.cpp e2e/bad_input_test.cpp e2e/stroke_test.cpp
   e2e/styles_test.cpp e2e/paint2d_test.cpp e2e/dcc_test.cpp e2e/look_test.cpp
-  e2e/corpus_test.cpp e2e/faults_test.cpp e2e/styles_apart_test.cpp e2e/cryptomatte_test.cpp)
+  e2e/corpus_test.cpp e2e/faults_test.cpp e2e/styles_apart_test.cpp e2e/cryptomatte_test.cpp
+  e2e/proxy_test.cpp)
 target_compile_definitions(tsun_e2e_tests PRIVATE
   TSUN_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TSUN_BINARY="$<TARGET_FILE:tsun>"
   TSUN_TEST_CACHE_DIR="${TSUN_TEST_CACHE_DIR}")

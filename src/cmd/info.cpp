@@ -123,7 +123,8 @@ int run_info(const std::string& path) {
   const StyleRegistry styles = builtin_styles();
   Scene s = load_scene(path, {}, styles, readers);
   fmt::print("scene     {}\n", s.file);
-  fmt::print("render    {} x {}, {} frames ({}..{})\n", s.render.width, s.render.height,
+  fmt::print("render    {} x {}{}, {} frames ({}..{})\n", s.render.width, s.render.height,
+             s.render.scale != 1 ? fmt::format(" (scale {:g})", s.render.scale) : "",
              s.render.frames.size(), s.render.frames.front(), s.render.frames.back());
   const CameraTrack& track = s.camera.track;
   std::string camera = s.camera.keys.empty() ? std::string("default framing")

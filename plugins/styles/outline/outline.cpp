@@ -89,7 +89,7 @@ class OutlineStyle : public Style {
       if (fog > far_folds_) {
         size_t folds = 0;
         for (size_t i = 0; i < path.points.size(); ++i)
-          folds += beside(f.view, path, i, float(2 * scale + 2), overlap_jump_) == Beside::Fold;
+          folds += beside(f.view, path, i, float(4 * scale), overlap_jump_) == Beside::Fold;
         if (2 * folds > path.points.size()) continue;
       }
       candidates.push_back({&path, length, fog, length * (1 - fog) * (1 - fog)});
@@ -158,7 +158,7 @@ class OutlineStyle : public Style {
       // Where this form overlaps a farther one the line is the weightiest; against the sky it
       // is the skyline; a fold inside a form, with the same rock on both sides, is lighter.
       float ink = float(ink_);
-      const Beside side = beside(v, path, i, float(width / 2 + 2 * scale + 1), overlap_jump_);
+      const Beside side = beside(v, path, i, float(width / 2 + 3 * scale), overlap_jump_);
       if (side == Beside::Overlap) width *= overlap_width_;
       if (side == Beside::Fold) ink *= float(fold_ink_);
       if (path.crease) ink *= float(crease_ink_), width *= crease_width_;

@@ -89,8 +89,9 @@ struct BrushSettings {
 };
 
 struct RenderSettings {
-  int width = 960;
+  int width = 960;  // in pixels, with `scale` applied
   int height = 540;
+  double scale = 1;  // render.scale: width and height as given times this (a proxy below 1)
   std::vector<int> frames{1};
   double max_memory_mb = 16384;           // refuse frame buffers bigger than this
   std::vector<std::string> debug_layers;  // "streamline" (streamline.Y), "ridge" (ridge.Y)

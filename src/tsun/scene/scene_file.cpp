@@ -231,7 +231,7 @@ void read_rest(const YamlReader& r, const YAML::Node& root, Scene& s) {
     if (n["ink_color"]) s.brush.ink_color = r.triple(n["ink_color"], "brush.ink_color", 0, 1);
   }
   if (const YAML::Node n = root["render"]) {
-    r.keys(n, "render", {"width", "height", "frames", "max_memory_mb", "debug_layers"});
+    r.keys(n, "render", {"width", "height", "scale", "frames", "max_memory_mb", "debug_layers"});
     if (const YAML::Node d = n["debug_layers"]) {
       if (!d.IsSequence()) r.fail(d, "render.debug_layers", "render.debug_layers must be a list");
       for (size_t i = 0; i < d.size(); ++i)
@@ -240,6 +240,13 @@ void read_rest(const YamlReader& r, const YAML::Node& root, Scene& s) {
     }
     if (n["width"]) s.render.width = int(r.integer(n["width"], "render.width", 1, 65536));
     if (n["height"]) s.render.height = int(r.integer(n["height"], "render.height", 1, 65536));
+    if (n["scale"]) {
+      // A proxy: the same painting at a fraction of the size (everything that shapes it is
+      // measured at 1080 lines), e.g. --set render.scale=0.5.
+      s.render.scale = r.real(n["scale"], "render.scale", 0.01, 8);
+      s.render.width = std::max(1, int(std::lround(s.render.width * s.render.scale)));
+      s.render.height = std::max(1, int(std::lround(s.render.height * s.render.scale)));
+    }
     if (n["max_memory_mb"])
       s.render.max_memory_mb = r.real(n["max_memory_mb"], "render.max_memory_mb", 1, 1e9);
     if (n["frames"]) {
