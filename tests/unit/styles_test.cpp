@@ -385,10 +385,10 @@ TEST(Styles, EveryDeclaredParameterChangesTheStrokes) {
       // The sample's shot sees none of its mesh's borders (Silhouette.HiddenBordersAreCut
       // draws them).
       if (std::string(name) == "outline" && d.name == "borders") continue;
-      if (d.name == "dark_detail") {
+      if (d.name == "dark_detail" && same(base, paint(*info, changed))) {
         // Spacing is at 1080 lines: on this quarter-size frame lotus-leaf's finest spacing
         // already asks for the surface's finest level, so finer levels in shade add nothing
-        // there. Four times the spacing is the same picture as the 1080-line frame has.
+        // there. Four times the spacing is the picture a 1080-line frame has.
         ParamSet coarse = defaults;
         coarse.set("lod_spacing", 4 * defaults.real("lod_spacing"));
         changed.set("lod_spacing", 4 * defaults.real("lod_spacing"));

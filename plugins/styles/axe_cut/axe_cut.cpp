@@ -130,9 +130,10 @@ class AxeCut : public Style {
 }  // namespace
 
 StyleInfo tsun_style_axe_cut() {
-  // Chops 56 px apart at 1080 lines (the 28 a 960x540 frame had in its own pixels, before
-  // spacing was measured at 1080 lines): closer, neighbouring wedges run into long bands.
-  std::vector<ParamDecl> params = texture_params(52, 56, 0.2);
+  // Chops 48 px apart at 1080 lines (a 960x540 frame had 28 of its own pixels, before spacing
+  // was measured at 1080 lines): closer, neighbouring wedges run into long bands; farther,
+  // too few are left for each to keep its name from frame to frame.
+  std::vector<ParamDecl> params = texture_params(52, 48, 0.2);
   // Broad chops overlap soon: fewer extra levels in shade, so shaded rock shows its planes
   // rather than one black mass.
   set_default(params, "dark_detail", 0.5);
