@@ -138,6 +138,32 @@ TEST(SceneFile, ZipTakesALevelAndTheDefaultIsTheFastest) {
   EXPECT_EQ(error_of(base + "output: {compression: zip:9, cryptomatte: [stroke]}\n"), "");
 }
 
+TEST(SceneFile, RenderScaleGivesAProxyOfTheScenesSize) {
+  const std::string base = "terrain: {source: dem.png}\nstyles:\n  - {style: outline}\n";
+  auto dir = temp_folder();
+  const Scene full =
+      load(write_text(dir / "a.yaml", base + "render: {width: 1920, height: 1080}\n"));
+  EXPECT_EQ(full.render.width, 1920);
+  EXPECT_EQ(full.render.scale, 1);
+  const Scene half =
+      load(write_text(dir / "b.yaml", base + "render: {width: 1920, height: 1080}\n"),
+           {parse_override("render.scale=0.5")});
+  EXPECT_EQ(half.render.width, 960);
+  EXPECT_EQ(half.render.height, 540);
+  EXPECT_EQ(half.render.scale, 0.5);
+  // Rounded to the nearest pixel, never below one.
+  const Scene tiny =
+      load(write_text(dir / "c.yaml", base + "render: {width: 33, height: 3, scale: 0.1}\n"));
+  EXPECT_EQ(tiny.render.width, 3);
+  EXPECT_EQ(tiny.render.height, 1);
+  EXPECT_EQ(error_of(base + "render: {scale: 0}\n"),
+            "s.yaml:4:17: render.scale = 0 is out of range [0.01, 8]");
+  // The memory limit is for the frame as rendered.
+  EXPECT_NE(error_of(base + "render: {width: 4000, height: 4000, scale: 4, max_memory_mb: 10000}\n")
+                .find("16000x16000 needs about"),
+            std::string::npos);
+}
+
 TEST(SceneFile, ABareTerrainFileIsAScene) {
   auto dir = temp_folder();
   auto dem = testing::write_image(dir / "dem.png", 4, 4, OIIO::TypeDesc::UINT16,
