@@ -88,10 +88,10 @@ PaperParams paper_at_scale(PaperParams p, double scale) {
   const float s = float(scale);
   p.grain *= s, p.fibre_length *= s, p.weave_period *= s;
   p.fibre_density /= s * s;  // per 100 papels: the same fibres over the picture
-  if (s < 1) {
-    p.flow_base *= s * s, p.flow_diff *= s * s;
-    p.mass_filter /= s * s;
-  }
+  // Each papel is 1/s of a 1080-line frame's across: to run as far in the picture in the same
+  // steps, the water moves s^2 as fast (the out-flow rate stays at most 1, all the free water).
+  p.flow_base *= s * s, p.flow_diff *= s * s;
+  p.mass_filter /= s * s;  // the same carbon moves at that flow
   return p;
 }
 

@@ -44,11 +44,11 @@ const std::vector<ParamDecl>& paper_param_decls();
 PaperParams paper_params_from(const ParamSet& set);
 
 // The paper as a frame `scale` times a 1080-line frame's size paints it (the scene gives paper
-// for 1080 lines): its grain, fibres and weave measured in the picture, not in papels, and below
-// 1080 lines, where each papel is wider, the flow rates times scale^2 so a spread covers the same
-// share of the picture in the same steps (the mass filter over them, so the same carbon moves).
-// Above 1080 lines the flow cannot run faster than all the free water in a step, so its spread
-// stays as the papels have it. 1: the paper as given (`tsun stroke`, paint2d, `tsun drop`).
+// for 1080 lines): its grain, fibres and weave measured in the picture, not in papels, and the
+// flow rates times scale^2 so a spread covers the same share of the picture in the same steps
+// (the mass filter over them, so the same carbon moves). A papel cannot send more than all its
+// free water in a step, so on an absorbent paper above 1080 lines the spread falls short where
+// the rate reaches 1. 1: the paper as given (`tsun stroke`, paint2d, `tsun drop`).
 PaperParams paper_at_scale(PaperParams params, double scale);
 
 // Paper presets live in config/papers/.
