@@ -4,6 +4,9 @@
 # (Testing/Temporary/CTestCostData.txt) and prefers those.
 set(_tsun_test_costs
   "RealDems/Look.ReadsAsAnInkPainting/st_helens_1080" 190
+  "Proxy.FourKIsTheSamePaintingLarger_2160" 110
+  "Samples/Proxy.HalfTheSizeIsTheSamePainting/li_river_1080" 35
+  "Samples/Proxy.HalfTheSizeIsTheSamePainting/karakoram_1080" 35
   "BadInputCorpus.EveryCaseIsRefusedCleanly" 150
   "RealDems/StylesApart.EachStyleMeetsItsGoalsAndIsToldFromTheOthers/li_river" 120
   "RealDems/StylesApart.EachStyleMeetsItsGoalsAndIsToldFromTheOthers/karakoram" 117

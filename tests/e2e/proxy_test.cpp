@@ -16,7 +16,9 @@ struct Shot {
   const char* scene;  // under samples/
 };
 
-look::ScaleComparison compare(const Shot& shot, const std::filesystem::path& dir) {
+// SMALL at `small_scale` of 1920x1080, LARGE at twice that.
+look::ScaleComparison compare(const Shot& shot, const std::filesystem::path& dir,
+                              double small_scale = 0.5) {
   const std::string scene = std::string(TSUN_SOURCE_DIR) + "/samples/" + shot.scene;
   auto render = [&](const char* name, const std::string& size) {
     const std::string exr = (dir / (std::string(name) + ".####.exr")).string();
@@ -26,19 +28,16 @@ look::ScaleComparison compare(const Shot& shot, const std::filesystem::path& dir
     EXPECT_EQ(r.status, 0) << r.err;
     return (dir / (std::string(name) + ".0001.exr")).string();
   };
-  const std::string large =
-      render("large", "--set render.width=1920 --set render.height=1080 --set render.scale=1");
-  const std::string small =
-      render("small", "--set render.width=1920 --set render.height=1080 --set render.scale=0.5");
+  const std::string size = "--set render.width=1920 --set render.height=1080 --set render.scale=";
+  const std::string large = render("large", size + std::to_string(2 * small_scale));
+  const std::string small = render("small", size + std::to_string(small_scale));
   return look::compare_scales(look::read_frame(small), look::read_frame(large),
                               look::stroke_names(small), look::stroke_names(large));
 }
 
-class Proxy : public ::testing::TestWithParam<Shot> {};
-
-TEST_P(Proxy, HalfTheSizeIsTheSamePainting) {
-  const look::ScaleComparison c = compare(GetParam(), testing::temp_folder());
-  std::printf("%s: blurred ink difference %.3f, ids %.3f / %.3f, layer means", GetParam().name,
+// Issue 19's goals for two sizes of one painting.
+void expect_same_painting(const char* name, const look::ScaleComparison& c) {
+  std::printf("%s: blurred ink difference %.3f, ids %.3f / %.3f, layer means", name,
               c.blurred_ink_mad, c.ids_small_in_large, c.ids_large_in_small);
   for (const auto& [layer, ratio] : c.layer_mean_ratio)
     std::printf(" %s %.3f", layer.c_str(), ratio);
@@ -54,6 +53,18 @@ TEST_P(Proxy, HalfTheSizeIsTheSamePainting) {
   // The same strokes, named alike.
   EXPECT_GE(c.ids_small_in_large, 0.9);
   EXPECT_GE(c.ids_large_in_small, 0.9);
+}
+
+class Proxy : public ::testing::TestWithParam<Shot> {};
+
+TEST_P(Proxy, HalfTheSizeIsTheSamePainting) {
+  expect_same_painting(GetParam().name, compare(GetParam(), testing::temp_folder()));
+}
+
+// 1920x1080 against 3840x2160 (named _2160: the sanitized suite leaves it to the release run).
+TEST(Proxy, FourKIsTheSamePaintingLarger_2160) {
+  const Shot shot{"li_river_2160", "li_river/li_river_tsun.yaml"};
+  expect_same_painting(shot.name, compare(shot, testing::temp_folder(), 1));
 }
 
 // Named _1080: the sanitized suite leaves the 1920x1080 frames to the release run.
