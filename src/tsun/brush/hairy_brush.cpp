@@ -64,13 +64,27 @@ float painted_footprints(const std::vector<float>& tracks, float beta) {
   return float(width);
 }
 
+// Each bristle's place across the brush (-1 to 1), sorted: bristles on one track share one.
+std::vector<float> bristle_tracks(const BrushParams& brush) {
+  const std::vector<BristleSite> sites = bristle_sites(brush.base_angle, brush.bristles_per_radius);
+  float across_max = 0;
+  for (const BristleSite& s : sites) across_max = std::max(across_max, std::abs(s.across));
+  std::vector<float> tracks;
+  for (const BristleSite& s : sites) tracks.push_back(across_max > 0 ? s.across / across_max : 0);
+  std::sort(tracks.begin(), tracks.end());
+  return tracks;
+}
+
 // painted_footprints at beta from 0 to kBetaTable, a sixteenth apart (past it, it grows as
-// 2 beta: a stroke that wide is covered all across).
+// 2 beta: a stroke that wide is covered all across), for a brush's tracks.
 constexpr float kBetaStep = 1.0f / 16, kBetaTable = 16;
-std::vector<float> footprint_table(const std::vector<float>& tracks) {
+std::vector<float> footprint_table(const BrushParams& brush) {
+  std::vector<float> unique;
+  for (float t : bristle_tracks(brush))
+    if (unique.empty() || t - unique.back() >= 1e-4f) unique.push_back(t);
   std::vector<float> table;
   for (int i = 0; float(i) * kBetaStep <= kBetaTable; ++i)
-    table.push_back(painted_footprints(tracks, float(i) * kBetaStep));
+    table.push_back(painted_footprints(unique, float(i) * kBetaStep));
   return table;
 }
 float footprints_from_table(const std::vector<float>& table, float beta) {
@@ -177,6 +191,14 @@ class TrackNoise {
 
 }  // namespace
 
+void HairyBrush::ready_footprints(const std::vector<Stroke>& strokes) {
+  if (scale_ >= 1) return;  // the canvas's footprint is the model's: no table is read
+  for (const Stroke& s : strokes) {
+    const std::pair<float, int> key{s.brush.base_angle, s.brush.bristles_per_radius};
+    if (!footprint_tables_.count(key)) footprint_tables_.emplace(key, footprint_table(s.brush));
+  }
+}
+
 PreparedStroke HairyBrush::prepare(const Stroke& stroke, int W, int H) const {
   PreparedStroke p;
   p.layer = stroke.layer;
@@ -197,9 +219,7 @@ PreparedStroke HairyBrush::prepare(const Stroke& stroke, int W, int H) const {
   std::vector<BristleSite> sites = bristle_sites(brush.base_angle, brush.bristles_per_radius);
   float across_max = 0;
   for (const BristleSite& s : sites) across_max = std::max(across_max, std::abs(s.across));
-  std::vector<float> tracks;
-  for (const BristleSite& s : sites) tracks.push_back(across_max > 0 ? s.across / across_max : 0);
-  std::sort(tracks.begin(), tracks.end());
+  const std::vector<float> tracks = bristle_tracks(brush);
   float track_gap = 0;
   for (size_t i = 1; i < tracks.size(); ++i)
     track_gap = std::max(track_gap, tracks[i] - tracks[i - 1]);
@@ -241,21 +261,25 @@ PreparedStroke HairyBrush::prepare(const Stroke& stroke, int W, int H) const {
   // Where the canvas's footprint is wider than the model's, each sample lays the model's
   // painted width over the wider one's of its pixels' cover, so a small canvas lays the ink a
   // large one does.
-  std::vector<float> table;
+  const std::vector<float>* table = nullptr;
+  std::vector<float> own_table;  // for a brush ready_footprints() was not given
   for (size_t k = 0; k < p.b.size(); ++k) {
     const float B = p.b[k], rm = p.model_footprint[k], rb = p.footprint[k];
     float share = 1;
     if (rb != rm) {
-      if (table.empty()) {
-        std::vector<float> unique;
-        for (float t : tracks)
-          if (unique.empty() || t - unique.back() >= 1e-4f) unique.push_back(t);
-        table = footprint_table(unique);
+      if (!table) {
+        auto it = footprint_tables_.find({brush.base_angle, brush.bristles_per_radius});
+        if (it != footprint_tables_.end()) {
+          table = &it->second;
+        } else {
+          own_table = footprint_table(brush);
+          table = &own_table;
+        }
       }
       const float Be = std::max(0.0f, B - rm / 2);
-      const float painted = rb * footprints_from_table(table, Be / rb);
+      const float painted = rb * footprints_from_table(*table, Be / rb);
       if (painted > 0)
-        share *= std::min(1.0f, rm * footprints_from_table(table, Be / rm) / painted);
+        share *= std::min(1.0f, rm * footprints_from_table(*table, Be / rm) / painted);
     }
     p.coverage.push_back(share);
   }
@@ -599,7 +623,8 @@ BrushStats paint_tiles(const std::vector<Stroke>& strokes, uint64_t seed, float 
     return strokes[a].layer != strokes[b].layer ? strokes[a].layer < strokes[b].layer
                                                 : strokes[a].id < strokes[b].id;
   });
-  const HairyBrush brush(seed, scale);
+  HairyBrush brush(seed, scale);
+  brush.ready_footprints(strokes);
   std::vector<PreparedStroke> prepared(strokes.size());
   tbb::parallel_for(size_t(0), order.size(), [&](size_t i) {
     prepared[i] = brush.prepare(strokes[order[i]], W, H);

@@ -4,6 +4,8 @@
 // dry-out gaps. Every mark tsun makes goes through paint_strokes().
 #pragma once
 #include <cstdint>
+#include <map>
+#include <utility>
 #include <vector>
 
 #include "tsun/brush/bristle_sums.h"
@@ -71,6 +73,10 @@ class HairyBrush {
   // half-size proxy lays the same ink in the same places; `tsun stroke` and paint2d use 1.
   explicit HairyBrush(uint64_t seed, float scale = 1) : seed_(seed), scale_(scale) {}
 
+  // Works out, once per brush layout, what a canvas under 1080 lines needs to prepare these
+  // strokes (prepare() works it out per stroke for a brush not readied). Before prepare().
+  void ready_footprints(const std::vector<Stroke>& strokes);
+
   PreparedStroke prepare(const Stroke& stroke, int canvas_width, int canvas_height) const;
 
   // Lays the part of the stroke inside `box` on the canvas and returns how many bristle
@@ -81,6 +87,8 @@ class HairyBrush {
  private:
   uint64_t seed_;
   float scale_;
+  // Per brush layout (base_angle, bristles_per_radius): its painted widths over beta.
+  std::map<std::pair<float, int>, std::vector<float>> footprint_tables_;
 };
 
 struct BrushStats {
