@@ -16,4 +16,11 @@ using Box3f = Imath::Box3f;
 inline V3d to_d(const V3f& v) {
   return V3d(v.x, v.y, v.z);
 }
+
+// Lengths on the picture (stroke widths and spacing, the paper's grain, the diffusion's reach)
+// are given for a frame this many lines high; a frame of `lines` scales them by picture_scale.
+constexpr double kReferenceLines = 1080;
+inline double picture_scale(int lines) {
+  return lines / kReferenceLines;
+}
 }  // namespace tsun

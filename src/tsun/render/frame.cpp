@@ -10,6 +10,7 @@
 
 #include "tsun/brush/hairy_brush.h"
 #include "tsun/core/hash.h"
+#include "tsun/core/math.h"
 #include "tsun/output/exr_writer.h"
 #include "tsun/render/ink.h"
 #include "tsun/render/mist.h"
@@ -105,7 +106,7 @@ Shot::Shot(const Scene& scene, const Terrain& terrain, const StyleRegistry& regi
   shading_.fog_luminance = scene.fog.luminance;
   paper_rgb_ = colour.picked_to_working(scene.paper.params().color);
   sheet_ = make_sheet(scene.paper, scene.render.width, scene.render.height,
-                      scene.render.height / 1080.0);
+                      picture_scale(scene.render.height));
   ink_rgb_ = colour.picked_to_working(scene.brush.ink_color);
   scene_hash_ = ContentHash().add(scene.canonical_text).hex();
 }
@@ -216,7 +217,7 @@ RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
   const bool stroke_mattes =
       std::find(matte_types.begin(), matte_types.end(), "stroke") != matte_types.end();
   InkResult ink = lay_ink(strokes, scene.seed, layers, W, H, scene.paper, shot.sheet(),
-                          stroke_mattes, float(H / 1080.0));
+                          stroke_mattes, float(picture_scale(H)));
   stats.bristle_deposits = ink.brush.bristle_deposits;
   stats.diffusion = ink.diffusion;
   timer.done({{"brush", ink.brush_seconds}, {"diffusion", ink.diffusion_seconds}});

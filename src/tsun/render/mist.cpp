@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tsun/core/math.h"
+
 namespace tsun {
 namespace {
 
@@ -49,7 +51,7 @@ Grid<float> mist_factor(const std::vector<MistBand>& bands, const ViewBuffers& v
     }
   }
   // Soften the band's edge over a couple of pixels (at 1080 lines), rows then columns.
-  const int r = std::max(1, int(std::lround(2.0 * H / 1080)));
+  const int r = std::max(1, int(std::lround(2.0 * picture_scale(H))));
   Grid<float> tmp(W, H);
   tbb::parallel_for(0, H, [&](int y) {
     for (int x = 0; x < W; ++x) {

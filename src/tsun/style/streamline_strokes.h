@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "tsun/core/grid.h"
+#include "tsun/core/math.h"
 #include "tsun/core/params.h"
 #include "tsun/style/style.h"
 
@@ -83,7 +84,7 @@ double seed_luminance(const FrameView& f, size_t streamline);
 
 // Widths are given for a 1080-line frame: this scales them to the camera's.
 inline double width_scale(const FrameView& f) {
-  return f.camera.height() / 1080.0;
+  return picture_scale(f.camera.height());
 }
 
 // The width at a depth: `near` up to the nearest distance, falling to near * far_fraction at the

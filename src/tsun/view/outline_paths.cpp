@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "tsun/core/math.h"
 #include "tsun/core/random.h"
 
 namespace tsun {
@@ -212,7 +213,7 @@ std::vector<OutlinePath> find_outline_paths(const TriangleMesh& mesh,
     // 1080 lines): the slivers a hidden sample more or less makes, at another frame size or on
     // the next frame, do not rename the runs after them. Slivers count apart.
     constexpr double kNamedLength = 4;
-    const double named_length = kNamedLength * cam.height() / 1080.0;
+    const double named_length = kNamedLength * picture_scale(cam.height());
     uint64_t named = 0, slivers = 0;
     auto close_run = [&]() {
       if (pending) run.points.push_back(pending_point), run.depth.push_back(pending_depth);
