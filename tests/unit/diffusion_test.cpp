@@ -294,5 +294,35 @@ TEST(Diffusion, SegmentsArriveInOrderAlongTheStroke) {
   EXPECT_GT(early_spread, late_spread * 1.5);
 }
 
+// A half-size frame's paper (issue 19): papels twice as wide, each step four of a 1080-line
+// frame's (diffusion_time_step), so a quarter of the steps. A drop of the same ink per papel
+// spreads as far in the picture and dries as much as on the full sheet, and nothing is lost.
+TEST(Diffusion, AHalfSizeSheetTakesLongerStepsAndSpreadsAsFarInThePicture) {
+  const PaperParams hsuan = preset("hsuan");
+  ASSERT_EQ(diffusion_time_step(1), 1);
+  ASSERT_EQ(diffusion_time_step(2), 1);
+  ASSERT_EQ(diffusion_time_step(0.5), 4);
+  ASSERT_EQ(diffusion_time_step(0.25), kMaxDiffusionTimeStep);
+  const Diffused full = run(hsuan, steps(60), drop(160, 8, 3, 1.5f, 0), 160);
+  DiffusionSettings coarse = steps(60);
+  coarse.time_step = diffusion_time_step(0.5);
+  const Diffused half = run(paper_at_scale(hsuan, 0.5), coarse, drop(80, 4, 3, 1.5f, 0), 80);
+  EXPECT_EQ(half.stats.steps, 15);
+  EXPECT_LT(std::abs(half.stats.carbon_out - half.stats.carbon_in) / half.stats.carbon_in, 1e-4);
+  const double r_full = measure_blot(full.canvas.layer(0), 0.02f).radius;
+  const double r_half = 2 * measure_blot(half.canvas.layer(0), 0.02f).radius;
+  EXPECT_GT(r_full, 10);  // it spread beyond the 8 papels it was laid on
+  EXPECT_NEAR(r_half, r_full, 0.1 * r_full);
+  const double dried_full = full.stats.water_evaporated / full.stats.water_in;
+  const double dried_half = half.stats.water_evaporated / half.stats.water_in;
+  EXPECT_NEAR(dried_half, dried_full, 0.1 * dried_full);
+  std::printf("blot radius %.2f papels at full size, %.2f at half size (x2); dried %.3f, %.3f\n",
+              r_full, r_half, dried_full, dried_half);
+  // The full sheet is still spreading after a quarter of the steps: the match above is not
+  // that of two blots that had both stopped.
+  const Diffused hurried = run(hsuan, steps(15), drop(160, 8, 3, 1.5f, 0), 160);
+  EXPECT_LT(measure_blot(hurried.canvas.layer(0), 0.02f).radius, r_full - 1);
+}
+
 }  // namespace
 }  // namespace tsun

@@ -82,6 +82,12 @@ class InkFlow {
     ran_.assign(tiles, 0), ran_before_.assign(tiles, 0);
     tile_water_.assign(tiles, 0), tile_evaporated_.assign(tiles, 0);
     evaporation_ = params.evaporation * (1 - settings.humidity);
+    refill_ = params.refill;
+    if (settings.time_step != 1) {  // what is left after time_step steps, as one step's share
+      const double dt = settings.time_step;
+      evaporation_ = float(1 - std::pow(1 - double(evaporation_), dt));
+      refill_ = float(1 - std::pow(1 - double(refill_), dt));
+    }
     still_tiles_ = settings.still_tiles;
     for (int k = 0; k < 8; ++k) offset_[k] = long(kNeighbourDy[k]) * S_ + kNeighbourDx[k];
   }
@@ -149,7 +155,7 @@ class InkFlow {
         int wet = 0;
         for (int x = 0; x < w; ++x) {
           const float sw = surface_water[x];
-          share[x] = sw < 1e-4f ? 1.0f : params_.refill;
+          share[x] = sw < 1e-4f ? 1.0f : refill_;
           water[x] += sw * share[x];
           surface_water[x] = sw * (1 - share[x]);
           wet += surface_water[x] > 0;
@@ -649,7 +655,7 @@ class InkFlow {
   const PaperSheet& paper_;
   const PaperParams& params_;
   const int W_, H_, S_, layers_, tiles_x_, tiles_y_;
-  float evaporation_ = 0;
+  float evaporation_ = 0, refill_ = 0;  // per simulated step
   bool still_tiles_ = true;
   long offset_[8];  // index step to each neighbour in the bordered grids
   int cur_ = 0;
@@ -753,8 +759,13 @@ DiffusionStats diffuse(const PaperSheet& paper, const PaperParams& params,
   };
   double laid_water = 0;
   int step = 0;
-  for (; step < settings.max_steps; ++step) {
-    lay_until(uint32_t(step), &laid_water);
+  // Simulated step n stands for the steps [n, n + 1) * time_step: the deposits of its first
+  // half are laid at its start, those of its second half at the next one's (at time step 1,
+  // each step's own).
+  const double dt = settings.time_step;
+  const int steps = dt == 1 ? settings.max_steps : int(std::ceil(settings.max_steps / dt));
+  for (; step < steps; ++step) {
+    lay_until(dt == 1 ? uint32_t(step) : uint32_t(std::ceil((step + 0.5) * dt)) - 1, &laid_water);
     flow.refill();
     flow.step();
     stats.papel_updates += flow.papels_ran();

@@ -22,6 +22,10 @@ struct DiffusionSettings {
   // Tiles where no papel holds free water only evaporate, without working out their flows
   // (the result is the same to the bit; tests turn it off to check that).
   bool still_tiles = true;
+  // Steps above (max_steps, style_delay, a deposit's step) each simulated step stands for: a
+  // frame under 1080 lines takes longer steps over its coarser papels (diffusion_time_step in
+  // paper_params.h). Evaporation and refill per simulated step are those of this many steps.
+  double time_step = 1;
 };
 
 const std::vector<ParamDecl>& diffusion_param_decls();

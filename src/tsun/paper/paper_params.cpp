@@ -1,5 +1,7 @@
 #include "tsun/paper/paper_params.h"
 
+#include <algorithm>
+
 namespace tsun {
 
 const std::vector<ParamDecl>& paper_param_decls() {
@@ -83,15 +85,25 @@ PresetKind paper_presets() {
   return {"papers", "paper preset", paper_param_decls(), "hsuan"};
 }
 
+double diffusion_time_step(double scale) {
+  if (!(scale > 0) || scale >= 1) return 1;
+  return std::min(kMaxDiffusionTimeStep, 1 / (scale * scale));
+}
+
 PaperParams paper_at_scale(PaperParams p, double scale) {
   if (scale == 1 || !(scale > 0)) return p;
   const float s = float(scale);
   p.grain *= s, p.fibre_length *= s, p.weave_period *= s;
   p.fibre_density /= s * s;  // per 100 papels: the same fibres over the picture
-  // Each papel is 1/s of a 1080-line frame's across: to run as far in the picture in the same
-  // steps, the water moves s^2 as fast (the out-flow rate stays at most 1, all the free water).
-  p.flow_base *= s * s, p.flow_diff *= s * s;
-  p.mass_filter /= s * s;  // the same carbon moves at that flow
+  // Each papel is 1/s of a 1080-line frame's across, and each step stands for
+  // diffusion_time_step of its steps: to run as far in the picture, the water moves
+  // s^2 * time step as fast (at most all the free water). Below 1080 lines down to half size
+  // that is the rate as given: the coarser papels take longer steps, not slower flows.
+  const float rate = s * s * float(diffusion_time_step(scale));
+  if (rate != 1) {
+    p.flow_base *= rate, p.flow_diff *= rate;
+    p.mass_filter /= rate;  // the same carbon moves at that flow
+  }
   return p;
 }
 

@@ -43,12 +43,22 @@ struct PaperParams {
 const std::vector<ParamDecl>& paper_param_decls();
 PaperParams paper_params_from(const ParamSet& set);
 
+// How many steps of a 1080-line frame one diffusion step of a frame `scale` times its size
+// stands for. A frame under 1080 lines has coarser papels, so its ink crosses a papel in fewer
+// steps at the same flow: a half-size frame takes 4x longer steps, a quarter of the steps
+// (the diffusion is the largest part of a frame, and a proxy is rendered to be quick). At
+// most kMaxDiffusionTimeStep, so ink laid a few steps before the end still flows about as
+// long; 1 at and above 1080 lines.
+constexpr double kMaxDiffusionTimeStep = 4;
+double diffusion_time_step(double scale);
+
 // The paper as a frame `scale` times a 1080-line frame's size paints it (the scene gives paper
 // for 1080 lines): its grain, fibres and weave measured in the picture, not in papels, and the
-// flow rates times scale^2 so a spread covers the same share of the picture in the same steps
-// (the mass filter over them, so the same carbon moves). A papel cannot send more than all its
-// free water in a step, so on an absorbent paper above 1080 lines the spread falls short where
-// the rate reaches 1. 1: the paper as given (`tsun stroke`, paint2d, `tsun drop`).
+// flow rates times scale^2 * diffusion_time_step(scale), so a spread covers the same share of
+// the picture in the same time (the mass filter over them, so the same carbon moves). A papel
+// cannot send more than all its free water in a step, so on an absorbent paper above 1080 lines
+// the spread falls short where the rate reaches 1. 1: the paper as given (`tsun stroke`,
+// paint2d, `tsun drop`).
 PaperParams paper_at_scale(PaperParams params, double scale);
 
 // Paper presets live in config/papers/.

@@ -15,7 +15,8 @@ InkResult lay_ink(const std::vector<Stroke>& strokes, uint64_t seed,
                   const PaperSheet& sheet, bool shares, float scale) {
   InkResult out{Canvas(W, H, std::move(layer_names)), {}, {}, 0, 0, {}};
   DiffusionSettings settings = setup.diffusion_settings();
-  settings.segment_pixels *= scale;  // pixels at 1080 lines
+  settings.segment_pixels *= scale;                 // pixels at 1080 lines
+  settings.time_step = diffusion_time_step(scale);  // steps at 1080 lines
   auto t0 = std::chrono::steady_clock::now();
   if (!settings.enabled) {
     out.brush = paint_strokes(strokes, seed, out.canvas, scale);
