@@ -14,6 +14,7 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 include(GNUInstallDirs)
 include(cmake/Dependencies.cmake)
+include(cmake/StartupOrder.cmake)
 
 configure_file(src/tsun/version.h.in ${CMAKE_BINARY_DIR}/generated/tsun/version.h @ONLY)
 
@@ -137,6 +138,7 @@ target_link_libraries(tsun PRIVATE tsun_styles tsun_core CLI11::CLI11 nlohmann_j
 # Plugins (plugins/loadable) take tsun's symbols from the executable.
 set_target_properties(tsun PROPERTIES ENABLE_EXPORTS ON)
 target_link_options(tsun PRIVATE -Wl,--whole-archive $<TARGET_FILE:tsun_core> -Wl,--no-whole-archive)
+tsun_startup_order(tsun)  # a quicker process start (cmake/StartupOrder.cmake)
 add_subdirectory(plugins/loadable)
 
 install(TARGETS tsun RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
