@@ -101,6 +101,18 @@ void BM_CopySameArrays(benchmark::State& state) {
 }
 BENCHMARK(BM_CopySameArrays)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// Making the sheet the diffusion runs on: a per-process cost every farm task pays before its
+// first frame (issue 17), at the sample's 1920x1080.
+void BM_MakePaperSheet1080p(benchmark::State& state) {
+  const Scene& scene = frame().shot.scene;
+  for (auto _ : state) {
+    PaperSheet sheet = make_sheet(scene.paper, scene.render.width, scene.render.height, 1);
+    benchmark::DoNotOptimize(sheet.pull_sum.data());
+  }
+  state.counters["papels"] = double(scene.render.width) * scene.render.height;
+}
+BENCHMARK(BM_MakePaperSheet1080p)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 }  // namespace
 }  // namespace tsun::bench
 

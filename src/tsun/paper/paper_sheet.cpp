@@ -28,6 +28,41 @@ float value_noise(uint64_t seed, uint64_t stream, float x, float y, float scale)
   return (a + (b - a) * tx) + ((c + (d - c) * tx) - (a + (b - a) * tx)) * ty;
 }
 
+// value_noise over a W x H sheet with its lattice values made once, each shared by the
+// scale^2 papels around it rather than hashed again for each: the same values and the same
+// blend, so the same noise to the bit. A lattice finer than the papels is not stored.
+class NoiseLattice {
+ public:
+  NoiseLattice(uint64_t seed, uint64_t stream, float scale, int W, int H)
+      : seed_(seed), stream_(stream), scale_(scale) {
+    if (!(scale >= 1) || W <= 0 || H <= 0) return;
+    // value_noise reads lattice points floor(x / scale) and the next, for x up to W - 1.
+    columns_ = int(std::floor(float(W - 1) / scale)) + 2;
+    const int rows = int(std::floor(float(H - 1) / scale)) + 2;
+    values_.resize(size_t(columns_) * size_t(rows));
+    tbb::parallel_for(0, rows, [&](int j) {
+      for (int i = 0; i < columns_; ++i)
+        values_[size_t(j) * columns_ + i] = white(seed, stream, i, j);
+    });
+  }
+  float at(int x, int y) const {
+    if (values_.empty()) return value_noise(seed_, stream_, float(x), float(y), scale_);
+    const float fx = float(x) / scale_, fy = float(y) / scale_;
+    const int ix = int(std::floor(fx)), iy = int(std::floor(fy));
+    float tx = fx - float(ix), ty = fy - float(iy);
+    tx = tx * tx * (3 - 2 * tx), ty = ty * ty * (3 - 2 * ty);
+    const float* row = &values_[size_t(iy) * columns_ + ix];
+    const float a = row[0], b = row[1], c = row[columns_], d = row[columns_ + 1];
+    return (a + (b - a) * tx) + ((c + (d - c) * tx) - (a + (b - a) * tx)) * ty;
+  }
+
+ private:
+  uint64_t seed_, stream_;
+  float scale_;
+  int columns_ = 0;
+  std::vector<float> values_;
+};
+
 // Random fibres (Hsuan paper): straight segments scattered over the sheet, each cell of
 // `cell` papels holding `count` of them, made once per cell and then found per papel by
 // looking at the cells around it.
@@ -119,20 +154,20 @@ PaperSheet make_paper(const PaperParams& pp, int W, int H, uint64_t seed) {
     });
   }
 
+  const NoiseLattice blotch(seed, kBlotch, pp.grain, pp.grain > 0 ? W : 0, H);
+  const NoiseLattice holes(seed, kHole, pp.grain, pp.grain > 0 ? W : 0, H);
   tbb::parallel_for(0, H, [&](int y) {
     for (int x = 0; x < W; ++x) {
       // Eq. 4.1, rand() half papel by papel, half in blotches `grain` across.
       float r = white(seed, kAbsorbency, x, y);
-      if (pp.grain > 0)
-        r = 0.05f * r + 0.95f * value_noise(seed, kBlotch, float(x), float(y), pp.grain);
+      if (pp.grain > 0) r = 0.05f * r + 0.95f * blotch.at(x, y);
       const float on_fibre = lines ? fibre[size_t(y) * W + x].strength : 0.0f;
       const float a = std::clamp(
           pp.absorbency_base + pp.absorbency_var * r + pp.fibre_absorbency * on_fibre, 0.0f, 1.0f);
       const size_t i = p.index(x, y);
       p.absorbency[i] = a;
       // Holes vary with the fibres' spacing, over a few papels rather than papel by papel.
-      const float h = pp.grain > 0 ? value_noise(seed, kHole, float(x), float(y), pp.grain)
-                                   : white(seed, kHole, x, y);
+      const float h = pp.grain > 0 ? holes.at(x, y) : white(seed, kHole, x, y);
       p.hole[i] = pp.hole_base + pp.hole_var * h;
       // Eq. 4.1's premise: the water a papel keeps from the ink passing through it grows with
       // its fibres, Absorbency(p) ~ N ~ Q. So the fibres hold the most, and as the paper dries
@@ -146,6 +181,8 @@ PaperSheet make_paper(const PaperParams& pp, int W, int H, uint64_t seed) {
   float direction_angle[8];
   for (int k = 0; k < 8; ++k)
     direction_angle[k] = std::atan2(float(-kNeighbourDy[k]), float(kNeighbourDx[k]));
+  const bool wandering = pp.fibres == FibreLayout::Random;
+  const NoiseLattice fibre_angle(seed, kFibre, pp.fibre_length, wandering ? W : 0, H);
   tbb::parallel_for(0, H, [&](int y) {
     for (int x = 0; x < W; ++x) {
       const size_t i = p.index(x, y);
@@ -155,8 +192,7 @@ PaperSheet make_paper(const PaperParams& pp, int W, int H, uint64_t seed) {
       float mask[8], mask_sum = 0, absorb[8], absorb_sum = 0;
       float theta = 0;
       if (pp.fibres == FibreLayout::Random) {
-        theta = 2 * std::numbers::pi_v<float> *
-                value_noise(seed, kFibre, float(x), float(y), pp.fibre_length);
+        theta = 2 * std::numbers::pi_v<float> * fibre_angle.at(x, y);
         if (lines && fibre[size_t(y) * W + x].strength > 0) theta = fibre[size_t(y) * W + x].angle;
       }
       const bool over = ((int(x / pp.weave_period) + int(y / pp.weave_period)) & 1) != 0;
