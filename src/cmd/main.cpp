@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <sys/resource.h>
 #include <tbb/global_control.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/task_arena.h>
 #include <unistd.h>
 #include <CLI/CLI.hpp>
@@ -167,17 +168,33 @@ int run_render(const RenderOptions& o) {
   setup.done("scene");
   const Terrain terrain = load_terrain(readers, scene.terrain, log);
   setup.done("terrain");
-  Shot shot(scene, terrain, styles, colour);
-  setup.done("shot");
+  // The shot (its shadow map and paper sheet) and the surface analysis (from its cache) side
+  // by side: neither reads the other. The stats give each its own time.
+  std::optional<Shot> made_shot;
   SurfaceAnalysis surface;
-  if (shot.needs_surface()) {
-    const SurfaceParams sp = surface_params_from(scene.surface);
-    const std::string cache = surface_cache_path(o.cache, surface_cache_key(terrain.mesh, sp));
-    refuse_to_overwrite(cache, inputs);
-    surface = cached_surface_analysis(terrain.mesh, sp, cache, log);
-    shot.set_surface(&surface);
-  }
-  setup.done("surface");
+  const bool needs_surface = Shot::needs_surface(scene, styles);
+  double shot_seconds = 0, surface_seconds = 0;
+  auto seconds_since = [](std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  tbb::parallel_invoke(
+      [&] {
+        const auto t0 = std::chrono::steady_clock::now();
+        made_shot.emplace(scene, terrain, styles, colour);
+        shot_seconds = seconds_since(t0);
+      },
+      [&] {
+        if (!needs_surface) return;
+        const auto t0 = std::chrono::steady_clock::now();
+        const SurfaceParams sp = surface_params_from(scene.surface);
+        const std::string cache = surface_cache_path(o.cache, surface_cache_key(terrain.mesh, sp));
+        refuse_to_overwrite(cache, inputs);
+        surface = cached_surface_analysis(terrain.mesh, sp, cache, log);
+        surface_seconds = seconds_since(t0);
+      });
+  Shot& shot = *made_shot;
+  if (needs_surface) shot.set_surface(&surface);
+  setup.done({{"shot", shot_seconds}, {"surface", surface_seconds}});
 
   nlohmann::json stats;
   stats["tsun_version"] = TSUN_VERSION;

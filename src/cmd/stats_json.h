@@ -48,6 +48,11 @@ class SetupTimer {
     seconds_[stage] = std::chrono::duration<double>(now - last_).count();
     last_ = now;
   }
+  // Stages run side by side up to now, each with its own time.
+  void done(std::initializer_list<std::pair<const char*, double>> stages) {
+    for (const auto& [stage, seconds] : stages) seconds_[stage] = seconds;
+    last_ = std::chrono::steady_clock::now();
+  }
   const nlohmann::json& seconds() const { return seconds_; }
 
  private:

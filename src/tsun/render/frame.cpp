@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/parallel_sort.h>
 
 #include <algorithm>
@@ -100,21 +101,28 @@ Shot::Shot(const Scene& scene, const Terrain& terrain, const StyleRegistry& regi
   shading_.fog = scene.fog.enabled;
   shading_.fog_start = scene.fog.start;
   if (scene.fog.half_distance) shading_.fog_half_distance = *scene.fog.half_distance;
-  if (scene.light.shadows)
-    shading_.shadow = std::make_shared<ShadowMap>(terrain.mesh, shading_.light_direction);
+  // The shadow map and the paper sheet side by side: the shadow map's first pass over the
+  // mesh is one thread's.
+  tbb::parallel_invoke(
+      [&] {
+        if (scene.light.shadows)
+          shading_.shadow = std::make_shared<ShadowMap>(terrain.mesh, shading_.light_direction);
+      },
+      [&] {
+        sheet_ = make_sheet(scene.paper, scene.render.width, scene.render.height,
+                            picture_scale(scene.render.height));
+      });
   near_clip_ = std::max(1e-6, diagonal * 1e-5);
   shading_.fog_luminance = scene.fog.luminance;
   paper_rgb_ = colour.picked_to_working(scene.paper.params().color);
-  sheet_ = make_sheet(scene.paper, scene.render.width, scene.render.height,
-                      picture_scale(scene.render.height));
   ink_rgb_ = colour.picked_to_working(scene.brush.ink_color);
   scene_hash_ = ContentHash().add(scene.canonical_text).hex();
 }
 
-bool Shot::needs_surface() const {
-  for (const ShotStyle& s : styles_)
-    if (s.info->needs_surface) return true;
-  return !scene_.render.debug_layers.empty();
+bool Shot::needs_surface(const Scene& scene, const StyleRegistry& styles) {
+  for (const StyleInstance& inst : scene.styles)
+    if (const StyleInfo* info = styles.find(inst.style); info && info->needs_surface) return true;
+  return !scene.render.debug_layers.empty();
 }
 
 CameraPose Shot::camera_pose(int frame) const {

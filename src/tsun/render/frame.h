@@ -48,9 +48,9 @@ class Shot {
   V3f ink_rgb() const { return ink_rgb_; }
   const std::string& scene_hash() const { return scene_hash_; }
   const PaperSheet& sheet() const { return sheet_; }  // made once: the same on every frame
-  // Whether the styles or the debug layers need the surface analysis; the caller makes it
-  // (from the cache) and hands it over.
-  bool needs_surface() const;
+  // Whether the scene's styles or debug layers need the surface analysis; the caller makes it
+  // (from the cache, while the shot is made: neither reads the other) and hands it over.
+  static bool needs_surface(const Scene& scene, const StyleRegistry& styles);
   void set_surface(const SurfaceAnalysis* surface) { surface_ = surface; }
   const SurfaceAnalysis* surface() const { return surface_; }
 
