@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
 #include <cstring>
@@ -76,7 +77,7 @@ class InkFlow {
     surface_carbon_.assign(size_t(layers) * kClasses, {});
     on_surface_.assign(size_t(layers) * kClasses, {});
     const size_t tiles = size_t(tiles_x_) * tiles_y_;
-    wet_.assign(tiles, 0), surface_.assign(tiles, 0);
+    wet_.assign(tiles, 0), surface_.assign(tiles, 0), surface_rows_.assign(tiles, 0);
     flowing_.assign(tiles, 0), synced_.assign(tiles, 0);
     traffic_.assign(tiles, {});
     ran_.assign(tiles, 0), ran_before_.assign(tiles, 0);
@@ -137,6 +138,7 @@ class InkFlow {
       synced_[t] = 0;
     }
     wet_[t] = 1, surface_[t] = 1;
+    surface_rows_[t] |= 1u << unsigned(y % kTile);
   }
 
   // Ink refilling (4.4.3): each step the paper takes `refill` of what is left on the surface,
@@ -148,7 +150,14 @@ class InkFlow {
       Traffic& traffic = traffic_[t];
       bool left = false;
       std::vector<uint8_t> plane_left(surface_carbon_.size(), 0);
-      for_rows(t, [&](size_t row, int w) {
+      // Only the rows that may hold ink on the surface: the others are all zero, and the
+      // work below would leave them as they are.
+      const int x0 = int(t % tiles_x_) * kTile, y0 = int(t / tiles_x_) * kTile;
+      const int w = tile_width(t);
+      for (uint32_t rows = surface_rows_[t]; rows != 0; rows &= rows - 1) {
+        const int r = std::countr_zero(rows);
+        const size_t row = paper_.index(x0, y0 + r);
+        bool row_left = false;
         float* water = water_[cur_].data() + row;
         float* surface_water = surface_water_.data() + row;
         float share[kTile];
@@ -161,6 +170,7 @@ class InkFlow {
           wet += surface_water[x] > 0;
         }
         left = left || wet > 0;
+        row_left = wet > 0;
         traffic.refill += uint32_t(w);
         for (size_t plane = 0; plane < surface_carbon_.size(); ++plane) {
           if (surface_carbon_[plane].empty() || !on_surface_[plane][t]) continue;
@@ -175,8 +185,10 @@ class InkFlow {
             inked += surface[x] > 0;
           }
           plane_left[plane] = plane_left[plane] || inked > 0;
+          row_left = row_left || inked > 0;
         }
-      });
+        if (!row_left) surface_rows_[t] &= ~(1u << unsigned(r));
+      }
       // A plane with nothing left on this tile's surface is not looked at again.
       for (size_t plane = 0; plane < surface_carbon_.size(); ++plane) {
         if (!surface_carbon_[plane].empty() && on_surface_[plane][t] && !plane_left[plane])
@@ -665,6 +677,8 @@ class InkFlow {
   std::vector<std::vector<float>> surface_carbon_;
   std::vector<std::vector<uint8_t>> on_surface_;  // [plane][tile]: surface carbon may be there
   std::vector<uint8_t> wet_, surface_, flowing_, ran_, ran_before_;
+  std::vector<uint32_t> surface_rows_;  // per tile: bit r, row r may hold ink on the surface
+  static_assert(kTile <= 32, "a tile's rows are the bits of a uint32_t");
   // Per tile: both buffers hold the same carbon (set by a still step that copied it; cleared
   // by a step that moved it, and by ink laid or refilled there).
   std::vector<uint8_t> synced_;
