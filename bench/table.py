@@ -81,6 +81,7 @@ def render(name, scene, args, cache, fresh=False, threads=0):
            "mesh": t["mesh_seconds"], "shot": setup["shot"], "surface": setup["surface"]}
     for k in FRAME + ["write"]:
         row[k] = f.get(k, 0.0)
+    row["diffusion_steps"] = s["frames"][0].get("diffusion_steps", 0)
     row["frame"] = sum(row[k] for k in FRAME)
     row["outside"] = (whole - row["frame"]) / whole
     return row
@@ -242,6 +243,13 @@ def main():
             e = slope(xs, [r[k] for r in rs])
             if e is not None:
                 exps.append(f"{k} {e:.2f}")
+        # A frame under 1080 lines diffuses in fewer, longer steps (diffusion_time_step), so
+        # its diffusion is cheaper than its pixels alone say: the cost of a simulated step
+        # is the figure that shows how the work grows with the papels.
+        if label == "pixels" and all(r["diffusion_steps"] > 0 for r in rs):
+            e = slope(xs, [r["diffusion"] / r["diffusion_steps"] for r in rs])
+            if e is not None:
+                exps.append(f"diffusion per simulated step {e:.2f}")
         lines.append(f"- Growth against {label} (exponent of a power-law fit, goal 1.1 at "
                      f"most): " + ", ".join(exps) + ".")
     lines.append(f"- Cryptomatte (style, region and stroke) on the four-style 1920x1080 frame, "
