@@ -4,7 +4,8 @@
 # (Testing/Temporary/CTestCostData.txt) and prefers those.
 set(_tsun_test_costs
   "RealDems/Look.ReadsAsAnInkPainting/st_helens_1080" 190
-  "Proxy.FourKIsTheSamePaintingLarger_2160" 110
+  "Samples/FourK.IsTheSamePaintingLarger/li_river_2160" 110
+  "Samples/FourK.IsTheSamePaintingLarger/karakoram_2160" 110
   "Samples/Proxy.HalfTheSizeIsTheSamePainting/li_river_1080" 35
   "Samples/Proxy.HalfTheSizeIsTheSamePainting/karakoram_1080" 35
   "BadInputCorpus.EveryCaseIsRefusedCleanly" 150

@@ -61,11 +61,17 @@ TEST_P(Proxy, HalfTheSizeIsTheSamePainting) {
   expect_same_painting(GetParam().name, compare(GetParam(), testing::temp_folder()));
 }
 
-// 1920x1080 against 3840x2160 (named _2160: the sanitized suite leaves it to the release run).
-TEST(Proxy, FourKIsTheSamePaintingLarger_2160) {
-  const Shot shot{"li_river_2160", "li_river/li_river_tsun.yaml"};
-  expect_same_painting(shot.name, compare(shot, testing::temp_folder(), 1));
+// 1920x1080 against 3840x2160 (named _2160: the sanitized suite leaves them to the release run).
+class FourK : public ::testing::TestWithParam<Shot> {};
+
+TEST_P(FourK, IsTheSamePaintingLarger) {
+  expect_same_painting(GetParam().name, compare(GetParam(), testing::temp_folder(), 1));
 }
+
+INSTANTIATE_TEST_SUITE_P(Samples, FourK,
+                         ::testing::Values(Shot{"li_river_2160", "li_river/li_river_tsun.yaml"},
+                                           Shot{"karakoram_2160", "karakoram/karakoram.yaml"}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 // Named _1080: the sanitized suite leaves the 1920x1080 frames to the release run.
 INSTANTIATE_TEST_SUITE_P(Samples, Proxy,

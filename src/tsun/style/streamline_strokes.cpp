@@ -337,12 +337,15 @@ std::vector<ScreenRun> visible_runs(const FrameView& f, const Region& region,
             depth = float((p - cam.position()).length());
             // Against the farthest surface around the pixel: a point on a slope seen edge-on
             // lies deeper than the pixel's centre, and one pixel's sample would make it flicker.
-            // Around: the 3x3 pixels at 1080 lines and more; on a smaller frame, whose pixels
-            // are wider, the 2x2 whose centres surround the point, about as much of the picture.
+            // Around: the 3x3 pixels at 1080 lines, as much of the picture on a larger frame
+            // (5x5 at 2160 lines); on a smaller frame, whose pixels are wider, the 2x2 whose
+            // centres surround the point, about as much of the picture.
             float d = f.view.depth.at(x, y);
             const bool coarse = scale < 0.75;
-            const int bx = coarse ? int(std::floor(q.x - 0.5)) - x : -1,
-                      by = coarse ? int(std::floor(q.y - 0.5)) - y : -1, span = coarse ? 1 : 2;
+            const int reach = coarse ? 0 : std::max(1, int(std::lround(scale)));
+            const int bx = coarse ? int(std::floor(q.x - 0.5)) - x : -reach,
+                      by = coarse ? int(std::floor(q.y - 0.5)) - y : -reach,
+                      span = coarse ? 1 : 2 * reach;
             if (std::isfinite(d))
               for (int dy = by; dy <= by + span; ++dy)
                 for (int dx = bx; dx <= bx + span; ++dx) {
