@@ -30,6 +30,7 @@ import tempfile
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TSUN = os.path.join(ROOT, "build", "bin", "tsun")
 OUT = os.path.join(ROOT, "bench", "out")
+MATTE_PAIRS = 7  # alternating pairs for the mattes' cost
 FOUR = os.path.join(ROOT, "samples", "li_river", "li_river_tsun.yaml")
 OUTLINE = os.path.join(ROOT, "samples", "li_river", "li_river.yaml")
 
@@ -180,17 +181,20 @@ def main():
     two = by_size[1]
     outline = run("outline 1920x1080 L0", OUTLINE, size(1920, 1080), c0)
     # What the Cryptomatte mattes cost (issue 18): the frame without and with all three types,
-    # in alternating pairs, as one run each is within this machine's noise; the median of each.
+    # in alternating pairs, as one run each is within this machine's noise (a pair's ratio
+    # ranges over +-15%); the median of each, and the median of the pairs' ratios.
     mattes = ["--set", "output.cryptomatte=[style,region,stroke]"]
     plain, matted = [], []
-    for _ in range(3):
+    for _ in range(MATTE_PAIRS):
         plain.append(render("four-style 1920x1080 L0, no mattes", FOUR, size(1920, 1080), c0))
         matted.append(render("four-style 1920x1080 L0, style, region and stroke mattes", FOUR,
                              size(1920, 1080) + mattes, c0))
-    plain, matted = (sorted(rs, key=lambda r: r["whole"])[1] for rs in (plain, matted))
+    pair_ratios = sorted(m["whole"] / p["whole"] for p, m in zip(plain, matted))
+    matte_pair_ratio = pair_ratios[len(pair_ratios) // 2]
+    plain, matted = (sorted(rs, key=lambda r: r["whole"])[len(rs) // 2] for rs in (plain, matted))
     for r in (plain, matted):
-        print(f"  {r['case']} (median of 3): {r['whole']:.2f} s, {r['peak_mib']:.0f} MiB",
-              flush=True)
+        print(f"  {r['case']} (median of {MATTE_PAIRS}): {r['whole']:.2f} s, "
+              f"{r['peak_mib']:.0f} MiB", flush=True)
         rows.append(r)
     levels = [first]
     for n in [1] + ([] if a.quick else [2]):
@@ -253,8 +257,9 @@ def main():
         lines.append(f"- Growth against {label} (exponent of a power-law fit, goal 1.1 at "
                      f"most): " + ", ".join(exps) + ".")
     lines.append(f"- Cryptomatte (style, region and stroke) on the four-style 1920x1080 frame, "
-                 f"medians of 3 alternating pairs: whole {matted['whole']:.2f} s against "
-                 f"{plain['whole']:.2f} s, {matted['whole'] / plain['whole'] - 1:+.0%}; frame and "
+                 f"medians of {MATTE_PAIRS} alternating pairs: whole {matted['whole']:.2f} s "
+                 f"against {plain['whole']:.2f} s, {matted['whole'] / plain['whole'] - 1:+.0%} "
+                 f"(the pairs' median ratio {matte_pair_ratio - 1:+.0%}); frame and "
                  f"write {matted['frame'] + matted['write']:.2f} s against "
                  f"{plain['frame'] + plain['write']:.2f} s, "
                  f"{(matted['frame'] + matted['write']) / (plain['frame'] + plain['write']) - 1:+.0%}"
