@@ -26,7 +26,7 @@ function(tsun_startup_order target)
   endif()
   set(first "")
   foreach(name IN LISTS TSUN_STARTUP_FIRST)
-    string(REPLACE "+" "\\+" pattern "${name}")
+    string(REPLACE "." "\\." pattern "${name}")  # the names hold dots, no other regex sign
     if(loaded MATCHES "[\t ]lib${pattern}\\.so[^ ]* => ([^ ]+)")
       list(APPEND first "${CMAKE_MATCH_1}")
     elseif(name STREQUAL "OpenImageIO")

@@ -64,15 +64,25 @@ float painted_footprints(const std::vector<float>& tracks, float beta) {
   return float(width);
 }
 
-// Each bristle's place across the brush (-1 to 1), sorted: bristles on one track share one.
-std::vector<float> bristle_tracks(const BrushParams& brush) {
-  const std::vector<BristleSite> sites = bristle_sites(brush.base_angle, brush.bristles_per_radius);
+// The largest distance of a bristle across the brush: the bristles' places are given over it.
+float across_extent(const std::vector<BristleSite>& sites) {
   float across_max = 0;
   for (const BristleSite& s : sites) across_max = std::max(across_max, std::abs(s.across));
+  return across_max;
+}
+
+// Each bristle's place across the brush (-1 to 1), sorted: bristles on one track share one.
+std::vector<float> bristle_tracks(const std::vector<BristleSite>& sites) {
+  const float across_max = across_extent(sites);
   std::vector<float> tracks;
   for (const BristleSite& s : sites) tracks.push_back(across_max > 0 ? s.across / across_max : 0);
   std::sort(tracks.begin(), tracks.end());
   return tracks;
+}
+
+// What a brush's bristle layout is known by: the painted-width tables are kept per layout.
+std::pair<float, int> brush_layout(const BrushParams& brush) {
+  return {brush.base_angle, brush.bristles_per_radius};
 }
 
 // painted_footprints at beta from 0 to kBetaTable, a sixteenth apart (past it, it grows as
@@ -80,7 +90,7 @@ std::vector<float> bristle_tracks(const BrushParams& brush) {
 constexpr float kBetaStep = 1.0f / 16, kBetaTable = 16;
 std::vector<float> footprint_table(const BrushParams& brush) {
   std::vector<float> unique;
-  for (float t : bristle_tracks(brush))
+  for (float t : bristle_tracks(bristle_sites(brush.base_angle, brush.bristles_per_radius)))
     if (unique.empty() || t - unique.back() >= 1e-4f) unique.push_back(t);
   std::vector<float> table;
   for (int i = 0; float(i) * kBetaStep <= kBetaTable; ++i)
@@ -194,7 +204,7 @@ class TrackNoise {
 void HairyBrush::ready_footprints(const std::vector<Stroke>& strokes) {
   if (scale_ >= 1) return;  // the canvas's footprint is the model's: no table is read
   for (const Stroke& s : strokes) {
-    const std::pair<float, int> key{s.brush.base_angle, s.brush.bristles_per_radius};
+    const std::pair<float, int> key = brush_layout(s.brush);
     if (!footprint_tables_.count(key)) footprint_tables_.emplace(key, footprint_table(s.brush));
   }
 }
@@ -217,9 +227,8 @@ PreparedStroke HairyBrush::prepare(const Stroke& stroke, int W, int H) const {
   // Bristle footprint radius: from the spacing of the bristle tracks and the water in the
   // brush (wet effect mu): a wet brush's tracks merge into a smooth stroke, a dry one's show.
   std::vector<BristleSite> sites = bristle_sites(brush.base_angle, brush.bristles_per_radius);
-  float across_max = 0;
-  for (const BristleSite& s : sites) across_max = std::max(across_max, std::abs(s.across));
-  const std::vector<float> tracks = bristle_tracks(brush);
+  const float across_max = across_extent(sites);
+  const std::vector<float> tracks = bristle_tracks(sites);
   float track_gap = 0;
   for (size_t i = 1; i < tracks.size(); ++i)
     track_gap = std::max(track_gap, tracks[i] - tracks[i - 1]);
@@ -268,7 +277,7 @@ PreparedStroke HairyBrush::prepare(const Stroke& stroke, int W, int H) const {
     float share = 1;
     if (rb != rm) {
       if (!table) {
-        auto it = footprint_tables_.find({brush.base_angle, brush.bristles_per_radius});
+        auto it = footprint_tables_.find(brush_layout(brush));
         if (it != footprint_tables_.end()) {
           table = &it->second;
         } else {

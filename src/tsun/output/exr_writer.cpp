@@ -78,10 +78,10 @@ void write_exr(const std::string& path, int width, int height,
   // Interleaved a strip of rows at a time: the whole frame interleaved would be another copy of
   // every channel (400 MB at 1080p with the Cryptomatte layers). 64 rows are whole blocks of
   // most EXR compressions (16 or 32 rows; OpenEXR gathers DWAB's 256), so OpenEXR still
-  // compresses them in parallel, and
-  // with the 36 Cryptomatte channels a strip (30 MB at 1080p) stays nearer the caches than 128
-  // rows: the four-style 1080p frame's write with all three mattes 3.07-3.38 s at 128 rows,
-  // 2.76-2.98 s at 64 and 3.02-3.06 s at 32 (three alternating runs); without mattes the same.
+  // compresses them in parallel, and with the 36 Cryptomatte channels a strip (30 MB at 1080p)
+  // stays nearer the caches than 128 rows: the four-style 1080p frame's write with all three
+  // mattes 3.07-3.38 s at 128 rows, 2.76-2.98 s at 64 and 3.02-3.06 s at 32 (three alternating
+  // runs); without mattes the same.
   constexpr int kStrip = 64;
   const size_t plain = channels.size(), nc = plain + grouped;
   std::vector<float> strip(size_t(width) * std::min(height, kStrip) * nc);

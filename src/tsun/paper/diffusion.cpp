@@ -77,7 +77,7 @@ class InkFlow {
     surface_carbon_.assign(size_t(layers) * kClasses, {});
     on_surface_.assign(size_t(layers) * kClasses, {});
     const size_t tiles = size_t(tiles_x_) * tiles_y_;
-    wet_.assign(tiles, 0), surface_.assign(tiles, 0), surface_rows_.assign(tiles, 0);
+    wet_.assign(tiles, 0), surface_rows_.assign(tiles, 0);
     flowing_.assign(tiles, 0), synced_.assign(tiles, 0);
     traffic_.assign(tiles, {});
     ran_.assign(tiles, 0), ran_before_.assign(tiles, 0);
@@ -137,18 +137,17 @@ class InkFlow {
       inked_[plane][t] = 1;
       synced_[t] = 0;
     }
-    wet_[t] = 1, surface_[t] = 1;
+    wet_[t] = 1;
     surface_rows_[t] |= 1u << unsigned(y % kTile);
   }
 
   // Ink refilling (4.4.3): each step the paper takes `refill` of what is left on the surface,
   // and all of it once that is very little.
   void refill() {
-    tbb::parallel_for(size_t(0), surface_.size(), [&](size_t t) {
-      if (!surface_[t]) return;
+    tbb::parallel_for(size_t(0), surface_rows_.size(), [&](size_t t) {
+      if (!surface_rows_[t]) return;
       synced_[t] = 0;  // surface carbon sinks into this buffer's papels
       Traffic& traffic = traffic_[t];
-      bool left = false;
       std::vector<uint8_t> plane_left(surface_carbon_.size(), 0);
       // Only the rows that may hold ink on the surface: the others are all zero, and the
       // work below would leave them as they are.
@@ -169,7 +168,6 @@ class InkFlow {
           surface_water[x] = sw * (1 - share[x]);
           wet += surface_water[x] > 0;
         }
-        left = left || wet > 0;
         row_left = wet > 0;
         traffic.refill += uint32_t(w);
         for (size_t plane = 0; plane < surface_carbon_.size(); ++plane) {
@@ -193,9 +191,7 @@ class InkFlow {
       for (size_t plane = 0; plane < surface_carbon_.size(); ++plane) {
         if (!surface_carbon_[plane].empty() && on_surface_[plane][t] && !plane_left[plane])
           on_surface_[plane][t] = 0;
-        left = left || plane_left[plane];
       }
-      surface_[t] = left;
       wet_[t] = 1;
     });
   }
@@ -229,7 +225,7 @@ class InkFlow {
       for (size_t t = 0; t < wet_.size(); ++t)
         inked_[plane][t] |= inked_next_[plane * wet_.size() + t];
     for (size_t t = 0; t < wet_.size(); ++t)
-      if (ran_[t]) wet_[t] = tile_water_[t] > 0 || surface_[t];
+      if (ran_[t]) wet_[t] = tile_water_[t] > 0 || surface_rows_[t] != 0;
   }
 
   double water() const {
@@ -265,16 +261,16 @@ class InkFlow {
     return false;
   }
   bool surface_left() const {
-    for (uint8_t s : surface_)
-      if (s) return true;
+    for (uint32_t rows : surface_rows_)
+      if (rows) return true;
     return false;
   }
 
   // The end: what is still on the surface sinks in where it is; the canvas gets the density
   // of each layer and the water left.
   void finish(Canvas& canvas, DiffusionStats& stats) {
-    tbb::parallel_for(size_t(0), surface_.size(), [&](size_t t) {  // tiles share no papel
-      if (surface_[t])
+    tbb::parallel_for(size_t(0), surface_rows_.size(), [&](size_t t) {  // tiles share no papel
+      if (surface_rows_[t])
         for_papels(t, [&](size_t i) {
           water_[cur_][i] += surface_water_[i], surface_water_[i] = 0;
           for (size_t plane = 0; plane < surface_carbon_.size(); ++plane)
@@ -676,8 +672,9 @@ class InkFlow {
   std::vector<float> surface_water_;
   std::vector<std::vector<float>> surface_carbon_;
   std::vector<std::vector<uint8_t>> on_surface_;  // [plane][tile]: surface carbon may be there
-  std::vector<uint8_t> wet_, surface_, flowing_, ran_, ran_before_;
-  std::vector<uint32_t> surface_rows_;  // per tile: bit r, row r may hold ink on the surface
+  std::vector<uint8_t> wet_, flowing_, ran_, ran_before_;
+  // Per tile: bit r, row r may hold ink on the surface (none: the tile has none there).
+  std::vector<uint32_t> surface_rows_;
   static_assert(kTile <= 32, "a tile's rows are the bits of a uint32_t");
   // Per tile: both buffers hold the same carbon (set by a still step that copied it; cleared
   // by a step that moved it, and by ink laid or refilled there).
@@ -777,9 +774,9 @@ DiffusionStats diffuse(const PaperSheet& paper, const PaperParams& params,
   // half are laid at its start, those of its second half at the next one's (at time step 1,
   // each step's own).
   const double dt = settings.time_step;
-  const int steps = dt == 1 ? settings.max_steps : int(std::ceil(settings.max_steps / dt));
+  const int steps = int(std::ceil(settings.max_steps / dt));
   for (; step < steps; ++step) {
-    lay_until(dt == 1 ? uint32_t(step) : uint32_t(std::ceil((step + 0.5) * dt)) - 1, &laid_water);
+    lay_until(uint32_t(std::ceil((step + 0.5) * dt)) - 1, &laid_water);
     flow.refill();
     flow.step();
     stats.papel_updates += flow.papels_ran();

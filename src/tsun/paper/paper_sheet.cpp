@@ -17,15 +17,30 @@ float white(uint64_t seed, uint64_t stream, int x, int y) {
   return float(random_uniform({seed, stream, uint64_t(uint32_t(x)), uint64_t(uint32_t(y))}));
 }
 
-// Smooth value noise in [0, 1): random values on a lattice `scale` papels apart, blended.
-float value_noise(uint64_t seed, uint64_t stream, float x, float y, float scale) {
+// Where (x, y) falls among lattice points `scale` papels apart: the point below and left of it,
+// and the smoothed fractions of the way to the next.
+struct LatticeSpot {
+  int ix, iy;
+  float tx, ty;
+};
+LatticeSpot lattice_spot(float x, float y, float scale) {
   const float fx = x / scale, fy = y / scale;
   const int ix = int(std::floor(fx)), iy = int(std::floor(fy));
   float tx = fx - float(ix), ty = fy - float(iy);
   tx = tx * tx * (3 - 2 * tx), ty = ty * ty * (3 - 2 * ty);
-  const float a = white(seed, stream, ix, iy), b = white(seed, stream, ix + 1, iy);
-  const float c = white(seed, stream, ix, iy + 1), d = white(seed, stream, ix + 1, iy + 1);
-  return (a + (b - a) * tx) + ((c + (d - c) * tx) - (a + (b - a) * tx)) * ty;
+  return {ix, iy, tx, ty};
+}
+// The four lattice values around a spot (a at ix, iy; b right of it, c below, d below right),
+// blended.
+float blend(const LatticeSpot& l, float a, float b, float c, float d) {
+  return (a + (b - a) * l.tx) + ((c + (d - c) * l.tx) - (a + (b - a) * l.tx)) * l.ty;
+}
+
+// Smooth value noise in [0, 1): random values on a lattice `scale` papels apart, blended.
+float value_noise(uint64_t seed, uint64_t stream, float x, float y, float scale) {
+  const LatticeSpot l = lattice_spot(x, y, scale);
+  return blend(l, white(seed, stream, l.ix, l.iy), white(seed, stream, l.ix + 1, l.iy),
+               white(seed, stream, l.ix, l.iy + 1), white(seed, stream, l.ix + 1, l.iy + 1));
 }
 
 // value_noise over a W x H sheet with its lattice values made once, each shared by the
@@ -47,13 +62,9 @@ class NoiseLattice {
   }
   float at(int x, int y) const {
     if (values_.empty()) return value_noise(seed_, stream_, float(x), float(y), scale_);
-    const float fx = float(x) / scale_, fy = float(y) / scale_;
-    const int ix = int(std::floor(fx)), iy = int(std::floor(fy));
-    float tx = fx - float(ix), ty = fy - float(iy);
-    tx = tx * tx * (3 - 2 * tx), ty = ty * ty * (3 - 2 * ty);
-    const float* row = &values_[size_t(iy) * columns_ + ix];
-    const float a = row[0], b = row[1], c = row[columns_], d = row[columns_ + 1];
-    return (a + (b - a) * tx) + ((c + (d - c) * tx) - (a + (b - a) * tx)) * ty;
+    const LatticeSpot l = lattice_spot(float(x), float(y), scale_);
+    const float* row = &values_[size_t(l.iy) * columns_ + l.ix];
+    return blend(l, row[0], row[1], row[columns_], row[columns_ + 1]);
   }
 
  private:
