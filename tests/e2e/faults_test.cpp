@@ -140,8 +140,11 @@ void expect_quick_clean_stop(int sig, bool while_writing) {
   const fs::path out = dir / ("out" + std::to_string(sig));
   fs::create_directories(out);
   bool sent = false;
+  // Sent while rendering, 1.5 s in: enough frames that the render is still going then (three
+  // of these small frames take about a second now).
+  const std::string frames = while_writing ? "1-3" : "1-24";
   for (int attempt = 0; attempt < 5 && !sent; ++attempt) {
-    const pid_t pid = start(shot_args(out / "f.####.exr", "1-3"), dir);
+    const pid_t pid = start(shot_args(out / "f.####.exr", frames), dir);
     if (while_writing) {
       sent = wait_for_temporary(pid, out, 120);
     } else {
