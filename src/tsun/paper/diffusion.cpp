@@ -269,14 +269,21 @@ class InkFlow {
   // The end: what is still on the surface sinks in where it is; the canvas gets the density
   // of each layer and the water left.
   void finish(Canvas& canvas, DiffusionStats& stats) {
+    // Only the rows that may hold ink on the surface (the others hold none), a plane at a time.
     tbb::parallel_for(size_t(0), surface_rows_.size(), [&](size_t t) {  // tiles share no papel
-      if (surface_rows_[t])
-        for_papels(t, [&](size_t i) {
-          water_[cur_][i] += surface_water_[i], surface_water_[i] = 0;
-          for (size_t plane = 0; plane < surface_carbon_.size(); ++plane)
-            if (!surface_carbon_[plane].empty())
-              carbon_[cur_][plane][i] += surface_carbon_[plane][i], surface_carbon_[plane][i] = 0;
-        });
+      const int x0 = int(t % tiles_x_) * kTile, y0 = int(t / tiles_x_) * kTile;
+      const int w = tile_width(t);
+      auto sink = [&](float* paper, float* surface) {
+        for (int x = 0; x < w; ++x) paper[x] += surface[x], surface[x] = 0;
+      };
+      for (uint32_t rows = surface_rows_[t]; rows != 0; rows &= rows - 1) {
+        const size_t row = paper_.index(x0, y0 + std::countr_zero(rows));
+        sink(water_[cur_].data() + row, surface_water_.data() + row);
+        for (size_t plane = 0; plane < surface_carbon_.size(); ++plane)
+          if (!surface_carbon_[plane].empty())
+            sink(carbon_[cur_][plane].data() + row, surface_carbon_[plane].data() + row);
+      }
+      surface_rows_[t] = 0;
     });
     const float inv_capacity = 1 / params_.capacity;
     // Rows in parallel, each row's sums kept apart and added in the order one thread would
@@ -317,15 +324,6 @@ class InkFlow {
   size_t tile_of(int x, int y) const { return size_t(y / kTile) * tiles_x_ + size_t(x / kTile); }
   int tile_width(size_t t) const { return std::min(kTile, W_ - int(t % tiles_x_) * kTile); }
   int tile_height(size_t t) const { return std::min(kTile, H_ - int(t / tiles_x_) * kTile); }
-
-  template <typename F>
-  void for_papels(size_t t, F&& f) const {
-    const int x0 = int(t % tiles_x_) * kTile, y0 = int(t / tiles_x_) * kTile;
-    for (int y = y0; y < y0 + tile_height(t); ++y) {
-      const size_t row = paper_.index(x0, y);
-      for (int x = 0; x < tile_width(t); ++x) f(row + size_t(x));
-    }
-  }
 
   // The flow fractions of one tile and the papels around it, worked out where they are used
   // so they never travel through memory: [direction][local papel]. Local column lx is paper
