@@ -78,6 +78,7 @@ class InkFlow {
     on_surface_.assign(size_t(layers) * kClasses, {});
     const size_t tiles = size_t(tiles_x_) * tiles_y_;
     wet_.assign(tiles, 0), surface_rows_.assign(tiles, 0);
+    agree_rows_.assign(tiles, 0), agree_planes_.assign(tiles, 0);
     flowing_.assign(tiles, 0), synced_.assign(tiles, 0);
     traffic_.assign(tiles, {});
     ran_.assign(tiles, 0), ran_before_.assign(tiles, 0);
@@ -139,6 +140,7 @@ class InkFlow {
     }
     wet_[t] = 1;
     surface_rows_[t] |= 1u << unsigned(y % kTile);
+    agree_rows_[t] &= ~(1u << unsigned(y % kTile));
   }
 
   // Ink refilling (4.4.3): each step the paper takes `refill` of what is left on the surface,
@@ -156,6 +158,7 @@ class InkFlow {
       for (uint32_t rows = surface_rows_[t]; rows != 0; rows &= rows - 1) {
         const int r = std::countr_zero(rows);
         const size_t row = paper_.index(x0, y0 + r);
+        agree_rows_[t] &= ~(1u << unsigned(r));  // its carbon sinks into this buffer only
         bool row_left = false;
         float* water = water_[cur_].data() + row;
         float* surface_water = surface_water_.data() + row;
@@ -216,8 +219,9 @@ class InkFlow {
       flowing_[t] = 0;
       if (ran_[t]) {
         flow_tile(t);
-      } else if (ran_before_[t]) {
-        copy_tile(t);  // the other buffer of a tile that stopped running is a step behind
+      } else {
+        agree_rows_[t] = 0;
+        if (ran_before_[t]) copy_tile(t);  // a tile that stopped running: its other buffer is a step behind
       }
     });
     cur_ = 1 - cur_;
@@ -466,6 +470,7 @@ class InkFlow {
       if (planes[plane]) inked_next_[plane * wet_.size() + t] = 1;
     }
     if (still_tiles_ && still(t)) {
+      agree_rows_[t] = 0;
       still_tile(t, planes);
       return;
     }
@@ -491,6 +496,15 @@ class InkFlow {
       if (planes[plane] && !carbon_[cur_][plane].empty())
         used[plane % kClasses] = true, ++carbon_planes;
     traffic_[t].carbon += carbon_planes * uint32_t(w * tile_height(t));
+    // The rows whose carbon both buffers hold alike, as the last step left them: valid only for
+    // the same planes.
+    uint64_t plane_bits = 0;
+    for (size_t plane = 0; plane < planes.size() && plane < 64; ++plane)
+      plane_bits |= uint64_t(planes[plane] && !carbon_[cur_][plane].empty()) << plane;
+    if (planes.size() > 64 || plane_bits != agree_planes_[t]) agree_rows_[t] = 0;
+    agree_planes_[t] = plane_bits;
+    const uint32_t agreed = planes.size() > 64 ? 0 : agree_rows_[t];
+    uint32_t agree = 0;
     for (int y = y0; y < y0 + tile_height(t); ++y) {
       const size_t row = paper_.index(x0, y);
       const size_t local_row = size_t(y - y0 + 1) * kLocal + 1;
@@ -501,6 +515,14 @@ class InkFlow {
         std::fill_n(water_next + row, w, 0.0f);
         std::fill_n(mx_next + row, w, 0.0f);
         std::fill_n(my_next + row, w, 0.0f);
+        const uint32_t bit = 1u << unsigned(y - y0);
+        agree |= bit;
+        // A row dry in the last step too already has this carbon in the other buffer (that
+        // step copied it there, and nothing has been laid or refilled on it since).
+        if (agreed & bit) {
+          traffic_[t].carbon -= carbon_planes * uint32_t(w);
+          continue;
+        }
         for (size_t plane = 0; plane < carbon_[cur_].size(); ++plane) {
           const std::vector<float>& c = carbon_[cur_][plane];
           if (c.empty() || !planes[plane]) continue;
@@ -572,6 +594,7 @@ class InkFlow {
         for (int x = 0; x < w; ++x) c_next[row + x] = c[row + x] * keep[cls][x] + in[x];
       }
     }
+    agree_rows_[t] = agree;
     tile_water_[t] = tile_water;
     tile_evaporated_[t] += tile_evaporated;
   }
@@ -673,6 +696,11 @@ class InkFlow {
   std::vector<uint8_t> wet_, flowing_, ran_, ran_before_;
   // Per tile: bit r, row r may hold ink on the surface (none: the tile has none there).
   std::vector<uint32_t> surface_rows_;
+  // Per tile: bit r, row r's carbon is the same in both buffers (a dry row copied in the last
+  // step, laid or refilled on nothing since), for the carbon planes of agree_planes_ (bit p,
+  // plane p; the rows agree on those only).
+  std::vector<uint32_t> agree_rows_;
+  std::vector<uint64_t> agree_planes_;
   static_assert(kTile <= 32, "a tile's rows are the bits of a uint32_t");
   // Per tile: both buffers hold the same carbon (set by a still step that copied it; cleared
   // by a step that moved it, and by ink laid or refilled there).
