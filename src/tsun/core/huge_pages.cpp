@@ -3,6 +3,7 @@
 #include <malloc.h>
 #include <sys/mman.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <new>
@@ -30,6 +31,39 @@ void use_huge_pages_for_large_blocks() {
 
 bool huge_page_advice_built_in() {
   return TSUN_OWN_OPERATOR_NEW;
+}
+
+namespace {
+// The mapping holding `bytes`: whole 4 KiB pages, and whole 2 MiB pages from kLarge on.
+size_t mapped_size(size_t bytes) {
+  const size_t page = bytes >= kLarge ? kHugePage : size_t(4096);
+  return (std::max<size_t>(bytes, 1) + page - 1) & ~(page - 1);
+}
+}  // namespace
+
+void* map_zero_pages(size_t bytes) {
+  const size_t size = mapped_size(bytes);
+  if (size < kLarge) {
+    void* p = mmap(nullptr, size, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) throw std::bad_alloc();
+    return p;
+  }
+  // Map a huge page more than needed and give back the slack on either side of the 2 MiB
+  // boundary the block starts on.
+  void* raw =
+      mmap(nullptr, size + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (raw == MAP_FAILED) throw std::bad_alloc();
+  const uintptr_t start = (uintptr_t(raw) + kHugePage - 1) & ~uintptr_t(kHugePage - 1);
+  if (const size_t head = start - uintptr_t(raw)) munmap(raw, head);
+  if (const size_t tail = kHugePage - (start - uintptr_t(raw)))
+    munmap(reinterpret_cast<void*>(start + size), tail);
+  void* p = reinterpret_cast<void*>(start);
+  if (TSUN_OWN_OPERATOR_NEW) madvise(p, size, MADV_HUGEPAGE);
+  return p;
+}
+
+void unmap_zero_pages(void* p, size_t bytes) noexcept {
+  if (p) munmap(p, mapped_size(bytes));
 }
 
 }  // namespace tsun

@@ -1,5 +1,6 @@
 #include "tsun/paper/diffusion.h"
 
+#include "tsun/core/huge_pages.h"
 #include "tsun/core/lanes.h"
 
 #include <tbb/parallel_for.h>
@@ -50,6 +51,9 @@ constexpr int kClasses = 2;
 constexpr float kDiameter[kClasses] = {1.0f, 2.5f};
 constexpr float kMass[kClasses] = {1.0f, 6.0f};
 constexpr int kTile = 32;
+// A papel grid of the simulation, zero when made: fresh pages, faulted in by the tiles that use
+// them, in parallel, rather than zeroed by one thread first (ZeroPages).
+using Plane = std::vector<float, ZeroPages<float>>;
 constexpr float kDry = 1e-7f;  // water below this is gone
 // 1 / the length of each neighbour direction (diagonals are sqrt 2 long).
 constexpr float kInvLength[8] = {1, 0.70710678f, 1, 0.70710678f, 1, 0.70710678f, 1, 0.70710678f};
@@ -70,10 +74,10 @@ class InkFlow {
         tiles_y_((H_ + kTile - 1) / kTile) {
     const size_t n = paper.grid_size();
     for (int b = 0; b < 2; ++b) {
-      water_[b].assign(n, 0.0f), mx_[b].assign(n, 0.0f), my_[b].assign(n, 0.0f);
+      water_[b].resize(n), mx_[b].resize(n), my_[b].resize(n);
       carbon_[b].assign(size_t(layers) * kClasses, {});
     }
-    surface_water_.assign(n, 0.0f);
+    surface_water_.resize(n);
     surface_carbon_.assign(size_t(layers) * kClasses, {});
     on_surface_.assign(size_t(layers) * kClasses, {});
     const size_t tiles = size_t(tiles_x_) * tiles_y_;
@@ -95,9 +99,9 @@ class InkFlow {
   }
 
   // Carbon planes are made when ink of that layer and size first arrives.
-  std::vector<float>& carbon(int buffer, int plane) {
+  Plane& carbon(int buffer, int plane) {
     auto& c = carbon_[buffer][plane];
-    if (c.empty()) c.assign(paper_.grid_size(), 0.0f);
+    if (c.empty()) c.resize(paper_.grid_size());
     return c;
   }
   // Per carbon plane and tile: whether the tile has ever held that carbon. A tile whose
@@ -107,9 +111,9 @@ class InkFlow {
     if (inked_[plane].empty()) inked_[plane].assign(wet_.size(), 0);
     return inked_[plane];
   }
-  std::vector<float>& surface_carbon(int plane) {
+  Plane& surface_carbon(int plane) {
     auto& c = surface_carbon_[plane];
-    if (c.empty()) c.assign(paper_.grid_size(), 0.0f), on_surface_[plane].assign(wet_.size(), 0);
+    if (c.empty()) c.resize(paper_.grid_size()), on_surface_[plane].assign(wet_.size(), 0);
     return c;
   }
 
@@ -479,7 +483,7 @@ class InkFlow {
     tile_flows(t, f);
     flowing_[t] = f.flowing;
     const int next = 1 - cur_;
-    const std::vector<float>& water = water_[cur_];
+    const Plane& water = water_[cur_];
     float* water_next = water_[next].data();
     float* mx_next = mx_[next].data();
     float* my_next = my_[next].data();
@@ -524,7 +528,7 @@ class InkFlow {
           continue;
         }
         for (size_t plane = 0; plane < carbon_[cur_].size(); ++plane) {
-          const std::vector<float>& c = carbon_[cur_][plane];
+          const Plane& c = carbon_[cur_][plane];
           if (c.empty() || !planes[plane]) continue;
           std::memcpy(carbon_[next][plane].data() + row, c.data() + row, sizeof(float) * size_t(w));
         }
@@ -577,7 +581,7 @@ class InkFlow {
         for (int x = 0; x < w; ++x) keep[cls][x] = 1 - sent[x] * mobile[local_row + size_t(x)];
       }
       for (size_t plane = 0; plane < carbon_[cur_].size(); ++plane) {
-        const std::vector<float>& c = carbon_[cur_][plane];
+        const Plane& c = carbon_[cur_][plane];
         if (c.empty() || !planes[plane]) continue;
         const int cls = int(plane % kClasses);
         float* c_next = carbon_[next][plane].data();
@@ -641,7 +645,7 @@ class InkFlow {
       traffic_[t].still += uint32_t(w);
       if (synced_[t]) return;
       for (size_t plane = 0; plane < planes.size(); ++plane) {
-        const std::vector<float>& c = carbon_[cur_][plane];
+        const Plane& c = carbon_[cur_][plane];
         if (c.empty() || !planes[plane]) continue;
         std::memcpy(carbon_[next][plane].data() + row, c.data() + row, sizeof(float) * size_t(w));
         traffic_[t].carbon += uint32_t(w);
@@ -654,7 +658,7 @@ class InkFlow {
 
   void copy_tile(size_t t) {
     const int next = 1 - cur_;
-    auto copy = [&](const std::vector<float>& from, std::vector<float>& to) {
+    auto copy = [&](const Plane& from, Plane& to) {
       for_rows(t, [&](size_t row, int w) {
         std::memcpy(to.data() + row, from.data() + row, sizeof(float) * size_t(w));
       });
@@ -688,10 +692,10 @@ class InkFlow {
   bool still_tiles_ = true;
   long offset_[8];  // index step to each neighbour in the bordered grids
   int cur_ = 0;
-  std::vector<float> water_[2], mx_[2], my_[2];
-  std::vector<std::vector<float>> carbon_[2];  // [buffer][layer * kClasses + size]
-  std::vector<float> surface_water_;
-  std::vector<std::vector<float>> surface_carbon_;
+  Plane water_[2], mx_[2], my_[2];
+  std::vector<Plane> carbon_[2];  // [buffer][layer * kClasses + size]
+  Plane surface_water_;
+  std::vector<Plane> surface_carbon_;
   std::vector<std::vector<uint8_t>> on_surface_;  // [plane][tile]: surface carbon may be there
   std::vector<uint8_t> wet_, flowing_, ran_, ran_before_;
   // Per tile: bit r, row r may hold ink on the surface (none: the tile has none there).
