@@ -270,21 +270,19 @@ struct Tracer {
         for (uint32_t i = around_first[vertex]; i < around_first[vertex + 1]; ++i) {
           const int h = int(around_faces[i]);
           if (!topo.face_ok[h] || field[h].length2() == 0) continue;
-          float lh[3], rh[3];
-          if (!tsun::face_rates(m, h, field[h], lh, S, rh)) continue;
-          bool inside = true;
-          for (int k = 0; k < 3; ++k) inside = inside && !(lh[k] < 1e-5f && rh[k] < 0);
+          // Only a face further ahead than the best so far can be chosen: the others need
+          // not be tested.
           const float ahead = field[h].dot(along);
-          if (inside && ahead > best_dot) next = h, best_dot = ahead;
+          if (ahead > best_dot && leads_into(h, S)) next = h, best_dot = ahead;
         }
         if (next >= 0) break;
         int lower = -1;
         float best = 0.5f;  // within 60 degrees of the valley's direction
         for (uint32_t i = topo.ring_start[vertex]; i < topo.ring_start[vertex + 1]; ++i) {
           const int q = topo.ring[i];
-          const V3f e = m.positions[q] - S;
-          const float c = unit_or_zero(e).dot(along);
-          if (m.positions[q].y < S.y && c > best) lower = q, best = c;
+          if (!(m.positions[q].y < S.y)) continue;
+          const float c = unit_or_zero(m.positions[q] - S).dot(along);
+          if (c > best) lower = q, best = c;
         }
         if (lower < 0) return;  // the valley ends here: a pit
         along = unit_or_zero(m.positions[lower] - S);
@@ -294,6 +292,24 @@ struct Tracer {
       f = next;
       for (int i = 0; i < 3; ++i) lambda[i] = m.triangles[f][i] == vertex ? 1.0f : 0.0f;
     }
+  }
+
+  // Whether face h's field leads from S (one of its vertices) into h: S lies in h, and no
+  // coordinate that is (about) zero at S falls along the field. What face_rates() gives for S,
+  // worked out only for the coordinates that fall (the rates are those of face_rates[h]), so
+  // the same answer to the bit.
+  bool leads_into(int h, const V3f& S) const {
+    const auto& tri = m.triangles[h];
+    const V3f p[3] = {m.positions[tri[0]], m.positions[tri[1]], m.positions[tri[2]]};
+    const V3f N = m.face_normals[h];
+    const float twice_area = (p[1] - p[0]).cross(p[2] - p[0]).dot(N);
+    if (twice_area <= 0) return false;
+    for (int k = 0; k < 3; ++k) {
+      if (!(face_rates[h][k] < 0)) continue;
+      const V3f grad = N.cross(p[(k + 2) % 3] - p[(k + 1) % 3]) / twice_area;
+      if (std::max(0.0f, (S - p[(k + 1) % 3]).dot(grad)) < 1e-5f) return false;
+    }
+    return true;
   }
 };
 
