@@ -67,8 +67,11 @@ def render(name, scene, args, cache, fresh=False, threads=0):
     work = tempfile.mkdtemp(prefix="tsun-bench-")
     try:
         stats = os.path.join(work, "stats.json")
+        # The preview the scene asks for too (a task writes it), but into the scratch folder:
+        # the scene's own goes to out/, which a fresh clone does not have.
         cmd = [TSUN, "render", scene, "-f", "1", "-o", os.path.join(work, "f.####.exr"),
-               "--stats", stats, "--progress", "none", "--threads", str(threads)] + args
+               "--stats", stats, "--progress", "none", "--threads", str(threads),
+               "--set", "output.preview=" + os.path.join(work, "f.####.jpg")] + args
         whole, peak = timed(cmd, env)
         s = json.load(open(stats))
     finally:
