@@ -225,7 +225,8 @@ class InkFlow {
         flow_tile(t);
       } else {
         agree_rows_[t] = 0;
-        if (ran_before_[t]) copy_tile(t);  // a tile that stopped running: its other buffer is a step behind
+        if (ran_before_[t])
+          copy_tile(t);  // a tile that stopped running: its other buffer is a step behind
       }
     });
     cur_ = 1 - cur_;
@@ -367,6 +368,20 @@ class InkFlow {
     for (int ly = 0; ly < h + 2; ++ly) {
       const int y = y0 - 1 + ly;
       const size_t j0 = size_t(ly) * kLocal;
+      // Ahead: the water and momentum two rows on, and the paper one row on where it is wet.
+      if (ly + 2 < h + 2 && y + 2 < H_) {
+        const size_t ahead = paper_.index(x0 - 1, y + 2);
+        for (const float* plane : {water, mxs, mys}) prefetch_row(plane + ahead, kLocal);
+      }
+      if (ly + 1 < h + 2 && y + 1 >= 0 && y + 1 < H_ &&
+          !dry(water + paper_.index(x0 - 1, y + 1), kLocal)) {
+        const size_t next_row = paper_.index(x0 - 1, y + 1);
+        for (const float* plane :
+             {paper_.holds.data(), paper_.pull_sum.data(), paper_.out_rate.data(),
+              paper_.hole.data(), paper_.absorbency.data()})
+          prefetch_row(plane + next_row, kLocal);
+        for (const auto& plane : paper_.pull) prefetch_row(plane.data() + next_row, kLocal);
+      }
       if (y < 0 || y >= H_) {
         for (auto& plane : f.flow) std::fill_n(plane + j0, kLocal, 0.0f);
         for (auto& plane : f.mobile) std::fill_n(plane + j0, kLocal, 0.0f);
@@ -534,6 +549,11 @@ class InkFlow {
         }
         continue;
       }
+      // The carbon of the row after the next, which the next row reads around it.
+      if (y + 2 <= std::min(y0 + tile_height(t), H_))
+        for (size_t plane = 0; plane < carbon_[cur_].size(); ++plane)
+          if (planes[plane] && !carbon_[cur_][plane].empty())
+            prefetch_row(carbon_[cur_][plane].data() + row + 2 * S_, w);
       for (int x = 0; x < w; ++x) {
         float s = 0;
         for (int k = 0; k < 8; ++k) s += f.flow[k][local_row + x];
@@ -670,6 +690,15 @@ class InkFlow {
       if (!carbon_[cur_][plane].empty() && plane < inked_.size() && !inked_[plane].empty() &&
           inked_[plane][t])
         copy(carbon_[cur_][plane], carbon_[next][plane]);
+  }
+
+  // Asks the memory for the n + 2 papels around p[0 .. n) before they are read. The rows of a
+  // tile lie a whole row of the sheet apart, each in its own 4 KiB page, where the hardware's
+  // own prefetch does not follow; a hint, so it changes nothing but when the lines arrive.
+  TSUN_INLINE static void prefetch_row(const float* p, int n) {
+    constexpr int kLine = 64 / sizeof(float);
+    for (int i = -1; i < n + 1; i += kLine) __builtin_prefetch(p + i);
+    __builtin_prefetch(p + n);
   }
 
   // Whether n papels from p hold no water.
