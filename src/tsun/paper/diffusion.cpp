@@ -549,11 +549,17 @@ class InkFlow {
         }
         continue;
       }
-      // The carbon of the row after the next, which the next row reads around it.
+      // The carbon of the row after the next, which the next row reads around it, and the
+      // next row of what this step writes.
       if (y + 2 <= std::min(y0 + tile_height(t), H_))
         for (size_t plane = 0; plane < carbon_[cur_].size(); ++plane)
-          if (planes[plane] && !carbon_[cur_][plane].empty())
+          if (planes[plane] && !carbon_[cur_][plane].empty()) {
             prefetch_row(carbon_[cur_][plane].data() + row + 2 * S_, w);
+            prefetch_row_for_writing(carbon_[next][plane].data() + row + S_, w);
+          }
+      if (y + 1 < y0 + tile_height(t))
+        for (float* plane : {water_next, mx_next, my_next})
+          prefetch_row_for_writing(plane + row + S_, w);
       for (int x = 0; x < w; ++x) {
         float s = 0;
         for (int k = 0; k < 8; ++k) s += f.flow[k][local_row + x];
@@ -699,6 +705,12 @@ class InkFlow {
     constexpr int kLine = 64 / sizeof(float);
     for (int i = -1; i < n + 1; i += kLine) __builtin_prefetch(p + i);
     __builtin_prefetch(p + n);
+  }
+
+  TSUN_INLINE static void prefetch_row_for_writing(float* p, int n) {
+    constexpr int kLine = 64 / sizeof(float);
+    for (int i = 0; i < n; i += kLine) __builtin_prefetch(p + i, 1);
+    __builtin_prefetch(p + n - 1, 1);
   }
 
   // Whether n papels from p hold no water.
