@@ -162,7 +162,17 @@ class InkFlow {
       for (uint32_t rows = surface_rows_[t]; rows != 0; rows &= rows - 1) {
         const int r = std::countr_zero(rows);
         const size_t row = paper_.index(x0, y0 + r);
-        agree_rows_[t] &= ~(1u << unsigned(r));  // its carbon sinks into this buffer only
+        agree_rows_[t] &= ~(1u << unsigned(r));          // its carbon sinks into this buffer only
+        if (const uint32_t later = rows & (rows - 1)) {  // the next row this refills
+          const size_t ahead = paper_.index(x0, y0 + std::countr_zero(later));
+          prefetch_row_for_writing(water_[cur_].data() + ahead, w);
+          prefetch_row_for_writing(surface_water_.data() + ahead, w);
+          for (size_t plane = 0; plane < surface_carbon_.size(); ++plane)
+            if (!surface_carbon_[plane].empty() && on_surface_[plane][t]) {
+              prefetch_row_for_writing(surface_carbon_[plane].data() + ahead, w);
+              prefetch_row_for_writing(carbon_[cur_][plane].data() + ahead, w);
+            }
+        }
         bool row_left = false;
         float* water = water_[cur_].data() + row;
         float* surface_water = surface_water_.data() + row;
