@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <new>
 #include <utility>
+#include <vector>
 
 namespace tsun {
 
@@ -51,5 +52,8 @@ struct ZeroPages {
     return true;
   }
 };
+
+template <typename T>
+using ZeroPagesVector = std::vector<T, ZeroPages<T>>;
 
 }  // namespace tsun

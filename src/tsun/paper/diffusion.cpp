@@ -53,7 +53,7 @@ constexpr float kMass[kClasses] = {1.0f, 6.0f};
 constexpr int kTile = 32;
 // A papel grid of the simulation, zero when made: fresh pages, faulted in by the tiles that use
 // them, in parallel, rather than zeroed by one thread first (ZeroPages).
-using Plane = std::vector<float, ZeroPages<float>>;
+using Plane = ZeroPagesVector<float>;
 constexpr float kDry = 1e-7f;  // water below this is gone
 // 1 / the length of each neighbour direction (diagonals are sqrt 2 long).
 constexpr float kInvLength[8] = {1, 0.70710678f, 1, 0.70710678f, 1, 0.70710678f, 1, 0.70710678f};

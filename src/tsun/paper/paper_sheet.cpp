@@ -146,12 +146,12 @@ PaperSheet make_paper(const PaperParams& pp, int W, int H, uint64_t seed) {
   PaperSheet p;
   p.width = W, p.height = H, p.stride = W + 2;
   const size_t n = p.grid_size();
-  p.absorbency.assign(n, 0.0f);
-  p.hole.assign(n, 0.0f);
-  p.holds.assign(n, 0.0f);
-  p.out_rate.assign(n, 0.0f);
-  for (auto& plane : p.pull) plane.assign(n, 0.0f);
-  p.pull_sum.assign(n, 0.0f);
+  p.absorbency.resize(n);
+  p.hole.resize(n);
+  p.holds.resize(n);
+  p.out_rate.resize(n);
+  for (auto& plane : p.pull) plane.resize(n);
+  p.pull_sum.resize(n);
 
   // Where random fibres lie: more absorbent, and the direction water follows there.
   const bool lines = pp.fibres == FibreLayout::Random && pp.fibre_density > 0;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "tsun/core/huge_pages.h"
 #include "tsun/paper/paper_params.h"
 
 namespace tsun {
@@ -16,6 +17,7 @@ constexpr int kNeighbourDy[8] = {0, -1, -1, -1, 0, 1, 1, 1};
 
 struct PaperSheet {
   int width = 0, height = 0;
+  // Planes on fresh zero pages (ZeroPages): made in parallel, not zeroed by one thread first.
   // Grids with a border of one papel all round (index = kLead + (y + 1) * stride + x + 1), so
   // every papel's eight neighbours can be read without a test; kSlack papels past the end, so
   // a loop working several papels at once may read past the last row's end, and kLead before
@@ -24,14 +26,14 @@ struct PaperSheet {
   static constexpr size_t kSlack = 64;
   static constexpr size_t kLead = 1;
   int stride = 0;
-  std::vector<float> absorbency;  // eq. 4.1
-  std::vector<float> hole;        // diameter, in fine particle diameters
-  std::vector<float> holds;       // water a papel keeps before passing any on
-  std::vector<float> out_rate;    // K(p), eq. 4.2
+  ZeroPagesVector<float> absorbency;  // eq. 4.1
+  ZeroPagesVector<float> hole;        // diameter, in fine particle diameters
+  ZeroPagesVector<float> holds;       // water a papel keeps before passing any on
+  ZeroPagesVector<float> out_rate;    // K(p), eq. 4.2
   // Per direction k: alpha2 A_k + alpha3 m_k (eqs. 4.6 and the texture mask), zero towards
   // the border. Eight planes.
-  std::array<std::vector<float>, 8> pull;
-  std::vector<float> pull_sum;  // over the eight directions
+  std::array<ZeroPagesVector<float>, 8> pull;
+  ZeroPagesVector<float> pull_sum;  // over the eight directions
 
   size_t index(int x, int y) const { return kLead + size_t(y + 1) * stride + size_t(x + 1); }
   size_t grid_size() const { return kLead + size_t(stride) * (height + 2) + kSlack; }
