@@ -1,14 +1,17 @@
 // Large blocks on transparent huge pages (tsun/core/huge_pages.h): the program's operator new
 // starts them on a 2 MiB boundary and advises them, which the kernel's record of the mapping
-// shows (the 'hg' flag of /proc/self/smaps).
+// shows (the 'hg' flag of /proc/self/smaps); buffers on fresh zero pages.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
 
+#include "tsun/core/grid.h"
 #include "tsun/core/huge_pages.h"
 
 namespace tsun {
@@ -43,6 +46,37 @@ TEST(HugePages, LargeBlocksStartOnAHugePageAndAreAdvised) {
   EXPECT_EQ(uintptr_t(large.get()) % (uintptr_t(2) << 20), 0u);
   EXPECT_NE(mapping_flags(large.get()).find(" hg "), std::string::npos)
       << mapping_flags(large.get());
+}
+
+// Buffers that start as zeros without being written (ZeroPages, Grid): what is read back is
+// zero, small and large, after use and release of earlier blocks, and a grid's other fills are
+// written, -0 included (its bits are not zero's).
+TEST(HugePages, ZeroedBuffersReadZeroAndGridsKeepTheirFill) {
+  for (int round = 0; round < 3; ++round) {
+    for (size_t n : {size_t(1), size_t(1000), size_t(3) << 20}) {  // 4 bytes to 12 MiB
+      ZeroPagesVector<float> v;
+      v.resize(n);
+      size_t nonzero = 0;
+      for (float x : v) nonzero += x != 0.0f || std::signbit(x);
+      EXPECT_EQ(nonzero, 0u) << n << " floats, round " << round;
+      std::fill(v.begin(), v.end(), 7.0f);  // dirty memory for the next round's blocks
+    }
+  }
+  if (huge_page_advice_built_in()) {
+    ZeroPagesVector<float> large;
+    large.resize(size_t(3) << 20);
+    EXPECT_EQ(uintptr_t(large.data()) % (uintptr_t(2) << 20), 0u);
+  }
+  for (int w : {3, 1500}) {  // 36 bytes and 9 MB
+    const Grid<float> zero(w, 1500), one(w, 1500, 1.0f), negative_zero(w, 1500, -0.0f);
+    size_t wrong = 0;
+    for (size_t i = 0; i < zero.size(); ++i) {
+      wrong += zero.data()[i] != 0.0f || std::signbit(zero.data()[i]);
+      wrong += one.data()[i] != 1.0f;
+      wrong += !std::signbit(negative_zero.data()[i]);
+    }
+    EXPECT_EQ(wrong, 0u) << w << " wide";
+  }
 }
 
 }  // namespace

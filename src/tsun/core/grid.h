@@ -1,7 +1,11 @@
 // A dense 2D array in row-major order, y down: the shape of every image-space buffer.
 #pragma once
+#include <algorithm>
 #include <cstddef>
-#include <vector>
+#include <cstring>
+#include <type_traits>
+
+#include "tsun/core/huge_pages.h"
 
 namespace tsun {
 
@@ -9,8 +13,14 @@ template <typename T>
 class Grid {
  public:
   Grid() = default;
+  // Starts as zeros without writing them (ZeroPages: a large grid's pages are faulted in where
+  // it is first used, in parallel); any other fill is written.
   Grid(int width, int height, const T& fill = T())
-      : width_(width), height_(height), data_(static_cast<size_t>(width) * height, fill) {}
+      : width_(width), height_(height), data_(static_cast<size_t>(width) * height) {
+    static_assert(std::is_trivially_destructible_v<T>, "a grid holds plain values");
+    const unsigned char zero[sizeof(T)] = {};
+    if (std::memcmp(&fill, zero, sizeof(T)) != 0) std::fill(data_.begin(), data_.end(), fill);
+  }
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -27,7 +37,7 @@ class Grid {
  private:
   int width_ = 0;
   int height_ = 0;
-  std::vector<T> data_;
+  ZeroPagesVector<T> data_;
 };
 
 }  // namespace tsun

@@ -34,22 +34,24 @@ bool huge_page_advice_built_in() {
 }
 
 namespace {
-// The mapping holding `bytes`: whole 4 KiB pages, and whole 2 MiB pages from kLarge on.
+// The mapping holding `bytes`: whole 2 MiB pages.
 size_t mapped_size(size_t bytes) {
-  const size_t page = bytes >= kLarge ? kHugePage : size_t(4096);
-  return (std::max<size_t>(bytes, 1) + page - 1) & ~(page - 1);
+  return (bytes + kHugePage - 1) & ~(kHugePage - 1);
+}
+// Under ASan every block is calloc's, so the sanitizer still sees reads past a plane's end.
+bool fresh_pages_for(size_t bytes) {
+  return TSUN_OWN_OPERATOR_NEW && bytes >= kLarge;
 }
 }  // namespace
 
-void* map_zero_pages(size_t bytes) {
-  const size_t size = mapped_size(bytes);
-  if (size < kLarge) {
-    void* p = mmap(nullptr, size, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-    if (p == MAP_FAILED) throw std::bad_alloc();
-    return p;
+void* allocate_zeroed(size_t bytes) {
+  if (!fresh_pages_for(bytes)) {
+    if (void* p = std::calloc(std::max<size_t>(bytes, 1), 1)) return p;
+    throw std::bad_alloc();
   }
   // Map a huge page more than needed and give back the slack on either side of the 2 MiB
   // boundary the block starts on.
+  const size_t size = mapped_size(bytes);
   void* raw =
       mmap(nullptr, size + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   if (raw == MAP_FAILED) throw std::bad_alloc();
@@ -58,12 +60,16 @@ void* map_zero_pages(size_t bytes) {
   if (const size_t tail = kHugePage - (start - uintptr_t(raw)))
     munmap(reinterpret_cast<void*>(start + size), tail);
   void* p = reinterpret_cast<void*>(start);
-  if (TSUN_OWN_OPERATOR_NEW) madvise(p, size, MADV_HUGEPAGE);
+  madvise(p, size, MADV_HUGEPAGE);
   return p;
 }
 
-void unmap_zero_pages(void* p, size_t bytes) noexcept {
-  if (p) munmap(p, mapped_size(bytes));
+void release_zeroed(void* p, size_t bytes) noexcept {
+  if (!p) return;
+  if (!fresh_pages_for(bytes))
+    std::free(p);
+  else
+    munmap(p, mapped_size(bytes));
 }
 
 }  // namespace tsun

@@ -23,24 +23,23 @@ void use_huge_pages_for_large_blocks();
 // Whether this build advises large blocks (false under ASan, whose allocator is its own).
 bool huge_page_advice_built_in();
 
-// Fresh pages from the kernel, which are zeros already: `bytes` of them (2 MiB-aligned and advised
-// as huge pages from 4 MiB), and their release. Throws std::bad_alloc.
-void* map_zero_pages(size_t bytes);
-void unmap_zero_pages(void* p, size_t bytes) noexcept;
+// `bytes` of zeros that nothing has written yet: fresh pages from the kernel (2 MiB-aligned and
+// advised as huge pages) from 4 MiB on, calloc's below (and under ASan). Throws std::bad_alloc.
+void* allocate_zeroed(size_t bytes);
+void release_zeroed(void* p, size_t bytes) noexcept;
 
-// An allocator for large buffers that must start as zeros (a float or int plane): a vector's
-// resize(n) leaves the fresh pages as the kernel gave them instead of writing zeros over them,
-// so a page is only faulted in, and only by the thread that first uses it, where the buffer is
-// used; pages never used cost nothing. For types whose zero bytes are their value-initialised
-// value. Each block is its own mapping: for a few large blocks, not many small ones.
+// An allocator for buffers that must start as zeros (a float or int plane): a vector's
+// resize(n) leaves the memory as allocate_zeroed() gave it instead of writing zeros over it, so
+// a large buffer's pages are only faulted in, by the thread that first uses each, and pages
+// never used cost nothing. For types whose zero bytes are their value-initialised value.
 template <typename T>
 struct ZeroPages {
   using value_type = T;
   ZeroPages() = default;
   template <typename U>
   ZeroPages(const ZeroPages<U>&) noexcept {}
-  T* allocate(size_t n) { return static_cast<T*>(map_zero_pages(n * sizeof(T))); }
-  void deallocate(T* p, size_t n) noexcept { unmap_zero_pages(p, n * sizeof(T)); }
+  T* allocate(size_t n) { return static_cast<T*>(allocate_zeroed(n * sizeof(T))); }
+  void deallocate(T* p, size_t n) noexcept { release_zeroed(p, n * sizeof(T)); }
   template <typename U>
   void construct(U*) noexcept {}  // value-initialised: the page's zeros are that value
   template <typename U, typename... A>
