@@ -172,18 +172,30 @@ std::vector<V3f> principal_directions(const TriangleMesh& m, const VertexFaces& 
   return dir;
 }
 
+// Face f's corners and normal, and how its barycentric coordinates change across it: one
+// computation for face_rates() and the tracer's valley test, so the two agree to the bit.
+struct FaceFrame {
+  V3f p[3], N;
+  float twice_area;
+  FaceFrame(const TriangleMesh& m, int f) : N(m.face_normals[f]) {
+    for (int i = 0; i < 3; ++i) p[i] = m.positions[m.triangles[f][i]];
+    twice_area = (p[1] - p[0]).cross(p[2] - p[0]).dot(N);
+  }
+  V3f gradient(int i) const { return N.cross(p[(i + 2) % 3] - p[(i + 1) % 3]) / twice_area; }
+  float coordinate(int i, const V3f& S, const V3f& grad) const {
+    return std::max(0.0f, (S - p[(i + 1) % 3]).dot(grad));
+  }
+};
+
 // Where S lies in face f (barycentric, by vertex) and how each coordinate changes per unit of
 // travel along d; false for a face of no area.
 bool face_rates(const TriangleMesh& m, int f, const V3f& d, float lambda_of[3], const V3f& S,
                 float rate[3]) {
-  const auto& tri = m.triangles[f];
-  const V3f p[3] = {m.positions[tri[0]], m.positions[tri[1]], m.positions[tri[2]]};
-  const V3f N = m.face_normals[f];
-  const float twice_area = (p[1] - p[0]).cross(p[2] - p[0]).dot(N);
-  if (twice_area <= 0) return false;
+  const FaceFrame face(m, f);
+  if (face.twice_area <= 0) return false;
   for (int i = 0; i < 3; ++i) {
-    const V3f grad = N.cross(p[(i + 2) % 3] - p[(i + 1) % 3]) / twice_area;
-    lambda_of[i] = std::max(0.0f, (S - p[(i + 1) % 3]).dot(grad));
+    const V3f grad = face.gradient(i);
+    lambda_of[i] = face.coordinate(i, S, grad);
     rate[i] = d.dot(grad);
   }
   return true;
@@ -299,16 +311,10 @@ struct Tracer {
   // worked out only for the coordinates that fall (the rates are those of face_rates[h]), so
   // the same answer to the bit.
   bool leads_into(int h, const V3f& S) const {
-    const auto& tri = m.triangles[h];
-    const V3f p[3] = {m.positions[tri[0]], m.positions[tri[1]], m.positions[tri[2]]};
-    const V3f N = m.face_normals[h];
-    const float twice_area = (p[1] - p[0]).cross(p[2] - p[0]).dot(N);
-    if (twice_area <= 0) return false;
-    for (int k = 0; k < 3; ++k) {
-      if (!(face_rates[h][k] < 0)) continue;
-      const V3f grad = N.cross(p[(k + 2) % 3] - p[(k + 1) % 3]) / twice_area;
-      if (std::max(0.0f, (S - p[(k + 1) % 3]).dot(grad)) < 1e-5f) return false;
-    }
+    const FaceFrame face(m, h);
+    if (face.twice_area <= 0) return false;
+    for (int k = 0; k < 3; ++k)
+      if (face_rates[h][k] < 0 && face.coordinate(k, S, face.gradient(k)) < 1e-5f) return false;
     return true;
   }
 };
