@@ -375,16 +375,21 @@ class InkFlow {
     const int lo = x0 == 0 ? 1 : 0, hi = std::min(w + 2, W_ - x0 + 1);
     f.flowing = false;
     for (int c = 0; c < kClasses; ++c) f.any_mobile[c] = false;
+    // Whether the next row holds no water, worked out a row ahead (to prefetch its paper where
+    // it is wet) and read when its turn comes.
+    bool next_dry = true;
     for (int ly = 0; ly < h + 2; ++ly) {
       const int y = y0 - 1 + ly;
       const size_t j0 = size_t(ly) * kLocal;
+      const bool known_dry = next_dry;
       // Ahead: the water and momentum two rows on, and the paper one row on where it is wet.
       if (ly + 2 < h + 2 && y + 2 < H_) {
         const size_t ahead = paper_.index(x0 - 1, y + 2);
         for (const float* plane : {water, mxs, mys}) prefetch_row(plane + ahead, kLocal);
       }
-      if (ly + 1 < h + 2 && y + 1 >= 0 && y + 1 < H_ &&
-          !dry(water + paper_.index(x0 - 1, y + 1), kLocal)) {
+      next_dry = !(ly + 1 < h + 2 && y + 1 >= 0 && y + 1 < H_) ||
+                 dry(water + paper_.index(x0 - 1, y + 1), kLocal);
+      if (!next_dry) {
         const size_t next_row = paper_.index(x0 - 1, y + 1);
         for (const float* plane :
              {paper_.holds.data(), paper_.pull_sum.data(), paper_.out_rate.data(),
@@ -398,8 +403,9 @@ class InkFlow {
         continue;
       }
       const size_t i0 = paper_.index(x0 - 1, y);
-      // A row without water sends nothing (thin strokes leave most rows of a tile dry).
-      if (dry(water + i0, kLocal)) {
+      // A row without water sends nothing (thin strokes leave most rows of a tile dry). Every
+      // row on the paper but the first was looked at a row ahead.
+      if (ly == 0 ? dry(water + i0, kLocal) : known_dry) {
         for (auto& plane : f.flow) std::fill_n(plane + j0, kLocal, 0.0f);
         for (auto& plane : f.mobile) std::fill_n(plane + j0, kLocal, 0.0f);
         continue;
@@ -532,7 +538,7 @@ class InkFlow {
       plane_bits |= uint64_t(planes[plane] && !carbon_[cur_][plane].empty()) << plane;
     if (planes.size() > 64 || plane_bits != agree_planes_[t]) agree_rows_[t] = 0;
     agree_planes_[t] = plane_bits;
-    const uint32_t agreed = planes.size() > 64 ? 0 : agree_rows_[t];
+    const uint32_t agreed = agree_rows_[t];
     uint32_t agree = 0;
     for (int y = y0; y < y0 + tile_height(t); ++y) {
       const size_t row = paper_.index(x0, y);
