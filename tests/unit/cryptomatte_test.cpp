@@ -58,10 +58,9 @@ TEST(Cryptomatte, IdsAreNeverNaNInfiniteZeroOrDenormal) {
 
 TEST(Cryptomatte, RanksKeepTheLargestCoveragesFirstAndTheManifestNamesEveryId) {
   MatteImage m("CryptoStyle", {"outline", "hemp_fiber", "axe_cut"}, 2, 1, 2);
-  std::vector<std::pair<uint32_t, float>> c{{0, 0.2f}, {1, 0.5f}, {2, 0.3f}};
-  m.set(0, 0, c);
-  std::vector<std::pair<uint32_t, float>> none;
-  m.set(1, 0, none);
+  m.set_row(0, [](int x, MatteImage::Coverage& c) {
+    if (x == 0) c = {{0, 0.2f}, {1, 0.5f}, {2, 0.3f}};  // pixel 1 has no ink
+  });
   const std::vector<std::string> names = m.channel_names();
   ASSERT_EQ(names.size(), 4u);
   EXPECT_EQ(names[0], "CryptoStyle00.R");
@@ -87,14 +86,12 @@ TEST(Cryptomatte, AStripHoldsEveryPixelsRanksAtItsStrideAndUnsetRowsAreEmpty) {
   MatteImage m("CryptoStroke", {"a", "b", "c", "d"}, 3, 2, 3);
   ASSERT_EQ(m.channel_names().size(), 8u);
   EXPECT_EQ(m.channel_names()[7], "CryptoStroke01.A");
-  // Row 0 set right to left, pixel 1 twice (the second wins); row 1 never.
-  std::vector<std::pair<uint32_t, float>> c{{3, 0.1f}, {0, 0.6f}, {1, 0.2f}, {2, 0.1f}};
-  m.set(2, 0, c);
-  std::vector<std::pair<uint32_t, float>> first{{0, 1.0f}}, second{{1, 0.0f}, {2, 0.75f}};
-  m.set(1, 0, first);
-  m.set(1, 0, second);
-  std::vector<std::pair<uint32_t, float>> none;
-  m.set(0, 0, none);
+  // Row 0 set twice (the second wins), pixel 0 without ink; row 1 never.
+  m.set_row(0, [](int, MatteImage::Coverage& c) { c = {{3, 1.0f}}; });
+  m.set_row(0, [](int x, MatteImage::Coverage& c) {
+    if (x == 2) c = {{3, 0.1f}, {0, 0.6f}, {1, 0.2f}, {2, 0.1f}};
+    if (x == 1) c = {{1, 0.0f}, {2, 0.75f}};
+  });
   const size_t stride = 10;  // two floats after each pixel's eight are not the matte's
   std::vector<float> p(3 * 2 * stride, -1.0f);
   m.fill(0, 2, p.data(), stride);

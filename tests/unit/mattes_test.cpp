@@ -121,5 +121,51 @@ TEST(Mattes, AStrokesMatteTimesInkIsItsDiffusedInkWithinTheStatedError) {
   }
 }
 
+// Deposits laid by hand on two tiles: a papel nine strokes laid on keeps the six that laid most
+// as the order lets slots tell (a later, larger one takes the least one's slot); a stroke laying
+// twice on a papel adds up in its slot; a run without deposits of its own (a stroke that crossed
+// the tile without touching it) and a deposit without carbon give no share.
+TEST(Mattes, DepositSharesKeepTheStrokesThatLaidMostOnEachPapelAndWhoLaidIt) {
+  constexpr int W = 70, H = 3;  // two tiles side by side
+  TiledDeposits d(W, H);
+  d.sources.resize(d.tiles.size());
+  auto lay = [&](uint32_t stroke, int x, int y, float carbon) {
+    const uint32_t papel = uint32_t(y * W + x);
+    const size_t t = d.tile_of(papel);
+    std::vector<TiledDeposits::SourceRun>& runs = d.sources[t];
+    if (runs.empty() || runs.back().stroke != stroke)
+      runs.push_back({uint32_t(d.tiles[t].size()), stroke});
+    d.add({papel, 0, 0, 1.0f, carbon * 0.75f, carbon * 0.25f});
+  };
+  for (uint32_t s = 0; s < 8; ++s) lay(s, 5, 1, float(s + 1));  // strokes 0-7 lay 1-8
+  lay(8, 5, 1, 0.5f);                                           // less than any kept: dropped
+  lay(9, 6, 1, 2.0f);
+  lay(9, 6, 1, 1.0f);  // the same stroke again: 3 in one slot
+  d.sources[d.tile_of(66)].push_back({uint32_t(d.tiles[d.tile_of(66)].size()), 10});  // no deposit
+  lay(11, 66, 2, 4.0f);
+  lay(12, 67, 2, 0.0f);  // no carbon
+  const DepositShares sh = deposit_shares(d);
+  auto shares_at = [&](int x, int y) {
+    const size_t p = size_t(y) * W + size_t(x);
+    std::vector<std::pair<uint32_t, float>> out;
+    for (size_t k = sh.first[p]; k < sh.first[p] + sh.count[p]; ++k)
+      out.emplace_back(sh.shares.at(k).stroke, sh.shares.at(k).carbon);
+    return out;
+  };
+  using V = std::vector<std::pair<uint32_t, float>>;
+  // Strokes 0-5 fill the six slots; 6 (7) takes 0's (1), 7 (8) takes 1's (2).
+  EXPECT_EQ(shares_at(5, 1), (V{{6, 7.0f}, {7, 8.0f}, {2, 3.0f}, {3, 4.0f}, {4, 5.0f}, {5, 6.0f}}));
+  EXPECT_EQ(shares_at(6, 1), (V{{9, 3.0f}}));
+  EXPECT_EQ(shares_at(66, 2), (V{{11, 4.0f}}));
+  size_t counted = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      counted += sh.count[size_t(y) * W + size_t(x)];
+      if (!((x == 5 || x == 6) && y == 1) && !(x == 66 && y == 2))
+        EXPECT_TRUE(shares_at(x, y).empty()) << x << "," << y;
+    }
+  EXPECT_EQ(counted, sh.shares.size());  // every share is some papel's, once
+}
+
 }  // namespace
 }  // namespace tsun

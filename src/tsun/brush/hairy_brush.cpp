@@ -613,7 +613,6 @@ uint64_t HairyBrush::paint(const PreparedStroke& p, const PixelBox& box, BrushSc
         const float coarse = laid * p.brush.coarseness;
         target.deposits->push_back({uint32_t(y) * uint32_t(p.canvas_width) + uint32_t(x), step,
                                     uint32_t(p.layer), water, laid - coarse, coarse});
-        if (target.sources) target.sources->push_back(p.source);
       }
     }
   }
@@ -657,7 +656,11 @@ BrushStats paint_tiles(const std::vector<Stroke>& strokes, uint64_t seed, float 
     const PixelBox box{x0, y0, std::min(W, x0 + kTile), std::min(H, y0 + kTile)};
     BrushScratch scratch;
     PaintTarget target = make_target(t);
-    for (uint32_t i : tiles[t]) deposits[t] += brush.paint(prepared[i], box, scratch, target);
+    for (uint32_t i : tiles[t]) {
+      if (target.sources)
+        target.sources->push_back({uint32_t(target.deposits->size()), prepared[i].source});
+      deposits[t] += brush.paint(prepared[i], box, scratch, target);
+    }
   });
   BrushStats stats;
   stats.strokes = strokes.size();

@@ -57,7 +57,8 @@ struct PaintTarget {
   Canvas* canvas = nullptr;
   std::vector<InkDeposit>* deposits = nullptr;
   float segment_pixels = 16;
-  std::vector<uint32_t>* sources = nullptr;  // beside deposits: each one's stroke, when asked
+  // When asked, whose the deposits are: a run is opened as each stroke starts painting.
+  std::vector<TiledDeposits::SourceRun>* sources = nullptr;
 };
 
 // Per-thread working memory of HairyBrush::paint, reused between strokes.
@@ -102,7 +103,7 @@ BrushStats paint_strokes(const std::vector<Stroke>& strokes, uint64_t seed, Canv
                          float scale = 1);
 
 // The same, as deposits for ink diffusion: each tile's in stroke order (deterministic). With
-// `sources`, deposits.sources holds beside each deposit the index of its stroke in `strokes`.
+// `sources`, deposits.sources holds per tile which stroke (its index in `strokes`) laid each run.
 BrushStats paint_strokes(const std::vector<Stroke>& strokes, uint64_t seed, int width, int height,
                          float segment_pixels, TiledDeposits& deposits, bool sources = false,
                          float scale = 1);

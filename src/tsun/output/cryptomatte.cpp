@@ -83,24 +83,34 @@ MatteImage::MatteImage(std::string type_name, std::vector<std::string> names, in
   for (const std::string& n : names_) ids_.push_back(cryptomatte_id(n));
 }
 
-void MatteImage::set(int x, int y, std::vector<std::pair<uint32_t, float>>& coverage) {
+uint8_t MatteImage::keep_largest(Coverage& pairs, std::vector<Entry>& into) const {
   auto larger = [](const std::pair<uint32_t, float>& a, const std::pair<uint32_t, float>& b) {
     return a.second != b.second ? a.second > b.second : a.first < b.first;
   };
-  const size_t keep = std::min(coverage.size(), size_t(ranks_));
-  if (coverage.size() > 1)
-    std::partial_sort(coverage.begin(), coverage.begin() + ptrdiff_t(keep), coverage.end(), larger);
-  Row& row = rows_[size_t(y)];
-  if (row.count.empty()) {
-    row.begin.assign(size_t(width_), 0);
-    row.count.assign(size_t(width_), 0);
-    row.entries.reserve(size_t(width_));
+  const size_t keep = std::min(pairs.size(), size_t(ranks_));
+  // Most pixels hold a few names: sorted by insertion, the same order partial_sort gives
+  // (`larger` tells any two apart, a pixel's names being distinct).
+  if (pairs.size() <= 8) {
+    for (size_t i = 1; i < pairs.size(); ++i)
+      for (size_t j = i; j > 0 && larger(pairs[j], pairs[j - 1]); --j)
+        std::swap(pairs[j], pairs[j - 1]);
+  } else {
+    std::partial_sort(pairs.begin(), pairs.begin() + ptrdiff_t(keep), pairs.end(), larger);
   }
-  row.begin[size_t(x)] = uint32_t(row.entries.size());
   uint8_t n = 0;
   for (size_t r = 0; r < keep; ++r)
-    if (coverage[r].second > 0) row.entries.push_back({coverage[r].first, coverage[r].second}), ++n;
-  row.count[size_t(x)] = n;
+    if (pairs[r].second > 0) into.push_back({pairs[r].first, pairs[r].second}), ++n;
+  return n;
+}
+
+void MatteImage::store_row(int y, std::vector<uint8_t> count, const std::vector<Entry>& entries) {
+  Row& row = rows_[size_t(y)];
+  if (entries.empty()) {
+    row = Row{};
+    return;
+  }
+  row.count = std::move(count);
+  row.entries.assign(entries.begin(), entries.end());
 }
 
 std::vector<std::string> MatteImage::channel_names() const {
@@ -115,14 +125,14 @@ void MatteImage::fill(int y0, int y1, float* out, size_t stride) const {
   const size_t channels = channel_count();
   for (int y = y0; y < y1; ++y) {
     const Row& row = rows_[size_t(y)];
+    const Entry* e = row.entries.data();
     for (int x = 0; x < width_; ++x) {
       float* p = out + (size_t(y - y0) * width_ + x) * stride;
       std::fill_n(p, channels, 0.0f);
       if (row.count.empty()) continue;
-      const Entry* e = row.entries.data() + row.begin[size_t(x)];
-      for (uint8_t r = 0; r < row.count[size_t(x)]; ++r) {
-        p[2 * r] = ids_[e[r].name];
-        p[2 * r + 1] = e[r].coverage;
+      for (uint8_t r = 0; r < row.count[size_t(x)]; ++r, ++e) {
+        p[2 * r] = ids_[e->name];
+        p[2 * r + 1] = e->coverage;
       }
     }
   }

@@ -34,10 +34,27 @@ class MatteImage {
   int width() const { return width_; }
   int height() const { return height_; }
 
-  // Sets pixel (x, y) from (name index, coverage) pairs, any order: the `ranks` largest are
-  // kept, largest first (ties: the lower index first, so it is deterministic); zero coverages
-  // are dropped. Rows may be set from several threads at once, one row by one thread.
-  void set(int x, int y, std::vector<std::pair<uint32_t, float>>& coverage);
+  // A pixel's (name index, coverage) pairs, in any order.
+  using Coverage = std::vector<std::pair<uint32_t, float>>;
+
+  // Sets row y from coverage_at(x, pairs), called for x = 0 .. width - 1 with `pairs` empty:
+  // the `ranks` largest of a pixel are kept, largest first (ties: the lower index first, so it
+  // is deterministic); zero coverages are dropped. Rows may be set from several threads at once,
+  // one row by one thread. A row is stored once, at its size: grown pixel by pixel, its entries
+  // were copied as they outgrew their space, and the copies faulted in fresh pages.
+  template <typename CoverageAt>
+  void set_row(int y, CoverageAt&& coverage_at) {
+    std::vector<uint8_t> count(static_cast<size_t>(width_));
+    std::vector<Entry> entries;
+    entries.reserve(2 * size_t(width_));  // most pixels hold one or two
+    Coverage pairs;
+    for (int x = 0; x < width_; ++x) {
+      pairs.clear();
+      coverage_at(x, pairs);
+      count[size_t(x)] = keep_largest(pairs, entries);
+    }
+    store_row(y, std::move(count), entries);
+  }
 
   // The EXR channels' names, NAME00.R ... in rank order (ranks / 2 layers, rounded up), and
   // their values for rows [y0, y1): pixel (x, y)'s first at out[((y - y0) * width + x) * stride].
@@ -52,11 +69,13 @@ class MatteImage {
     uint32_t name;
     float coverage;
   };
-  struct Row {                    // allocated when its first pixel is set
-    std::vector<uint32_t> begin;  // per pixel, its first entry
-    std::vector<uint8_t> count;   // per pixel, how many
+  struct Row {                   // empty where no pixel of the row has a name
+    std::vector<uint8_t> count;  // per pixel, how many entries (a pixel's follow the last's)
     std::vector<Entry> entries;
   };
+  // Appends the `ranks` largest of `pairs` to `into`, largest first; returns how many.
+  uint8_t keep_largest(Coverage& pairs, std::vector<Entry>& into) const;
+  void store_row(int y, std::vector<uint8_t> count, const std::vector<Entry>& entries);
   size_t channel_count() const { return size_t(4 * ((ranks_ + 1) / 2)); }  // whole layers
 
   std::string type_;

@@ -60,8 +60,13 @@ struct TiledDeposits {
   static constexpr int kTile = 64;
   int width = 0, height = 0, tiles_x = 0;
   std::vector<std::vector<InkDeposit>> tiles;
-  // When the brush was asked (the stroke mattes): per tile, beside each deposit, its stroke.
-  std::vector<std::vector<uint32_t>> sources;
+  // When the brush was asked (the stroke mattes): per tile, whose its deposits are, as runs:
+  // from deposit `first` on (to the next run's first), stroke `stroke`'s. A tile paints its
+  // strokes one after another, so a run a stroke, not a stroke's index beside every deposit.
+  struct SourceRun {
+    uint32_t first, stroke;
+  };
+  std::vector<std::vector<SourceRun>> sources;
 
   TiledDeposits() = default;
   TiledDeposits(int width, int height);

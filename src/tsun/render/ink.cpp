@@ -32,7 +32,7 @@ InkResult lay_ink(const std::vector<Stroke>& strokes, uint64_t seed,
   out.brush = paint_strokes(strokes, seed, W, H, settings.segment_pixels, deposits, shares, scale);
   if (shares) {
     out.shares = deposit_shares(deposits);
-    std::vector<std::vector<uint32_t>>().swap(deposits.sources);
+    std::vector<std::vector<TiledDeposits::SourceRun>>().swap(deposits.sources);
   }
   out.brush_seconds = since(t0);
   t0 = std::chrono::steady_clock::now();

@@ -1,6 +1,7 @@
 #include "tsun/render/mattes.h"
 
 #include <fmt/format.h>
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -11,8 +12,10 @@ namespace tsun {
 
 namespace {
 
+constexpr uint32_t kNoSource = ~0u;
+
 // Per papel, the nearest papel (chamfer distance, 3 straight and 4 diagonal) for which
-// `is_source` holds, or DepositShares::kNone; two raster passes, so exact enough for a
+// `is_source` holds, or kNoSource; two raster passes, so exact enough for a
 // nearest-deposit rule and the same on every run.
 template <typename IsSource>
 std::vector<uint32_t> nearest_source(int W, int H, IsSource&& is_source) {
@@ -20,7 +23,7 @@ std::vector<uint32_t> nearest_source(int W, int H, IsSource&& is_source) {
   // Farther than any path, and far from overflowing when a step is added: a papel with no
   // source yet never wins, without a test of its own.
   constexpr uint32_t kFar = 1u << 30;
-  std::vector<uint32_t> source(n, DepositShares::kNone);
+  std::vector<uint32_t> source(n, kNoSource);
   std::vector<uint32_t> dist(n, kFar);
   for (size_t i = 0; i < n; ++i)
     if (is_source(i)) source[i] = uint32_t(i), dist[i] = 0;
@@ -57,45 +60,76 @@ std::vector<uint32_t> nearest_source(int W, int H, IsSource&& is_source) {
 }  // namespace
 
 DepositShares deposit_shares(const TiledDeposits& deposits) {
-  constexpr int K = DepositShares::kSlots;
+  constexpr int K = DepositShares::kSlots, T = TiledDeposits::kTile;
+  using Share = DepositShares::Share;
   DepositShares out;
   out.width = deposits.width, out.height = deposits.height;
   const size_t n = size_t(out.width) * out.height;
-  out.stroke.reset(new uint32_t[n * K]);
-  out.carbon.reset(new float[n * K]);
-  // A tile's deposits land on its own papels only: the tiles in parallel, each first emptying
-  // its papels' slots.
-  constexpr int T = TiledDeposits::kTile;
-  tbb::parallel_for(size_t(0), deposits.tiles.size(), [&](size_t t) {
+  out.first.reset(new uint32_t[n]);  // each papel's set below, by the tile it lies in
+  out.count.reset(new uint8_t[n]);
+  // A tile's deposits land on its own papels only: the tiles in parallel, each into slots of
+  // its own (K a papel), then its papels' filled slots in order into the tile's list.
+  std::vector<std::vector<Share>> tile_shares(deposits.tiles.size());
+  tbb::parallel_for(
+      tbb::blocked_range<size_t>(0, deposits.tiles.size()),
+      [&](const tbb::blocked_range<size_t>& range) {
+        std::vector<Share> slots(size_t(T) * T * K);
+        std::vector<uint8_t> used(size_t(T) * T);
+        for (size_t t = range.begin(); t != range.end(); ++t) {
+          const int x0 = int(t % size_t(deposits.tiles_x)) * T,
+                    y0 = int(t / size_t(deposits.tiles_x)) * T;
+          const int tw = std::min(out.width, x0 + T) - x0, th = std::min(out.height, y0 + T) - y0;
+          std::fill(used.begin(), used.end(), uint8_t(0));
+          const std::vector<InkDeposit>& tile = deposits.tiles[t];
+          const std::vector<TiledDeposits::SourceRun>& runs = deposits.sources.at(t);
+          size_t run = 0;
+          for (size_t i = 0; i < tile.size(); ++i) {
+            while (run + 1 < runs.size() && runs[run + 1].first <= i) ++run;
+            const InkDeposit& d = tile[i];
+            const float c = d.fine + d.coarse;
+            if (!(c > 0)) continue;
+            const uint32_t from = runs[run].stroke;
+            const size_t local = size_t(int(d.papel / uint32_t(out.width)) - y0) * T +
+                                 size_t(int(d.papel % uint32_t(out.width)) - x0);
+            Share* s = &slots[local * K];
+            uint8_t& filled = used[local];
+            int slot = 0, smallest = 0;
+            while (slot < filled && s[slot].stroke != from) {
+              if (s[slot].carbon < s[smallest].carbon) smallest = slot;
+              ++slot;
+            }
+            if (slot < filled) {
+              s[slot].carbon += c;
+            } else if (filled < K) {
+              s[filled++] = {from, c};
+            } else if (c > s[smallest].carbon) {  // all slots taken by others: the least gives way
+              s[smallest] = {from, c};
+            }
+          }
+          std::vector<Share>& list = tile_shares[t];
+          for (int y = 0; y < th; ++y)
+            for (int x = 0; x < tw; ++x) {
+              const size_t local = size_t(y) * T + size_t(x);
+              const size_t papel = size_t(y0 + y) * out.width + size_t(x0 + x);
+              out.first[papel] = uint32_t(list.size());  // within the tile, until moved below
+              out.count[papel] = used[local];
+              list.insert(list.end(), &slots[local * K], &slots[local * K] + used[local]);
+            }
+        }
+      });
+  // One list, the tiles' one after another.
+  std::vector<size_t> start(tile_shares.size() + 1, 0);
+  for (size_t t = 0; t < tile_shares.size(); ++t) start[t + 1] = start[t] + tile_shares[t].size();
+  out.shares.resize(start.back());
+  tbb::parallel_for(size_t(0), tile_shares.size(), [&](size_t t) {
+    std::copy(tile_shares[t].begin(), tile_shares[t].end(),
+              out.shares.begin() + ptrdiff_t(start[t]));
     const int x0 = int(t % size_t(deposits.tiles_x)) * T,
               y0 = int(t / size_t(deposits.tiles_x)) * T;
     const int x1 = std::min(out.width, x0 + T), y1 = std::min(out.height, y0 + T);
-    for (int y = y0; y < y1; ++y) {
-      const size_t first = (size_t(y) * out.width + size_t(x0)) * K, count = size_t(x1 - x0) * K;
-      std::fill_n(&out.stroke[first], count, DepositShares::kNone);
-      std::fill_n(&out.carbon[first], count, 0.0f);
-    }
-    const std::vector<InkDeposit>& tile = deposits.tiles[t];
-    const std::vector<uint32_t>& from = deposits.sources.at(t);
-    for (size_t i = 0; i < tile.size(); ++i) {
-      const InkDeposit& d = tile[i];
-      const float c = d.fine + d.coarse;
-      if (!(c > 0)) continue;
-      uint32_t* s = &out.stroke[size_t(d.papel) * K];
-      float* a = &out.carbon[size_t(d.papel) * K];
-      int slot = 0, smallest = 0;
-      while (slot < K && s[slot] != from[i] && s[slot] != DepositShares::kNone) {
-        if (a[slot] < a[smallest]) smallest = slot;
-        ++slot;
-      }
-      if (slot < K) {
-        s[slot] = from[i];
-        a[slot] += c;
-      } else if (c > a[smallest]) {  // all slots taken by others: the least of them gives way
-        s[smallest] = from[i];
-        a[smallest] = c;
-      }
-    }
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x)
+        out.first[size_t(y) * out.width + size_t(x)] += uint32_t(start[t]);
   });
   return out;
 }
@@ -121,16 +155,13 @@ std::vector<MatteImage> frame_mattes(const std::vector<std::string>& types, cons
     if (type == "style") {
       MatteImage m(matte_type_name(type), canvas.layer_names(), W, H);
       tbb::parallel_for(0, H, [&](int y) {
-        std::vector<std::pair<uint32_t, float>> c;
-        for (int x = 0; x < W; ++x) {
-          c.clear();
+        m.set_row(y, [&](int x, MatteImage::Coverage& c) {
           const float total = ink.at(x, y);
           if (total > 0)
             for (int l = 0; l < L; ++l)
               if (const float v = canvas.layer(l).at(x, y); v > 0)
                 c.emplace_back(uint32_t(l), v / total);
-          m.set(x, y, c);
-        }
+        });
       });
       out.push_back(std::move(m));
     } else if (type == "region") {
@@ -147,23 +178,18 @@ std::vector<MatteImage> frame_mattes(const std::vector<std::string>& types, cons
       }
       MatteImage m(matte_type_name(type), names, W, H);
       tbb::parallel_for(0, H, [&](int y) {
-        std::vector<std::pair<uint32_t, float>> c;
         std::vector<float> sum(names.size());
-        for (int x = 0; x < W; ++x) {
-          c.clear();
-          std::fill(sum.begin(), sum.end(), 0.0f);
+        m.set_row(y, [&](int x, MatteImage::Coverage& c) {
           const float total = ink.at(x, y);
-          if (total > 0) {
-            for (int l = 0; l < L; ++l) sum[region_of[size_t(l)]] += canvas.layer(l).at(x, y);
-            for (size_t r = 0; r < names.size(); ++r)
-              if (sum[r] > 0) c.emplace_back(uint32_t(r), sum[r] / total);
-          }
-          m.set(x, y, c);
-        }
+          if (!(total > 0)) return;
+          std::fill(sum.begin(), sum.end(), 0.0f);
+          for (int l = 0; l < L; ++l) sum[region_of[size_t(l)]] += canvas.layer(l).at(x, y);
+          for (size_t r = 0; r < names.size(); ++r)
+            if (sum[r] > 0) c.emplace_back(uint32_t(r), sum[r] / total);
+        });
       });
       out.push_back(std::move(m));
     } else if (type == "stroke" && shares) {
-      constexpr int K = DepositShares::kSlots;
       // Names: one a stroke, "<layer>/<id>"; two strokes of one name share it.
       std::vector<std::string> names;
       std::map<std::string, uint32_t> index;
@@ -175,57 +201,51 @@ std::vector<MatteImage> frame_mattes(const std::vector<std::string>& types, cons
         if (added) names.push_back(name);
         name_of[s] = it->second;
       }
-      // Each slot's layer, or -1 (int16: a canvas of 32768 layers would be 256 GB at 1080p).
-      // The per-pixel loops below read it for every slot, and a Stroke is too large to look up
+      // Each share's layer (int16: a canvas of 32768 layers would be 256 GB at 1080p). The
+      // per-pixel loops below read it for every share, and a Stroke is too large to look up
       // there.
-      std::vector<int> layer_of(strokes.size());
-      for (size_t s = 0; s < strokes.size(); ++s) layer_of[s] = strokes[s].layer;
-      const size_t slots = size_t(W) * H * K;
-      std::unique_ptr<int16_t[]> slot_layer(new int16_t[slots]);  // every one set just below
-      tbb::parallel_for(size_t(0), slots, [&](size_t i) {
-        const uint32_t s = shares->stroke[i];
-        slot_layer[i] = s == DepositShares::kNone ? int16_t(-1) : int16_t(layer_of[s]);
-      });
+      const std::vector<DepositShares::Share>& all = shares->shares;
+      std::vector<int16_t> share_layer(all.size());
+      tbb::parallel_for(size_t(0), all.size(),
+                        [&](size_t i) { share_layer[i] = int16_t(strokes[all[i].stroke].layer); });
       // Per layer, the nearest papel where that layer's strokes laid carbon.
       std::vector<std::vector<uint32_t>> source(static_cast<size_t>(L));
       tbb::parallel_for(0, L, [&](int l) {
         source[size_t(l)] = nearest_source(W, H, [&](size_t p) {
-          for (int k = 0; k < K; ++k)
-            if (slot_layer[p * K + k] == l) return true;
+          const size_t first = shares->first[p], end = first + shares->count[p];
+          for (size_t k = first; k < end; ++k)
+            if (share_layer[k] == l) return true;
           return false;
         });
       });
       MatteImage m(matte_type_name(type), names, W, H);
       tbb::parallel_for(0, H, [&](int y) {
-        std::vector<std::pair<uint32_t, float>> c;
-        for (int x = 0; x < W; ++x) {
-          c.clear();
+        m.set_row(y, [&](int x, MatteImage::Coverage& c) {
           const size_t p = size_t(y) * W + x;
           const float total = ink.at(x, y);
-          if (total > 0)
-            for (int l = 0; l < L; ++l) {
-              const float v = canvas.layer(l).at(x, y);
-              const uint32_t q = source[size_t(l)][p];
-              if (!(v > 0) || q == DepositShares::kNone) continue;
-              const int16_t* at = &slot_layer[size_t(q) * K];
-              double sum = 0;
-              for (int k = 0; k < K; ++k)
-                if (at[k] == l) sum += shares->carbon[size_t(q) * K + k];
-              for (int k = 0; k < K; ++k) {
-                if (at[k] != l) continue;
-                const uint32_t s = shares->stroke[size_t(q) * K + k];
-                const float share =
-                    float(double(v / total) * double(shares->carbon[size_t(q) * K + k]) / sum);
-                auto same = std::find_if(c.begin(), c.end(),
-                                         [&](const auto& e) { return e.first == name_of[s]; });
-                if (same != c.end())
-                  same->second += share;
-                else
-                  c.emplace_back(name_of[s], share);
-              }
+          if (!(total > 0)) return;
+          for (int l = 0; l < L; ++l) {
+            const float v = canvas.layer(l).at(x, y);
+            if (!(v > 0)) continue;
+            const uint32_t q = source[size_t(l)][p];
+            if (q == kNoSource) continue;
+            const size_t first = shares->first[q], end = first + shares->count[q];
+            double sum = 0;
+            for (size_t k = first; k < end; ++k)
+              if (share_layer[k] == l) sum += all[k].carbon;
+            for (size_t k = first; k < end; ++k) {
+              if (share_layer[k] != l) continue;
+              const uint32_t name = name_of[all[k].stroke];
+              const float share = float(double(v / total) * double(all[k].carbon) / sum);
+              auto same =
+                  std::find_if(c.begin(), c.end(), [&](const auto& e) { return e.first == name; });
+              if (same != c.end())
+                same->second += share;
+              else
+                c.emplace_back(name, share);
             }
-          m.set(x, y, c);
-        }
+          }
+        });
       });
       out.push_back(std::move(m));
     }

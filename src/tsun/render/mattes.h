@@ -22,15 +22,19 @@ namespace tsun {
 
 // Which strokes laid the carbon at each papel, before it diffuses: up to kSlots strokes a papel
 // with the carbon each laid (when more touch it, the ones that laid most, as far as the order
-// of the deposits lets a fixed number of slots tell).
+// of the deposits lets a fixed number of slots tell). Only the shares there are are kept, one
+// list for the frame, a papel's together: most papels have none or one.
 struct DepositShares {
   static constexpr int kSlots = 6;
-  static constexpr uint32_t kNone = ~0u;
+  struct Share {
+    uint32_t stroke;  // its index in the strokes painted
+    float carbon;
+  };
   int width = 0, height = 0;
-  // (papel * kSlots + slot): the stroke's index, or kNone, and the carbon it laid. Set by the
-  // tiles in parallel, each its own papels (100 MB at 1080p, which one thread would zero).
-  std::unique_ptr<uint32_t[]> stroke;
-  std::unique_ptr<float[]> carbon;
+  std::vector<Share> shares;
+  // Per papel, where its shares start in `shares` and how many there are (0 to kSlots).
+  std::unique_ptr<uint32_t[]> first;
+  std::unique_ptr<uint8_t[]> count;
 };
 
 // From deposits painted with their sources (paint_strokes(..., sources = true)).
