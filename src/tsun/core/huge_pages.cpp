@@ -23,10 +23,17 @@ namespace tsun {
 namespace {
 constexpr size_t kHugePage = size_t(2) << 20;
 constexpr size_t kLarge = 2 * kHugePage;
+constexpr int kKeptOnFree = 1 << 30;  // 1 GiB
 }  // namespace
 
 void use_huge_pages_for_large_blocks() {
-  if (TSUN_OWN_OPERATOR_NEW) mallopt(M_MMAP_THRESHOLD, int(kLarge));
+  if (!TSUN_OWN_OPERATOR_NEW) return;
+  mallopt(M_MMAP_THRESHOLD, int(kLarge));
+  // Freed memory at the heap's top is kept for the next blocks rather than handed back (glibc
+  // gives back all above 128 KiB once the threshold is fixed): a frame frees and takes again
+  // hundreds of MB of blocks under 4 MiB (tiles' deposits, rows, lists), and each page handed
+  // back was zeroed by the kernel again when next touched.
+  mallopt(M_TRIM_THRESHOLD, kKeptOnFree);
 }
 
 bool huge_page_advice_built_in() {

@@ -16,8 +16,8 @@ namespace tsun {
 
 // Call once, first thing in main(): has malloc hand out blocks of 4 MiB and more as fresh
 // mappings (a fixed threshold, rather than glibc's sliding one), so the advice applies to them
-// before they are first touched. The program's operator new does the advising; it is linked
-// in with this function.
+// before they are first touched, and keep the smaller blocks' freed memory for reuse. The
+// program's operator new does the advising; it is linked in with this function.
 void use_huge_pages_for_large_blocks();
 
 // Whether this build advises large blocks (false under ASan, whose allocator is its own).
