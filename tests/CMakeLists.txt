@@ -69,6 +69,8 @@ add_test(NAME farm_slurm_shot COMMAND ${CMAKE_SOURCE_DIR}/tests/farm/slurm_test.
          $<TARGET_FILE:tsun> ${CMAKE_SOURCE_DIR} ${TSUN_TEST_CACHE_DIR})
 set_tests_properties(farm_slurm_shot PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77
                      FIXTURES_REQUIRED test_cache COST 190)  # seconds under the sanitizers
+add_test(NAME farm_task_puts_malloc_on_huge_pages
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/farm/task_env_test.sh ${CMAKE_SOURCE_DIR})
 add_test(NAME farm_submit_plans_and_refuses COMMAND ${CMAKE_SOURCE_DIR}/tests/farm/submit_args_test.sh
          $<TARGET_FILE:tsun> ${CMAKE_SOURCE_DIR})
 
