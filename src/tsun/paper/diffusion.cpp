@@ -410,12 +410,28 @@ class InkFlow {
         for (auto& plane : f.mobile) std::fill_n(plane + j0, kLocal, 0.0f);
         continue;
       }
+      // Only a papel with water can send (free water is what it holds beyond what the paper
+      // keeps, which is never negative): the lanes from the first to the last are worked out,
+      // the others send nothing, as the work would have found.
+      int first = kLocal, last = 0;
+      for (int m = 0; m < kLocal; ++m)
+        if (water[i0 + size_t(m)] != 0) first = std::min(first, m), last = m;
+      const int m0 = first / lanes::kWidth * lanes::kWidth;
+      const int m1 = std::min(kLocal, (last / lanes::kWidth + 1) * lanes::kWidth);
+      for (auto& plane : f.flow) {
+        std::fill(plane + j0, plane + j0 + m0, 0.0f);
+        std::fill(plane + j0 + m1, plane + j0 + kLocal, 0.0f);
+      }
+      for (auto& plane : f.mobile) {
+        std::fill(plane + j0, plane + j0 + m0, 0.0f);
+        std::fill(plane + j0 + m1, plane + j0 + kLocal, 0.0f);
+      }
       // The four factors, per neighbour: eq. 4.4's u(W_c - W_k), and the inertia.
       float g[8][kLocal], in[8][kLocal];
       for (int k = 0; k < 8; ++k) {
         const float* wk = water + long(i0) + offset_[k];
         const float dx = float(kNeighbourDx[k]), dy = float(kNeighbourDy[k]);
-        for (int m = 0; m < kLocal; ++m) {
+        for (int m = m0; m < m1; ++m) {
           g[k][m] = std::max(0.0f, water[i0 + m] - wk[m]);
           in[k][m] = std::max(0.0f, (mxs[i0 + m] * dx + mys[i0 + m] * dy) * kInvLength[k]);
         }
@@ -435,7 +451,7 @@ class InkFlow {
         if (x0 - 1 + hi == W_) off_paper(hi - 1);
       }
       float gsum[kLocal], isum[kLocal];
-      for (int m = 0; m < kLocal; ++m) {
+      for (int m = m0; m < m1; ++m) {
         float gs = 0, is = 0;
         for (int k = 0; k < 8; ++k) gs += g[k][m], is += in[k][m];
         gsum[m] = gs, isum[m] = is;
@@ -447,7 +463,7 @@ class InkFlow {
       // alpha3 m_k + alpha4 I_k: capillary pull along the fibres, towards absorbent papels,
       // and inertia) draws on all the free water, so the paper's grain shapes the spread.
       i4 sending = {};
-      for (int m = 0; m < kLocal; m += lanes::kWidth) {
+      for (int m = m0; m < m1; m += lanes::kWidth) {
         const size_t i = i0 + size_t(m);
         const i4 lane = lanes::lane_index(m);
         const i4 on_paper = (lane >= lo) & (lane < hi);
