@@ -15,11 +15,12 @@ namespace {
 
 // The bytes a run moves through main memory, counted from what it did (DiffusionStats):
 // - a papel of a tile that flows reads water and the inflow momentum (3 floats) and the paper's
-//   planes (holds, pull_sum, out_rate, hole, absorbency and the eight pull planes: 13 floats),
-//   and writes water and momentum (3): 76 bytes. Its flows and mobilities live in a per-tile
-//   stack buffer and never reach memory; the one-papel halo around a tile is counted once,
-//   with the tile that owns it (a lower bound);
-// - a papel of a still tile (no free water) reads water and holds and writes water and
+//   planes (hole, absorbency and the eight pull planes: 10 floats; what the paper holds and
+//   passes on, and the pulls' sum, are worked out from them), and writes water and momentum
+//   (3): 64 bytes. Its flows and mobilities live in a per-tile stack buffer and never reach
+//   memory; the one-papel halo around a tile is counted once, with the tile that owns it (a
+//   lower bound);
+// - a papel of a still tile (no free water) reads water and absorbency and writes water and
 //   momentum: 20 bytes;
 // - a carbon plane updated or copied: 8 bytes a papel (read one buffer, write the other);
 // - a papel refilled from the surface: water and surface water read and written, 16 bytes, and
@@ -27,7 +28,7 @@ namespace {
 // Writes are counted once (as the copy's are), though a cache line written is also read first.
 double bytes_moved(const DiffusionStats& s) {
   const double full = double(s.papel_updates - s.still_papel_updates);
-  return 76 * full + 20 * double(s.still_papel_updates) + 8 * double(s.carbon_plane_updates) +
+  return 64 * full + 20 * double(s.still_papel_updates) + 8 * double(s.carbon_plane_updates) +
          16 * double(s.refill_papel_updates) + 16 * double(s.refill_plane_updates);
 }
 
@@ -107,7 +108,7 @@ void BM_MakePaperSheet1080p(benchmark::State& state) {
   const Scene& scene = frame().shot.scene;
   for (auto _ : state) {
     PaperSheet sheet = make_sheet(scene.paper, scene.render.width, scene.render.height, 1);
-    benchmark::DoNotOptimize(sheet.pull_sum.data());
+    benchmark::DoNotOptimize(sheet.pull[0].data());
   }
   state.counters["papels"] = double(scene.render.width) * scene.render.height;
 }

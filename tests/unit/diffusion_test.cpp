@@ -171,25 +171,28 @@ TEST(Diffusion, SilkSpreadsAlongItsWeaveAndHsuanEdgesAreRough) {
 
 TEST(Diffusion, MoreAbsorbentPapelsHoldMoreWater) {
   // Eq. 4.1: Absorbency(p) ~ N ~ Q, the water a papel keeps from the ink passing through it
-  // grows with its absorbency (its fibres), on every paper.
+  // grows with its absorbency (its fibres), on every paper; and no papel passes on more than
+  // its free water (K at most 1, eq. 4.2).
   for (const char* name : {"hsuan", "silk", "sized"}) {
     const PaperParams p = preset(name);
     const PaperSheet sheet = make_paper(p, 96, 96, 7);
     double covariance = 0, mean_a = 0, mean_h = 0;
     const int n = 96 * 96;
-    int off = 0;  // papels not holding retention x absorbency
+    int off = 0, too_fast = 0;  // papels not holding retention x absorbency; K above 1
     for (int y = 0; y < 96; ++y)
       for (int x = 0; x < 96; ++x) {
-        const size_t i = sheet.index(x, y);
-        mean_a += sheet.absorbency[i] / n, mean_h += sheet.holds[i] / n;
+        const float a = sheet.absorbency[sheet.index(x, y)];
+        mean_a += a / n, mean_h += water_held(p, a) / n;
       }
     for (int y = 0; y < 96; ++y)
       for (int x = 0; x < 96; ++x) {
-        const size_t i = sheet.index(x, y);
-        covariance += (sheet.absorbency[i] - mean_a) * (sheet.holds[i] - mean_h) / n;
-        off += std::abs(sheet.holds[i] - p.retention * sheet.absorbency[i]) > 1e-6f;
+        const float a = sheet.absorbency[sheet.index(x, y)];
+        covariance += (a - mean_a) * (water_held(p, a) - mean_h) / n;
+        off += std::abs(water_held(p, a) - p.retention * a) > 1e-6f;
+        too_fast += !(out_rate(p, a) <= 1.0f && out_rate(p, a) >= 0.0f);
       }
     EXPECT_EQ(off, 0) << name;
+    EXPECT_EQ(too_fast, 0) << name;
     EXPECT_GT(covariance, 0) << name;
   }
 }

@@ -371,6 +371,8 @@ class InkFlow {
     const f4 zero = splat(0);
     const float a1 = params_.gradient_weight, a4 = params_.inertia_weight;
     const float mass_filter = params_.mass_filter, stickiness = params_.stickiness;
+    const f4 retention = splat(params_.retention), flow_base = splat(params_.flow_base),
+             flow_diff = splat(params_.flow_diff);
     // The local columns on the paper: lo..hi-1.
     const int lo = x0 == 0 ? 1 : 0, hi = std::min(w + 2, W_ - x0 + 1);
     f.flowing = false;
@@ -391,9 +393,7 @@ class InkFlow {
                  dry(water + paper_.index(x0 - 1, y + 1), kLocal);
       if (!next_dry) {
         const size_t next_row = paper_.index(x0 - 1, y + 1);
-        for (const float* plane :
-             {paper_.holds.data(), paper_.pull_sum.data(), paper_.out_rate.data(),
-              paper_.hole.data(), paper_.absorbency.data()})
+        for (const float* plane : {paper_.hole.data(), paper_.absorbency.data()})
           prefetch_row(plane + next_row, kLocal);
         for (const auto& plane : paper_.pull) prefetch_row(plane.data() + next_row, kLocal);
       }
@@ -467,13 +467,18 @@ class InkFlow {
         const size_t i = i0 + size_t(m);
         const i4 lane = lanes::lane_index(m);
         const i4 on_paper = (lane >= lo) & (lane < hi);
-        const f4 wc = load(water + i), free = wc - load(paper_.holds.data() + i);
+        // What the paper holds and passes on follows from its absorbency (water_held and
+        // out_rate in paper_sheet.h, the same operations four at a time).
+        const f4 absorbency = load(paper_.absorbency.data() + i);
+        const f4 wc = load(water + i), free = wc - retention * absorbency;
         const f4 gs = load(gsum + m), is = load(isum + m);
-        const f4 pull_sum = load(paper_.pull_sum.data() + i) + select(is > 0, splat(a4), zero);
+        f4 pulls = zero;  // the eight in order of k
+        for (int k = 0; k < 8; ++k) pulls = pulls + load(paper_.pull[k].data() + i);
+        const f4 pull_sum = pulls + select(is > 0, splat(a4), zero);
         const f4 total = a1 + pull_sum;
         const i4 downhill = gs > 0, pulled = pull_sum > 0;
         const i4 sends = on_paper & (free > 0) & (total > 0) & (downhill | pulled);
-        const f4 K = load(paper_.out_rate.data() + i);
+        const f4 K = lanes::vmin(splat(1.0f), flow_base + flow_diff * absorbency * absorbency);
         const f4 down =
             select(sends & downhill, K * (a1 / total) * lanes::vmin(free, gs / 4), zero);
         const f4 drawn = select(sends, K * (pull_sum / total) * free, zero);
@@ -492,7 +497,7 @@ class InkFlow {
         // that may: the fibres catch some on the way (4.1).
         const f4 hole = load(paper_.hole.data() + i);
         const f4 threshold = mass_filter * (down + drawn) / (hole * hole);
-        const f4 carry = 1 - stickiness * load(paper_.absorbency.data() + i);
+        const f4 carry = 1 - stickiness * absorbency;
         for (int c = 0; c < kClasses; ++c) {
           const i4 moves = sends & (kDiameter[c] <= hole) & (kMass[c] <= threshold);
           lanes::store(f.mobile[c] + j0 + m, select(moves, carry, zero));
@@ -668,13 +673,13 @@ class InkFlow {
     const int w = tile_width(t), h = tile_height(t);
     const int lo = x0 == 0 ? 1 : 0, hi = std::min(w + 2, W_ - x0 + 1);
     const float* water = water_[cur_].data();
-    const float* holds = paper_.holds.data();
+    const float* absorbency = paper_.absorbency.data();
     int free = 0;
     for (int ly = 0; ly < h + 2; ++ly) {
       const int y = y0 - 1 + ly;
       if (y < 0 || y >= H_) continue;
       const size_t i0 = paper_.index(x0 - 1, y);
-      for (int m = lo; m < hi; ++m) free += water[i0 + m] > holds[i0 + m];
+      for (int m = lo; m < hi; ++m) free += water[i0 + m] > water_held(params_, absorbency[i0 + m]);
     }
     return free == 0;
   }

@@ -148,10 +148,7 @@ PaperSheet make_paper(const PaperParams& pp, int W, int H, uint64_t seed) {
   const size_t n = p.grid_size();
   p.absorbency.resize(n);
   p.hole.resize(n);
-  p.holds.resize(n);
-  p.out_rate.resize(n);
   for (auto& plane : p.pull) plane.resize(n);
-  p.pull_sum.resize(n);
 
   // Where random fibres lie: more absorbent, and the direction water follows there.
   const bool lines = pp.fibres == FibreLayout::Random && pp.fibre_density > 0;
@@ -180,11 +177,6 @@ PaperSheet make_paper(const PaperParams& pp, int W, int H, uint64_t seed) {
       // Holes vary with the fibres' spacing, over a few papels rather than papel by papel.
       const float h = pp.grain > 0 ? holes.at(x, y) : white(seed, kHole, x, y);
       p.hole[i] = pp.hole_base + pp.hole_var * h;
-      // Eq. 4.1's premise: the water a papel keeps from the ink passing through it grows with
-      // its fibres, Absorbency(p) ~ N ~ Q. So the fibres hold the most, and as the paper dries
-      // they keep their ink rather than give it up to the drier paper between them.
-      p.holds[i] = pp.retention * a;
-      p.out_rate[i] = std::min(1.0f, pp.flow_base + pp.flow_diff * a * a);  // eq. 4.2
     }
   });
 
@@ -227,7 +219,6 @@ PaperSheet make_paper(const PaperParams& pp, int W, int H, uint64_t seed) {
         const float A = absorb_sum > 0 ? absorb[k] / absorb_sum : 0;  // eq. 4.6
         const float m = mask_sum > 0 ? mask[k] / mask_sum : 0;
         p.pull[k][i] = pp.absorbency_weight * A + pp.texture_weight * m;
-        p.pull_sum[i] += p.pull[k][i];
       }
     }
   });

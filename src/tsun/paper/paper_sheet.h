@@ -2,6 +2,7 @@
 // texture's direction weights per papel. Made from the paper's parameters and a seed only, so
 // it is the same on every frame, like a real sheet fixed under the camera.
 #pragma once
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -26,19 +27,29 @@ struct PaperSheet {
   static constexpr size_t kSlack = 64;
   static constexpr size_t kLead = 1;
   int stride = 0;
+  // What follows from a papel's absorbency alone is worked out where it is read, not kept:
+  // water_held() and out_rate() below, and the pulls' sum (the eight added in order of k).
   ZeroPagesVector<float> absorbency;  // eq. 4.1
   ZeroPagesVector<float> hole;        // diameter, in fine particle diameters
-  ZeroPagesVector<float> holds;       // water a papel keeps before passing any on
-  ZeroPagesVector<float> out_rate;    // K(p), eq. 4.2
   // Per direction k: alpha2 A_k + alpha3 m_k (eqs. 4.6 and the texture mask), zero towards
   // the border. Eight planes.
   std::array<ZeroPagesVector<float>, 8> pull;
-  ZeroPagesVector<float> pull_sum;  // over the eight directions
 
   size_t index(int x, int y) const { return kLead + size_t(y + 1) * stride + size_t(x + 1); }
   size_t grid_size() const { return kLead + size_t(stride) * (height + 2) + kSlack; }
 };
 
 PaperSheet make_paper(const PaperParams& params, int width, int height, uint64_t seed);
+
+// Eq. 4.1's premise: the water a papel keeps from the ink passing through it grows with its
+// fibres, Absorbency(p) ~ N ~ Q. So the fibres hold the most, and as the paper dries they keep
+// their ink rather than give it up to the drier paper between them.
+inline float water_held(const PaperParams& p, float absorbency) {
+  return p.retention * absorbency;
+}
+// K(p), eq. 4.2: the share of its free water a papel can pass on in a step.
+inline float out_rate(const PaperParams& p, float absorbency) {
+  return std::min(1.0f, p.flow_base + p.flow_diff * absorbency * absorbency);
+}
 
 }  // namespace tsun
