@@ -96,7 +96,9 @@ void write_exr(const std::string& path, int width, int height,
       tbb::parallel_for(y0, y1, [&](int y) {
         const size_t row = size_t(y - y0) * width;
         for (size_t i = row; i < row + size_t(width); ++i)
-          for (size_t c = 0; c < plain; ++c) strip[i * nc + c] = channels[c].pixels[first + i];
+          for (size_t c = 0; c < plain; ++c)
+            strip[i * nc + c] =
+                channels[c].pixels ? channels[c].pixels[first + i] : channels[c].constant;
         size_t c = plain;
         for (const ExrChannelGroup& g : groups) {
           g.fill(y, y + 1, &strip[row * nc + c], nc);

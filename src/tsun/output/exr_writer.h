@@ -14,7 +14,8 @@ class ColourManager;
 
 struct ExrChannel {
   std::string name;     // "R", "ink.Y", "depth.Z" ...
-  const float* pixels;  // width * height floats, row-major
+  const float* pixels;  // width * height floats, row-major; or none, for one value everywhere
+  float constant = 0;   // that value (A = 1 needs no plane of its own)
 };
 
 // Channels made a strip of rows at a time as they are written, rather than held whole: the

@@ -40,12 +40,10 @@ void write_painting(const Painting& p, const std::vector<ExrChannel>& extra,
                     const ExrHeader& header, const std::string& path,
                     const std::string& preview_path, const ColourManager& colour,
                     const std::vector<ExrChannelGroup>& groups) {
-  const size_t n = size_t(p.width()) * p.height();
-  std::vector<float> alpha(n, 1.0f);
   std::vector<ExrChannel> channels{{"R", p.r.data()},
                                    {"G", p.g.data()},
                                    {"B", p.b.data()},
-                                   {"A", alpha.data()},
+                                   {"A", nullptr, 1.0f},
                                    {"ink.Y", p.ink.data()}};
   const std::vector<std::string>& layers = p.canvas.layer_names();
   for (size_t i = 0; i < layers.size(); ++i)
