@@ -371,8 +371,6 @@ class InkFlow {
     const f4 zero = splat(0);
     const float a1 = params_.gradient_weight, a4 = params_.inertia_weight;
     const float mass_filter = params_.mass_filter, stickiness = params_.stickiness;
-    const f4 retention = splat(params_.retention), flow_base = splat(params_.flow_base),
-             flow_diff = splat(params_.flow_diff);
     // The local columns on the paper: lo..hi-1.
     const int lo = x0 == 0 ? 1 : 0, hi = std::min(w + 2, W_ - x0 + 1);
     f.flowing = false;
@@ -397,17 +395,26 @@ class InkFlow {
           prefetch_row(plane + next_row, kLocal);
         for (const auto& plane : paper_.pull) prefetch_row(plane.data() + next_row, kLocal);
       }
+      // The row's papels outside lanes [m0, m1) send nothing and carry no carbon.
+      auto send_nothing_outside = [&](int m0, int m1) {
+        for (float* plane : f.flow) {
+          std::fill(plane + j0, plane + j0 + m0, 0.0f);
+          std::fill(plane + j0 + m1, plane + j0 + kLocal, 0.0f);
+        }
+        for (float* plane : f.mobile) {
+          std::fill(plane + j0, plane + j0 + m0, 0.0f);
+          std::fill(plane + j0 + m1, plane + j0 + kLocal, 0.0f);
+        }
+      };
       if (y < 0 || y >= H_) {
-        for (auto& plane : f.flow) std::fill_n(plane + j0, kLocal, 0.0f);
-        for (auto& plane : f.mobile) std::fill_n(plane + j0, kLocal, 0.0f);
+        send_nothing_outside(0, 0);
         continue;
       }
       const size_t i0 = paper_.index(x0 - 1, y);
       // A row without water sends nothing (thin strokes leave most rows of a tile dry). Every
       // row on the paper but the first was looked at a row ahead.
       if (ly == 0 ? dry(water + i0, kLocal) : known_dry) {
-        for (auto& plane : f.flow) std::fill_n(plane + j0, kLocal, 0.0f);
-        for (auto& plane : f.mobile) std::fill_n(plane + j0, kLocal, 0.0f);
+        send_nothing_outside(0, 0);
         continue;
       }
       // Only a papel with water can send (free water is what it holds beyond what the paper
@@ -418,14 +425,7 @@ class InkFlow {
         if (water[i0 + size_t(m)] != 0) first = std::min(first, m), last = m;
       const int m0 = first / lanes::kWidth * lanes::kWidth;
       const int m1 = std::min(kLocal, (last / lanes::kWidth + 1) * lanes::kWidth);
-      for (auto& plane : f.flow) {
-        std::fill(plane + j0, plane + j0 + m0, 0.0f);
-        std::fill(plane + j0 + m1, plane + j0 + kLocal, 0.0f);
-      }
-      for (auto& plane : f.mobile) {
-        std::fill(plane + j0, plane + j0 + m0, 0.0f);
-        std::fill(plane + j0 + m1, plane + j0 + kLocal, 0.0f);
-      }
+      send_nothing_outside(m0, m1);
       // The four factors, per neighbour: eq. 4.4's u(W_c - W_k), and the inertia.
       float g[8][kLocal], in[8][kLocal];
       for (int k = 0; k < 8; ++k) {
@@ -467,10 +467,9 @@ class InkFlow {
         const size_t i = i0 + size_t(m);
         const i4 lane = lanes::lane_index(m);
         const i4 on_paper = (lane >= lo) & (lane < hi);
-        // What the paper holds and passes on follows from its absorbency (water_held and
-        // out_rate in paper_sheet.h, the same operations four at a time).
+        // What the paper holds and passes on follows from its absorbency (paper_sheet.h).
         const f4 absorbency = load(paper_.absorbency.data() + i);
-        const f4 wc = load(water + i), free = wc - retention * absorbency;
+        const f4 wc = load(water + i), free = wc - water_held(params_, absorbency);
         const f4 gs = load(gsum + m), is = load(isum + m);
         f4 pulls = zero;  // the eight in order of k
         for (int k = 0; k < 8; ++k) pulls = pulls + load(paper_.pull[k].data() + i);
@@ -478,7 +477,7 @@ class InkFlow {
         const f4 total = a1 + pull_sum;
         const i4 downhill = gs > 0, pulled = pull_sum > 0;
         const i4 sends = on_paper & (free > 0) & (total > 0) & (downhill | pulled);
-        const f4 K = lanes::vmin(splat(1.0f), flow_base + flow_diff * absorbency * absorbency);
+        const f4 K = out_rate(params_, absorbency);
         const f4 down =
             select(sends & downhill, K * (a1 / total) * lanes::vmin(free, gs / 4), zero);
         const f4 drawn = select(sends, K * (pull_sum / total) * free, zero);

@@ -2,7 +2,6 @@
 // texture's direction weights per papel. Made from the paper's parameters and a seed only, so
 // it is the same on every frame, like a real sheet fixed under the camera.
 #pragma once
-#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -44,12 +43,16 @@ PaperSheet make_paper(const PaperParams& params, int width, int height, uint64_t
 // Eq. 4.1's premise: the water a papel keeps from the ink passing through it grows with its
 // fibres, Absorbency(p) ~ N ~ Q. So the fibres hold the most, and as the paper dries they keep
 // their ink rather than give it up to the drier paper between them.
-inline float water_held(const PaperParams& p, float absorbency) {
+// Both take a float or four lanes of them (lanes::f4), with the same operations on each.
+template <typename F>
+F water_held(const PaperParams& p, F absorbency) {
   return p.retention * absorbency;
 }
-// K(p), eq. 4.2: the share of its free water a papel can pass on in a step.
-inline float out_rate(const PaperParams& p, float absorbency) {
-  return std::min(1.0f, p.flow_base + p.flow_diff * absorbency * absorbency);
+// K(p), eq. 4.2: the share of its free water a papel can pass on in a step, at most all of it.
+template <typename F>
+F out_rate(const PaperParams& p, F absorbency) {
+  const F k = p.flow_base + p.flow_diff * absorbency * absorbency;
+  return k < 1.0f ? k : F{} + 1.0f;  // std::min(1, k), lane by lane
 }
 
 }  // namespace tsun
