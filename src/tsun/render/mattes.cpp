@@ -8,6 +8,8 @@
 #include <limits>
 #include <map>
 
+#include "tsun/brush/hairy_brush.h"  // PixelBox
+
 namespace tsun {
 
 namespace {
@@ -70,15 +72,19 @@ DepositShares deposit_shares(const TiledDeposits& deposits) {
   // A tile's deposits land on its own papels only: the tiles in parallel, each into slots of
   // its own (K a papel), then its papels' filled slots in order into the tile's list.
   std::vector<std::vector<Share>> tile_shares(deposits.tiles.size());
+  auto tile_box = [&](size_t t) {  // the papels of tile t
+    const int x0 = int(t % size_t(deposits.tiles_x)) * T,
+              y0 = int(t / size_t(deposits.tiles_x)) * T;
+    return PixelBox{x0, y0, std::min(out.width, x0 + T), std::min(out.height, y0 + T)};
+  };
   tbb::parallel_for(
       tbb::blocked_range<size_t>(0, deposits.tiles.size()),
       [&](const tbb::blocked_range<size_t>& range) {
         std::vector<Share> slots(size_t(T) * T * K);
         std::vector<uint8_t> used(size_t(T) * T);
         for (size_t t = range.begin(); t != range.end(); ++t) {
-          const int x0 = int(t % size_t(deposits.tiles_x)) * T,
-                    y0 = int(t / size_t(deposits.tiles_x)) * T;
-          const int tw = std::min(out.width, x0 + T) - x0, th = std::min(out.height, y0 + T) - y0;
+          const PixelBox box = tile_box(t);
+          const int x0 = box.x0, y0 = box.y0;
           std::fill(used.begin(), used.end(), uint8_t(0));
           const std::vector<InkDeposit>& tile = deposits.tiles[t];
           const std::vector<TiledDeposits::SourceRun>& runs = deposits.sources.at(t);
@@ -107,10 +113,10 @@ DepositShares deposit_shares(const TiledDeposits& deposits) {
             }
           }
           std::vector<Share>& list = tile_shares[t];
-          for (int y = 0; y < th; ++y)
-            for (int x = 0; x < tw; ++x) {
-              const size_t local = size_t(y) * T + size_t(x);
-              const size_t papel = size_t(y0 + y) * out.width + size_t(x0 + x);
+          for (int y = y0; y < box.y1; ++y)
+            for (int x = x0; x < box.x1; ++x) {
+              const size_t local = size_t(y - y0) * T + size_t(x - x0);
+              const size_t papel = size_t(y) * out.width + size_t(x);
               out.first[papel] = uint32_t(list.size());  // within the tile, until moved below
               out.count[papel] = used[local];
               list.insert(list.end(), &slots[local * K], &slots[local * K] + used[local]);
@@ -124,11 +130,9 @@ DepositShares deposit_shares(const TiledDeposits& deposits) {
   tbb::parallel_for(size_t(0), tile_shares.size(), [&](size_t t) {
     std::copy(tile_shares[t].begin(), tile_shares[t].end(),
               out.shares.begin() + ptrdiff_t(start[t]));
-    const int x0 = int(t % size_t(deposits.tiles_x)) * T,
-              y0 = int(t / size_t(deposits.tiles_x)) * T;
-    const int x1 = std::min(out.width, x0 + T), y1 = std::min(out.height, y0 + T);
-    for (int y = y0; y < y1; ++y)
-      for (int x = x0; x < x1; ++x)
+    const PixelBox box = tile_box(t);
+    for (int y = box.y0; y < box.y1; ++y)
+      for (int x = box.x0; x < box.x1; ++x)
         out.first[size_t(y) * out.width + size_t(x)] += uint32_t(start[t]);
   });
   return out;
