@@ -1,6 +1,7 @@
 #include "tsun/view/shadow_map.h"
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <atomic>
@@ -17,13 +18,27 @@ ShadowMap::ShadowMap(const TriangleMesh& mesh, const V3d& towards_light, int siz
   up_ = towards_.cross(right_);
   const size_t n = mesh.positions.size();
   std::vector<V3d> q(n);  // (u, v, height towards the light)
-  double umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300;
-  for (size_t i = 0; i < n; ++i) {
-    const V3d p = to_d(mesh.positions[i]);
-    q[i] = V3d(p.dot(right_), p.dot(up_), p.dot(towards_));
-    umin = std::min(umin, q[i].x), umax = std::max(umax, q[i].x);
-    vmin = std::min(vmin, q[i].y), vmax = std::max(vmax, q[i].y);
-  }
+  // In parallel: a min or max is the same in any order.
+  struct Range {
+    double umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300;
+  };
+  const Range range = tbb::parallel_reduce(
+      tbb::blocked_range<size_t>(0, n, 4096), Range{},
+      [&](const tbb::blocked_range<size_t>& r, Range m) {
+        for (size_t i = r.begin(); i < r.end(); ++i) {
+          const V3d p = to_d(mesh.positions[i]);
+          q[i] = V3d(p.dot(right_), p.dot(up_), p.dot(towards_));
+          m.umin = std::min(m.umin, q[i].x), m.umax = std::max(m.umax, q[i].x);
+          m.vmin = std::min(m.vmin, q[i].y), m.vmax = std::max(m.vmax, q[i].y);
+        }
+        return m;
+      },
+      [](Range a, const Range& b) {
+        a.umin = std::min(a.umin, b.umin), a.umax = std::max(a.umax, b.umax);
+        a.vmin = std::min(a.vmin, b.vmin), a.vmax = std::max(a.vmax, b.vmax);
+        return a;
+      });
+  double umin = range.umin, umax = range.umax, vmin = range.vmin, vmax = range.vmax;
   if (n == 0) umin = umax = vmin = vmax = 0;
   cell_ = std::max({umax - umin, vmax - vmin, 1e-9}) / std::max(1, size - 2);
   u0_ = umin - cell_, v0_ = vmin - cell_;
@@ -36,18 +51,50 @@ ShadowMap::ShadowMap(const TriangleMesh& mesh, const V3d& towards_light, int siz
   // the same in any order, so the grid is the same for any thread count.
   constexpr int kBand = 16;
   const int bands = (H + kBand - 1) / kBand;
-  std::vector<std::vector<uint32_t>> lists(static_cast<size_t>(bands));
-  for (uint32_t t = 0; t < mesh.triangles.size(); ++t) {
+  // Each band's triangles, in the order of the mesh: counted, then placed, by chunks of the
+  // mesh in parallel (a fixed number of chunks, so the lists are the same on any thread count).
+  const size_t triangles = mesh.triangles.size();
+  auto band_span = [&](uint32_t t) {
     const auto& tri = mesh.triangles[t];
     double lo = 1e300, hi = -1e300;
     for (int k = 0; k < 3; ++k) lo = std::min(lo, q[tri[k]].y), hi = std::max(hi, q[tri[k]].y);
     const int b0 = std::clamp(int((lo - v0_) / cell_ - 0.5) / kBand, 0, bands - 1);
     const int b1 = std::clamp(int((hi - v0_) / cell_ + 0.5) / kBand, 0, bands - 1);
-    for (int b = b0; b <= b1; ++b) lists[size_t(b)].push_back(t);
+    return std::pair{b0, b1};
+  };
+  constexpr size_t kChunks = 64;
+  auto chunk_begin = [&](size_t c) { return uint32_t(triangles * c / kChunks); };
+  std::vector<size_t> at(kChunks * size_t(bands), 0);  // [chunk][band]: count, then place
+  tbb::parallel_for(size_t(0), kChunks, [&](size_t c) {
+    size_t* count = &at[c * size_t(bands)];
+    for (uint32_t t = chunk_begin(c); t < chunk_begin(c + 1); ++t) {
+      const auto [b0, b1] = band_span(t);
+      for (int b = b0; b <= b1; ++b) ++count[b];
+    }
+  });
+  std::vector<size_t> band_start(size_t(bands) + 1, 0);
+  size_t total = 0;
+  for (int b = 0; b < bands; ++b) {
+    band_start[size_t(b)] = total;
+    for (size_t c = 0; c < kChunks; ++c) {
+      const size_t count = at[c * size_t(bands) + size_t(b)];
+      at[c * size_t(bands) + size_t(b)] = total;
+      total += count;
+    }
   }
+  band_start[size_t(bands)] = total;
+  std::vector<uint32_t> listed(total);
+  tbb::parallel_for(size_t(0), kChunks, [&](size_t c) {
+    size_t* place = &at[c * size_t(bands)];
+    for (uint32_t t = chunk_begin(c); t < chunk_begin(c + 1); ++t) {
+      const auto [b0, b1] = band_span(t);
+      for (int b = b0; b <= b1; ++b) listed[place[b]++] = t;
+    }
+  });
   tbb::parallel_for(0, bands, [&](int b) {
     const int y0 = b * kBand, y1 = std::min(H, y0 + kBand);
-    for (uint32_t t : lists[size_t(b)]) {
+    for (size_t l = band_start[size_t(b)]; l < band_start[size_t(b) + 1]; ++l) {
+      const uint32_t t = listed[l];
       const auto& tri = mesh.triangles[t];
       double x[3], y[3], z[3];
       for (int k = 0; k < 3; ++k) {
