@@ -22,6 +22,7 @@ configure_file(src/tsun/version.h.in ${CMAKE_BINARY_DIR}/generated/tsun/version.
 add_library(tsun_core STATIC
   src/tsun/core/error.cpp
   src/tsun/core/hash.cpp
+  src/tsun/core/cache_folder.cpp
   src/tsun/core/huge_pages.cpp
   src/tsun/core/path.cpp
   src/tsun/core/image_file.cpp
@@ -63,6 +64,7 @@ add_library(tsun_core STATIC
   src/tsun/paper/canvas.cpp
   src/tsun/paper/paper_params.cpp
   src/tsun/paper/paper_sheet.cpp
+  src/tsun/paper/paper_cache.cpp
   src/tsun/paper/diffusion.cpp
   src/tsun/paper/paper_setup.cpp
   src/tsun/paper/blot.cpp

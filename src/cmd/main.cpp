@@ -30,6 +30,7 @@
 #include "tsun/core/image_file.h"
 #include "tsun/output/atomic_file.h"
 #include "tsun/output/colour.h"
+#include "tsun/paper/paper_cache.h"
 #include "tsun/paper/paper_params.h"
 #include "tsun/render/frame.h"
 #include "tsun/scene/frames.h"
@@ -172,6 +173,9 @@ int run_render(const RenderOptions& o) {
   // by side: neither reads the other. The stats give each its own time.
   std::optional<Shot> made_shot;
   SurfaceAnalysis surface;
+  std::optional<PaperCache> paper_cache;
+  if (std::string folder = paper_cache_folder(o.cache); !folder.empty())
+    paper_cache = PaperCache{std::move(folder), log};
   const bool needs_surface = Shot::needs_surface(scene, styles);
   double shot_seconds = 0, surface_seconds = 0;
   auto seconds_since = [](std::chrono::steady_clock::time_point t0) {
@@ -180,7 +184,10 @@ int run_render(const RenderOptions& o) {
   tbb::parallel_invoke(
       [&] {
         const auto t0 = std::chrono::steady_clock::now();
-        made_shot.emplace(scene, terrain, styles, colour);
+        if (paper_cache)
+          made_shot.emplace(scene, terrain, styles, colour, &*paper_cache);
+        else
+          made_shot.emplace(scene, terrain, styles, colour);
         shot_seconds = seconds_since(t0);
       },
       [&] {

@@ -84,7 +84,7 @@ StrokeSizes stroke_sizes(const std::vector<Stroke>& strokes) {
 }
 
 Shot::Shot(const Scene& scene, const Terrain& terrain, const StyleRegistry& registry,
-           const ColourManager& colour)
+           const ColourManager& colour, const PaperCache* paper_cache)
     : scene_(scene), terrain_(terrain), colour_(colour) {
   for (const StyleInstance& inst : scene.styles) {
     const StyleInfo* info = registry.find(inst.style);
@@ -110,7 +110,7 @@ Shot::Shot(const Scene& scene, const Terrain& terrain, const StyleRegistry& regi
       },
       [&] {
         sheet_ = make_sheet(scene.paper, scene.render.width, scene.render.height,
-                            picture_scale(scene.render.height));
+                            picture_scale(scene.render.height), paper_cache);
       });
   near_clip_ = std::max(1e-6, diagonal * 1e-5);
   shading_.fog_luminance = scene.fog.luminance;

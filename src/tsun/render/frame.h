@@ -13,6 +13,7 @@
 #include "tsun/output/painting.h"
 #include "tsun/paper/diffusion.h"
 #include "tsun/paper/paper_sheet.h"
+#include "tsun/render/ink.h"
 #include "tsun/scene/camera.h"
 #include "tsun/scene/scene.h"
 #include "tsun/style/registry.h"
@@ -30,8 +31,9 @@ struct ShotStyle {
 
 class Shot {
  public:
+  // With `paper_cache`, the paper sheet is read from there when a process made it before.
   Shot(const Scene& scene, const Terrain& terrain, const StyleRegistry& styles,
-       const ColourManager& colour);
+       const ColourManager& colour, const PaperCache* paper_cache = nullptr);
 
   const Scene& scene() const { return scene_; }
   const Terrain& terrain() const { return terrain_; }

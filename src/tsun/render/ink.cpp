@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "tsun/paper/paper_cache.h"
+
 namespace tsun {
 
 namespace {
@@ -42,9 +44,12 @@ InkResult lay_ink(const std::vector<Stroke>& strokes, uint64_t seed,
   return out;
 }
 
-PaperSheet make_sheet(const PaperSetup& setup, int W, int H, double scale) {
+PaperSheet make_sheet(const PaperSetup& setup, int W, int H, double scale,
+                      const PaperCache* cache) {
   if (!setup.diffusion_settings().enabled) return {};
-  return make_paper(paper_at_scale(setup.params(), scale), W, H, setup.seed);
+  const PaperParams params = paper_at_scale(setup.params(), scale);
+  if (!cache) return make_paper(params, W, H, setup.seed);
+  return cached_paper(params, W, H, setup.seed, cache->folder, cache->log);
 }
 
 }  // namespace tsun

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "tsun/brush/hairy_brush.h"
+#include "tsun/core/log.h"
 #include "tsun/paper/diffusion.h"
 #include "tsun/paper/paper_setup.h"
 #include "tsun/paper/paper_sheet.h"
@@ -29,7 +30,16 @@ InkResult lay_ink(const std::vector<Stroke>& strokes, uint64_t seed,
                   const PaperSetup& setup, const PaperSheet& sheet, bool shares = false,
                   float scale = 1);
 
-// The sheet for a setup (an empty one when diffusion is off: nothing to make), at lay_ink's scale.
-PaperSheet make_sheet(const PaperSetup& setup, int width, int height, double scale = 1);
+// Where sheets are kept between processes (paper_cache.h): a farm task reads the sheet the first
+// task of the shot made.
+struct PaperCache {
+  std::string folder;
+  Log log;
+};
+
+// The sheet for a setup (an empty one when diffusion is off: nothing to make), at lay_ink's scale:
+// made, or read from `cache` (and written there when it is not yet; cached_paper).
+PaperSheet make_sheet(const PaperSetup& setup, int width, int height, double scale = 1,
+                      const PaperCache* cache = nullptr);
 
 }  // namespace tsun

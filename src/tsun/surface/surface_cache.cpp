@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "tsun/core/cache_folder.h"
 #include "tsun/core/error.h"
 #include "tsun/core/hash.h"
 #include "tsun/output/atomic_file.h"
@@ -47,25 +48,6 @@ constexpr uint64_t kRingBytes = 4;
 template <typename T>
 size_t bytes_of(const std::vector<T>& v) {
   return v.size() * sizeof(T);
-}
-
-// Without $TSUN_CACHE_DIR or $HOME the cache goes to the temporary folder, which every user
-// shares: one folder per user, made 0700, and refused if someone else made it first (or made it
-// a link, or opened it to others), since a cache planted there would be read.
-fs::path private_temp_folder() {
-  const fs::path folder = fs::temp_directory_path() / fmt::format("tsun-cache-{}", ::geteuid());
-  if (::mkdir(folder.c_str(), 0700) != 0 && errno != EEXIST)
-    throw Failure(
-        fmt::format("{}: cannot make the cache folder: {}", folder.string(), std::strerror(errno)));
-  struct stat st {};
-  if (::lstat(folder.c_str(), &st) != 0 || !S_ISDIR(st.st_mode) || st.st_uid != ::geteuid() ||
-      (st.st_mode & 077) != 0)
-    throw Failure(
-        fmt::format("{}: the cache folder is not a private folder of this user (a link, "
-                    "another user's, or open to others); remove it or set "
-                    "TSUN_CACHE_DIR",
-                    folder.string()));
-  return folder;
 }
 
 // Every field of a cache whose checksum matched, against the mesh and itself: the checksum
@@ -116,14 +98,7 @@ uint64_t surface_cache_key(const TriangleMesh& mesh, const SurfaceParams& p) {
 
 std::string surface_cache_path(const std::string& given, uint64_t key) {
   if (!given.empty()) return given;
-  fs::path folder;
-  if (const char* dir = std::getenv("TSUN_CACHE_DIR"); dir && *dir)
-    folder = dir;
-  else if (const char* home = std::getenv("HOME"); home && *home)
-    folder = fs::path(home) / ".cache" / "tsun";
-  else
-    folder = private_temp_folder();
-  return (folder / fmt::format("surface-{:016x}.tsurf", key)).string();
+  return (fs::path(default_cache_folder()) / fmt::format("surface-{:016x}.tsurf", key)).string();
 }
 
 void write_surface_cache(const std::string& path, uint64_t key, const SurfaceAnalysis& a) {

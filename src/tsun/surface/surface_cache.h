@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "tsun/core/cache_folder.h"
 #include "tsun/core/log.h"
 #include "tsun/surface/analysis.h"
 
@@ -14,11 +15,8 @@ namespace tsun {
 // What a cache must match: the refined mesh's content, the parameters, the format version.
 uint64_t surface_cache_key(const TriangleMesh& mesh, const SurfaceParams& params);
 
-// --cache FILE if given; else $TSUN_CACHE_DIR, else ~/.cache/tsun, else a private 0700
-// folder of this user in the temporary folder (tsun-cache-UID), with a name from the key.
+// --cache FILE if given; else a name from the key in default_cache_folder().
 std::string surface_cache_path(const std::string& from_command_line, uint64_t key);
-
-enum class CacheState { Valid, Missing, Stale, Corrupt };
 
 struct CacheRead {
   CacheState state = CacheState::Missing;

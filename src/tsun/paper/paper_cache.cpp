@@ -1,0 +1,209 @@
+#include "tsun/paper/paper_cache.h"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <sys/stat.h>
+#include <tbb/parallel_for.h>
+#include <unistd.h>
+
+#include <array>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+
+#include "tsun/core/error.h"
+#include "tsun/core/hash.h"
+#include "tsun/output/atomic_file.h"
+
+namespace tsun {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr char kMagic[8] = {'T', 'S', 'U', 'N', 'P', 'A', 'P', 'R'};
+constexpr uint32_t kVersion = 1;  // bump when the layout changes
+constexpr int kPlanes = 10;       // absorbency, hole, the eight pulls
+
+struct Header {
+  char magic[8];
+  uint32_t version;
+  uint32_t planes;
+  uint64_t key;
+  int32_t width, height, stride, pad;
+  uint64_t grid_size;      // floats a plane
+  uint64_t sums[kPlanes];  // checksum64 of each plane
+};
+
+std::array<const ZeroPagesVector<float>*, kPlanes> planes_of(const PaperSheet& s) {
+  return {&s.absorbency, &s.hole,    &s.pull[0], &s.pull[1], &s.pull[2],
+          &s.pull[3],    &s.pull[4], &s.pull[5], &s.pull[6], &s.pull[7]};
+}
+
+// A file descriptor closed on every way out.
+struct Fd {
+  int fd = -1;
+  ~Fd() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+// Reads `bytes` at `offset`, all of them or fewer at the end of the file.
+size_t read_at(int fd, void* data, size_t bytes, off_t offset) {
+  size_t done = 0;
+  while (done < bytes) {
+    const ssize_t n =
+        ::pread(fd, static_cast<char*>(data) + done, bytes - done, offset + off_t(done));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    done += size_t(n);
+  }
+  return done;
+}
+
+}  // namespace
+
+uint64_t paper_cache_key(const PaperParams& p, int width, int height, uint64_t seed) {
+  // The parameters make_paper reads (fmt writes a float's shortest exact form), then the
+  // values of a small sheet of this build: a changed recipe, or one that reads another
+  // parameter, gives a new key. The flow's parameters and the colour are not the sheet's.
+  const std::string text = fmt::format(
+      "{}x{} seed={} absorbency={},{} grain={} fibres={} fibre={},{},{},{} weave={},{} "
+      "hole={},{} weights={},{}",
+      width, height, seed, p.absorbency_base, p.absorbency_var, p.grain, int(p.fibres),
+      p.fibre_strength, p.fibre_length, p.fibre_density, p.fibre_absorbency, p.weave_period,
+      p.weave_aspect, p.hole_base, p.hole_var, p.absorbency_weight, p.texture_weight);
+  uint64_t h = checksum64(text.data(), text.size(), kVersion);
+  const PaperSheet sample = make_paper(p, 48, 40, seed);
+  for (const ZeroPagesVector<float>* plane : planes_of(sample))
+    h = checksum64(plane->data(), plane->size() * sizeof(float), h);
+  return h;
+}
+
+std::string paper_cache_folder(const std::string& surface_cache_file) {
+  if (const char* dir = std::getenv("TSUN_PAPER_CACHE_DIR"); dir && *dir)
+    return std::string(dir) == "none" ? "" : dir;
+  if (surface_cache_file.empty()) return default_cache_folder();
+  const fs::path folder = fs::path(surface_cache_file).parent_path();
+  return folder.empty() ? "." : folder.string();
+}
+
+std::string paper_cache_path(const std::string& folder, uint64_t key) {
+  return (fs::path(folder) / fmt::format("paper-{:016x}.tpaper", key)).string();
+}
+
+PaperCacheRead read_paper_cache(const std::string& path, uint64_t key, int width, int height) {
+  PaperCacheRead r;
+  auto corrupt = [&](std::string why) {
+    r.state = CacheState::Corrupt;
+    r.why = std::move(why);
+    r.sheet = {};
+    return std::move(r);
+  };
+  Fd in{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
+  if (in.fd < 0) return r;  // Missing
+  struct stat st {};
+  if (::fstat(in.fd, &st) != 0) return corrupt("cannot be read");
+  Header h{};
+  if (read_at(in.fd, &h, sizeof h, 0) != sizeof h) return corrupt("truncated");
+  if (std::memcmp(h.magic, kMagic, 8) != 0) return corrupt("not a tsun paper cache");
+  if (h.version != kVersion || h.planes != kPlanes) {
+    r.state = CacheState::Stale;
+    r.why = fmt::format("format {}, this tsun writes {}", h.version, kVersion);
+    return r;
+  }
+  if (h.key != key) {
+    r.state = CacheState::Stale;
+    r.why = "made for other paper";
+    return r;
+  }
+  PaperSheet& s = r.sheet;
+  s.width = width, s.height = height, s.stride = width + 2;
+  const size_t n = s.grid_size();
+  if (h.width != width || h.height != height || h.stride != s.stride || h.grid_size != n)
+    return corrupt(
+        fmt::format("its header says {}x{}, its key {}x{}", h.width, h.height, width, height));
+  const uint64_t expect = sizeof h + uint64_t(kPlanes) * n * sizeof(float);
+  if (uint64_t(st.st_size) != expect)
+    return corrupt(fmt::format("{} bytes where its header promises {}", st.st_size, expect));
+  s.absorbency.resize(n), s.hole.resize(n);
+  for (auto& plane : s.pull) plane.resize(n);
+  const auto planes = planes_of(s);
+  // Plane by plane in parallel: each is read into its own fresh pages and checked.
+  std::array<uint8_t, kPlanes> whole{};
+  tbb::parallel_for(0, kPlanes, [&](int k) {
+    float* data = const_cast<float*>(planes[size_t(k)]->data());
+    const size_t bytes = n * sizeof(float);
+    if (read_at(in.fd, data, bytes, off_t(sizeof h + size_t(k) * bytes)) != bytes) return;
+    whole[size_t(k)] = checksum64(data, bytes) == h.sums[k];
+  });
+  for (int k = 0; k < kPlanes; ++k)
+    if (!whole[size_t(k)]) return corrupt(fmt::format("plane {}'s checksum does not match", k));
+  r.state = CacheState::Valid;
+  return r;
+}
+
+void write_paper_cache(const std::string& path, uint64_t key, const PaperSheet& s) {
+  const fs::path folder = fs::path(path).parent_path();
+  if (!folder.empty()) {
+    std::error_code ec;
+    fs::create_directories(folder, ec);
+    if (ec)
+      throw Failure(
+          fmt::format("{}: cannot make the cache folder: {}", folder.string(), ec.message()));
+  }
+  Header h{};
+  std::memcpy(h.magic, kMagic, 8);
+  h.version = kVersion, h.planes = kPlanes, h.key = key;
+  h.width = s.width, h.height = s.height, h.stride = s.stride;
+  h.grid_size = s.grid_size();
+  const auto planes = planes_of(s);
+  tbb::parallel_for(0, kPlanes, [&](int k) {
+    h.sums[k] = checksum64(planes[size_t(k)]->data(), planes[size_t(k)]->size() * sizeof(float));
+  });
+  write_atomically(path, [&](const std::string& tmp) {
+    Fd out{::open(tmp.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC)};
+    if (out.fd < 0)
+      throw Failure(
+          fmt::format("{}: cannot write the paper cache: {}", path, std::strerror(errno)));
+    auto put = [&](const void* data, size_t bytes) {
+      const char* p = static_cast<const char*>(data);
+      while (bytes > 0) {
+        const ssize_t n = ::write(out.fd, p, bytes);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0)
+          throw Failure(
+              fmt::format("{}: cannot write the paper cache: {}", path, std::strerror(errno)));
+        p += n, bytes -= size_t(n);
+      }
+    };
+    put(&h, sizeof h);
+    for (const ZeroPagesVector<float>* plane : planes)
+      put(plane->data(), plane->size() * sizeof(float));
+  });
+}
+
+PaperSheet cached_paper(const PaperParams& params, int width, int height, uint64_t seed,
+                        const std::string& folder, const Log& log) {
+  const uint64_t key = paper_cache_key(params, width, height, seed);
+  const std::string path = paper_cache_path(folder, key);
+  PaperCacheRead r = read_paper_cache(path, key, width, height);
+  if (r.state == CacheState::Valid) {
+    log.info(fmt::format("paper sheet from {}", path));
+    return std::move(r.sheet);
+  }
+  if (r.state == CacheState::Stale)
+    log.warning(fmt::format("paper cache {} is stale ({}); making it again", path, r.why));
+  if (r.state == CacheState::Corrupt)
+    log.warning(
+        fmt::format("paper cache {} is corrupt ({}); not using it, making it again", path, r.why));
+  if (r.state == CacheState::Missing) log.info(fmt::format("making the paper sheet into {}", path));
+  PaperSheet sheet = make_paper(params, width, height, seed);
+  try {
+    write_paper_cache(path, key, sheet);
+  } catch (const Failure& e) {  // a read-only or full cache folder costs time, not the frame
+    log.warning(fmt::format("{}; the paper sheet is made for this process only", e.what()));
+  }
+  return sheet;
+}
+
+}  // namespace tsun

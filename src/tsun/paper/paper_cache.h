@@ -1,0 +1,47 @@
+// The paper sheet on disk. A sheet depends only on the paper's parameters, the frame's size and
+// the seed, so every frame of a shot has the same one; making it is about a tenth of a 1080p
+// outline frame's whole command (fibres, blotches and eight direction weights per papel), and
+// a farm renders one frame per task. The first task writes it, the others read it back. The
+// file is keyed (parameters, size, seed, and the values of a small sheet made by this build, so
+// a change to how paper is made changes the key) and checksummed plane by plane: a stale or
+// corrupt one is made again, never trusted.
+#pragma once
+#include <cstdint>
+#include <string>
+
+#include "tsun/core/cache_folder.h"
+#include "tsun/core/log.h"
+#include "tsun/paper/paper_sheet.h"
+
+namespace tsun {
+
+uint64_t paper_cache_key(const PaperParams& params, int width, int height, uint64_t seed);
+
+// Where a render keeps its sheets: $TSUN_PAPER_CACHE_DIR if set ("none": nowhere, made each
+// time; for shared storage slower to read than the sheet is to make), else beside the surface
+// cache (the folder of `surface_cache_file` when the command line gave one, else
+// default_cache_folder()). "" for nowhere.
+std::string paper_cache_folder(const std::string& surface_cache_file);
+
+// paper-KEY.tpaper in `folder`.
+std::string paper_cache_path(const std::string& folder, uint64_t key);
+
+struct PaperCacheRead {
+  CacheState state = CacheState::Missing;
+  std::string why;  // for Stale and Corrupt
+  PaperSheet sheet;
+};
+
+// Valid only if whole (every plane's checksum), of this format and key, and of this size.
+PaperCacheRead read_paper_cache(const std::string& path, uint64_t key, int width, int height);
+
+// Written under a temporary name and renamed into place; the folder is made if missing.
+void write_paper_cache(const std::string& path, uint64_t key, const PaperSheet& sheet);
+
+// The sheet from a valid cache in `folder`, or made (make_paper) and cached there, saying so on
+// the log. The same sheet either way, to the bit. A cache that cannot be written is a warning on
+// the log, not an error: the sheet made is used.
+PaperSheet cached_paper(const PaperParams& params, int width, int height, uint64_t seed,
+                        const std::string& folder, const Log& log);
+
+}  // namespace tsun
