@@ -179,6 +179,11 @@ def main():
     c0 = os.path.join(caches, "level0")
     first = run("four-style 1920x1080 L0, first render", FOUR, size(1920, 1080), c0, fresh=True)
     sizes = [(960, 540), (1920, 1080)] + ([] if a.quick else [(3840, 2160)])
+    # A farm's task finds its shot's paper sheet made (by `tsun prepare`, or the first task):
+    # each other size's is made once, unmeasured, before its row.
+    for w, h in sizes:
+        if (w, h) != (1920, 1080):
+            render("paper sheet", FOUR, size(w, h), c0)
     by_size = [run(f"four-style {w}x{h} L0", FOUR, size(w, h), c0) for w, h in sizes]
     one = run("four-style 1920x1080 L0, 1 thread", FOUR, size(1920, 1080), c0, threads=1)
     two = by_size[1]

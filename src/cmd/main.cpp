@@ -366,7 +366,8 @@ int run_styles(const std::string& name, const std::vector<std::string>& plugin_p
   return 0;
 }
 
-// `tsun prepare`: the surface analysis of a scene's terrain, into its cache.
+// `tsun prepare`: the surface analysis of a scene's terrain, into its cache, and the scene's
+// paper sheet beside it.
 int run_prepare(const RenderOptions& o) {
   const double before_main = seconds_since_process_start();
   const Log log = make_log();
@@ -393,6 +394,12 @@ int run_prepare(const RenderOptions& o) {
   write_surface_cache(path, key, a);
   const double write_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // The scene's paper sheet too, at its frames' size: a farm's tasks then only read it.
+  if (std::string folder = paper_cache_folder(o.cache); !folder.empty()) {
+    const PaperCache paper_cache{std::move(folder), log};
+    make_sheet(scene.paper, scene.render.width, scene.render.height,
+               picture_scale(scene.render.height), &paper_cache);
+  }
   size_t ridges = 0, points = 0;
   for (uint8_t r : a.ridge) ridges += r;
   for (uint32_t n : a.point_count) points += n;

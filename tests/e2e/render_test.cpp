@@ -252,5 +252,30 @@ TEST(Prepare, RenderUsesTheCacheRebuildsAStaleOneAndDistrustsACorruptOne) {
   EXPECT_EQ(read_exr(dir / "b.exr").pixels, read_exr(dir / "c.exr").pixels);
 }
 
+// `tsun prepare` makes the scene's paper sheet beside the surface cache, and a render at that
+// size reads it: the frame is the one a render making its own sheet gives, to the bit.
+TEST(Prepare, MakesThePaperSheetThatRendersThenRead) {
+  auto dir = testing::temp_folder();
+  const std::string cache = (dir / "li.tsurf").string();
+  const std::string size = " --set render.width=192 --set render.height=108";
+  Result p = run("prepare " + sample_scene() + size + " --cache " + cache, dir);
+  ASSERT_EQ(p.status, 0) << p.err;
+  EXPECT_NE(p.err.find("making the paper sheet into " + dir.string()), std::string::npos) << p.err;
+  size_t sheets = 0;
+  for (const auto& f : fs::directory_iterator(dir)) sheets += f.path().extension() == ".tpaper";
+  EXPECT_EQ(sheets, 1u);
+  const std::string render = "render " + sample_scene() + " -f 1" + size +
+                             " --set output.preview= --progress none --cache " + cache;
+  Result read = run(render + " -o " + (dir / "a.exr").string(), dir);
+  ASSERT_EQ(read.status, 0) << read.err;
+  EXPECT_NE(read.err.find("paper sheet from " + dir.string()), std::string::npos) << read.err;
+  setenv("TSUN_PAPER_CACHE_DIR", "none", 1);
+  Result made = run(render + " -o " + (dir / "b.exr").string(), dir);
+  unsetenv("TSUN_PAPER_CACHE_DIR");
+  ASSERT_EQ(made.status, 0) << made.err;
+  EXPECT_EQ(made.err.find("paper sheet"), std::string::npos) << made.err;
+  EXPECT_EQ(read_exr(dir / "a.exr").pixels, read_exr(dir / "b.exr").pixels);
+}
+
 }  // namespace
 }  // namespace tsun::e2e
