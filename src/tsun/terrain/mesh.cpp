@@ -109,7 +109,9 @@ std::vector<MeshEdge> build_edges(const TriangleMesh& mesh) {
     std::sort(halves.begin() + bucket_start[v], halves.begin() + bucket_start[v + 1]);
   });
   std::vector<MeshEdge> edges;
-  edges.reserve(halves.size() / 2 + 16);
+  // At most one edge a half-edge (a mesh of borders only); a closer guess would grow the
+  // vector by copying it whole once the borders are counted in (320 MB at 13 M triangles).
+  edges.reserve(halves.size());
   for (size_t v = 0; v < vertices; ++v) {
     const size_t end = bucket_start[v + 1];
     for (size_t i = bucket_start[v]; i < end;) {
