@@ -304,6 +304,12 @@ class InkFlow {
       }
       surface_rows_[t] = 0;
     });
+    // What the canvas does not read goes before its planes are made, so they take pages this
+    // process has used (which come back far quicker than fresh ones) and the peak is lower.
+    for (std::vector<Plane>* planes : {&carbon_[1 - cur_], &surface_carbon_})
+      for (Plane& plane : *planes) Plane().swap(plane);
+    for (Plane* plane : {&water_[1 - cur_], &mx_[0], &mx_[1], &my_[0], &my_[1], &surface_water_})
+      Plane().swap(*plane);
     const float inv_capacity = 1 / params_.capacity;
     // Rows in parallel, each row's sums kept apart and added in the order one thread would
     // (layer, size, row), so the totals are the same to the bit on any number of threads.
