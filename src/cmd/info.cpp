@@ -6,11 +6,13 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 
 #include "tsun/core/log.h"
 #include "tsun/core/path.h"
+#include "tsun/paper/paper_cache.h"
 #include "tsun/scene/scene.h"
 #include "tsun/style/registry.h"
 #include "tsun/surface/surface_cache.h"
@@ -102,6 +104,26 @@ int run_info(const std::string& path) {
     fmt::print("streamlines {} ({} points, AVG(S) {:.1f} faces, {} smoothing passes)\n",
                a.streamline_count(), points, a.average_segments, a.smoothing_passes);
     fmt::print("ridge faces {}\nLOD levels  {}\n", ridges, a.lod_levels);
+    return 0;
+  }
+  if (ext == ".tpaper") {
+    const PaperCacheHeader h = paper_cache_file_header(path);
+    if (h.key == 0) throw InputError({path, 0, 0}, "not a tsun paper cache");
+    const PaperCacheRead r = read_paper_cache(path, h.key, h.width, h.height);
+    if (r.state != CacheState::Valid)
+      throw InputError({path, 0, 0}, fmt::format("not a usable paper cache: {}", r.why));
+    const PaperSheet& s = r.sheet;
+    double sum = 0, lo = 1e30, hi = -1e30;
+    for (int y = 0; y < s.height; ++y)
+      for (int x = 0; x < s.width; ++x) {
+        const double a = s.absorbency[s.index(x, y)];
+        sum += a, lo = std::min(lo, a), hi = std::max(hi, a);
+      }
+    fmt::print("paper sheet {} (checksum good, key {:016x})\n", path, h.key);
+    fmt::print("papels      {} x {} (absorbency, hole and eight direction weights each)\n", s.width,
+               s.height);
+    fmt::print("absorbency  {:.3f} on average, {:.3f} to {:.3f}\n",
+               sum / (double(s.width) * s.height), lo, hi);
     return 0;
   }
   if (ext == ".exr") {

@@ -261,9 +261,14 @@ TEST(Prepare, MakesThePaperSheetThatRendersThenRead) {
   Result p = run("prepare " + sample_scene() + size + " --cache " + cache, dir);
   ASSERT_EQ(p.status, 0) << p.err;
   EXPECT_NE(p.err.find("making the paper sheet into " + dir.string()), std::string::npos) << p.err;
-  size_t sheets = 0;
-  for (const auto& f : fs::directory_iterator(dir)) sheets += f.path().extension() == ".tpaper";
-  EXPECT_EQ(sheets, 1u);
+  std::vector<fs::path> sheets;
+  for (const auto& f : fs::directory_iterator(dir))
+    if (f.path().extension() == ".tpaper") sheets.push_back(f.path());
+  ASSERT_EQ(sheets.size(), 1u);
+  Result info = run("info " + sheets[0].string(), dir);
+  EXPECT_EQ(info.status, 0) << info.err;
+  EXPECT_NE(info.out.find("checksum good"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("192 x 108"), std::string::npos) << info.out;
   const std::string render = "render " + sample_scene() + " -f 1" + size +
                              " --set output.preview= --progress none --cache " + cache;
   Result read = run(render + " -o " + (dir / "a.exr").string(), dir);
@@ -275,6 +280,16 @@ TEST(Prepare, MakesThePaperSheetThatRendersThenRead) {
   ASSERT_EQ(made.status, 0) << made.err;
   EXPECT_EQ(made.err.find("paper sheet"), std::string::npos) << made.err;
   EXPECT_EQ(read_exr(dir / "a.exr").pixels, read_exr(dir / "b.exr").pixels);
+  // A damaged sheet is bad input to `tsun info`, and a render makes its own again.
+  std::string bytes = testing::read_bytes(sheets[0]);
+  bytes[bytes.size() / 2] = char(bytes[bytes.size() / 2] ^ 1);
+  testing::write_text(sheets[0], bytes);
+  expect_refused_command("info " + sheets[0].string(), "not a usable paper cache", dir,
+                         (dir / "none").string());
+  Result mended = run(render + " -o " + (dir / "c.exr").string(), dir);
+  ASSERT_EQ(mended.status, 0) << mended.err;
+  EXPECT_NE(mended.err.find("is corrupt"), std::string::npos) << mended.err;
+  EXPECT_EQ(read_exr(dir / "c.exr").pixels, read_exr(dir / "b.exr").pixels);
 }
 
 }  // namespace

@@ -142,6 +142,15 @@ PaperCacheRead read_paper_cache(const std::string& path, uint64_t key, int width
   return r;
 }
 
+PaperCacheHeader paper_cache_file_header(const std::string& path) {
+  Fd in{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
+  Header h{};
+  if (in.fd < 0 || read_at(in.fd, &h, sizeof h, 0) != sizeof h ||
+      std::memcmp(h.magic, kMagic, 8) != 0)
+    return {};
+  return {h.key, h.width, h.height};
+}
+
 void write_paper_cache(const std::string& path, uint64_t key, const PaperSheet& s) {
   const fs::path folder = fs::path(path).parent_path();
   if (!folder.empty()) {

@@ -35,6 +35,13 @@ struct PaperCacheRead {
 // Valid only if whole (every plane's checksum), of this format and key, and of this size.
 PaperCacheRead read_paper_cache(const std::string& path, uint64_t key, int width, int height);
 
+// What a file's header says it holds (for `tsun info`); key 0 when it is not a tsun paper cache.
+struct PaperCacheHeader {
+  uint64_t key = 0;
+  int width = 0, height = 0;
+};
+PaperCacheHeader paper_cache_file_header(const std::string& path);
+
 // Written under a temporary name and renamed into place; the folder is made if missing.
 void write_paper_cache(const std::string& path, uint64_t key, const PaperSheet& sheet);
 
