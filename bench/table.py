@@ -209,6 +209,10 @@ def main():
         levels.append(run(f"four-style 1920x1080 L{n}, first render", FOUR,
                           size(1920, 1080) + level(n), os.path.join(caches, f"level{n}"),
                           fresh=True))
+    # What each farm task of a dense terrain pays once the shot's caches are made.
+    if not a.quick:
+        run("four-style 1920x1080 L2, caches made", FOUR, size(1920, 1080) + level(2),
+            os.path.join(caches, "level2"))
     prep = prepare("prepare L1", FOUR, level(1), os.path.join(caches, "prepare"))
     print(f"  {prep['case']}: {prep['whole']:.2f} s", flush=True)
     shutil.rmtree(caches, ignore_errors=True)
