@@ -109,6 +109,17 @@ std::vector<Override> overrides_of(const RenderOptions& o) {
   return overrides;
 }
 
+// The paper cache's folder, or none (said on the log) when there is no usable one: the sheet
+// is then made by this process, which costs time, not the frame.
+std::string paper_cache_folder_or_none(const std::string& surface_cache_file, const Log& log) {
+  try {
+    return paper_cache_folder(surface_cache_file);
+  } catch (const Failure& e) {
+    log.warning(fmt::format("{}; the paper sheet is made for this process only", e.what()));
+    return {};
+  }
+}
+
 int run_render(const RenderOptions& o) {
   const double before_main = seconds_since_process_start();
   SetupTimer setup;
@@ -174,7 +185,7 @@ int run_render(const RenderOptions& o) {
   std::optional<Shot> made_shot;
   SurfaceAnalysis surface;
   std::optional<PaperCache> paper_cache;
-  if (std::string folder = paper_cache_folder(o.cache); !folder.empty())
+  if (std::string folder = paper_cache_folder_or_none(o.cache, log); !folder.empty())
     paper_cache = PaperCache{std::move(folder), log};
   const bool needs_surface = Shot::needs_surface(scene, styles);
   double shot_seconds = 0, surface_seconds = 0;
@@ -395,7 +406,7 @@ int run_prepare(const RenderOptions& o) {
   const double write_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // The scene's paper sheet too, at its frames' size: a farm's tasks then only read it.
-  if (std::string folder = paper_cache_folder(o.cache); !folder.empty()) {
+  if (std::string folder = paper_cache_folder_or_none(o.cache, log); !folder.empty()) {
     const PaperCache paper_cache{std::move(folder), log};
     make_sheet(scene.paper, scene.render.width, scene.render.height,
                picture_scale(scene.render.height), &paper_cache);

@@ -2,6 +2,7 @@
 // determinism, frame patterns, previews, stats and info.
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -250,6 +251,29 @@ TEST(Prepare, RenderUsesTheCacheRebuildsAStaleOneAndDistrustsACorruptOne) {
   ASSERT_EQ(corrupt.status, 0) << corrupt.err;
   EXPECT_NE(corrupt.err.find("is corrupt"), std::string::npos) << corrupt.err;
   EXPECT_EQ(read_exr(dir / "b.exr").pixels, read_exr(dir / "c.exr").pixels);
+}
+
+// No usable cache folder (no $TSUN_CACHE_DIR, no $HOME, and a temporary one open to others):
+// the outline needs no surface analysis, so the frame is still rendered, the paper sheet made
+// for this process, and the user told why.
+TEST(Render, WithoutAUsableCacheFolderThePaperSheetIsMadeAndSaid) {
+  auto dir = testing::temp_folder();
+  const fs::path tmp = dir / "tmp", open = tmp / ("tsun-cache-" + std::to_string(::geteuid()));
+  fs::create_directories(open);
+  fs::permissions(open, fs::perms::all);
+  const std::string out = (dir / "f.0001.exr").string();
+  const std::string cmd = "cd '" + dir.string() + "' && env -u TSUN_CACHE_DIR -u HOME TMPDIR='" +
+                          tmp.string() + "' " + TSUN_BINARY + " render " + sample_scene() +
+                          " -f 1 --set render.width=160 --set render.height=90"
+                          " --set output.preview= --progress none -o " +
+                          (dir / "f.####.exr").string() + " 2>" + (dir / "err.txt").string();
+  const int raw = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(raw));
+  EXPECT_EQ(WEXITSTATUS(raw), 0) << testing::read_bytes(dir / "err.txt");
+  EXPECT_TRUE(fs::exists(out));
+  const std::string err = testing::read_bytes(dir / "err.txt");
+  EXPECT_NE(err.find("not a private folder"), std::string::npos) << err;
+  EXPECT_NE(err.find("made for this process only"), std::string::npos) << err;
 }
 
 // `tsun prepare` makes the scene's paper sheet beside the surface cache, and a render at that
