@@ -52,6 +52,7 @@ add_library(tsun_core STATIC
   src/tsun/surface/analysis.cpp
   src/tsun/surface/surface_cache.cpp
   src/tsun/view/shadow_map.cpp
+  src/tsun/view/shadow_cache.cpp
   src/tsun/view/view_buffers.cpp
   src/tsun/view/outline_paths.cpp
   src/tsun/view/surface_layers.cpp

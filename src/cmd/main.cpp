@@ -111,9 +111,9 @@ std::vector<Override> overrides_of(const RenderOptions& o) {
 
 // The paper cache's folder, or none (said on the log) when there is no usable one: the sheet
 // is then made by this process, which costs time, not the frame.
-std::string paper_cache_folder_or_none(const std::string& surface_cache_file, const Log& log) {
+std::string shot_cache_folder_or_none(const std::string& surface_cache_file, const Log& log) {
   try {
-    return paper_cache_folder(surface_cache_file);
+    return shot_cache_folder(surface_cache_file);
   } catch (const Failure& e) {
     log.warning(fmt::format("{}; the paper sheet is made for this process only", e.what()));
     return {};
@@ -184,9 +184,9 @@ int run_render(const RenderOptions& o) {
   // by side: neither reads the other. The stats give each its own time.
   std::optional<Shot> made_shot;
   SurfaceAnalysis surface;
-  std::optional<PaperCache> paper_cache;
-  if (std::string folder = paper_cache_folder_or_none(o.cache, log); !folder.empty())
-    paper_cache = PaperCache{std::move(folder), log};
+  std::optional<ShotCache> shot_cache;
+  if (std::string folder = shot_cache_folder_or_none(o.cache, log); !folder.empty())
+    shot_cache = ShotCache{std::move(folder), log};
   const bool needs_surface = Shot::needs_surface(scene, styles);
   double shot_seconds = 0, surface_seconds = 0;
   auto seconds_since = [](std::chrono::steady_clock::time_point t0) {
@@ -195,8 +195,8 @@ int run_render(const RenderOptions& o) {
   tbb::parallel_invoke(
       [&] {
         const auto t0 = std::chrono::steady_clock::now();
-        if (paper_cache)
-          made_shot.emplace(scene, terrain, styles, colour, &*paper_cache);
+        if (shot_cache)
+          made_shot.emplace(scene, terrain, styles, colour, &*shot_cache);
         else
           made_shot.emplace(scene, terrain, styles, colour);
         shot_seconds = seconds_since(t0);
@@ -405,11 +405,12 @@ int run_prepare(const RenderOptions& o) {
   write_surface_cache(path, key, a);
   const double write_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  // The scene's paper sheet too, at its frames' size: a farm's tasks then only read it.
-  if (std::string folder = paper_cache_folder_or_none(o.cache, log); !folder.empty()) {
-    const PaperCache paper_cache{std::move(folder), log};
-    make_sheet(scene.paper, scene.render.width, scene.render.height,
-               picture_scale(scene.render.height), &paper_cache);
+  // The shot's paper sheet (at its frames' size) and shadow map too, made as a render makes
+  // them: a farm's tasks then only read them.
+  if (std::string folder = shot_cache_folder_or_none(o.cache, log); !folder.empty()) {
+    const ShotCache shot_cache{std::move(folder), log};
+    const ColourManager colour(find_ocio_config(""));
+    const Shot shot(scene, terrain, styles, colour, &shot_cache);
   }
   size_t ridges = 0, points = 0;
   for (uint8_t r : a.ridge) ridges += r;

@@ -276,9 +276,9 @@ TEST(Render, WithoutAUsableCacheFolderThePaperSheetIsMadeAndSaid) {
   EXPECT_NE(err.find("made for this process only"), std::string::npos) << err;
 }
 
-// `tsun prepare` makes the scene's paper sheet beside the surface cache, and a render at that
-// size reads it: the frame is the one a render making its own sheet gives, to the bit.
-TEST(Prepare, MakesThePaperSheetThatRendersThenRead) {
+// `tsun prepare` makes the shot's paper sheet and shadow map beside the surface cache, and a
+// render at that size reads them: the frame is the one a render making its own gives, to the bit.
+TEST(Prepare, MakesThePaperSheetAndShadowMapThatRendersThenRead) {
   auto dir = testing::temp_folder();
   const std::string cache = (dir / "li.tsurf").string();
   const std::string size = " --set render.width=192 --set render.height=108";
@@ -295,14 +295,17 @@ TEST(Prepare, MakesThePaperSheetThatRendersThenRead) {
   EXPECT_NE(info.out.find("192 x 108"), std::string::npos) << info.out;
   const std::string render = "render " + sample_scene() + " -f 1" + size +
                              " --set output.preview= --progress none --cache " + cache;
+  EXPECT_NE(p.err.find("making the shadow map into " + dir.string()), std::string::npos) << p.err;
   Result read = run(render + " -o " + (dir / "a.exr").string(), dir);
   ASSERT_EQ(read.status, 0) << read.err;
   EXPECT_NE(read.err.find("paper sheet from " + dir.string()), std::string::npos) << read.err;
-  setenv("TSUN_PAPER_CACHE_DIR", "none", 1);
+  EXPECT_NE(read.err.find("shadow map from " + dir.string()), std::string::npos) << read.err;
+  setenv("TSUN_SHOT_CACHE_DIR", "none", 1);
   Result made = run(render + " -o " + (dir / "b.exr").string(), dir);
-  unsetenv("TSUN_PAPER_CACHE_DIR");
+  unsetenv("TSUN_SHOT_CACHE_DIR");
   ASSERT_EQ(made.status, 0) << made.err;
   EXPECT_EQ(made.err.find("paper sheet"), std::string::npos) << made.err;
+  EXPECT_EQ(made.err.find("shadow map"), std::string::npos) << made.err;
   EXPECT_EQ(read_exr(dir / "a.exr").pixels, read_exr(dir / "b.exr").pixels);
   // A damaged sheet is bad input to `tsun info`, and a render makes its own again.
   std::string bytes = testing::read_bytes(sheets[0]);

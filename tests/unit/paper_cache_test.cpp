@@ -161,21 +161,21 @@ TEST(PaperCache, AFolderThatCannotBeWrittenCostsTimeNotTheSheet) {
       << said.warnings[0];
 }
 
-TEST(PaperCache, TheFolderIsTheSurfaceCachesUnlessToldOtherwise) {
-  const char* saved = std::getenv("TSUN_PAPER_CACHE_DIR");
+TEST(ShotCache, TheFolderIsTheSurfaceCachesUnlessToldOtherwise) {
+  const char* saved = std::getenv("TSUN_SHOT_CACHE_DIR");
   const std::string keep = saved ? saved : "";
-  unsetenv("TSUN_PAPER_CACHE_DIR");
-  EXPECT_EQ(paper_cache_folder("/farm/cache/surface.tsurf"), "/farm/cache");
-  EXPECT_EQ(paper_cache_folder("surface.tsurf"), ".");
-  EXPECT_EQ(paper_cache_folder(""), default_cache_folder());
-  setenv("TSUN_PAPER_CACHE_DIR", "/local/scratch", 1);
-  EXPECT_EQ(paper_cache_folder("/farm/cache/surface.tsurf"), "/local/scratch");
-  setenv("TSUN_PAPER_CACHE_DIR", "none", 1);
-  EXPECT_EQ(paper_cache_folder(""), "");
+  unsetenv("TSUN_SHOT_CACHE_DIR");
+  EXPECT_EQ(shot_cache_folder("/farm/cache/surface.tsurf"), "/farm/cache");
+  EXPECT_EQ(shot_cache_folder("surface.tsurf"), ".");
+  EXPECT_EQ(shot_cache_folder(""), default_cache_folder());
+  setenv("TSUN_SHOT_CACHE_DIR", "/local/scratch", 1);
+  EXPECT_EQ(shot_cache_folder("/farm/cache/surface.tsurf"), "/local/scratch");
+  setenv("TSUN_SHOT_CACHE_DIR", "none", 1);
+  EXPECT_EQ(shot_cache_folder(""), "");
   if (saved)
-    setenv("TSUN_PAPER_CACHE_DIR", keep.c_str(), 1);
+    setenv("TSUN_SHOT_CACHE_DIR", keep.c_str(), 1);
   else
-    unsetenv("TSUN_PAPER_CACHE_DIR");
+    unsetenv("TSUN_SHOT_CACHE_DIR");
 }
 
 }  // namespace

@@ -44,4 +44,12 @@ std::string default_cache_folder() {
   return private_temp_folder().string();
 }
 
+std::string shot_cache_folder(const std::string& surface_cache_file) {
+  if (const char* dir = std::getenv("TSUN_SHOT_CACHE_DIR"); dir && *dir)
+    return std::string(dir) == "none" ? "" : dir;
+  if (surface_cache_file.empty()) return default_cache_folder();
+  const fs::path folder = fs::path(surface_cache_file).parent_path();
+  return folder.empty() ? "." : folder.string();
+}
+
 }  // namespace tsun

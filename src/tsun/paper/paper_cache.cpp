@@ -79,14 +79,6 @@ uint64_t paper_cache_key(const PaperParams& p, int width, int height, uint64_t s
   return h;
 }
 
-std::string paper_cache_folder(const std::string& surface_cache_file) {
-  if (const char* dir = std::getenv("TSUN_PAPER_CACHE_DIR"); dir && *dir)
-    return std::string(dir) == "none" ? "" : dir;
-  if (surface_cache_file.empty()) return default_cache_folder();
-  const fs::path folder = fs::path(surface_cache_file).parent_path();
-  return folder.empty() ? "." : folder.string();
-}
-
 std::string paper_cache_path(const std::string& folder, uint64_t key) {
   return (fs::path(folder) / fmt::format("paper-{:016x}.tpaper", key)).string();
 }

@@ -17,12 +17,6 @@ namespace tsun {
 
 uint64_t paper_cache_key(const PaperParams& params, int width, int height, uint64_t seed);
 
-// Where a render keeps its sheets: $TSUN_PAPER_CACHE_DIR if set ("none": nowhere, made each
-// time; for shared storage slower to read than the sheet is to make), else beside the surface
-// cache (the folder of `surface_cache_file` when the command line gave one, else
-// default_cache_folder()). "" for nowhere.
-std::string paper_cache_folder(const std::string& surface_cache_file);
-
 // paper-KEY.tpaper in `folder`.
 std::string paper_cache_path(const std::string& folder, uint64_t key);
 

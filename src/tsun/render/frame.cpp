@@ -15,6 +15,7 @@
 #include "tsun/output/exr_writer.h"
 #include "tsun/render/ink.h"
 #include "tsun/render/mist.h"
+#include "tsun/view/shadow_cache.h"
 #include "tsun/view/surface_layers.h"
 
 namespace tsun {
@@ -84,7 +85,7 @@ StrokeSizes stroke_sizes(const std::vector<Stroke>& strokes) {
 }
 
 Shot::Shot(const Scene& scene, const Terrain& terrain, const StyleRegistry& registry,
-           const ColourManager& colour, const PaperCache* paper_cache)
+           const ColourManager& colour, const ShotCache* shot_cache)
     : scene_(scene), terrain_(terrain), colour_(colour) {
   for (const StyleInstance& inst : scene.styles) {
     const StyleInfo* info = registry.find(inst.style);
@@ -105,12 +106,17 @@ Shot::Shot(const Scene& scene, const Terrain& terrain, const StyleRegistry& regi
   // mesh is one thread's.
   tbb::parallel_invoke(
       [&] {
-        if (scene.light.shadows)
-          shading_.shadow = std::make_shared<ShadowMap>(terrain.mesh, shading_.light_direction);
+        if (!scene.light.shadows) return;
+        if (shot_cache)
+          shading_.shadow = cached_shadow_map(terrain.mesh, shading_.light_direction,
+                                              kShadowMapSize, shot_cache->folder, shot_cache->log);
+        else
+          shading_.shadow =
+              std::make_shared<ShadowMap>(terrain.mesh, shading_.light_direction, kShadowMapSize);
       },
       [&] {
         sheet_ = make_sheet(scene.paper, scene.render.width, scene.render.height,
-                            picture_scale(scene.render.height), paper_cache);
+                            picture_scale(scene.render.height), shot_cache);
       });
   near_clip_ = std::max(1e-6, diagonal * 1e-5);
   shading_.fog_luminance = scene.fog.luminance;

@@ -31,9 +31,10 @@ struct ShotStyle {
 
 class Shot {
  public:
-  // With `paper_cache`, the paper sheet is read from there when a process made it before.
+  // With `shot_cache`, the paper sheet and the shadow map are read from there when a process
+  // made them before (and written there when not).
   Shot(const Scene& scene, const Terrain& terrain, const StyleRegistry& styles,
-       const ColourManager& colour, const PaperCache* paper_cache = nullptr);
+       const ColourManager& colour, const ShotCache* shot_cache = nullptr);
 
   const Scene& scene() const { return scene_; }
   const Terrain& terrain() const { return terrain_; }

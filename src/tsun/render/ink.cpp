@@ -45,7 +45,7 @@ InkResult lay_ink(const std::vector<Stroke>& strokes, uint64_t seed,
 }
 
 PaperSheet make_sheet(const PaperSetup& setup, int W, int H, double scale,
-                      const PaperCache* cache) {
+                      const ShotCache* cache) {
   if (!setup.diffusion_settings().enabled) return {};
   const PaperParams params = paper_at_scale(setup.params(), scale);
   if (!cache) return make_paper(params, W, H, setup.seed);

@@ -30,9 +30,10 @@ InkResult lay_ink(const std::vector<Stroke>& strokes, uint64_t seed,
                   const PaperSetup& setup, const PaperSheet& sheet, bool shares = false,
                   float scale = 1);
 
-// Where sheets are kept between processes (paper_cache.h): a farm task reads the sheet the first
-// task of the shot made.
-struct PaperCache {
+// Where a shot keeps what it makes once, between processes (shot_cache_folder in
+// core/cache_folder.h): its paper sheet (paper_cache.h) and shadow map (view/shadow_cache.h). A
+// farm task reads what the first task of the shot, or `tsun prepare`, made.
+struct ShotCache {
   std::string folder;
   Log log;
 };
@@ -40,6 +41,6 @@ struct PaperCache {
 // The sheet for a setup (an empty one when diffusion is off: nothing to make), at lay_ink's scale:
 // made, or read from `cache` (and written there when it is not yet; cached_paper).
 PaperSheet make_sheet(const PaperSetup& setup, int width, int height, double scale = 1,
-                      const PaperCache* cache = nullptr);
+                      const ShotCache* cache = nullptr);
 
 }  // namespace tsun

@@ -1,0 +1,212 @@
+#include "tsun/view/shadow_cache.h"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <sys/stat.h>
+#include <tbb/parallel_for.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <vector>
+
+#include "tsun/core/error.h"
+#include "tsun/core/hash.h"
+#include "tsun/output/atomic_file.h"
+
+namespace tsun {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr char kMagic[8] = {'T', 'S', 'U', 'N', 'S', 'H', 'A', 'D'};
+constexpr uint32_t kVersion = 1;  // bump when the layout changes
+
+struct Header {
+  char magic[8];
+  uint32_t version;
+  int32_t width, height;
+  int32_t pad;
+  uint64_t key;
+  double frame[12];  // right, up, towards, then u0, v0, cell
+  uint64_t sum;      // checksum64 of the depths
+};
+
+// A block's checksum, a chunk at a time in parallel (a fixed chunk size, so the same on any
+// thread count), the chunks' sums then summed in order.
+uint64_t parallel_checksum(const void* data, size_t bytes, uint64_t seed) {
+  constexpr size_t kChunk = size_t(4) << 20;
+  const size_t chunks = (bytes + kChunk - 1) / kChunk;
+  std::vector<uint64_t> sums(chunks);
+  tbb::parallel_for(size_t(0), chunks, [&](size_t c) {
+    const size_t begin = c * kChunk, size = std::min(kChunk, bytes - begin);
+    sums[c] = checksum64(static_cast<const char*>(data) + begin, size, c);
+  });
+  return checksum64(sums.data(), sums.size() * sizeof(uint64_t), seed ^ bytes);
+}
+
+// A small terrain whose map changes when the way maps are made does.
+uint64_t recipe_fingerprint(const V3d& towards_light) {
+  TriangleMesh m;
+  for (int z = 0; z < 4; ++z)
+    for (int x = 0; x < 4; ++x)
+      m.positions.push_back(V3f(float(x), float((x * 7 + z * 3) % 5) * 0.4f, float(z)));
+  for (int z = 0; z < 3; ++z)
+    for (int x = 0; x < 3; ++x) {
+      const int a = z * 4 + x;
+      m.triangles.push_back({a, a + 4, a + 1});
+      m.triangles.push_back({a + 1, a + 4, a + 5});
+    }
+  const ShadowMap map(m, towards_light, 24);
+  const ShadowMap::Frame f = map.frame();
+  uint64_t h = checksum64(&f, sizeof f, kVersion);
+  return checksum64(map.depths().data(), map.depths().size() * sizeof(float), h);
+}
+
+struct Fd {
+  int fd = -1;
+  ~Fd() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+size_t read_at(int fd, void* data, size_t bytes, off_t offset) {
+  size_t done = 0;
+  while (done < bytes) {
+    const ssize_t n =
+        ::pread(fd, static_cast<char*>(data) + done, bytes - done, offset + off_t(done));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    done += size_t(n);
+  }
+  return done;
+}
+
+}  // namespace
+
+uint64_t shadow_cache_key(const TriangleMesh& mesh, const V3d& towards_light, int size) {
+  uint64_t h =
+      parallel_checksum(mesh.positions.data(), mesh.positions.size() * sizeof(V3f), kVersion);
+  h = parallel_checksum(mesh.triangles.data(), mesh.triangles.size() * sizeof(mesh.triangles[0]),
+                        h);
+  const double light[3] = {towards_light.x, towards_light.y, towards_light.z};
+  h = checksum64(light, sizeof light, h ^ uint64_t(size));
+  const uint64_t recipe = recipe_fingerprint(towards_light);
+  return checksum64(&recipe, sizeof recipe, h);
+}
+
+std::string shadow_cache_path(const std::string& folder, uint64_t key) {
+  return (fs::path(folder) / fmt::format("shadow-{:016x}.tshadow", key)).string();
+}
+
+ShadowCacheRead read_shadow_cache(const std::string& path, uint64_t key) {
+  ShadowCacheRead r;
+  auto corrupt = [&](std::string why) {
+    r.state = CacheState::Corrupt;
+    r.why = std::move(why);
+    return std::move(r);
+  };
+  Fd in{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
+  if (in.fd < 0) return r;  // Missing
+  struct stat st {};
+  if (::fstat(in.fd, &st) != 0) return corrupt("cannot be read");
+  Header h{};
+  if (read_at(in.fd, &h, sizeof h, 0) != sizeof h) return corrupt("truncated");
+  if (std::memcmp(h.magic, kMagic, 8) != 0) return corrupt("not a tsun shadow cache");
+  if (h.version != kVersion || h.key != key) {
+    r.state = CacheState::Stale;
+    r.why = h.version != kVersion
+                ? fmt::format("format {}, this tsun writes {}", h.version, kVersion)
+                : "made for another terrain or light";
+    return r;
+  }
+  if (h.width < 2 || h.height < 2 || h.width > 65536 || h.height > 65536)
+    return corrupt(fmt::format("its header says {}x{} cells", h.width, h.height));
+  const size_t cells = size_t(h.width) * size_t(h.height);
+  const uint64_t expect = sizeof h + cells * sizeof(float);
+  if (uint64_t(st.st_size) != expect)
+    return corrupt(fmt::format("{} bytes where its header promises {}", st.st_size, expect));
+  Grid<float> depths(h.width, h.height);
+  if (read_at(in.fd, depths.data(), cells * sizeof(float), sizeof h) != cells * sizeof(float))
+    return corrupt("truncated");
+  if (checksum64(depths.data(), cells * sizeof(float)) != h.sum)
+    return corrupt("its checksum does not match its contents");
+  const double* d = h.frame;
+  for (int i = 0; i < 12; ++i)
+    if (!std::isfinite(d[i])) return corrupt("its frame is not finite");
+  if (!(d[11] > 0)) return corrupt("its cell size is not positive");
+  const ShadowMap::Frame f{
+      V3d(d[0], d[1], d[2]), V3d(d[3], d[4], d[5]), V3d(d[6], d[7], d[8]), d[9], d[10], d[11]};
+  r.map = std::make_shared<const ShadowMap>(f, std::move(depths));
+  r.state = CacheState::Valid;
+  return r;
+}
+
+void write_shadow_cache(const std::string& path, uint64_t key, const ShadowMap& map) {
+  const fs::path folder = fs::path(path).parent_path();
+  if (!folder.empty()) {
+    std::error_code ec;
+    fs::create_directories(folder, ec);
+    if (ec)
+      throw Failure(
+          fmt::format("{}: cannot make the cache folder: {}", folder.string(), ec.message()));
+  }
+  const Grid<float>& depths = map.depths();
+  const ShadowMap::Frame f = map.frame();
+  Header h{};
+  std::memcpy(h.magic, kMagic, 8);
+  h.version = kVersion, h.key = key;
+  h.width = depths.width(), h.height = depths.height();
+  const double frame[12] = {f.right.x,   f.right.y,   f.right.z,   f.up.x, f.up.y, f.up.z,
+                            f.towards.x, f.towards.y, f.towards.z, f.u0,   f.v0,   f.cell};
+  std::memcpy(h.frame, frame, sizeof frame);
+  h.sum = checksum64(depths.data(), depths.size() * sizeof(float));
+  write_atomically(path, [&](const std::string& tmp) {
+    Fd out{::open(tmp.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC)};
+    if (out.fd < 0)
+      throw Failure(
+          fmt::format("{}: cannot write the shadow cache: {}", path, std::strerror(errno)));
+    auto put = [&](const void* data, size_t bytes) {
+      const char* p = static_cast<const char*>(data);
+      while (bytes > 0) {
+        const ssize_t n = ::write(out.fd, p, bytes);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0)
+          throw Failure(
+              fmt::format("{}: cannot write the shadow cache: {}", path, std::strerror(errno)));
+        p += n, bytes -= size_t(n);
+      }
+    };
+    put(&h, sizeof h);
+    put(depths.data(), depths.size() * sizeof(float));
+  });
+}
+
+std::shared_ptr<const ShadowMap> cached_shadow_map(const TriangleMesh& mesh,
+                                                   const V3d& towards_light, int size,
+                                                   const std::string& folder, const Log& log) {
+  const uint64_t key = shadow_cache_key(mesh, towards_light, size);
+  const std::string path = shadow_cache_path(folder, key);
+  ShadowCacheRead r = read_shadow_cache(path, key);
+  if (r.state == CacheState::Valid) {
+    log.info(fmt::format("shadow map from {}", path));
+    return std::move(r.map);
+  }
+  if (r.state == CacheState::Stale)
+    log.warning(fmt::format("shadow cache {} is stale ({}); making it again", path, r.why));
+  if (r.state == CacheState::Corrupt)
+    log.warning(
+        fmt::format("shadow cache {} is corrupt ({}); not using it, making it again", path, r.why));
+  if (r.state == CacheState::Missing) log.info(fmt::format("making the shadow map into {}", path));
+  auto map = std::make_shared<const ShadowMap>(mesh, towards_light, size);
+  try {
+    write_shadow_cache(path, key, *map);
+  } catch (const Failure& e) {  // a read-only or full cache folder costs time, not the frame
+    log.warning(fmt::format("{}; the shadow map is made for this process only", e.what()));
+  }
+  return map;
+}
+
+}  // namespace tsun

@@ -1,0 +1,140 @@
+// The shadow map on disk (view/shadow_cache.h): the map read back lights every point as the map
+// made does, to the bit; a damaged or foreign file is never used; the key follows the terrain,
+// the light and the size.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "test_meshes.h"
+#include "tsun/view/shadow_cache.h"
+
+namespace tsun {
+namespace {
+namespace fs = std::filesystem;
+
+struct Folder {
+  fs::path path;
+  explicit Folder(const char* name)
+      : path(fs::temp_directory_path() /
+             ("tsun-shadow-cache-" + std::string(name) + "-" + std::to_string(::getpid()))) {
+    fs::remove_all(path);
+  }
+  ~Folder() { fs::remove_all(path); }
+};
+
+struct Said {
+  std::vector<std::string> info, warnings;
+  Log log() {
+    return Log([this](Log::Level l, const std::string& m) {
+      (l == Log::Level::Info ? info : warnings).push_back(m);
+    });
+  }
+};
+
+TriangleMesh hills() {
+  return testing::height_field(65, 2.0f, [](float x, float z) {
+    return 12 * std::sin(x * 0.09f) * std::cos(z * 0.07f) + 0.05f * x;
+  });
+}
+
+void expect_same_light(const ShadowMap& a, const ShadowMap& b) {
+  ASSERT_EQ(a.depths().width(), b.depths().width());
+  ASSERT_EQ(a.depths().height(), b.depths().height());
+  EXPECT_EQ(std::memcmp(a.depths().data(), b.depths().data(), a.depths().size() * sizeof(float)),
+            0);
+  const V3d up(0, 1, 0);
+  for (double x = -60; x <= 60; x += 1.3)
+    for (double z = -60; z <= 60; z += 2.9)
+      for (double y : {-10.0, 0.0, 8.0})
+        ASSERT_EQ(a.lit(V3d(x, y, z), up), b.lit(V3d(x, y, z), up)) << x << "," << y << "," << z;
+}
+
+TEST(ShadowCache, ReadsBackTheMapItMadeToTheBit) {
+  Folder dir("same");
+  const TriangleMesh mesh = hills();
+  const V3d light(0.6, 0.5, -0.3);
+  const ShadowMap made(mesh, light, 256);
+  Said said;
+  const auto first = cached_shadow_map(mesh, light, 256, dir.path.string(), said.log());
+  expect_same_light(*first, made);
+  const auto second = cached_shadow_map(mesh, light, 256, dir.path.string(), said.log());
+  expect_same_light(*second, made);
+  ASSERT_EQ(said.info.size(), 2u);
+  EXPECT_NE(said.info[0].find("making the shadow map"), std::string::npos) << said.info[0];
+  EXPECT_NE(said.info[1].find("shadow map from"), std::string::npos) << said.info[1];
+  EXPECT_TRUE(said.warnings.empty());
+}
+
+TEST(ShadowCache, ADamagedOrForeignFileIsNeverUsed) {
+  Folder dir("damaged");
+  const TriangleMesh mesh = hills();
+  const V3d light(0.6, 0.5, -0.3);
+  const uint64_t key = shadow_cache_key(mesh, light, 128);
+  const std::string path = shadow_cache_path(dir.path.string(), key);
+  const ShadowMap made(mesh, light, 128);
+  fs::create_directories(dir.path);
+  write_shadow_cache(path, key, made);
+  ASSERT_EQ(read_shadow_cache(path, key).state, CacheState::Valid);
+  const auto size = fs::file_size(path);
+  {  // one bit of a depth flipped
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekg(std::streamoff(size - 40));
+    char c = 0;
+    f.read(&c, 1);
+    c ^= 0x04;
+    f.seekp(std::streamoff(size - 40));
+    f.write(&c, 1);
+  }
+  ShadowCacheRead r = read_shadow_cache(path, key);
+  EXPECT_EQ(r.state, CacheState::Corrupt);
+  EXPECT_NE(r.why.find("checksum"), std::string::npos) << r.why;
+  Said said;
+  expect_same_light(*cached_shadow_map(mesh, light, 128, dir.path.string(), said.log()), made);
+  ASSERT_EQ(said.warnings.size(), 1u);
+  EXPECT_NE(said.warnings[0].find("corrupt"), std::string::npos) << said.warnings[0];
+  EXPECT_EQ(read_shadow_cache(path, key).state, CacheState::Valid);
+  fs::resize_file(path, size - 8);
+  EXPECT_EQ(read_shadow_cache(path, key).state, CacheState::Corrupt);
+  write_shadow_cache(path, key + 1, made);
+  EXPECT_EQ(read_shadow_cache(path, key).state, CacheState::Stale);
+  std::ofstream(path, std::ios::binary) << "not a shadow map";
+  EXPECT_EQ(read_shadow_cache(path, key).state, CacheState::Corrupt);
+  EXPECT_EQ(read_shadow_cache((dir.path / "none.tshadow").string(), key).state,
+            CacheState::Missing);
+}
+
+TEST(ShadowCache, TheKeyFollowsTheTerrainTheLightAndTheSize) {
+  TriangleMesh mesh = hills();
+  const V3d light(0.6, 0.5, -0.3);
+  const uint64_t key = shadow_cache_key(mesh, light, 256);
+  EXPECT_EQ(shadow_cache_key(mesh, light, 256), key);
+  EXPECT_NE(shadow_cache_key(mesh, light, 257), key);
+  EXPECT_NE(shadow_cache_key(mesh, V3d(0.6, 0.5, -0.30001), 256), key);
+  TriangleMesh moved = mesh;
+  moved.positions[moved.positions.size() / 2].y += 0.01f;
+  EXPECT_NE(shadow_cache_key(moved, light, 256), key);
+  TriangleMesh turned = mesh;
+  std::swap(turned.triangles[7][0], turned.triangles[7][1]);
+  EXPECT_NE(shadow_cache_key(turned, light, 256), key);
+}
+
+TEST(ShadowCache, AFolderThatCannotBeWrittenCostsTimeNotTheMap) {
+  Folder dir("unwritable");
+  fs::create_directories(dir.path);
+  std::ofstream(dir.path / "a-file") << "x";
+  const TriangleMesh mesh = hills();
+  const V3d light(0.6, 0.5, -0.3);
+  Said said;
+  const auto map =
+      cached_shadow_map(mesh, light, 64, (dir.path / "a-file" / "c").string(), said.log());
+  expect_same_light(*map, ShadowMap(mesh, light, 64));
+  ASSERT_EQ(said.warnings.size(), 1u);
+  EXPECT_NE(said.warnings[0].find("made for this process only"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace tsun
