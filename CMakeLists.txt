@@ -23,6 +23,7 @@ add_library(tsun_core STATIC
   src/tsun/core/error.cpp
   src/tsun/core/hash.cpp
   src/tsun/core/cache_folder.cpp
+  src/tsun/core/cache_file.cpp
   src/tsun/core/huge_pages.cpp
   src/tsun/core/path.cpp
   src/tsun/core/image_file.cpp

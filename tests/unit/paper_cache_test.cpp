@@ -1,28 +1,19 @@
 // The paper sheet on disk (paper_cache.h): what is read back is the sheet made, to the bit; a
 // damaged, truncated or foreign file is never used; the key follows what the sheet is made of.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <vector>
 
+#include "log_lines.h"
+#include "test_files.h"
 #include "tsun/paper/paper_cache.h"
 
 namespace tsun {
 namespace {
 namespace fs = std::filesystem;
-
-// A fresh folder of this test's own, removed at the end.
-struct Folder {
-  fs::path path;
-  explicit Folder(const char* name)
-      : path(fs::temp_directory_path() / fmt::format("tsun-paper-cache-{}-{}", name, ::getpid())) {
-    fs::remove_all(path);
-  }
-  ~Folder() { fs::remove_all(path); }
-};
 
 std::vector<const ZeroPagesVector<float>*> planes(const PaperSheet& s) {
   std::vector<const ZeroPagesVector<float>*> all{&s.absorbency, &s.hole};
@@ -42,29 +33,19 @@ void expect_same_sheet(const PaperSheet& a, const PaperSheet& b) {
   }
 }
 
-// The log's lines, kept.
-struct Said {
-  std::vector<std::string> info, warnings;
-  Log log() {
-    return Log([this](Log::Level l, const std::string& m) {
-      (l == Log::Level::Info ? info : warnings).push_back(m);
-    });
-  }
-};
-
 TEST(PaperCache, ReadsBackTheSheetItMadeToTheBit) {
-  Folder dir("same");
+  const fs::path dir = testing::temp_folder();
   PaperParams p;
   const int W = 131, H = 77;  // not a whole number of tiles or lanes
   const PaperSheet made = make_paper(p, W, H, 11);
-  Said said;
-  const PaperSheet first = cached_paper(p, W, H, 11, dir.path.string(), said.log());
+  testing::LogLines said;
+  const PaperSheet first = cached_paper(p, W, H, 11, dir.string(), said.log());
   expect_same_sheet(first, made);
   ASSERT_EQ(said.info.size(), 1u);
   EXPECT_NE(said.info[0].find("making the paper sheet"), std::string::npos) << said.info[0];
-  const std::string path = paper_cache_path(dir.path.string(), paper_cache_key(p, W, H, 11));
+  const std::string path = paper_cache_path(dir.string(), paper_cache_key(p, W, H, 11));
   ASSERT_TRUE(fs::exists(path));
-  const PaperSheet second = cached_paper(p, W, H, 11, dir.path.string(), said.log());
+  const PaperSheet second = cached_paper(p, W, H, 11, dir.string(), said.log());
   expect_same_sheet(second, made);
   ASSERT_EQ(said.info.size(), 2u);
   EXPECT_NE(said.info[1].find("paper sheet from"), std::string::npos) << said.info[1];
@@ -72,13 +53,13 @@ TEST(PaperCache, ReadsBackTheSheetItMadeToTheBit) {
 }
 
 TEST(PaperCache, ADamagedOrTruncatedFileIsNeverUsed) {
-  Folder dir("damaged");
+  const fs::path dir = testing::temp_folder();
   PaperParams p;
   const int W = 64, H = 48;
   const uint64_t key = paper_cache_key(p, W, H, 3);
-  const std::string path = paper_cache_path(dir.path.string(), key);
+  const std::string path = paper_cache_path(dir.string(), key);
   const PaperSheet made = make_paper(p, W, H, 3);
-  fs::create_directories(dir.path);
+  fs::create_directories(dir);
   write_paper_cache(path, key, made);
   ASSERT_EQ(read_paper_cache(path, key, W, H).state, CacheState::Valid);
   const auto size = fs::file_size(path);
@@ -95,8 +76,8 @@ TEST(PaperCache, ADamagedOrTruncatedFileIsNeverUsed) {
   EXPECT_EQ(r.state, CacheState::Corrupt);
   EXPECT_NE(r.why.find("checksum"), std::string::npos) << r.why;
   // cached_paper says so, makes the sheet again and mends the file.
-  Said said;
-  expect_same_sheet(cached_paper(p, W, H, 3, dir.path.string(), said.log()), made);
+  testing::LogLines said;
+  expect_same_sheet(cached_paper(p, W, H, 3, dir.string(), said.log()), made);
   ASSERT_EQ(said.warnings.size(), 1u);
   EXPECT_NE(said.warnings[0].find("corrupt"), std::string::npos) << said.warnings[0];
   EXPECT_EQ(read_paper_cache(path, key, W, H).state, CacheState::Valid);
@@ -111,8 +92,7 @@ TEST(PaperCache, ADamagedOrTruncatedFileIsNeverUsed) {
   EXPECT_EQ(read_paper_cache(path, key, W, H).state, CacheState::Stale);
   std::ofstream(path, std::ios::binary) << "not a paper cache at all, just some text";
   EXPECT_EQ(read_paper_cache(path, key, W, H).state, CacheState::Corrupt);
-  EXPECT_EQ(read_paper_cache((dir.path / "none.tpaper").string(), key, W, H).state,
-            CacheState::Missing);
+  EXPECT_EQ(read_paper_cache((dir / "none.tpaper").string(), key, W, H).state, CacheState::Missing);
 }
 
 TEST(PaperCache, TheKeyFollowsWhatTheSheetIsMadeOf) {
@@ -148,13 +128,13 @@ TEST(PaperCache, TheKeyFollowsWhatTheSheetIsMadeOf) {
 }
 
 TEST(PaperCache, AFolderThatCannotBeWrittenCostsTimeNotTheSheet) {
-  Folder dir("unwritable");
-  fs::create_directories(dir.path);
-  std::ofstream(dir.path / "a-file") << "x";
+  const fs::path dir = testing::temp_folder();
+  fs::create_directories(dir);
+  std::ofstream(dir / "a-file") << "x";
   // A folder under a file cannot be made, even by root.
-  const std::string folder = (dir.path / "a-file" / "cache").string();
+  const std::string folder = (dir / "a-file" / "cache").string();
   PaperParams p;
-  Said said;
+  testing::LogLines said;
   expect_same_sheet(cached_paper(p, 40, 30, 1, folder, said.log()), make_paper(p, 40, 30, 1));
   ASSERT_EQ(said.warnings.size(), 1u);
   EXPECT_NE(said.warnings[0].find("made for this process only"), std::string::npos)

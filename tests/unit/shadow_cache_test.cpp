@@ -2,38 +2,20 @@
 // made does, to the bit; a damaged or foreign file is never used; the key follows the terrain,
 // the light and the size.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
 
+#include "log_lines.h"
+#include "test_files.h"
 #include "test_meshes.h"
 #include "tsun/view/shadow_cache.h"
 
 namespace tsun {
 namespace {
 namespace fs = std::filesystem;
-
-struct Folder {
-  fs::path path;
-  explicit Folder(const char* name)
-      : path(fs::temp_directory_path() /
-             ("tsun-shadow-cache-" + std::string(name) + "-" + std::to_string(::getpid()))) {
-    fs::remove_all(path);
-  }
-  ~Folder() { fs::remove_all(path); }
-};
-
-struct Said {
-  std::vector<std::string> info, warnings;
-  Log log() {
-    return Log([this](Log::Level l, const std::string& m) {
-      (l == Log::Level::Info ? info : warnings).push_back(m);
-    });
-  }
-};
 
 TriangleMesh hills() {
   return testing::height_field(65, 2.0f, [](float x, float z) {
@@ -54,14 +36,14 @@ void expect_same_light(const ShadowMap& a, const ShadowMap& b) {
 }
 
 TEST(ShadowCache, ReadsBackTheMapItMadeToTheBit) {
-  Folder dir("same");
+  const fs::path dir = testing::temp_folder();
   const TriangleMesh mesh = hills();
   const V3d light(0.6, 0.5, -0.3);
   const ShadowMap made(mesh, light, 256);
-  Said said;
-  const auto first = cached_shadow_map(mesh, light, 256, dir.path.string(), said.log());
+  testing::LogLines said;
+  const auto first = cached_shadow_map(mesh, light, 256, dir.string(), said.log());
   expect_same_light(*first, made);
-  const auto second = cached_shadow_map(mesh, light, 256, dir.path.string(), said.log());
+  const auto second = cached_shadow_map(mesh, light, 256, dir.string(), said.log());
   expect_same_light(*second, made);
   ASSERT_EQ(said.info.size(), 2u);
   EXPECT_NE(said.info[0].find("making the shadow map"), std::string::npos) << said.info[0];
@@ -70,13 +52,13 @@ TEST(ShadowCache, ReadsBackTheMapItMadeToTheBit) {
 }
 
 TEST(ShadowCache, ADamagedOrForeignFileIsNeverUsed) {
-  Folder dir("damaged");
+  const fs::path dir = testing::temp_folder();
   const TriangleMesh mesh = hills();
   const V3d light(0.6, 0.5, -0.3);
   const uint64_t key = shadow_cache_key(mesh, light, 128);
-  const std::string path = shadow_cache_path(dir.path.string(), key);
+  const std::string path = shadow_cache_path(dir.string(), key);
   const ShadowMap made(mesh, light, 128);
-  fs::create_directories(dir.path);
+  fs::create_directories(dir);
   write_shadow_cache(path, key, made);
   ASSERT_EQ(read_shadow_cache(path, key).state, CacheState::Valid);
   const auto size = fs::file_size(path);
@@ -92,8 +74,8 @@ TEST(ShadowCache, ADamagedOrForeignFileIsNeverUsed) {
   ShadowCacheRead r = read_shadow_cache(path, key);
   EXPECT_EQ(r.state, CacheState::Corrupt);
   EXPECT_NE(r.why.find("checksum"), std::string::npos) << r.why;
-  Said said;
-  expect_same_light(*cached_shadow_map(mesh, light, 128, dir.path.string(), said.log()), made);
+  testing::LogLines said;
+  expect_same_light(*cached_shadow_map(mesh, light, 128, dir.string(), said.log()), made);
   ASSERT_EQ(said.warnings.size(), 1u);
   EXPECT_NE(said.warnings[0].find("corrupt"), std::string::npos) << said.warnings[0];
   EXPECT_EQ(read_shadow_cache(path, key).state, CacheState::Valid);
@@ -103,8 +85,7 @@ TEST(ShadowCache, ADamagedOrForeignFileIsNeverUsed) {
   EXPECT_EQ(read_shadow_cache(path, key).state, CacheState::Stale);
   std::ofstream(path, std::ios::binary) << "not a shadow map";
   EXPECT_EQ(read_shadow_cache(path, key).state, CacheState::Corrupt);
-  EXPECT_EQ(read_shadow_cache((dir.path / "none.tshadow").string(), key).state,
-            CacheState::Missing);
+  EXPECT_EQ(read_shadow_cache((dir / "none.tshadow").string(), key).state, CacheState::Missing);
 }
 
 TEST(ShadowCache, TheKeyFollowsTheTerrainTheLightAndTheSize) {
@@ -123,14 +104,13 @@ TEST(ShadowCache, TheKeyFollowsTheTerrainTheLightAndTheSize) {
 }
 
 TEST(ShadowCache, AFolderThatCannotBeWrittenCostsTimeNotTheMap) {
-  Folder dir("unwritable");
-  fs::create_directories(dir.path);
-  std::ofstream(dir.path / "a-file") << "x";
+  const fs::path dir = testing::temp_folder();
+  fs::create_directories(dir);
+  std::ofstream(dir / "a-file") << "x";
   const TriangleMesh mesh = hills();
   const V3d light(0.6, 0.5, -0.3);
-  Said said;
-  const auto map =
-      cached_shadow_map(mesh, light, 64, (dir.path / "a-file" / "c").string(), said.log());
+  testing::LogLines said;
+  const auto map = cached_shadow_map(mesh, light, 64, (dir / "a-file" / "c").string(), said.log());
   expect_same_light(*map, ShadowMap(mesh, light, 64));
   ASSERT_EQ(said.warnings.size(), 1u);
   EXPECT_NE(said.warnings[0].find("made for this process only"), std::string::npos);

@@ -1,20 +1,16 @@
 #include "tsun/paper/paper_cache.h"
 
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <sys/stat.h>
 #include <tbb/parallel_for.h>
-#include <unistd.h>
 
 #include <array>
-#include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 
+#include "tsun/core/cache_file.h"
 #include "tsun/core/error.h"
 #include "tsun/core/hash.h"
-#include "tsun/output/atomic_file.h"
 
 namespace tsun {
 namespace fs = std::filesystem;
@@ -37,27 +33,6 @@ struct Header {
 std::array<const ZeroPagesVector<float>*, kPlanes> planes_of(const PaperSheet& s) {
   return {&s.absorbency, &s.hole,    &s.pull[0], &s.pull[1], &s.pull[2],
           &s.pull[3],    &s.pull[4], &s.pull[5], &s.pull[6], &s.pull[7]};
-}
-
-// A file descriptor closed on every way out.
-struct Fd {
-  int fd = -1;
-  ~Fd() {
-    if (fd >= 0) ::close(fd);
-  }
-};
-
-// Reads `bytes` at `offset`, all of them or fewer at the end of the file.
-size_t read_at(int fd, void* data, size_t bytes, off_t offset) {
-  size_t done = 0;
-  while (done < bytes) {
-    const ssize_t n =
-        ::pread(fd, static_cast<char*>(data) + done, bytes - done, offset + off_t(done));
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    done += size_t(n);
-  }
-  return done;
 }
 
 }  // namespace
@@ -91,13 +66,11 @@ PaperCacheRead read_paper_cache(const std::string& path, uint64_t key, int width
     r.sheet = {};
     return std::move(r);
   };
-  Fd in{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
-  if (in.fd < 0) return r;  // Missing
-  struct stat st {};
-  if (::fstat(in.fd, &st) != 0) return corrupt("cannot be read");
+  const CacheFileReader in(path);
+  if (!in.open()) return r;  // Missing
   Header h{};
-  if (read_at(in.fd, &h, sizeof h, 0) != sizeof h) return corrupt("truncated");
-  if (std::memcmp(h.magic, kMagic, 8) != 0) return corrupt("not a tsun paper cache");
+  if (std::string why = read_cache_header(in, &h, sizeof h, kMagic, "paper cache"); !why.empty())
+    return corrupt(why);
   if (h.version != kVersion || h.planes != kPlanes) {
     r.state = CacheState::Stale;
     r.why = fmt::format("format {}, this tsun writes {}", h.version, kVersion);
@@ -115,8 +88,8 @@ PaperCacheRead read_paper_cache(const std::string& path, uint64_t key, int width
     return corrupt(
         fmt::format("its header says {}x{}, its key {}x{}", h.width, h.height, width, height));
   const uint64_t expect = sizeof h + uint64_t(kPlanes) * n * sizeof(float);
-  if (uint64_t(st.st_size) != expect)
-    return corrupt(fmt::format("{} bytes where its header promises {}", st.st_size, expect));
+  if (uint64_t(in.size()) != expect)
+    return corrupt(fmt::format("{} bytes where its header promises {}", in.size(), expect));
   s.absorbency.resize(n), s.hole.resize(n);
   for (auto& plane : s.pull) plane.resize(n);
   const auto planes = planes_of(s);
@@ -125,7 +98,7 @@ PaperCacheRead read_paper_cache(const std::string& path, uint64_t key, int width
   tbb::parallel_for(0, kPlanes, [&](int k) {
     float* data = const_cast<float*>(planes[size_t(k)]->data());
     const size_t bytes = n * sizeof(float);
-    if (read_at(in.fd, data, bytes, off_t(sizeof h + size_t(k) * bytes)) != bytes) return;
+    if (in.read_at(data, bytes, off_t(sizeof h + size_t(k) * bytes)) != bytes) return;
     whole[size_t(k)] = checksum64(data, bytes) == h.sums[k];
   });
   for (int k = 0; k < kPlanes; ++k)
@@ -135,23 +108,14 @@ PaperCacheRead read_paper_cache(const std::string& path, uint64_t key, int width
 }
 
 PaperCacheHeader paper_cache_file_header(const std::string& path) {
-  Fd in{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
+  const CacheFileReader in(path);
   Header h{};
-  if (in.fd < 0 || read_at(in.fd, &h, sizeof h, 0) != sizeof h ||
-      std::memcmp(h.magic, kMagic, 8) != 0)
+  if (!in.open() || in.read_at(&h, sizeof h, 0) != sizeof h || std::memcmp(h.magic, kMagic, 8) != 0)
     return {};
   return {h.key, h.width, h.height};
 }
 
 void write_paper_cache(const std::string& path, uint64_t key, const PaperSheet& s) {
-  const fs::path folder = fs::path(path).parent_path();
-  if (!folder.empty()) {
-    std::error_code ec;
-    fs::create_directories(folder, ec);
-    if (ec)
-      throw Failure(
-          fmt::format("{}: cannot make the cache folder: {}", folder.string(), ec.message()));
-  }
   Header h{};
   std::memcpy(h.magic, kMagic, 8);
   h.version = kVersion, h.planes = kPlanes, h.key = key;
@@ -161,26 +125,10 @@ void write_paper_cache(const std::string& path, uint64_t key, const PaperSheet& 
   tbb::parallel_for(0, kPlanes, [&](int k) {
     h.sums[k] = checksum64(planes[size_t(k)]->data(), planes[size_t(k)]->size() * sizeof(float));
   });
-  write_atomically(path, [&](const std::string& tmp) {
-    Fd out{::open(tmp.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC)};
-    if (out.fd < 0)
-      throw Failure(
-          fmt::format("{}: cannot write the paper cache: {}", path, std::strerror(errno)));
-    auto put = [&](const void* data, size_t bytes) {
-      const char* p = static_cast<const char*>(data);
-      while (bytes > 0) {
-        const ssize_t n = ::write(out.fd, p, bytes);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0)
-          throw Failure(
-              fmt::format("{}: cannot write the paper cache: {}", path, std::strerror(errno)));
-        p += n, bytes -= size_t(n);
-      }
-    };
-    put(&h, sizeof h);
-    for (const ZeroPagesVector<float>* plane : planes)
-      put(plane->data(), plane->size() * sizeof(float));
-  });
+  std::vector<std::pair<const void*, size_t>> blocks{{&h, sizeof h}};
+  for (const ZeroPagesVector<float>* plane : planes)
+    blocks.emplace_back(plane->data(), plane->size() * sizeof(float));
+  write_cache_file(path, "the paper cache", blocks);
 }
 
 PaperSheet cached_paper(const PaperParams& params, int width, int height, uint64_t seed,
@@ -188,16 +136,8 @@ PaperSheet cached_paper(const PaperParams& params, int width, int height, uint64
   const uint64_t key = paper_cache_key(params, width, height, seed);
   const std::string path = paper_cache_path(folder, key);
   PaperCacheRead r = read_paper_cache(path, key, width, height);
-  if (r.state == CacheState::Valid) {
-    log.info(fmt::format("paper sheet from {}", path));
-    return std::move(r.sheet);
-  }
-  if (r.state == CacheState::Stale)
-    log.warning(fmt::format("paper cache {} is stale ({}); making it again", path, r.why));
-  if (r.state == CacheState::Corrupt)
-    log.warning(
-        fmt::format("paper cache {} is corrupt ({}); not using it, making it again", path, r.why));
-  if (r.state == CacheState::Missing) log.info(fmt::format("making the paper sheet into {}", path));
+  say_cache_state(log, "paper sheet", path, r.state, r.why);
+  if (r.state == CacheState::Valid) return std::move(r.sheet);
   PaperSheet sheet = make_paper(params, width, height, seed);
   try {
     write_paper_cache(path, key, sheet);

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "tsun/core/cache_file.h"
 #include "tsun/core/cache_folder.h"
 #include "tsun/core/error.h"
 #include "tsun/core/hash.h"
@@ -102,14 +103,7 @@ std::string surface_cache_path(const std::string& given, uint64_t key) {
 }
 
 void write_surface_cache(const std::string& path, uint64_t key, const SurfaceAnalysis& a) {
-  const fs::path folder = fs::path(path).parent_path();
-  if (!folder.empty()) {
-    std::error_code ec;
-    fs::create_directories(folder, ec);
-    if (ec)
-      throw Failure(
-          fmt::format("{}: cannot make the cache folder: {}", folder.string(), ec.message()));
-  }
+  make_cache_folder_for(path);
   Header h{};
   std::memcpy(h.magic, kMagic, 8);
   h.version = kVersion;

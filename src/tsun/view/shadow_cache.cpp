@@ -1,21 +1,17 @@
 #include "tsun/view/shadow_cache.h"
 
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <sys/stat.h>
 #include <tbb/parallel_for.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <vector>
 
+#include "tsun/core/cache_file.h"
 #include "tsun/core/error.h"
 #include "tsun/core/hash.h"
-#include "tsun/output/atomic_file.h"
 
 namespace tsun {
 namespace fs = std::filesystem;
@@ -65,25 +61,6 @@ uint64_t recipe_fingerprint(const V3d& towards_light) {
   return checksum64(map.depths().data(), map.depths().size() * sizeof(float), h);
 }
 
-struct Fd {
-  int fd = -1;
-  ~Fd() {
-    if (fd >= 0) ::close(fd);
-  }
-};
-
-size_t read_at(int fd, void* data, size_t bytes, off_t offset) {
-  size_t done = 0;
-  while (done < bytes) {
-    const ssize_t n =
-        ::pread(fd, static_cast<char*>(data) + done, bytes - done, offset + off_t(done));
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    done += size_t(n);
-  }
-  return done;
-}
-
 }  // namespace
 
 uint64_t shadow_cache_key(const TriangleMesh& mesh, const V3d& towards_light, int size) {
@@ -108,13 +85,11 @@ ShadowCacheRead read_shadow_cache(const std::string& path, uint64_t key) {
     r.why = std::move(why);
     return std::move(r);
   };
-  Fd in{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
-  if (in.fd < 0) return r;  // Missing
-  struct stat st {};
-  if (::fstat(in.fd, &st) != 0) return corrupt("cannot be read");
+  const CacheFileReader in(path);
+  if (!in.open()) return r;  // Missing
   Header h{};
-  if (read_at(in.fd, &h, sizeof h, 0) != sizeof h) return corrupt("truncated");
-  if (std::memcmp(h.magic, kMagic, 8) != 0) return corrupt("not a tsun shadow cache");
+  if (std::string why = read_cache_header(in, &h, sizeof h, kMagic, "shadow cache"); !why.empty())
+    return corrupt(why);
   if (h.version != kVersion || h.key != key) {
     r.state = CacheState::Stale;
     r.why = h.version != kVersion
@@ -126,10 +101,10 @@ ShadowCacheRead read_shadow_cache(const std::string& path, uint64_t key) {
     return corrupt(fmt::format("its header says {}x{} cells", h.width, h.height));
   const size_t cells = size_t(h.width) * size_t(h.height);
   const uint64_t expect = sizeof h + cells * sizeof(float);
-  if (uint64_t(st.st_size) != expect)
-    return corrupt(fmt::format("{} bytes where its header promises {}", st.st_size, expect));
+  if (uint64_t(in.size()) != expect)
+    return corrupt(fmt::format("{} bytes where its header promises {}", in.size(), expect));
   Grid<float> depths(h.width, h.height);
-  if (read_at(in.fd, depths.data(), cells * sizeof(float), sizeof h) != cells * sizeof(float))
+  if (in.read_at(depths.data(), cells * sizeof(float), sizeof h) != cells * sizeof(float))
     return corrupt("truncated");
   if (checksum64(depths.data(), cells * sizeof(float)) != h.sum)
     return corrupt("its checksum does not match its contents");
@@ -145,14 +120,6 @@ ShadowCacheRead read_shadow_cache(const std::string& path, uint64_t key) {
 }
 
 void write_shadow_cache(const std::string& path, uint64_t key, const ShadowMap& map) {
-  const fs::path folder = fs::path(path).parent_path();
-  if (!folder.empty()) {
-    std::error_code ec;
-    fs::create_directories(folder, ec);
-    if (ec)
-      throw Failure(
-          fmt::format("{}: cannot make the cache folder: {}", folder.string(), ec.message()));
-  }
   const Grid<float>& depths = map.depths();
   const ShadowMap::Frame f = map.frame();
   Header h{};
@@ -163,25 +130,8 @@ void write_shadow_cache(const std::string& path, uint64_t key, const ShadowMap& 
                             f.towards.x, f.towards.y, f.towards.z, f.u0,   f.v0,   f.cell};
   std::memcpy(h.frame, frame, sizeof frame);
   h.sum = checksum64(depths.data(), depths.size() * sizeof(float));
-  write_atomically(path, [&](const std::string& tmp) {
-    Fd out{::open(tmp.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC)};
-    if (out.fd < 0)
-      throw Failure(
-          fmt::format("{}: cannot write the shadow cache: {}", path, std::strerror(errno)));
-    auto put = [&](const void* data, size_t bytes) {
-      const char* p = static_cast<const char*>(data);
-      while (bytes > 0) {
-        const ssize_t n = ::write(out.fd, p, bytes);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0)
-          throw Failure(
-              fmt::format("{}: cannot write the shadow cache: {}", path, std::strerror(errno)));
-        p += n, bytes -= size_t(n);
-      }
-    };
-    put(&h, sizeof h);
-    put(depths.data(), depths.size() * sizeof(float));
-  });
+  write_cache_file(path, "the shadow cache",
+                   {{&h, sizeof h}, {depths.data(), depths.size() * sizeof(float)}});
 }
 
 std::shared_ptr<const ShadowMap> cached_shadow_map(const TriangleMesh& mesh,
@@ -190,16 +140,8 @@ std::shared_ptr<const ShadowMap> cached_shadow_map(const TriangleMesh& mesh,
   const uint64_t key = shadow_cache_key(mesh, towards_light, size);
   const std::string path = shadow_cache_path(folder, key);
   ShadowCacheRead r = read_shadow_cache(path, key);
-  if (r.state == CacheState::Valid) {
-    log.info(fmt::format("shadow map from {}", path));
-    return std::move(r.map);
-  }
-  if (r.state == CacheState::Stale)
-    log.warning(fmt::format("shadow cache {} is stale ({}); making it again", path, r.why));
-  if (r.state == CacheState::Corrupt)
-    log.warning(
-        fmt::format("shadow cache {} is corrupt ({}); not using it, making it again", path, r.why));
-  if (r.state == CacheState::Missing) log.info(fmt::format("making the shadow map into {}", path));
+  say_cache_state(log, "shadow map", path, r.state, r.why);
+  if (r.state == CacheState::Valid) return std::move(r.map);
   auto map = std::make_shared<const ShadowMap>(mesh, towards_light, size);
   try {
     write_shadow_cache(path, key, *map);

@@ -1,0 +1,52 @@
+// The plumbing the caches share (surface analysis, paper sheet, shadow map): a file read at an
+// offset, a cache file written whole from blocks, its folder made when missing.
+#pragma once
+#include <sys/types.h>
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tsun/core/cache_folder.h"
+#include "tsun/core/log.h"
+
+namespace tsun {
+
+// A file open for reading, closed when done; fd < 0 if it could not be opened.
+class CacheFileReader {
+ public:
+  explicit CacheFileReader(const std::string& path);
+  ~CacheFileReader();
+  CacheFileReader(const CacheFileReader&) = delete;
+  CacheFileReader& operator=(const CacheFileReader&) = delete;
+
+  bool open() const { return fd_ >= 0; }
+  long long size() const { return size_; }  // -1 when unknown
+  // Reads `bytes` at `offset` (from any thread); how many it got, fewer at the end of the file.
+  size_t read_at(void* data, size_t bytes, off_t offset) const;
+
+ private:
+  int fd_ = -1;
+  long long size_ = -1;
+};
+
+// Reads a cache's fixed-size header from the file's start and checks its first 8 bytes against
+// `magic`: "" when both are there, else why not ("truncated", "not a tsun <what>").
+std::string read_cache_header(const CacheFileReader& in, void* header, size_t bytes,
+                              const char (&magic)[8], const std::string& what);
+
+// What became of a shot cache's file, said on the log: "<thing> from PATH" when it was used,
+// "making the <thing> into PATH" when it was missing, a warning when stale or corrupt.
+void say_cache_state(const Log& log, const std::string& thing, const std::string& path,
+                     CacheState state, const std::string& why);
+
+// Makes the folder `path` goes in when it is missing. Throws Failure naming it.
+void make_cache_folder_for(const std::string& path);
+
+// Writes the blocks one after another to `path` (under a temporary name, renamed into place;
+// write_atomically), making its folder first. `what` names the file in errors ("the paper
+// cache"). Throws Failure.
+void write_cache_file(const std::string& path, const std::string& what,
+                      const std::vector<std::pair<const void*, size_t>>& blocks);
+
+}  // namespace tsun
