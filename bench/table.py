@@ -187,7 +187,14 @@ def main():
     by_size = [run(f"four-style {w}x{h} L0", FOUR, size(w, h), c0) for w, h in sizes]
     one = run("four-style 1920x1080 L0, 1 thread", FOUR, size(1920, 1080), c0, threads=1)
     two = by_size[1]
-    outline = run("outline 1920x1080 L0", OUTLINE, size(1920, 1080), c0)
+    # The outline frame against Freestyle is a goal with little margin, and one run is within
+    # this machine's noise (its write alone 0.36-0.58 s between runs): the median of three.
+    outlines = sorted((render("outline 1920x1080 L0", OUTLINE, size(1920, 1080), c0)
+                       for _ in range(3)), key=lambda r: r["whole"])
+    outline = outlines[1]
+    print(f"  {outline['case']} (median of 3): {outline['whole']:.2f} s, "
+          f"{outline['peak_mib']:.0f} MiB", flush=True)
+    rows.append(outline)
     # What the Cryptomatte mattes cost (issue 18): the frame without and with all three types,
     # in alternating pairs, as one run each is within this machine's noise (a pair's ratio
     # ranges over +-15%); the median of each, and the median of the pairs' ratios.
@@ -279,7 +286,9 @@ def main():
     if fs:
         lines.append(f"- Blender Freestyle's outlines alone, same mesh, camera and 1920x1080: "
                      f"{fs:.2f} s. tsun whole command: four-style {two['whole'] / fs:.2f}x "
-                     f"(goal 0.25), outline {outline['whole'] / fs:.2f}x (goal 0.10).")
+                     f"(the median of the {MATTE_PAIRS} runs without mattes "
+                     f"{plain['whole'] / fs:.2f}x; goal 0.25), outline {outline['whole'] / fs:.2f}x "
+                     f"(median of 3; goal 0.10).")
     lines.append(f"- Diffusion benchmark (outline sample, 1920x1080): "
                  f"{bw['diffusion_seconds']:.2f} s, {bw['diffusion_bytes_per_s'] / 2**30:.1f} "
                  f"GiB/s against a copy's {bw['copy_bytes_per_s'] / 2**30:.1f} GiB/s in the same "
