@@ -18,6 +18,7 @@
 #include "tsun/surface/surface_cache.h"
 #include "tsun/terrain/registry.h"
 #include "tsun/terrain/terrain.h"
+#include "tsun/view/shadow_cache.h"
 
 namespace tsun {
 namespace {
@@ -124,6 +125,19 @@ int run_info(const std::string& path) {
                s.height);
     fmt::print("absorbency  {:.3f} on average, {:.3f} to {:.3f}\n",
                sum / (double(s.width) * s.height), lo, hi);
+    return 0;
+  }
+  if (ext == ".tshadow") {
+    const uint64_t key = shadow_cache_file_key(path);
+    if (key == 0) throw InputError({path, 0, 0}, "not a tsun shadow cache");
+    const ShadowCacheRead r = read_shadow_cache(path, key);
+    if (r.state != CacheState::Valid)
+      throw InputError({path, 0, 0}, fmt::format("not a usable shadow cache: {}", r.why));
+    const ShadowMap::Frame f = r.map->frame();
+    fmt::print("shadow map  {} (checksum good, key {:016x})\n", path, key);
+    fmt::print("cells       {} x {}, {:.4g} apart\n", r.map->depths().width(),
+               r.map->depths().height(), f.cell);
+    fmt::print("light from  ({:.3f}, {:.3f}, {:.3f})\n", f.towards.x, f.towards.y, f.towards.z);
     return 0;
   }
   if (ext == ".exr") {

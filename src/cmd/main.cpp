@@ -579,7 +579,8 @@ int main(int argc, char** argv) {
   std::string info_file;
   CLI::App* info =
       app.add_subcommand("info", "describe a scene, a terrain, a surface cache or an output EXR");
-  info->add_option("FILE", info_file, "scene, terrain, .tsurf or .tpaper cache, or EXR file")
+  info->add_option("FILE", info_file,
+                   "scene, terrain, .tsurf, .tpaper or .tshadow cache, or EXR file")
       ->required();
   add_threads(info);
 

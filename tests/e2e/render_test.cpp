@@ -293,6 +293,14 @@ TEST(Prepare, MakesThePaperSheetAndShadowMapThatRendersThenRead) {
   EXPECT_EQ(info.status, 0) << info.err;
   EXPECT_NE(info.out.find("checksum good"), std::string::npos) << info.out;
   EXPECT_NE(info.out.find("192 x 108"), std::string::npos) << info.out;
+  std::vector<fs::path> maps;
+  for (const auto& f : fs::directory_iterator(dir))
+    if (f.path().extension() == ".tshadow") maps.push_back(f.path());
+  ASSERT_EQ(maps.size(), 1u);
+  Result map_info = run("info " + maps[0].string(), dir);
+  EXPECT_EQ(map_info.status, 0) << map_info.err;
+  EXPECT_NE(map_info.out.find("checksum good"), std::string::npos) << map_info.out;
+  EXPECT_NE(map_info.out.find("light from"), std::string::npos) << map_info.out;
   const std::string render = "render " + sample_scene() + " -f 1" + size +
                              " --set output.preview= --progress none --cache " + cache;
   EXPECT_NE(p.err.find("making the shadow map into " + dir.string()), std::string::npos) << p.err;

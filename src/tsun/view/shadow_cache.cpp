@@ -119,6 +119,13 @@ ShadowCacheRead read_shadow_cache(const std::string& path, uint64_t key) {
   return r;
 }
 
+uint64_t shadow_cache_file_key(const std::string& path) {
+  const CacheFileReader in(path);
+  Header h{};
+  if (!in.open() || !read_cache_header(in, &h, sizeof h, kMagic, "shadow cache").empty()) return 0;
+  return h.key;
+}
+
 void write_shadow_cache(const std::string& path, uint64_t key, const ShadowMap& map) {
   const Grid<float>& depths = map.depths();
   const ShadowMap::Frame f = map.frame();

@@ -27,6 +27,10 @@ struct ShadowCacheRead {
 };
 ShadowCacheRead read_shadow_cache(const std::string& path, uint64_t key);
 
+// The key a file's header says it was made for (for `tsun info`); 0 when it is not a tsun shadow
+// cache.
+uint64_t shadow_cache_file_key(const std::string& path);
+
 // Written under a temporary name and renamed into place; the folder is made if missing.
 void write_shadow_cache(const std::string& path, uint64_t key, const ShadowMap& map);
 
