@@ -102,8 +102,8 @@ Shot::Shot(const Scene& scene, const Terrain& terrain, const StyleRegistry& regi
   shading_.fog = scene.fog.enabled;
   shading_.fog_start = scene.fog.start;
   if (scene.fog.half_distance) shading_.fog_half_distance = *scene.fog.half_distance;
-  // The shadow map and the paper sheet side by side: the shadow map's first pass over the
-  // mesh is one thread's.
+  // The shadow map and the paper sheet side by side, each made or read from the shot's cache
+  // (neither reads the other).
   tbb::parallel_invoke(
       [&] {
         if (!scene.light.shadows) return;
