@@ -109,13 +109,14 @@ std::vector<Override> overrides_of(const RenderOptions& o) {
   return overrides;
 }
 
-// The paper cache's folder, or none (said on the log) when there is no usable one: the sheet
-// is then made by this process, which costs time, not the frame.
+// The shot cache's folder, or none (said on the log) when there is no usable one: the paper
+// sheet and shadow map are then made by this process, which costs time, not the frame.
 std::string shot_cache_folder_or_none(const std::string& surface_cache_file, const Log& log) {
   try {
     return shot_cache_folder(surface_cache_file);
   } catch (const Failure& e) {
-    log.warning(fmt::format("{}; the paper sheet is made for this process only", e.what()));
+    log.warning(
+        fmt::format("{}; the paper sheet and shadow map are made for this process only", e.what()));
     return {};
   }
 }
@@ -195,10 +196,7 @@ int run_render(const RenderOptions& o) {
   tbb::parallel_invoke(
       [&] {
         const auto t0 = std::chrono::steady_clock::now();
-        if (shot_cache)
-          made_shot.emplace(scene, terrain, styles, colour, &*shot_cache);
-        else
-          made_shot.emplace(scene, terrain, styles, colour);
+        made_shot.emplace(scene, terrain, styles, colour, shot_cache ? &*shot_cache : nullptr);
         shot_seconds = seconds_since(t0);
       },
       [&] {
@@ -377,8 +375,8 @@ int run_styles(const std::string& name, const std::vector<std::string>& plugin_p
   return 0;
 }
 
-// `tsun prepare`: the surface analysis of a scene's terrain, into its cache, and the scene's
-// paper sheet beside it.
+// `tsun prepare`: the surface analysis of a scene's terrain, into its cache, and the shot's
+// paper sheet and shadow map beside it.
 int run_prepare(const RenderOptions& o) {
   const double before_main = seconds_since_process_start();
   const Log log = make_log();

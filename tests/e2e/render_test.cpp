@@ -285,17 +285,20 @@ TEST(Prepare, MakesThePaperSheetAndShadowMapThatRendersThenRead) {
   Result p = run("prepare " + sample_scene() + size + " --cache " + cache, dir);
   ASSERT_EQ(p.status, 0) << p.err;
   EXPECT_NE(p.err.find("making the paper sheet into " + dir.string()), std::string::npos) << p.err;
-  std::vector<fs::path> sheets;
-  for (const auto& f : fs::directory_iterator(dir))
-    if (f.path().extension() == ".tpaper") sheets.push_back(f.path());
+  EXPECT_NE(p.err.find("making the shadow map into " + dir.string()), std::string::npos) << p.err;
+  auto files_ending = [&](const std::string& extension) {
+    std::vector<fs::path> found;
+    for (const auto& f : fs::directory_iterator(dir))
+      if (f.path().extension() == extension) found.push_back(f.path());
+    return found;
+  };
+  const std::vector<fs::path> sheets = files_ending(".tpaper");
   ASSERT_EQ(sheets.size(), 1u);
   Result info = run("info " + sheets[0].string(), dir);
   EXPECT_EQ(info.status, 0) << info.err;
   EXPECT_NE(info.out.find("checksum good"), std::string::npos) << info.out;
   EXPECT_NE(info.out.find("192 x 108"), std::string::npos) << info.out;
-  std::vector<fs::path> maps;
-  for (const auto& f : fs::directory_iterator(dir))
-    if (f.path().extension() == ".tshadow") maps.push_back(f.path());
+  const std::vector<fs::path> maps = files_ending(".tshadow");
   ASSERT_EQ(maps.size(), 1u);
   Result map_info = run("info " + maps[0].string(), dir);
   EXPECT_EQ(map_info.status, 0) << map_info.err;
@@ -303,7 +306,6 @@ TEST(Prepare, MakesThePaperSheetAndShadowMapThatRendersThenRead) {
   EXPECT_NE(map_info.out.find("light from"), std::string::npos) << map_info.out;
   const std::string render = "render " + sample_scene() + " -f 1" + size +
                              " --set output.preview= --progress none --cache " + cache;
-  EXPECT_NE(p.err.find("making the shadow map into " + dir.string()), std::string::npos) << p.err;
   Result read = run(render + " -o " + (dir / "a.exr").string(), dir);
   ASSERT_EQ(read.status, 0) << read.err;
   EXPECT_NE(read.err.find("paper sheet from " + dir.string()), std::string::npos) << read.err;
@@ -316,9 +318,7 @@ TEST(Prepare, MakesThePaperSheetAndShadowMapThatRendersThenRead) {
   EXPECT_EQ(made.err.find("shadow map"), std::string::npos) << made.err;
   EXPECT_EQ(read_exr(dir / "a.exr").pixels, read_exr(dir / "b.exr").pixels);
   // A damaged sheet is bad input to `tsun info`, and a render makes its own again.
-  std::string bytes = testing::read_bytes(sheets[0]);
-  bytes[bytes.size() / 2] = char(bytes[bytes.size() / 2] ^ 1);
-  testing::write_text(sheets[0], bytes);
+  testing::flip_bits(sheets[0], std::streamoff(fs::file_size(sheets[0]) / 2), 1);
   expect_refused_command("info " + sheets[0].string(), "not a usable paper cache", dir,
                          (dir / "none").string());
   Result mended = run(render + " -o " + (dir / "c.exr").string(), dir);

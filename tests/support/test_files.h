@@ -67,6 +67,17 @@ inline std::string read_bytes(const std::filesystem::path& path) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
+// Flips the bits of `mask` in the byte at `offset` of a file, as a damaged disk or copy would.
+inline void flip_bits(const std::filesystem::path& path, std::streamoff offset, char mask) {
+  std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+  f.seekg(offset);
+  char c = 0;
+  f.read(&c, 1);
+  c = char(c ^ mask);
+  f.seekp(offset);
+  f.write(&c, 1);
+}
+
 inline std::string write_text(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
   return path.string();

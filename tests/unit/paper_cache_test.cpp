@@ -63,15 +63,7 @@ TEST(PaperCache, ADamagedOrTruncatedFileIsNeverUsed) {
   write_paper_cache(path, key, made);
   ASSERT_EQ(read_paper_cache(path, key, W, H).state, CacheState::Valid);
   const auto size = fs::file_size(path);
-  {  // one bit of the last plane flipped
-    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
-    f.seekg(std::streamoff(size - 100));
-    char c = 0;
-    f.read(&c, 1);
-    c ^= 0x10;
-    f.seekp(std::streamoff(size - 100));
-    f.write(&c, 1);
-  }
+  testing::flip_bits(path, std::streamoff(size - 100), 0x10);  // one bit of the last plane
   PaperCacheRead r = read_paper_cache(path, key, W, H);
   EXPECT_EQ(r.state, CacheState::Corrupt);
   EXPECT_NE(r.why.find("checksum"), std::string::npos) << r.why;

@@ -62,15 +62,7 @@ TEST(ShadowCache, ADamagedOrForeignFileIsNeverUsed) {
   write_shadow_cache(path, key, made);
   ASSERT_EQ(read_shadow_cache(path, key).state, CacheState::Valid);
   const auto size = fs::file_size(path);
-  {  // one bit of a depth flipped
-    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
-    f.seekg(std::streamoff(size - 40));
-    char c = 0;
-    f.read(&c, 1);
-    c ^= 0x04;
-    f.seekp(std::streamoff(size - 40));
-    f.write(&c, 1);
-  }
+  testing::flip_bits(path, std::streamoff(size - 40), 0x04);  // one bit of a depth
   ShadowCacheRead r = read_shadow_cache(path, key);
   EXPECT_EQ(r.state, CacheState::Corrupt);
   EXPECT_NE(r.why.find("checksum"), std::string::npos) << r.why;

@@ -63,6 +63,14 @@ void say_cache_state(const Log& log, const std::string& thing, const std::string
   }
 }
 
+void keep_in_cache(const Log& log, const std::string& thing, const std::function<void()>& write) {
+  try {
+    write();
+  } catch (const Failure& e) {
+    log.warning(fmt::format("{}; the {} is made for this process only", e.what(), thing));
+  }
+}
+
 void make_cache_folder_for(const std::string& path) {
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
   if (folder.empty()) return;

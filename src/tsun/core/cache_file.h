@@ -3,6 +3,7 @@
 #pragma once
 #include <sys/types.h>
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -39,6 +40,10 @@ std::string read_cache_header(const CacheFileReader& in, void* header, size_t by
 // "making the <thing> into PATH" when it was missing, a warning when stale or corrupt.
 void say_cache_state(const Log& log, const std::string& thing, const std::string& path,
                      CacheState state, const std::string& why);
+
+// Runs `write` (a shot cache's write_*_cache); a Failure (a read-only or full cache folder) is a
+// warning on the log, since it costs later processes time, not this one its frame.
+void keep_in_cache(const Log& log, const std::string& thing, const std::function<void()>& write);
 
 // Makes the folder `path` goes in when it is missing. Throws Failure naming it.
 void make_cache_folder_for(const std::string& path);

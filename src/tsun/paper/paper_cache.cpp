@@ -9,7 +9,6 @@
 #include <filesystem>
 
 #include "tsun/core/cache_file.h"
-#include "tsun/core/error.h"
 #include "tsun/core/hash.h"
 
 namespace tsun {
@@ -110,8 +109,7 @@ PaperCacheRead read_paper_cache(const std::string& path, uint64_t key, int width
 PaperCacheHeader paper_cache_file_header(const std::string& path) {
   const CacheFileReader in(path);
   Header h{};
-  if (!in.open() || in.read_at(&h, sizeof h, 0) != sizeof h || std::memcmp(h.magic, kMagic, 8) != 0)
-    return {};
+  if (!in.open() || !read_cache_header(in, &h, sizeof h, kMagic, "paper cache").empty()) return {};
   return {h.key, h.width, h.height};
 }
 
@@ -139,11 +137,7 @@ PaperSheet cached_paper(const PaperParams& params, int width, int height, uint64
   say_cache_state(log, "paper sheet", path, r.state, r.why);
   if (r.state == CacheState::Valid) return std::move(r.sheet);
   PaperSheet sheet = make_paper(params, width, height, seed);
-  try {
-    write_paper_cache(path, key, sheet);
-  } catch (const Failure& e) {  // a read-only or full cache folder costs time, not the frame
-    log.warning(fmt::format("{}; the paper sheet is made for this process only", e.what()));
-  }
+  keep_in_cache(log, "paper sheet", [&] { write_paper_cache(path, key, sheet); });
   return sheet;
 }
 

@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "tsun/core/cache_file.h"
-#include "tsun/core/error.h"
 #include "tsun/core/hash.h"
 
 namespace tsun {
@@ -150,11 +149,7 @@ std::shared_ptr<const ShadowMap> cached_shadow_map(const TriangleMesh& mesh,
   say_cache_state(log, "shadow map", path, r.state, r.why);
   if (r.state == CacheState::Valid) return std::move(r.map);
   auto map = std::make_shared<const ShadowMap>(mesh, towards_light, size);
-  try {
-    write_shadow_cache(path, key, *map);
-  } catch (const Failure& e) {  // a read-only or full cache folder costs time, not the frame
-    log.warning(fmt::format("{}; the shadow map is made for this process only", e.what()));
-  }
+  keep_in_cache(log, "shadow map", [&] { write_shadow_cache(path, key, *map); });
   return map;
 }
 
