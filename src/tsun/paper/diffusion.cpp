@@ -58,6 +58,14 @@ constexpr float kDry = 1e-7f;  // water below this is gone
 // 1 / the length of each neighbour direction (diagonals are sqrt 2 long).
 constexpr float kInvLength[8] = {1, 0.70710678f, 1, 0.70710678f, 1, 0.70710678f, 1, 0.70710678f};
 
+// sum + p[0] + p[1] + ... + p[n - 1], one after another (the order its last bits depend on).
+// Out of line so the running sum stays in a register: inlined into a tile's step, the compiler
+// kept it on the stack, and each add waited on a store and a load (a seventh of the step).
+[[gnu::noinline]] double add_in_order(double sum, const float* p, int n) {
+  for (int i = 0; i < n; ++i) sum += p[i];
+  return sum;
+}
+
 // The simulation's state: double-buffered water, inflow momentum and carbon (per layer and
 // particle size) and the ink still on the surface.
 class InkFlow {
@@ -622,17 +630,30 @@ class InkFlow {
         }
       }
       float evaporated[kTile];
-      for (int x = 0; x < w; ++x) {
-        const size_t i = row + size_t(x);
-        float wn = water[i] * (1 - sent[x]) + in[x];
-        float e = evaporation_ * wn;
-        wn -= e;
-        if (wn < kDry) e += wn, wn = 0;
-        water_next[i] = wn, mx_next[i] = mx[x], my_next[i] = my[x];
-        evaporated[x] = e;
+      {
+        using lanes::f4, lanes::load, lanes::select, lanes::splat, lanes::store;
+        const float* wc = water.data() + row;
+        int x = 0;
+        for (; x + lanes::kWidth <= w; x += lanes::kWidth) {  // the loop below, four at once
+          f4 wn = load(wc + x) * (1 - load(sent + x)) + load(in + x);
+          f4 e = evaporation_ * wn;
+          wn = wn - e;
+          const auto gone = wn < kDry;
+          e = select(gone, e + wn, e), wn = select(gone, splat(0), wn);
+          store(water_next + row + x, wn), store(evaporated + x, e);
+        }
+        for (; x < w; ++x) {
+          float wn = wc[x] * (1 - sent[x]) + in[x];
+          float e = evaporation_ * wn;
+          wn -= e;
+          if (wn < kDry) e += wn, wn = 0;
+          water_next[row + x] = wn, evaporated[x] = e;
+        }
+        std::memcpy(mx_next + row, mx, sizeof(float) * size_t(w));
+        std::memcpy(my_next + row, my, sizeof(float) * size_t(w));
       }
-      for (int x = 0; x < w; ++x)
-        tile_water += water_next[row + size_t(x)], tile_evaporated += evaporated[x];
+      tile_water = add_in_order(tile_water, water_next + row, w);
+      tile_evaporated = add_in_order(tile_evaporated, evaporated, w);
       // Per particle size, the share of each neighbour's carbon that flows in (its flow
       // towards us times its mobility), worked out once for all the layers.
       float share[kClasses][8][kTile], keep[kClasses][kTile];
