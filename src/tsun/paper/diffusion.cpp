@@ -13,6 +13,10 @@
 #include <limits>
 #include <stdexcept>
 
+// GCC notes that a 32-byte vector (f8 below) is passed differently with AVX: they are all
+// inlined, so no call passes one.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 namespace tsun {
 
 const std::vector<ParamDecl>& diffusion_param_decls() {
@@ -57,6 +61,18 @@ using Plane = ZeroPagesVector<float>;
 constexpr float kDry = 1e-7f;  // water below this is gone
 // 1 / the length of each neighbour direction (diagonals are sqrt 2 long).
 constexpr float kInvLength[8] = {1, 0.70710678f, 1, 0.70710678f, 1, 0.70710678f, 1, 0.70710678f};
+
+// Eight floats at once, for a whole tile row's sums: a ymm register in the AVX2 clone, two SSE
+// halves in the baseline. Lane by lane the same operations as the scalar loops (lanes.h).
+using f8 = float __attribute__((vector_size(32)));
+TSUN_INLINE f8 load8(const float* p) {
+  f8 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+TSUN_INLINE void store8(float* p, f8 v) {
+  std::memcpy(p, &v, sizeof v);
+}
 
 // sum + p[0] + p[1] + ... + p[n - 1], one after another (the order its last bits depend on).
 // Out of line so the running sum stays in a register: inlined into a tile's step, the compiler
@@ -618,15 +634,33 @@ class InkFlow {
       // From the neighbour in direction k, its flow in the opposite direction, (k + 4) % 8,
       // summed in the order of k for every papel.
       float in[kTile] = {}, mx[kTile] = {}, my[kTile] = {};
-      for (int k = 0; k < 8; ++k) {
-        const float* wk = water.data() + long(row) + offset_[k];
-        const float* fk = f.flow[(k + 4) & 7] + long(local_row) + local_offset[k];
-        const float dx = float(kNeighbourDx[k]), dy = float(kNeighbourDy[k]);
-        for (int x = 0; x < w; ++x) {
-          const float flow = wk[x] * fk[x];
-          in[x] += flow;
-          mx[x] -= flow * dx * kInvLength[k];
-          my[x] -= flow * dy * kInvLength[k];
+      if (w == kTile) {  // the loop below with the row's sums in registers, eight at once
+        constexpr int kV = kTile / 8;
+        f8 in8[kV] = {}, mx8[kV] = {}, my8[kV] = {};
+        for (int k = 0; k < 8; ++k) {
+          const float* wk = water.data() + long(row) + offset_[k];
+          const float* fk = f.flow[(k + 4) & 7] + long(local_row) + local_offset[k];
+          const float dx = float(kNeighbourDx[k]), dy = float(kNeighbourDy[k]);
+          for (int j = 0; j < kV; ++j) {
+            const f8 flow = load8(wk + 8 * j) * load8(fk + 8 * j);
+            in8[j] += flow;
+            mx8[j] -= flow * dx * kInvLength[k];
+            my8[j] -= flow * dy * kInvLength[k];
+          }
+        }
+        for (int j = 0; j < kV; ++j)
+          store8(in + 8 * j, in8[j]), store8(mx + 8 * j, mx8[j]), store8(my + 8 * j, my8[j]);
+      } else {
+        for (int k = 0; k < 8; ++k) {
+          const float* wk = water.data() + long(row) + offset_[k];
+          const float* fk = f.flow[(k + 4) & 7] + long(local_row) + local_offset[k];
+          const float dx = float(kNeighbourDx[k]), dy = float(kNeighbourDy[k]);
+          for (int x = 0; x < w; ++x) {
+            const float flow = wk[x] * fk[x];
+            in[x] += flow;
+            mx[x] -= flow * dx * kInvLength[k];
+            my[x] -= flow * dy * kInvLength[k];
+          }
         }
       }
       float evaporated[kTile];
@@ -679,12 +713,24 @@ class InkFlow {
           std::memcpy(c_next + row, c.data() + row, sizeof(float) * size_t(w));
           continue;
         }
+        const float* cc = c.data() + row;
+        if (w == kTile) {  // the loop below with the row's sums in registers, eight at once
+          f8 in[kTile / 8] = {};
+          for (int k = 0; k < 8; ++k) {
+            const float* ck = cc + offset_[k];
+            for (int j = 0; j < kTile / 8; ++j)
+              in[j] += load8(ck + 8 * j) * load8(share[cls][k] + 8 * j);
+          }
+          for (int j = 0; j < kTile / 8; ++j)
+            store8(c_next + row + 8 * j, load8(cc + 8 * j) * load8(keep[cls] + 8 * j) + in[j]);
+          continue;
+        }
         float in[kTile] = {};
         for (int k = 0; k < 8; ++k) {
-          const float* ck = c.data() + long(row) + offset_[k];
+          const float* ck = cc + offset_[k];
           for (int x = 0; x < w; ++x) in[x] += ck[x] * share[cls][k][x];
         }
-        for (int x = 0; x < w; ++x) c_next[row + x] = c[row + x] * keep[cls][x] + in[x];
+        for (int x = 0; x < w; ++x) c_next[row + x] = cc[x] * keep[cls][x] + in[x];
       }
     }
     agree_rows_[t] = agree;
