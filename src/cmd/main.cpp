@@ -176,6 +176,12 @@ int run_render(const RenderOptions& o) {
     refuse_to_overwrite(o.cache, inputs);
   }
 
+  // The first frame's diffusion planes, made while the set-up below keeps one core busy
+  // (PlanesAhead): on this kind of machine a fresh page costs more than the work on it.
+  std::optional<PlanesAhead> planes_ahead;
+  if (scene.paper.diffusion_settings().enabled && tbb::this_task_arena::max_concurrency() > 1)
+    planes_ahead.emplace(scene.render.width, scene.render.height,
+                         planes_diffused(int(scene.styles.size())));
   const ColourManager colour(ocio);
   Progress progress(Progress::parse(o.progress, isatty(STDOUT_FILENO)));
   setup.done("scene");
@@ -265,7 +271,8 @@ int run_render(const RenderOptions& o) {
     }
     FrameStats fs;
     auto image = std::make_shared<RenderedFrame>(render_frame(
-        shot, frame, fs, [&](double done) { advance((i + done * 0.9) / frames.size(), label); }));
+        shot, frame, fs, [&](double done) { advance((i + done * 0.9) / frames.size(), label); },
+        planes_ahead ? &*planes_ahead : nullptr));
     finish_write();
     nlohmann::json fj;
     fj["frame"] = frame;

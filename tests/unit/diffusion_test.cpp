@@ -134,6 +134,64 @@ TEST(Diffusion, StillTilesGiveTheSameBitsAsTheirFullStep) {
   }
 }
 
+// The same drops as above, with a tile row 32 papels wide gathered eight papels at once (its
+// sums in registers) and one papel at a time: the same bits. The 200-papel sheet has a column of
+// tiles 8 wide, which take the one-at-a-time loop either way.
+TEST(Diffusion, WholeTileRowsGiveTheSameBitsAsOnePapelAtATime) {
+  const int n = 200;
+  std::vector<InkDeposit> deposits = drop(n, 9, 3, 1.5f, 0.3f, 0, 0, 60, 60);
+  for (const InkDeposit& d : drop(n, 14, 0.6f, 0.2f, 0.5f, 25, 1, 120, 110)) deposits.push_back(d);
+  for (const InkDeposit& d : drop(n, 6, 2, 0.8f, 0.4f, 10, 0, 195, 100)) deposits.push_back(d);
+  for (const char* paper : {"hsuan", "silk", "sized"}) {
+    DiffusionSettings lanes = steps(90, 0.6f), single = lanes;
+    single.whole_rows = false;
+    const Diffused a = run(preset(paper), lanes, deposits, n, 2);
+    const Diffused b = run(preset(paper), single, deposits, n, 2);
+    EXPECT_EQ(a.stats.steps, b.stats.steps) << paper;
+    EXPECT_EQ(a.stats.water_evaporated, b.stats.water_evaporated) << paper;
+    for (int l = 0; l < 2; ++l)
+      EXPECT_EQ(std::memcmp(a.canvas.layer(l).data(), b.canvas.layer(l).data(),
+                            a.canvas.layer(l).size() * 4),
+                0)
+          << paper << " layer " << l;
+    EXPECT_EQ(
+        std::memcmp(a.canvas.water().data(), b.canvas.water().data(), a.canvas.water().size() * 4),
+        0)
+        << paper;
+  }
+}
+
+// Planes made ahead are zeros, given only for their own sheet size and only as many as were
+// made, and a diffusion that takes them gives the same bits as one on fresh planes.
+TEST(Diffusion, PlanesMadeAheadAreZerosAndGiveTheSamePixels) {
+  const int n = 160;
+  const size_t papels = PaperSheet::grid_size_for(n, n);
+  {
+    PlanesAhead ahead(n, n, 2);
+    EXPECT_TRUE(ahead.take(PaperSheet::grid_size_for(n, n + 1)).empty());
+    for (int i = 0; i < 2; ++i) {
+      const ZeroPagesVector<float> p = ahead.take(papels);
+      ASSERT_EQ(p.size(), papels);
+      EXPECT_EQ(std::count(p.begin(), p.end(), 0.0f), std::ptrdiff_t(papels));
+    }
+    EXPECT_TRUE(ahead.take(papels).empty());  // no more than were made
+  }
+  const PaperParams p = preset("hsuan");
+  const PaperSheet sheet = make_paper(p, n, n, 7);
+  ASSERT_EQ(sheet.grid_size(), papels);
+  const std::vector<InkDeposit> deposits = drop(n, 12, 3, 1, 0.5f);
+  Canvas fresh(n, n, {"l0", "l1"}), taken(n, n, {"l0", "l1"});
+  const DiffusionStats a = diffuse(sheet, p, steps(60), deposits, fresh);
+  // Fewer planes than the diffusion uses, so it takes some and makes the rest.
+  PlanesAhead ahead(n, n, planes_diffused(2) - 3);
+  const DiffusionStats b = diffuse(sheet, p, steps(60), deposits, taken, &ahead);
+  EXPECT_EQ(a.water_evaporated, b.water_evaporated);
+  EXPECT_EQ(std::memcmp(fresh.layer(0).data(), taken.layer(0).data(), fresh.layer(0).size() * 4),
+            0);
+  EXPECT_EQ(std::memcmp(fresh.water().data(), taken.water().data(), fresh.water().size() * 4), 0);
+  EXPECT_TRUE(ahead.take(papels).empty());  // what was left is freed
+}
+
 TEST(Diffusion, SpreadGrowsWithStepsAndHumidity) {
   const PaperParams hsuan = preset("hsuan");
   double last = 0;

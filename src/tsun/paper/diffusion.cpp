@@ -87,8 +87,9 @@ TSUN_INLINE void store8(float* p, f8 v) {
 class InkFlow {
  public:
   InkFlow(const PaperSheet& paper, const PaperParams& params, const DiffusionSettings& settings,
-          int layers)
-      : paper_(paper),
+          int layers, PlanesAhead* ahead)
+      : ahead_(ahead),
+        paper_(paper),
         params_(params),
         W_(paper.width),
         H_(paper.height),
@@ -96,12 +97,11 @@ class InkFlow {
         layers_(layers),
         tiles_x_((W_ + kTile - 1) / kTile),
         tiles_y_((H_ + kTile - 1) / kTile) {
-    const size_t n = paper.grid_size();
     for (int b = 0; b < 2; ++b) {
-      water_[b].resize(n), mx_[b].resize(n), my_[b].resize(n);
+      water_[b] = new_plane(), mx_[b] = new_plane(), my_[b] = new_plane();
       carbon_[b].assign(size_t(layers) * kClasses, {});
     }
-    surface_water_.resize(n);
+    surface_water_ = new_plane();
     surface_carbon_.assign(size_t(layers) * kClasses, {});
     on_surface_.assign(size_t(layers) * kClasses, {});
     const size_t tiles = size_t(tiles_x_) * tiles_y_;
@@ -119,13 +119,14 @@ class InkFlow {
       refill_ = float(1 - std::pow(1 - double(refill_), dt));
     }
     still_tiles_ = settings.still_tiles;
+    whole_rows_ = settings.whole_rows;
     for (int k = 0; k < 8; ++k) offset_[k] = long(kNeighbourDy[k]) * S_ + kNeighbourDx[k];
   }
 
   // Carbon planes are made when ink of that layer and size first arrives.
   Plane& carbon(int buffer, int plane) {
     auto& c = carbon_[buffer][plane];
-    if (c.empty()) c.resize(paper_.grid_size());
+    if (c.empty()) c = new_plane();
     return c;
   }
   // Per carbon plane and tile: whether the tile has ever held that carbon. A tile whose
@@ -137,7 +138,7 @@ class InkFlow {
   }
   Plane& surface_carbon(int plane) {
     auto& c = surface_carbon_[plane];
-    if (c.empty()) c.resize(paper_.grid_size()), on_surface_[plane].assign(wet_.size(), 0);
+    if (c.empty()) c = new_plane(), on_surface_[plane].assign(wet_.size(), 0);
     return c;
   }
 
@@ -370,6 +371,14 @@ class InkFlow {
   }
 
  private:
+  // A papel grid of zeros: one made ahead when there is one, else fresh pages.
+  Plane new_plane() {
+    const size_t n = paper_.grid_size();
+    if (ahead_)
+      if (Plane p = ahead_->take(n); !p.empty()) return p;
+    return Plane(n);
+  }
+
   size_t tile_of(int x, int y) const { return size_t(y / kTile) * tiles_x_ + size_t(x / kTile); }
   int tile_width(size_t t) const { return std::min(kTile, W_ - int(t % tiles_x_) * kTile); }
   int tile_height(size_t t) const { return std::min(kTile, H_ - int(t / tiles_x_) * kTile); }
@@ -634,7 +643,7 @@ class InkFlow {
       // From the neighbour in direction k, its flow in the opposite direction, (k + 4) % 8,
       // summed in the order of k for every papel.
       float in[kTile] = {}, mx[kTile] = {}, my[kTile] = {};
-      if (w == kTile) {  // the loop below with the row's sums in registers, eight at once
+      if (w == kTile && whole_rows_) {  // the loop below with its sums in registers, 8 at once
         constexpr int kV = kTile / 8;
         f8 in8[kV] = {}, mx8[kV] = {}, my8[kV] = {};
         for (int k = 0; k < 8; ++k) {
@@ -714,7 +723,7 @@ class InkFlow {
           continue;
         }
         const float* cc = c.data() + row;
-        if (w == kTile) {  // the loop below with the row's sums in registers, eight at once
+        if (w == kTile && whole_rows_) {  // the loop below with its sums in registers, 8 at once
           f8 in[kTile / 8] = {};
           for (int k = 0; k < 8; ++k) {
             const float* ck = cc + offset_[k];
@@ -835,11 +844,12 @@ class InkFlow {
     for (int y = y0; y < y0 + tile_height(t); ++y) f(paper_.index(x0, y), tile_width(t));
   }
 
+  PlanesAhead* ahead_;
   const PaperSheet& paper_;
   const PaperParams& params_;
   const int W_, H_, S_, layers_, tiles_x_, tiles_y_;
   float evaporation_ = 0, refill_ = 0;  // per simulated step
-  bool still_tiles_ = true;
+  bool still_tiles_ = true, whole_rows_ = true;
   long offset_[8];  // index step to each neighbour in the bordered grids
   int cur_ = 0;
   Plane water_[2], mx_[2], my_[2];
@@ -871,6 +881,38 @@ class InkFlow {
 
 }  // namespace
 
+PlanesAhead::PlanesAhead(int width, int height, int count)
+    : papels_(PaperSheet::grid_size_for(width, height)) {
+  making_ = std::async(std::launch::async, [n = papels_, count] {
+    std::vector<Plane> planes;
+    planes.reserve(size_t(count));
+    for (int i = 0; i < count; ++i) {
+      Plane& p = planes.emplace_back(n);
+      volatile float* page = p.data();  // a zero written on each 4 KiB page
+      for (size_t j = 0; j < n; j += 4096 / sizeof(float)) page[j] = 0.0f;
+    }
+    return planes;
+  });
+}
+
+Plane PlanesAhead::take(size_t papels) {
+  if (making_.valid()) made_ = making_.get();
+  if (papels != papels_ || made_.empty()) return {};
+  Plane p = std::move(made_.back());
+  made_.pop_back();
+  return p;
+}
+
+void PlanesAhead::free_rest() {
+  if (making_.valid()) making_.get();
+  std::vector<Plane>().swap(made_);
+}
+
+int planes_diffused(int layers) {
+  // Water, momentum (x and y) and carbon double-buffered, the surface's water and carbon.
+  return 7 + 3 * kClasses * layers;
+}
+
 TiledDeposits::TiledDeposits(int width, int height)
     : width(width), height(height), tiles_x((width + kTile - 1) / kTile) {
   tiles.resize(size_t(tiles_x) * size_t((height + kTile - 1) / kTile));
@@ -896,14 +938,15 @@ std::vector<InkDeposit> TiledDeposits::flat() const {
 
 DiffusionStats diffuse(const PaperSheet& paper, const PaperParams& params,
                        const DiffusionSettings& settings, const std::vector<InkDeposit>& deposits,
-                       Canvas& canvas) {
+                       Canvas& canvas, PlanesAhead* ahead) {
   TiledDeposits tiled(paper.width, paper.height);
   for (const InkDeposit& d : deposits) tiled.add(d);
-  return diffuse(paper, params, settings, std::move(tiled), canvas);
+  return diffuse(paper, params, settings, std::move(tiled), canvas, ahead);
 }
 
 DiffusionStats diffuse(const PaperSheet& paper, const PaperParams& params,
-                       const DiffusionSettings& settings, TiledDeposits deposits, Canvas& canvas) {
+                       const DiffusionSettings& settings, TiledDeposits deposits, Canvas& canvas,
+                       PlanesAhead* ahead) {
   static_assert(TiledDeposits::kTile % kTile == 0, "a deposit tile holds whole diffusion tiles");
   if (deposits.width != paper.width || deposits.height != paper.height)
     throw std::logic_error("diffuse: the deposits are for a sheet of another size");
@@ -915,7 +958,7 @@ DiffusionStats diffuse(const PaperSheet& paper, const PaperParams& params,
                      [](const InkDeposit& a, const InkDeposit& b) { return a.step < b.step; });
     tiles[t].shrink_to_fit();
   });
-  InkFlow flow(paper, params, settings, int(canvas.layer_names().size()));
+  InkFlow flow(paper, params, settings, int(canvas.layer_names().size()), ahead);
   std::vector<size_t> next(tiles.size(), 0), until(tiles.size(), 0);
   size_t left = deposits.size();
   std::vector<uint8_t> planes_used;
@@ -973,6 +1016,7 @@ DiffusionStats diffuse(const PaperSheet& paper, const PaperParams& params,
   // Segments not yet laid when the steps ran out land as they are.
   lay_until(std::numeric_limits<uint32_t>::max(), nullptr);
   stats.steps = step;
+  if (ahead) ahead->free_rest();
   flow.finish(canvas, stats);
   return stats;
 }

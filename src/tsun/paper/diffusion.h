@@ -4,6 +4,7 @@
 // on the surface refills the paper (4.4.3); strokes arrive segment by segment (Fig 4.5).
 #pragma once
 #include <cstdint>
+#include <future>
 #include <vector>
 
 #include "tsun/paper/canvas.h"
@@ -22,6 +23,9 @@ struct DiffusionSettings {
   // Tiles where no papel holds free water only evaporate, without working out their flows
   // (the result is the same to the bit; tests turn it off to check that).
   bool still_tiles = true;
+  // A row of a tile 32 papels wide gathers its neighbours' water and carbon eight papels at
+  // once, its sums in registers (the same bits; tests turn it off to check that).
+  bool whole_rows = true;
   // Steps above (max_steps, style_delay, a deposit's step) each simulated step stands for: a
   // frame under 1080 lines takes longer steps over its coarser papels (diffusion_time_step in
   // paper_params.h). Evaporation and refill per simulated step are those of this many steps.
@@ -76,14 +80,39 @@ struct TiledDeposits {
   std::vector<InkDeposit> flat() const;  // tile after tile, each as painted
 };
 
+// The papel planes diffuse() works in, made before it needs them. A fresh page costs whoever
+// first writes it a fault and the kernel's zeroing, which on a virtual machine is slower than
+// the diffusion's own work on the page, so a render makes its first frame's planes on a core
+// the set-up leaves idle (reading the terrain and the caches is mostly one thread).
+class PlanesAhead {
+ public:
+  // Starts making `count` planes of zeros for a sheet of width x height papels, on a thread of
+  // its own, writing each page once so that it is faulted in.
+  PlanesAhead(int width, int height, int count);
+  // A plane of `papels` zeros, once made (waiting for it), while any of that size are left;
+  // else an empty one. Not to be called from two threads at once.
+  ZeroPagesVector<float> take(size_t papels);
+  // Frees those not taken (diffuse() does, before the canvas is made).
+  void free_rest();
+
+ private:
+  size_t papels_ = 0;
+  std::future<std::vector<ZeroPagesVector<float>>> making_;
+  std::vector<ZeroPagesVector<float>> made_;
+};
+// The planes diffuse() uses at most for `layers` ink layers.
+int planes_diffused(int layers);
+
 // Lays the deposits on the paper over time and lets them diffuse; the canvas receives each
 // layer's ink density (carbon over capacity, 4.4.4) and the water left. Deposits of one step
-// land in the order given (for a papel, the only order that matters).
+// land in the order given (for a papel, the only order that matters). With `ahead`, its planes
+// are taken before fresh ones; the pixels are the same either way.
 DiffusionStats diffuse(const PaperSheet& paper, const PaperParams& params,
-                       const DiffusionSettings& settings, TiledDeposits deposits, Canvas& canvas);
+                       const DiffusionSettings& settings, TiledDeposits deposits, Canvas& canvas,
+                       PlanesAhead* ahead = nullptr);
 // The same for any list of deposits (a drop, a test), put in their tiles first.
 DiffusionStats diffuse(const PaperSheet& paper, const PaperParams& params,
                        const DiffusionSettings& settings, const std::vector<InkDeposit>& deposits,
-                       Canvas& canvas);
+                       Canvas& canvas, PlanesAhead* ahead = nullptr);
 
 }  // namespace tsun

@@ -81,7 +81,7 @@ PaperCacheRead read_paper_cache(const std::string& path, uint64_t key, int width
     return r;
   }
   PaperSheet& s = r.sheet;
-  s.width = width, s.height = height, s.stride = width + 2;
+  s.width = width, s.height = height, s.stride = PaperSheet::stride_for(width);
   const size_t n = s.grid_size();
   if (h.width != width || h.height != height || h.stride != s.stride || h.grid_size != n)
     return corrupt(

@@ -144,7 +144,7 @@ FibreHit nearest_fibre(const FibreCells& cells, int x, int y) {
 
 PaperSheet make_paper(const PaperParams& pp, int W, int H, uint64_t seed) {
   PaperSheet p;
-  p.width = W, p.height = H, p.stride = W + 2;
+  p.width = W, p.height = H, p.stride = PaperSheet::stride_for(W);
   const size_t n = p.grid_size();
   p.absorbency.resize(n);
   p.hole.resize(n);

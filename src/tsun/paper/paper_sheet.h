@@ -36,6 +36,11 @@ struct PaperSheet {
 
   size_t index(int x, int y) const { return kLead + size_t(y + 1) * stride + size_t(x + 1); }
   size_t grid_size() const { return kLead + size_t(stride) * (height + 2) + kSlack; }
+  // The stride and grid size make_paper gives a sheet of width x height papels.
+  static int stride_for(int width) { return width + 2; }
+  static size_t grid_size_for(int width, int height) {
+    return kLead + size_t(stride_for(width)) * (height + 2) + kSlack;
+  }
 };
 
 PaperSheet make_paper(const PaperParams& params, int width, int height, uint64_t seed);

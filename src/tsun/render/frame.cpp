@@ -188,7 +188,7 @@ Shading Shot::shading(const ViewBuffers& view, const ViewCamera& camera) const {
 }
 
 RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
-                           const StageCallback& on_stage) {
+                           const StageCallback& on_stage, PlanesAhead* ahead) {
   const Scene& scene = shot.scene();
   const int W = scene.render.width, H = scene.render.height;
   stats.frame = frame;
@@ -231,7 +231,7 @@ RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
   const bool stroke_mattes =
       std::find(matte_types.begin(), matte_types.end(), "stroke") != matte_types.end();
   InkResult ink = lay_ink(strokes, scene.seed, layers, W, H, scene.paper, shot.sheet(),
-                          stroke_mattes, float(picture_scale(H)));
+                          stroke_mattes, float(picture_scale(H)), ahead);
   stats.bristle_deposits = ink.brush.bristle_deposits;
   stats.diffusion = ink.diffusion;
   timer.done({{"brush", ink.brush_seconds}, {"diffusion", ink.diffusion_seconds}});

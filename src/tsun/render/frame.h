@@ -102,8 +102,9 @@ struct RenderedFrame {
 // Callback after each stage, with the fraction of the frame done, for progress reports.
 using StageCallback = std::function<void(double fraction_done)>;
 
+// `ahead`: the diffusion's planes, made for the scene's frame size before (PlanesAhead).
 RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
-                           const StageCallback& on_stage = {});
+                           const StageCallback& on_stage = {}, PlanesAhead* ahead = nullptr);
 
 // Writes the EXR (and the preview when preview_path is not empty).
 void write_frame(const Shot& shot, const RenderedFrame& image, int frame, const std::string& path,

@@ -14,7 +14,7 @@ double since(std::chrono::steady_clock::time_point t0) {
 
 InkResult lay_ink(const std::vector<Stroke>& strokes, uint64_t seed,
                   std::vector<std::string> layer_names, int W, int H, const PaperSetup& setup,
-                  const PaperSheet& sheet, bool shares, float scale) {
+                  const PaperSheet& sheet, bool shares, float scale, PlanesAhead* ahead) {
   InkResult out{Canvas(W, H, std::move(layer_names)), {}, {}, 0, 0, {}};
   DiffusionSettings settings = setup.diffusion_settings();
   settings.segment_pixels *= scale;                 // pixels at 1080 lines
@@ -39,13 +39,12 @@ InkResult lay_ink(const std::vector<Stroke>& strokes, uint64_t seed,
   out.brush_seconds = since(t0);
   t0 = std::chrono::steady_clock::now();
   out.diffusion = diffuse(sheet, paper_at_scale(setup.params(), scale), settings,
-                          std::move(deposits), out.canvas);
+                          std::move(deposits), out.canvas, ahead);
   out.diffusion_seconds = since(t0);
   return out;
 }
 
-PaperSheet make_sheet(const PaperSetup& setup, int W, int H, double scale,
-                      const ShotCache* cache) {
+PaperSheet make_sheet(const PaperSetup& setup, int W, int H, double scale, const ShotCache* cache) {
   if (!setup.diffusion_settings().enabled) return {};
   const PaperParams params = paper_at_scale(setup.params(), scale);
   if (!cache) return make_paper(params, W, H, setup.seed);

@@ -24,11 +24,11 @@ struct InkResult {
 // `sheet` is the paper made for this size from `setup` (see make_sheet); it is not read when
 // diffusion is off. With `shares`, the result says which strokes laid the ink where. `scale`:
 // the canvas's pixels per pixel of a 1080-line frame (HairyBrush's and paper_at_scale's), 1 for
-// a picture of its own.
+// a picture of its own. `ahead`: the diffusion's planes, made before (diffuse()).
 InkResult lay_ink(const std::vector<Stroke>& strokes, uint64_t seed,
                   std::vector<std::string> layer_names, int width, int height,
                   const PaperSetup& setup, const PaperSheet& sheet, bool shares = false,
-                  float scale = 1);
+                  float scale = 1, PlanesAhead* ahead = nullptr);
 
 // Where a shot keeps what it makes once, between processes (shot_cache_folder in
 // core/cache_folder.h): its paper sheet (paper_cache.h) and shadow map (view/shadow_cache.h). A
