@@ -10,6 +10,7 @@
 #include "tsun/brush/bristle_sums.h"
 #include "tsun/brush/bristles.h"
 #include "tsun/brush/cardinal_spline.h"
+#include "tsun/core/lanes.h"
 #include "tsun/core/random.h"
 
 namespace tsun {
@@ -31,7 +32,7 @@ constexpr float kMinFootprint = 0.75f;
 // on the curves strokes have; the nearest-sample search below leaves no gaps at any spacing.
 constexpr float kPathStep = 5.0f;
 
-float lerp(float a, float b, float t) {
+TSUN_INLINE float lerp(float a, float b, float t) {
   return a + (b - a) * t;
 }
 
@@ -439,8 +440,8 @@ namespace {
 
 // The x range [x0, x1) of row y whose pixel centres lie in the rectangle around a segment:
 // within `half_width` of its line, from `before` behind its start to `after` past its end.
-void row_span(V2f p0, V2f dir, float length, float half_width, float before, float after, int y,
-              int& x0, int& x1) {
+TSUN_INLINE void row_span(V2f p0, V2f dir, float length, float half_width, float before,
+                          float after, int y, int& x0, int& x1) {
   float lo = -1e30f, hi = 1e30f;
   const float wy = y + 0.5f - p0.y;
   // Each side of the rectangle: lo_k <= n.x * (x + 0.5 - p0.x) + n.y * wy <= hi_k.
@@ -463,8 +464,10 @@ void row_span(V2f p0, V2f dir, float length, float half_width, float before, flo
 
 }  // namespace
 
-uint64_t HairyBrush::paint(const PreparedStroke& p, const PixelBox& box, BrushScratch& scratch,
-                           PaintTarget& target) const {
+// Built for AVX2 too (lanes.h): each row's span ends in a ceil and a floor, which the baseline
+// x86-64 has no instruction for (four-style 1080p brush 0.47 s to 0.40 s).
+TSUN_AVX2_CLONES uint64_t HairyBrush::paint(const PreparedStroke& p, const PixelBox& box,
+                                            BrushScratch& scratch, PaintTarget& target) const {
   const PixelBox r{std::max(box.x0, p.bounds.x0), std::max(box.y0, p.bounds.y0),
                    std::min(box.x1, p.bounds.x1), std::min(box.y1, p.bounds.y1)};
   if (r.empty() || p.position.size() < 2) return 0;
