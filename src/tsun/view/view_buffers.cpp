@@ -1,4 +1,5 @@
 #include "tsun/view/view_buffers.h"
+#include "tsun/core/lanes.h"
 
 #include <tbb/parallel_for.h>
 
@@ -59,12 +60,12 @@ struct Raster {
 
 // Top-left fill rule on edge functions, so a pixel on an edge shared by two triangles belongs
 // to exactly one of them.
-inline bool inside(float e, float ex, float ey) {
+TSUN_INLINE bool inside(float e, float ex, float ey) {
   return e > 0 || (e == 0 && (ey > 0 || (ey == 0 && ex < 0)));
 }
 
-void rasterise_band(const std::vector<ScreenTriangle>& tris, const std::vector<uint32_t>& list,
-                    int y0, int y1, Raster& r) {
+TSUN_AVX2_CLONES void rasterise_band(const std::vector<ScreenTriangle>& tris,
+                                     const std::vector<uint32_t>& list, int y0, int y1, Raster& r) {
   const int W = r.face.width();
   for (uint32_t index : list) {
     const ScreenTriangle& t = tris[index];
