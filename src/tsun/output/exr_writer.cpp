@@ -1,10 +1,14 @@
 #include "tsun/output/exr_writer.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 
 #include "tsun/core/error.h"
 #include "tsun/core/path.h"
@@ -112,8 +116,9 @@ void write_exr(const std::string& path, int width, int height,
   });
 }
 
-void write_preview(const std::string& path, int width, int height, const float* r, const float* g,
-                   const float* b, const ColourManager& colour) {
+std::vector<unsigned char> encode_preview(const std::string& path, int width, int height,
+                                          const float* r, const float* g, const float* b,
+                                          const ColourManager& colour) {
   const std::string format = format_for(path);
   std::vector<float> rgb(size_t(width) * height * 3);
   for (size_t i = 0; i < size_t(width) * height; ++i) {
@@ -125,13 +130,30 @@ void write_preview(const std::string& path, int width, int height, const float* 
   OIIO::ImageSpec out_spec(width, height, 3, OIIO::TypeDesc::UINT8);
   out_spec.attribute("oiio:ColorSpace", "sRGB");
   if (format == "jpeg") out_spec.attribute("Compression", "jpeg:92");
+  std::vector<unsigned char> bytes;
+  OIIO::Filesystem::IOVecOutput memory(bytes);
+  void* proxy = &memory;
+  out_spec.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+  auto out = OIIO::ImageOutput::create(format);
+  if (!out) throw Failure(fmt::format("OpenImageIO has no {} writer", format));
+  if (!out->open(path, out_spec) || !out->write_image(OIIO::TypeDesc::FLOAT, rgb.data()) ||
+      !out->close())
+    throw Failure(fmt::format("{}: cannot write preview: {}", path, out->geterror()));
+  return bytes;
+}
+
+void write_preview_file(const std::string& path, const std::vector<unsigned char>& bytes) {
   write_atomically(path, [&](const std::string& tmp) {
-    auto out = OIIO::ImageOutput::create(format);
-    if (!out) throw Failure(fmt::format("OpenImageIO has no {} writer", format));
-    if (!out->open(tmp, out_spec) || !out->write_image(OIIO::TypeDesc::FLOAT, rgb.data()) ||
-        !out->close())
-      throw Failure(fmt::format("{}: cannot write preview: {}", path, out->geterror()));
+    std::FILE* f = std::fopen(tmp.c_str(), "wb");
+    const bool ok = f && std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+    if ((f && std::fclose(f) != 0) || !ok)
+      throw Failure(fmt::format("{}: cannot write preview: {}", path, std::strerror(errno)));
   });
+}
+
+void write_preview(const std::string& path, int width, int height, const float* r, const float* g,
+                   const float* b, const ColourManager& colour) {
+  write_preview_file(path, encode_preview(path, width, height, r, g, b, colour));
 }
 
 }  // namespace tsun

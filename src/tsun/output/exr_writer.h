@@ -49,5 +49,11 @@ void write_exr(const std::string& path, int width, int height,
 // (by the path's extension), tagged sRGB.
 void write_preview(const std::string& path, int width, int height, const float* r, const float* g,
                    const float* b, const ColourManager& colour);
+// The same preview's file, made in memory: nothing is written (so it can be made beside the
+// EXR's write, and land only once the EXR has). write_preview_file() then writes it.
+std::vector<unsigned char> encode_preview(const std::string& path, int width, int height,
+                                          const float* r, const float* g, const float* b,
+                                          const ColourManager& colour);
+void write_preview_file(const std::string& path, const std::vector<unsigned char>& bytes);
 
 }  // namespace tsun

@@ -1,8 +1,10 @@
 #include "tsun/output/painting.h"
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
+#include <exception>
 
 #include "tsun/core/hash.h"
 #include "tsun/output/colour.h"
@@ -52,9 +54,29 @@ void write_painting(const Painting& p, const std::vector<ExrChannel>& extra,
   for (const ExrChannel& c : extra) channels.push_back(c);
   ExrHeader h = header;
   h.ink_layers = layers;
-  write_exr(path, p.width(), p.height(), channels, h, groups);
+  // The preview is made beside the EXR's write (its colour transform and encoder are one
+  // thread's work, the EXR's zip leaves room), and lands only once the EXR has.
+  std::vector<unsigned char> preview;
+  std::exception_ptr preview_error;
+  tbb::task_group making;
   if (!preview_path.empty())
-    write_preview(preview_path, p.width(), p.height(), p.r.data(), p.g.data(), p.b.data(), colour);
+    making.run([&] {
+      try {
+        preview = encode_preview(preview_path, p.width(), p.height(), p.r.data(), p.g.data(),
+                                 p.b.data(), colour);
+      } catch (...) {
+        preview_error = std::current_exception();
+      }
+    });
+  try {
+    write_exr(path, p.width(), p.height(), channels, h, groups);
+  } catch (...) {
+    making.wait();
+    throw;
+  }
+  making.wait();
+  if (preview_error) std::rethrow_exception(preview_error);
+  if (!preview_path.empty()) write_preview_file(preview_path, preview);
 }
 
 }  // namespace tsun
