@@ -755,14 +755,15 @@ class InkFlow {
     const int lo = x0 == 0 ? 1 : 0, hi = std::min(w + 2, W_ - x0 + 1);
     const float* water = water_[cur_].data();
     const float* absorbency = paper_.absorbency.data();
-    int free = 0;
     for (int ly = 0; ly < h + 2; ++ly) {
       const int y = y0 - 1 + ly;
       if (y < 0 || y >= H_) continue;
       const size_t i0 = paper_.index(x0 - 1, y);
+      int free = 0;
       for (int m = lo; m < hi; ++m) free += water[i0 + m] > water_held(params_, absorbency[i0 + m]);
+      if (free) return false;  // a flowing tile mostly shows it in its first rows
     }
-    return free == 0;
+    return true;
   }
 
   // flow_tile() of a still tile, with what its flows would be (all zero) put in: the water
