@@ -187,36 +187,41 @@ int run_render(const RenderOptions& o) {
   setup.done("scene");
   const Terrain terrain = load_terrain(readers, scene.terrain, log);
   setup.done("terrain");
-  // The shot (its shadow map and paper sheet) and the surface analysis (from its cache) side
-  // by side: neither reads the other. The stats give each its own time.
-  std::optional<Shot> made_shot;
+  // The surface analysis (from its cache) is read beside the shot and the first frame's view,
+  // which do not read it; a frame's strokes wait for it (Shot::surface). With one thread it is
+  // read when first asked for. The stats give it its own time. Its cache is checked here, so a
+  // refusal is said before any work.
   SurfaceAnalysis surface;
-  std::optional<ShotCache> shot_cache;
-  if (std::string folder = shot_cache_folder_or_none(o.cache, log); !folder.empty())
-    shot_cache = ShotCache{std::move(folder), log};
-  const bool needs_surface = Shot::needs_surface(scene, styles);
   double shot_seconds = 0, surface_seconds = 0;
   auto seconds_since = [](std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
-  tbb::parallel_invoke(
-      [&] {
-        const auto t0 = std::chrono::steady_clock::now();
-        made_shot.emplace(scene, terrain, styles, colour, shot_cache ? &*shot_cache : nullptr);
-        shot_seconds = seconds_since(t0);
-      },
-      [&] {
-        if (!needs_surface) return;
-        const auto t0 = std::chrono::steady_clock::now();
-        const SurfaceParams sp = surface_params_from(scene.surface);
-        const std::string cache = surface_cache_path(o.cache, surface_cache_key(terrain.mesh, sp));
-        refuse_to_overwrite(cache, inputs);
-        surface = cached_surface_analysis(terrain.mesh, sp, cache, log);
-        surface_seconds = seconds_since(t0);
-      });
+  std::optional<Shot> made_shot;
+  std::shared_future<const SurfaceAnalysis*> surface_read;
+  if (Shot::needs_surface(scene, styles)) {
+    const SurfaceParams sp = surface_params_from(scene.surface);
+    std::string cache = surface_cache_path(o.cache, surface_cache_key(terrain.mesh, sp));
+    refuse_to_overwrite(cache, inputs);
+    const auto policy =
+        tbb::this_task_arena::max_concurrency() > 1 ? std::launch::async : std::launch::deferred;
+    surface_read = std::async(policy, [&, sp, cache = std::move(cache)] {
+                     const auto t0 = std::chrono::steady_clock::now();
+                     surface = cached_surface_analysis(terrain.mesh, sp, cache, log);
+                     surface_seconds = seconds_since(t0);
+                     return static_cast<const SurfaceAnalysis*>(&surface);
+                   }).share();
+  }
+  std::optional<ShotCache> shot_cache;
+  if (std::string folder = shot_cache_folder_or_none(o.cache, log); !folder.empty())
+    shot_cache = ShotCache{std::move(folder), log};
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    made_shot.emplace(scene, terrain, styles, colour, shot_cache ? &*shot_cache : nullptr);
+    shot_seconds = seconds_since(t0);
+  }
   Shot& shot = *made_shot;
-  if (needs_surface) shot.set_surface(&surface);
-  setup.done({{"shot", shot_seconds}, {"surface", surface_seconds}});
+  if (surface_read.valid()) shot.set_surface(surface_read);
+  setup.done({{"shot", shot_seconds}});
 
   nlohmann::json stats;
   stats["tsun_version"] = TSUN_VERSION;
@@ -315,6 +320,11 @@ int run_render(const RenderOptions& o) {
     // the surface analysis or its cache. `process` runs from process start to here.
     stats["setup_seconds"] = setup.seconds();
     stats["setup_seconds"]["before_main"] = before_main;
+    // Read beside the first frame; 0 when no frame asked for it (all skipped, one thread).
+    const bool surface_done =
+        surface_read.valid() &&
+        surface_read.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+    stats["setup_seconds"]["surface"] = surface_done ? surface_seconds : 0.0;
     stats["process_seconds"] = seconds_since_process_start();
     write_stats(o.stats, stats);
   }

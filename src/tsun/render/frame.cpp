@@ -125,6 +125,12 @@ Shot::Shot(const Scene& scene, const Terrain& terrain, const StyleRegistry& regi
   scene_hash_ = ContentHash().add(scene.canonical_text).hex();
 }
 
+void Shot::set_surface(const SurfaceAnalysis* surface) {
+  std::promise<const SurfaceAnalysis*> made;
+  made.set_value(surface);
+  surface_ = made.get_future().share();
+}
+
 bool Shot::needs_surface(const Scene& scene, const StyleRegistry& styles) {
   for (const StyleInstance& inst : scene.styles)
     if (const StyleInfo* info = styles.find(inst.style); info && info->needs_surface) return true;
@@ -208,9 +214,12 @@ RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
   // The styles side by side (each reads only the frame's views; see Style::strokes), their
   // strokes then joined in the scene's order.
   std::vector<std::vector<Stroke>> by_style(shot.styles().size());
+  // On the first frame the analysis may still be on its way from its cache (main.cpp): the
+  // view above did not need it, the strokes wait here.
+  const SurfaceAnalysis* surface = shot.surface();
   tbb::parallel_for(size_t(0), by_style.size(), [&](size_t i) {
-    FrameView fv{shot.terrain(),         camera,         view,    scene.seed, frame, int(i),
-                 shot.styles()[i].brush, shot.surface(), &shading};
+    FrameView fv{shot.terrain(),         camera,  view,    scene.seed, frame, int(i),
+                 shot.styles()[i].brush, surface, &shading};
     if (diffusion.enabled)
       fv.diffusion_steps = std::max(0, diffusion.max_steps - int(style_delay * uint32_t(i)));
     by_style[i] = shot.styles()[i].style->strokes(fv);

@@ -1,6 +1,7 @@
 // One frame, start to finish: camera -> view buffers -> strokes per style -> brush -> paper ->
 // layers. A Shot holds what stays fixed across frames.
 #pragma once
+#include <future>
 #include <map>
 #include <memory>
 #include <string>
@@ -52,10 +53,16 @@ class Shot {
   const std::string& scene_hash() const { return scene_hash_; }
   const PaperSheet& sheet() const { return sheet_; }  // made once: the same on every frame
   // Whether the scene's styles or debug layers need the surface analysis; the caller makes it
-  // (from the cache, while the shot is made: neither reads the other) and hands it over.
+  // (from the cache, while the shot and the first frame's view are made: none reads another)
+  // and hands it over, made or on its way.
   static bool needs_surface(const Scene& scene, const StyleRegistry& styles);
-  void set_surface(const SurfaceAnalysis* surface) { surface_ = surface; }
-  const SurfaceAnalysis* surface() const { return surface_; }
+  void set_surface(const SurfaceAnalysis* surface);
+  void set_surface(std::shared_future<const SurfaceAnalysis*> surface) {
+    surface_ = std::move(surface);
+  }
+  // The analysis handed over (null if none), waiting for it while it is made; its errors are
+  // thrown here.
+  const SurfaceAnalysis* surface() const { return surface_.valid() ? surface_.get() : nullptr; }
 
  private:
   const Scene& scene_;
@@ -67,7 +74,7 @@ class Shot {
   V3f paper_rgb_, ink_rgb_;
   std::string scene_hash_;
   PaperSheet sheet_;
-  const SurfaceAnalysis* surface_ = nullptr;
+  std::shared_future<const SurfaceAnalysis*> surface_;
 };
 
 // A style's strokes in pixels, as it asked the brush to paint them: how many, the median of their
