@@ -31,6 +31,12 @@ class StageTimer {
     last_ = now;
     if (cb_) cb_(double(++count_) / total_);
   }
+  // The time since the last stage, kept under its own name and not counted as a stage done.
+  void aside(const std::string& name) {
+    auto now = std::chrono::steady_clock::now();
+    stats_.seconds.emplace_back(name, std::chrono::duration<double>(now - last_).count());
+    last_ = now;
+  }
   // One stage made of parts timed by whoever ran it.
   void done(const std::vector<std::pair<std::string, double>>& parts) {
     for (const auto& part : parts) stats_.seconds.push_back(part);
@@ -215,8 +221,9 @@ RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
   // strokes then joined in the scene's order.
   std::vector<std::vector<Stroke>> by_style(shot.styles().size());
   // On the first frame the analysis may still be on its way from its cache (main.cpp): the
-  // view above did not need it, the strokes wait here.
+  // view above did not need it, the strokes wait here, and the wait is not the strokes' time.
   const SurfaceAnalysis* surface = shot.surface();
+  if (surface) timer.aside("surface_wait");
   tbb::parallel_for(size_t(0), by_style.size(), [&](size_t i) {
     FrameView fv{shot.terrain(),         camera,  view,    scene.seed, frame, int(i),
                  shot.styles()[i].brush, surface, &shading};
