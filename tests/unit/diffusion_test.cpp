@@ -106,31 +106,42 @@ TEST(Diffusion, SamePixelsForOneAndTwoThreads) {
       0);
 }
 
+// Two layers: a dense drop and a dilute one laid later beside it, then `more`.
+std::vector<InkDeposit> two_layers(int n, const std::vector<InkDeposit>& more) {
+  std::vector<InkDeposit> deposits = drop(n, 9, 3, 1.5f, 0.3f, 0, 0, 60, 60);
+  for (const InkDeposit& d : drop(n, 14, 0.6f, 0.2f, 0.5f, 25, 1, 120, 110)) deposits.push_back(d);
+  deposits.insert(deposits.end(), more.begin(), more.end());
+  return deposits;
+}
+
+// Two diffusions of two layers that took the same steps and gave the same bits.
+void expect_same_bits(const Diffused& a, const Diffused& b, const std::string& paper) {
+  EXPECT_EQ(a.stats.steps, b.stats.steps) << paper;
+  EXPECT_EQ(a.stats.water_evaporated, b.stats.water_evaporated) << paper;
+  for (int l = 0; l < 2; ++l)
+    EXPECT_EQ(std::memcmp(a.canvas.layer(l).data(), b.canvas.layer(l).data(),
+                          a.canvas.layer(l).size() * 4),
+              0)
+        << paper << " layer " << l;
+  EXPECT_EQ(
+      std::memcmp(a.canvas.water().data(), b.canvas.water().data(), a.canvas.water().size() * 4), 0)
+      << paper;
+}
+
 // The shortcut for tiles with no free water (they only evaporate, and their carbon is not
 // copied again while both buffers agree) gives the same bits as working out their flows: two
 // layers, a dense drop and a dilute one laid later beside it (ink laid and refilled on tiles
 // that had been still), on each paper.
 TEST(Diffusion, StillTilesGiveTheSameBitsAsTheirFullStep) {
   const int n = 192;
-  std::vector<InkDeposit> deposits = drop(n, 9, 3, 1.5f, 0.3f, 0, 0, 60, 60);
-  for (const InkDeposit& d : drop(n, 14, 0.6f, 0.2f, 0.5f, 25, 1, 120, 110)) deposits.push_back(d);
-  for (const InkDeposit& d : drop(n, 4, 0.2f, 0.4f, 0.0f, 50, 0, 62, 64)) deposits.push_back(d);
+  const std::vector<InkDeposit> deposits =
+      two_layers(n, drop(n, 4, 0.2f, 0.4f, 0.0f, 50, 0, 62, 64));
   for (const char* paper : {"hsuan", "silk", "sized"}) {
     DiffusionSettings fast = steps(90, 0.6f), full = fast;
     full.still_tiles = false;
     const Diffused a = run(preset(paper), fast, deposits, n, 2);
     const Diffused b = run(preset(paper), full, deposits, n, 2);
-    EXPECT_EQ(a.stats.steps, b.stats.steps) << paper;
-    EXPECT_EQ(a.stats.water_evaporated, b.stats.water_evaporated) << paper;
-    for (int l = 0; l < 2; ++l)
-      EXPECT_EQ(std::memcmp(a.canvas.layer(l).data(), b.canvas.layer(l).data(),
-                            a.canvas.layer(l).size() * 4),
-                0)
-          << paper << " layer " << l;
-    EXPECT_EQ(
-        std::memcmp(a.canvas.water().data(), b.canvas.water().data(), a.canvas.water().size() * 4),
-        0)
-        << paper;
+    expect_same_bits(a, b, paper);
   }
 }
 
@@ -139,25 +150,14 @@ TEST(Diffusion, StillTilesGiveTheSameBitsAsTheirFullStep) {
 // tiles 8 wide, which take the one-at-a-time loop either way.
 TEST(Diffusion, WholeTileRowsGiveTheSameBitsAsOnePapelAtATime) {
   const int n = 200;
-  std::vector<InkDeposit> deposits = drop(n, 9, 3, 1.5f, 0.3f, 0, 0, 60, 60);
-  for (const InkDeposit& d : drop(n, 14, 0.6f, 0.2f, 0.5f, 25, 1, 120, 110)) deposits.push_back(d);
-  for (const InkDeposit& d : drop(n, 6, 2, 0.8f, 0.4f, 10, 0, 195, 100)) deposits.push_back(d);
+  const std::vector<InkDeposit> deposits =
+      two_layers(n, drop(n, 6, 2, 0.8f, 0.4f, 10, 0, 195, 100));
   for (const char* paper : {"hsuan", "silk", "sized"}) {
     DiffusionSettings lanes = steps(90, 0.6f), single = lanes;
     single.whole_rows = false;
     const Diffused a = run(preset(paper), lanes, deposits, n, 2);
     const Diffused b = run(preset(paper), single, deposits, n, 2);
-    EXPECT_EQ(a.stats.steps, b.stats.steps) << paper;
-    EXPECT_EQ(a.stats.water_evaporated, b.stats.water_evaporated) << paper;
-    for (int l = 0; l < 2; ++l)
-      EXPECT_EQ(std::memcmp(a.canvas.layer(l).data(), b.canvas.layer(l).data(),
-                            a.canvas.layer(l).size() * 4),
-                0)
-          << paper << " layer " << l;
-    EXPECT_EQ(
-        std::memcmp(a.canvas.water().data(), b.canvas.water().data(), a.canvas.water().size() * 4),
-        0)
-        << paper;
+    expect_same_bits(a, b, paper);
   }
 }
 
