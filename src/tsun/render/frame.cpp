@@ -26,9 +26,7 @@ class StageTimer {
   StageTimer(FrameStats& stats, const StageCallback& cb, int total)
       : stats_(stats), cb_(cb), total_(total), last_(std::chrono::steady_clock::now()) {}
   void done(const std::string& stage) {
-    auto now = std::chrono::steady_clock::now();
-    stats_.seconds.emplace_back(stage, std::chrono::duration<double>(now - last_).count());
-    last_ = now;
+    aside(stage);
     if (cb_) cb_(double(++count_) / total_);
   }
   // The time since the last stage, kept under its own name and not counted as a stage done.
