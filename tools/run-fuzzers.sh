@@ -4,6 +4,7 @@
 # stops with status 1 and leaves the input in ARTIFACTS (default build-sanitize/fuzz-artifacts):
 # make it a tests/bad-input entry (make_corpus.py) with its fix.
 #   tools/run-fuzzers.sh BIN_DIR [SECONDS] [ARTIFACTS]
+# FUZZ_ONLY="text cache" runs only those targets (default: all five), FUZZ_SEED and FUZZ_JOBS below.
 set -euo pipefail
 bin=$(realpath "$1") seconds=${2:-60}
 src=$(cd "$(dirname "$0")/.." && pwd)
@@ -73,7 +74,7 @@ fuzz() {
   echo "tsun_fuzz_$name: $(grep -aE 'Done [0-9]+ runs' "$work/$name.log" | tail -1)"
 }
 status=0 running=()
-for name in gltf mesh grid text cache; do
+for name in ${FUZZ_ONLY:-gltf mesh grid text cache}; do
   echo "fuzzing $name for $seconds s"
   fuzz "$name" & running+=($!)
   if [ ${#running[@]} -ge "$jobs" ]; then

@@ -239,6 +239,10 @@ for level in "bcdefghi":
     bomb += "%s: &%s [%s]\n" % (level, level, ", ".join(["*" + prev] * 10))
     prev = level
 case("render", put(s + "alias_bomb.yaml", SCENE + bomb), "alias_bomb.yaml: more than 1000000 YAML nodes")
+# An alias inside its own anchor makes a cycle; a thousand of them in one list once queued a
+# thousand nodes for each one looked at (the text fuzzer's timeout, grown from ten to a thousand).
+cycle = "h: &h [%s]\n" % ", ".join(["*h"] * 1000)
+case("render", put(s + "alias_cycle.yaml", SCENE + cycle), "alias_cycle.yaml: more than 1000000 YAML nodes")
 case("render", put(s + "no_terrain.yaml", "render: {width: 10}\n"), "no_terrain.yaml:1:1: the scene has no terrain")
 case("render", put(s + "missing_terrain.yaml", "terrain: {source: gone.png}\n"), "gone.png")
 case("render", put(s + "terrain_is_folder.yaml", "terrain: {source: ../terrain}\n"), "no terrain reader")

@@ -32,18 +32,25 @@ bool is_index(const std::string& s) {
 
 // Every key of every map in `root` must be a scalar (yaml-cpp throws a bare BadConversion, exit 1,
 // on `{[1, 2]: 3}` when a reader asks for the key as a string). The walk keeps its own stack and
-// a node budget: aliases share nodes, so a "billion laughs" file is refused, not walked for ever.
+// a node budget: aliases share nodes, so a "billion laughs" file, or one whose alias sits inside
+// its own anchor (a cycle), is refused, not walked for ever. The budget counts every node looked
+// at, as it is reached, so the queue stays within it too. (Counted only when taken off the queue,
+// a cycle of ten-item lists first queued ten times the budget: 3.7 s and 1 GiB to its refusal,
+// 19 s under ASan, which the text fuzzer reported as a timeout.)
 void check_keys_are_scalars(const YAML::Node& root, const std::string& file) {
   constexpr size_t kMaxNodes = 1000 * 1000;
   std::vector<YAML::Node> todo{root};
-  size_t visited = 0;
+  size_t reached = 1;
+  const auto queue = [&](const YAML::Node& n) {
+    if (++reached > kMaxNodes)
+      throw InputError({file, 0, 0}, fmt::format("more than {} YAML nodes (aliases nested too "
+                                                 "deep, or inside their own anchor?)",
+                                                 kMaxNodes));
+    if (n.IsMap() || n.IsSequence()) todo.push_back(n);  // only these can hold a key
+  };
   while (!todo.empty()) {
     const YAML::Node n = todo.back();
     todo.pop_back();
-    if (++visited > kMaxNodes)
-      throw InputError({file, 0, 0}, fmt::format("more than {} YAML nodes (aliases nested too "
-                                                 "deep?)",
-                                                 kMaxNodes));
     if (n.IsMap()) {
       for (auto it = n.begin(); it != n.end(); ++it) {
         if (!it->first.IsScalar()) {
@@ -51,10 +58,10 @@ void check_keys_are_scalars(const YAML::Node& root, const std::string& file) {
           throw InputError({file, m.is_null() ? 0 : m.line + 1, m.is_null() ? 0 : m.column + 1},
                            fmt::format("a key must be a plain name, not {}", kind_of(it->first)));
         }
-        todo.push_back(it->second);
+        queue(it->second);
       }
     } else if (n.IsSequence()) {
-      for (auto it = n.begin(); it != n.end(); ++it) todo.push_back(*it);
+      for (auto it = n.begin(); it != n.end(); ++it) queue(*it);
     }
   }
 }
