@@ -59,6 +59,13 @@ V3d painters_light(const CameraPose& pose) {
   return (right * -0.75 + forward * 0.35 + up * 0.55).normalized();
 }
 
+// The k-th smallest of v (v's order changes): what v[k] is once v is sorted, without the sort.
+template <typename T>
+T quantile(std::vector<T>& v, size_t k) {
+  std::nth_element(v.begin(), v.begin() + ptrdiff_t(k), v.end());
+  return v[k];
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return NAN;
   const size_t k = v.size() / 2;
@@ -165,19 +172,27 @@ Shading Shot::shading(const ViewBuffers& view, const ViewCamera& camera) const {
   if (scene_.light.stretch) {
     // A painter's range of values whatever the terrain's relief: the faces turned most from
     // the light in view (the darkest twentieth) are in full shade, the most lit twentieth in
-    // full sun. Low relief seen under a low sun is otherwise grey all over.
-    std::vector<double> direct;
+    // full sun. Low relief seen under a low sun is otherwise grey all over. The samples are lit
+    // in parallel (each with its shadow lookup), and only the two quantiles are picked.
+    const size_t samples = (view.depth.size() + kSampleStep - 1) / kSampleStep;
+    std::vector<double> direct(samples, NAN);  // NaN: the sample sees no terrain
     const V3d eye = camera.position();
-    for (size_t i = 0; i < view.depth.size(); i += kSampleStep) {
-      const float d = view.depth.data()[i];
-      if (!std::isfinite(d)) continue;
-      const int x = int(i % size_t(view.depth.width())), y = int(i / size_t(view.depth.width()));
-      const V3d p = eye + camera.ray_direction(x + 0.5, y + 0.5) * double(d);
-      direct.push_back(direct_light(s, p, to_d(view.normal.data()[i])));
-    }
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, samples, 4096), [&](const auto& range) {
+      for (size_t k = range.begin(); k != range.end(); ++k) {
+        const size_t i = k * kSampleStep;
+        const float d = view.depth.data()[i];
+        if (!std::isfinite(d)) continue;
+        const int x = int(i % size_t(view.depth.width())), y = int(i / size_t(view.depth.width()));
+        const V3d p = eye + camera.ray_direction(x + 0.5, y + 0.5) * double(d);
+        direct[k] = direct_light(s, p, to_d(view.normal.data()[i]));
+      }
+    });
+    direct.erase(
+        std::remove_if(direct.begin(), direct.end(), [](double v) { return std::isnan(v); }),
+        direct.end());
     if (direct.size() >= 16) {
-      std::sort(direct.begin(), direct.end());
-      const double low = direct[direct.size() / 20], high = direct[direct.size() * 19 / 20];
+      const double low = quantile(direct, direct.size() / 20),
+                   high = quantile(direct, direct.size() * 19 / 20);
       if (high - low > 0.05) s.direct_low = low, s.direct_high = high;
     }
   }
@@ -190,8 +205,8 @@ Shading Shot::shading(const ViewBuffers& view, const ViewCamera& camera) const {
   for (size_t i = 0; i < view.depth.size(); i += kSampleStep)
     if (std::isfinite(view.depth.data()[i])) depths.push_back(view.depth.data()[i]);
   if (depths.size() < 16) return s;
-  std::sort(depths.begin(), depths.end());
-  const double near = depths[depths.size() / 2], far = depths[depths.size() * 9 / 10];
+  const double near = quantile(depths, depths.size() / 2),
+               far = quantile(depths, depths.size() * 9 / 10);
   s.fog_start = std::max(scene_.fog.start, near);
   s.fog_half_distance = std::max(1e-6, (far - s.fog_start) / 1.585);  // 1 - 2^-1.585 = 2/3
   return s;
