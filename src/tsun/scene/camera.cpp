@@ -606,11 +606,4 @@ ViewCamera::ViewCamera(const CameraPose& pose, int width, int height, double nea
                           -(f + near_) / (f - near_), -1, 0, 0, -2 * f * near_ / (f - near_), 0);
 }
 
-V3d ViewCamera::ray_direction(double px, double py) const {
-  V3d c((2 * px / width_ - 1) * tan_x_, (1 - 2 * py / height_) * tan_y_, -1);
-  V3d w;
-  world_from_camera_.multDirMatrix(c, w);
-  return w.normalized();
-}
-
 }  // namespace tsun

@@ -55,8 +55,14 @@ class ViewCamera {
   // tan of half the vertical field of view: a length L at distance d spans
   // L / (2 d tan) of the image's height.
   double tan_half_fov_y() const { return tan_y_; }
-  // World-space direction of the ray through a pixel position (unit length).
-  V3d ray_direction(double px, double py) const;
+  // World-space direction of the ray through a pixel position (unit length). Inline: the view
+  // asks it of every pixel twice, and a row's y half is then worked out once a row.
+  V3d ray_direction(double px, double py) const {
+    const V3d c((2 * px / width_ - 1) * tan_x_, (1 - 2 * py / height_) * tan_y_, -1);
+    V3d w;
+    world_from_camera_.multDirMatrix(c, w);
+    return w.normalized();
+  }
 
  private:
   V3d position_;

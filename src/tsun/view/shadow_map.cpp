@@ -129,14 +129,16 @@ double ShadowMap::lit(const V3d& p, const V3d& n) const {
   // the light grazes rises towards it by the cells' width times tan(angle to the light).
   const double c = std::clamp(n.dot(towards_), 0.05, 1.0);
   const double h = p.dot(towards_) + cell_ * (1.5 + 3 * std::sqrt(1 - c * c) / c);
-  int seen = 0, count = 0;
-  for (int dy = -1; dy <= 1; ++dy)
-    for (int dx = -1; dx <= 1; ++dx) {
-      if (!depth_.contains(x + dx, y + dy)) continue;
-      ++count;
-      seen += h >= depth_.at(x + dx, y + dy);
-    }
-  return count ? double(seen) / count : 1.0;
+  // The cells of the 3x3 around (x, y) that are on the map.
+  const int x0 = std::max(x - 1, 0), x1 = std::min(x + 1, depth_.width() - 1);
+  const int y0 = std::max(y - 1, 0), y1 = std::min(y + 1, depth_.height() - 1);
+  if (x0 > x1 || y0 > y1) return 1.0;
+  int seen = 0;
+  for (int cy = y0; cy <= y1; ++cy) {
+    const float* row = depth_.row(cy);
+    for (int cx = x0; cx <= x1; ++cx) seen += h >= row[cx];
+  }
+  return double(seen) / ((x1 - x0 + 1) * (y1 - y0 + 1));
 }
 
 }  // namespace tsun

@@ -195,14 +195,19 @@ ViewBuffers trace_view(const TriangleMesh& mesh, const ViewCamera& cam) {
   Raster raster = rasterise(mesh, cam);
   ViewBuffers v;
   v.face = std::move(raster.face);
-  v.depth = Grid<float>(W, H, std::numeric_limits<float>::infinity());
+  // The depth takes over the raster's 1/w plane, which every pixel below overwrites: fresh
+  // pages cost more on this kind of machine than the loop's work on them.
+  v.depth = std::move(raster.inv_w);
   v.normal = Grid<V3f>(W, H, V3f(0));
   v.luminance = Grid<float>(W, H, 1.0f);
   const V3d eye = cam.position();
   tbb::parallel_for(0, H, [&](int y) {
     for (int x = 0; x < W; ++x) {
       int32_t f = v.face.at(x, y);
-      if (f < 0) continue;
+      if (f < 0) {
+        v.depth.at(x, y) = std::numeric_limits<float>::infinity();
+        continue;
+      }
       // The exact point: the pixel's ray meets the winning triangle's plane.
       const auto& t = mesh.triangles[f];
       V3d a = to_d(mesh.positions[t[0]]), b = to_d(mesh.positions[t[1]]),
