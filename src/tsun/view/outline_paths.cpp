@@ -1,6 +1,7 @@
 #include "tsun/view/outline_paths.h"
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <cmath>
@@ -187,15 +188,22 @@ std::vector<OutlinePath> find_outline_paths(const TriangleMesh& mesh,
     EdgeChain path;
     bool border, crease;
   };
+  // The three kinds are chained side by side (each walk is serial, and they share nothing),
+  // then joined in this order.
+  std::vector<EdgeChain> silhouettes, borders, creases;
+  tbb::parallel_invoke(
+      [&] {
+        if (options.silhouettes) silhouettes = chain_edges(mesh, edges, found.silhouette);
+      },
+      [&] {
+        if (options.borders) borders = chain_edges(mesh, edges, found.border);
+      },
+      [&] { creases = chain_edges(mesh, edges, found.crease); });
   std::vector<Chain> chains;
-  if (options.silhouettes)
-    for (auto& c : chain_edges(mesh, edges, found.silhouette))
-      chains.push_back({std::move(c), false, false});
-  if (options.borders)
-    for (auto& c : chain_edges(mesh, edges, found.border))
-      chains.push_back({std::move(c), true, false});
-  for (auto& c : chain_edges(mesh, edges, found.crease))
-    chains.push_back({std::move(c), false, true});
+  chains.reserve(silhouettes.size() + borders.size() + creases.size());
+  for (auto& c : silhouettes) chains.push_back({std::move(c), false, false});
+  for (auto& c : borders) chains.push_back({std::move(c), true, false});
+  for (auto& c : creases) chains.push_back({std::move(c), false, true});
 
   // Each chain is sampled along its projection and cut where it is hidden or off screen.
   std::vector<std::vector<OutlinePath>> per_chain(chains.size());
