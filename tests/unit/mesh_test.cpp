@@ -28,9 +28,10 @@ std::vector<MeshEdge> edges_by_map(const TriangleMesh& mesh) {
 }
 
 TEST(Mesh, EdgesPairTheFacesBesideThemAsAMapWould) {
-  // A 30x30 grid of vertices split into triangles in a shuffled order, plus a fin (a third
-  // face on one interior edge: non-manifold) and a lone triangle (three borders).
-  const int n = 30;
+  // A 50x50 grid of vertices split into triangles in a shuffled order, plus a fin (a third
+  // face on one interior edge: non-manifold) and a lone triangle (three borders). 2500
+  // vertices: build_edges writes the edges of each 1024 in parallel, so three blocks.
+  const int n = 50;
   TriangleMesh mesh;
   for (int r = 0; r < n; ++r)
     for (int c = 0; c < n; ++c) mesh.positions.emplace_back(float(c), 0.f, float(r));
@@ -49,7 +50,7 @@ TEST(Mesh, EdgesPairTheFacesBesideThemAsAMapWould) {
   mesh.positions.emplace_back(5.f, 6.f, 5.f);
   mesh.triangles.push_back({n * n + 1, n * n + 2, n * n + 3});
 
-  const std::vector<MeshEdge> edges = build_edges(mesh);
+  const MeshEdges edges = build_edges(mesh);
   const std::vector<MeshEdge> expected = edges_by_map(mesh);
   ASSERT_EQ(edges.size(), expected.size());
   for (size_t i = 0; i < edges.size(); ++i) {

@@ -91,7 +91,7 @@ TEST(Creases, SharpConvexRidgesFacingTheCameraAreLines) {
   const V3d eye(0, 60, 80);  // above and in front: both slopes face it
   const OutlineEdges sharp = find_outline_edges(ridge, build_edges(ridge), eye, 30);
   ASSERT_GE(sharp.crease.size(), 60u);
-  const std::vector<MeshEdge> edges = build_edges(ridge);
+  const MeshEdges edges = build_edges(ridge);
   for (int e : sharp.crease) {
     EXPECT_NEAR(ridge.positions[edges[e].v0].x, 0, 1e-4);
     EXPECT_NEAR(ridge.positions[edges[e].v1].x, 0, 1e-4);

@@ -74,7 +74,7 @@ TriangleMesh triangulate(const PolygonMesh& mesh, MeshReport* report) {
   return out;
 }
 
-std::vector<MeshEdge> build_edges(const TriangleMesh& mesh) {
+MeshEdges build_edges(const TriangleMesh& mesh) {
   // Each half-edge as (min vertex, max vertex, face), bucketed by its min vertex (a counting
   // sort: linear, where a comparison sort of millions of half-edges was the largest cost of
   // loading a terrain), then each small bucket sorted by (max vertex, face). Edges come out
@@ -91,7 +91,7 @@ std::vector<MeshEdge> build_edges(const TriangleMesh& mesh) {
       return other != o.other ? other < o.other : face < o.face;
     }
   };
-  std::vector<Half> halves(bucket_start[vertices]);
+  ZeroPagesVector<Half> halves(bucket_start[vertices]);  // each written once below
   {
     std::vector<uint32_t> fill(bucket_start.begin(), bucket_start.end() - 1);
     for (size_t f = 0; f < mesh.triangles.size(); ++f) {
@@ -108,25 +108,40 @@ std::vector<MeshEdge> build_edges(const TriangleMesh& mesh) {
     // full key keeps it obviously right.
     std::sort(halves.begin() + bucket_start[v], halves.begin() + bucket_start[v + 1]);
   });
-  std::vector<MeshEdge> edges;
-  // At most one edge a half-edge (a mesh of borders only); a closer guess would grow the
-  // vector by copying it whole once the borders are counted in (320 MB at 13 M triangles).
-  edges.reserve(halves.size());
-  for (size_t v = 0; v < vertices; ++v) {
+  // The edges of each block of vertices are counted, then written at their block's place, the
+  // blocks in parallel: the same list, in the same order, as one pass over the vertices, with
+  // its fresh pages faulted in by every thread (they were most of this function's time).
+  const auto for_each_edge = [&](size_t v, auto&& edge) {
     const size_t end = bucket_start[v + 1];
     for (size_t i = bucket_start[v]; i < end;) {
       size_t j = i + 1;
       while (j < end && halves[j].other == halves[i].other) ++j;
       const int v0 = int(v), v1 = halves[i].other;
       if (j - i == 2) {
-        edges.push_back({v0, v1, halves[i].face, halves[i + 1].face});
+        edge(MeshEdge{v0, v1, halves[i].face, halves[i + 1].face});
       } else {
         // A border (one face) or a non-manifold edge (three or more): each face sees a border.
-        for (size_t k = i; k < j; ++k) edges.push_back({v0, v1, halves[k].face, -1});
+        for (size_t k = i; k < j; ++k) edge(MeshEdge{v0, v1, halves[k].face, -1});
       }
       i = j;
     }
-  }
+  };
+  constexpr size_t kBlock = 1024;
+  const size_t blocks = (vertices + kBlock - 1) / kBlock;
+  std::vector<size_t> block_start(blocks + 1, 0);
+  tbb::parallel_for(size_t(0), blocks, [&](size_t b) {
+    size_t count = 0;
+    for (size_t v = b * kBlock; v < std::min(vertices, (b + 1) * kBlock); ++v)
+      for_each_edge(v, [&](const MeshEdge&) { ++count; });
+    block_start[b + 1] = count;
+  });
+  for (size_t b = 0; b < blocks; ++b) block_start[b + 1] += block_start[b];
+  MeshEdges edges(block_start[blocks]);
+  tbb::parallel_for(size_t(0), blocks, [&](size_t b) {
+    size_t at = block_start[b];
+    for (size_t v = b * kBlock; v < std::min(vertices, (b + 1) * kBlock); ++v)
+      for_each_edge(v, [&](const MeshEdge& e) { edges[at++] = e; });
+  });
   return edges;
 }
 

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "tsun/core/huge_pages.h"
 #include "tsun/core/math.h"
 
 namespace tsun {
@@ -41,6 +42,9 @@ struct MeshEdge {
   int v0, v1;  // v0 < v1
   int f0, f1;  // f1 = -1 on a border
 };
-std::vector<MeshEdge> build_edges(const TriangleMesh& mesh);
+// A mesh's edges: zero pages until written, so build_edges() writes (and faults in) them on
+// every thread (a 13 M triangle mesh has 20 M of them: 320 MB).
+using MeshEdges = ZeroPagesVector<MeshEdge>;
+MeshEdges build_edges(const TriangleMesh& mesh);
 
 }  // namespace tsun

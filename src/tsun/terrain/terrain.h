@@ -7,7 +7,7 @@ namespace tsun {
 struct Terrain {
   TerrainData source;  // what the reader found (the mesh inside is the unrefined one)
   TriangleMesh mesh;
-  std::vector<MeshEdge> edges;
+  MeshEdges edges;
   // Where the loading went: reading the file, OpenSubdiv's refinement, and making the
   // triangle mesh and its edges.
   struct Seconds {

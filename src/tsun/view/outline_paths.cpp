@@ -18,8 +18,8 @@ double OutlinePath::length() const {
   return l;
 }
 
-OutlineEdges find_outline_edges(const TriangleMesh& mesh, const std::vector<MeshEdge>& edges,
-                                const V3d& eye, double crease_angle) {
+OutlineEdges find_outline_edges(const TriangleMesh& mesh, const MeshEdges& edges, const V3d& eye,
+                                double crease_angle) {
   const size_t F = mesh.triangles.size();
   // Front-facing: the normal points towards the eye, N . (P - C) < 0 (thesis 7.2).
   std::vector<uint8_t> front(F);
@@ -57,7 +57,7 @@ OutlineEdges find_outline_edges(const TriangleMesh& mesh, const std::vector<Mesh
   return out;
 }
 
-std::vector<EdgeChain> chain_edges(const TriangleMesh& mesh, const std::vector<MeshEdge>& edges,
+std::vector<EdgeChain> chain_edges(const TriangleMesh& mesh, const MeshEdges& edges,
                                    const std::vector<int>& selected) {
   // Vertex -> selected edges, as compressed rows.
   std::vector<int> start(mesh.positions.size() + 1, 0);
@@ -179,8 +179,7 @@ void clip_to_frame(const ViewCamera& cam, const V3d& a, const V3d& b, double mar
 
 }  // namespace
 
-std::vector<OutlinePath> find_outline_paths(const TriangleMesh& mesh,
-                                            const std::vector<MeshEdge>& edges,
+std::vector<OutlinePath> find_outline_paths(const TriangleMesh& mesh, const MeshEdges& edges,
                                             const ViewCamera& cam, const ViewBuffers& view,
                                             const OutlineOptions& options) {
   OutlineEdges found = find_outline_edges(mesh, edges, cam.position(), options.crease_angle);

@@ -39,8 +39,8 @@ struct OutlineEdges {
 };
 
 // The silhouette, border and crease edges for a viewpoint (in edge-list order).
-OutlineEdges find_outline_edges(const TriangleMesh& mesh, const std::vector<MeshEdge>& edges,
-                                const V3d& eye, double crease_angle = 0);
+OutlineEdges find_outline_edges(const TriangleMesh& mesh, const MeshEdges& edges, const V3d& eye,
+                                double crease_angle = 0);
 
 // A path over the mesh: vertices[i] to vertices[i + 1] is the edge edges[i].
 struct EdgeChain {
@@ -50,11 +50,10 @@ struct EdgeChain {
 
 // Chains of mesh vertices through the given edges: at a vertex where several edges meet, the
 // chain goes on along the straightest one.
-std::vector<EdgeChain> chain_edges(const TriangleMesh& mesh, const std::vector<MeshEdge>& edges,
+std::vector<EdgeChain> chain_edges(const TriangleMesh& mesh, const MeshEdges& edges,
                                    const std::vector<int>& selected);
 
-std::vector<OutlinePath> find_outline_paths(const TriangleMesh& mesh,
-                                            const std::vector<MeshEdge>& edges,
+std::vector<OutlinePath> find_outline_paths(const TriangleMesh& mesh, const MeshEdges& edges,
                                             const ViewCamera& camera, const ViewBuffers& view,
                                             const OutlineOptions& options);
 
