@@ -91,6 +91,9 @@ PolygonMesh subdivide(const PolygonMesh& mesh, const TerrainSettings& settings) 
   PolygonMesh out;
   out.positions.resize(src.size());
   for (size_t i = 0; i < src.size(); ++i) out.positions[i] = src[i].p;
+  // Sized once: grown by doubling, the lists were copied over and over (27 M indices at level 2).
+  out.face_sizes.reserve(size_t(last.GetNumFaces()));
+  out.face_indices.reserve(size_t(last.GetNumFaceVertices()));
   for (int f = 0; f < last.GetNumFaces(); ++f) {
     Far::ConstIndexArray fv = last.GetFaceVertices(f);
     out.face_sizes.push_back(fv.size());
