@@ -36,6 +36,7 @@ TriangleMesh triangulate(const PolygonMesh& mesh, MeshReport* report) {
   }
   // Keep only the vertices the triangles use, in their original order.
   std::vector<int> remap(mesh.positions.size(), -1);
+  out.positions.reserve(mesh.positions.size());  // at most all of them
   for (const auto& t : out.triangles)
     for (int v : t) remap[v] = 0;
   for (size_t i = 0; i < remap.size(); ++i)
@@ -58,7 +59,7 @@ TriangleMesh triangulate(const PolygonMesh& mesh, MeshReport* report) {
     out.face_normals[i] = c.normalized();
   });
   // Area-weighted vertex normals, summed in face order so the result never depends on threads.
-  std::vector<V3d> sum(out.positions.size(), V3d(0));
+  ZeroPagesVector<V3d> sum(out.positions.size());  // zeros, their pages faulted in as summed
   for (const auto& t : out.triangles) {
     V3d c = to_d(out.positions[t[1]] - out.positions[t[0]])
                 .cross(to_d(out.positions[t[2]] - out.positions[t[0]]));
