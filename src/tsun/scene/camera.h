@@ -56,7 +56,7 @@ class ViewCamera {
   // L / (2 d tan) of the image's height.
   double tan_half_fov_y() const { return tan_y_; }
   // World-space direction of the ray through a pixel position (unit length). Inline: the view
-  // asks it of every pixel twice, and a row's y half is then worked out once a row.
+  // asks it of every pixel twice (trace_view and shade_view).
   V3d ray_direction(double px, double py) const {
     const V3d c((2 * px / width_ - 1) * tan_x_, (1 - 2 * py / height_) * tan_y_, -1);
     V3d w;

@@ -129,19 +129,21 @@ MeshEdges build_edges(const TriangleMesh& mesh) {
   };
   constexpr size_t kBlock = 1024;
   const size_t blocks = (vertices + kBlock - 1) / kBlock;
+  const auto for_each_edge_of_block = [&](size_t b, auto&& edge) {
+    for (size_t v = b * kBlock; v < std::min(vertices, (b + 1) * kBlock); ++v)
+      for_each_edge(v, edge);
+  };
   std::vector<size_t> block_start(blocks + 1, 0);
   tbb::parallel_for(size_t(0), blocks, [&](size_t b) {
     size_t count = 0;
-    for (size_t v = b * kBlock; v < std::min(vertices, (b + 1) * kBlock); ++v)
-      for_each_edge(v, [&](const MeshEdge&) { ++count; });
+    for_each_edge_of_block(b, [&](const MeshEdge&) { ++count; });
     block_start[b + 1] = count;
   });
   for (size_t b = 0; b < blocks; ++b) block_start[b + 1] += block_start[b];
   MeshEdges edges(block_start[blocks]);
   tbb::parallel_for(size_t(0), blocks, [&](size_t b) {
     size_t at = block_start[b];
-    for (size_t v = b * kBlock; v < std::min(vertices, (b + 1) * kBlock); ++v)
-      for_each_edge(v, [&](const MeshEdge& e) { edges[at++] = e; });
+    for_each_edge_of_block(b, [&](const MeshEdge& e) { edges[at++] = e; });
   });
   return edges;
 }
