@@ -3,6 +3,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <atomic>
@@ -329,22 +330,28 @@ V3f streamline_seed(const TriangleMesh& m, size_t s) {
 SurfaceAnalysis analyse_surface(const TriangleMesh& m, const SurfaceParams& params) {
   SurfaceAnalysis out;
   const size_t V = m.positions.size(), F = m.triangles.size();
-  MeshTopology topo = build_topology(m);
+  // OpenMesh's topology is built one face after another; what needs only the mesh is worked
+  // out beside it, on the other threads.
+  MeshTopology topo;
+  VertexFaces around;
+  std::vector<V3f> t, gref(F);
+  auto directions = [&] {
+    // Vertex directions, without sign: each turned to run with gravity on its tangent plane.
+    around = vertex_faces(m);
+    t = principal_directions(m, around);
+    tbb::parallel_for(size_t(0), V, [&](size_t v) {
+      const V3f g = on_plane(kGravity, m.vertex_normals[v]);
+      if (t[v].dot(g) < 0) t[v] = -t[v];
+    });
+    // G_ref per face (Fig 7.1), unit.
+    tbb::parallel_for(size_t(0), F, [&](size_t f) {
+      gref[f] = unit_or_zero(on_plane(kGravity, m.face_normals[f]));
+    });
+  };
+  tbb::parallel_invoke([&] { topo = build_topology(m); }, directions);
   out.skipped_faces = topo.skipped_faces;
 
-  // Vertex directions, without sign: each turned to run with gravity on its tangent plane.
-  VertexFaces around = vertex_faces(m);
-  std::vector<V3f> t = principal_directions(m, around);
-  tbb::parallel_for(size_t(0), V, [&](size_t v) {
-    const V3f g = on_plane(kGravity, m.vertex_normals[v]);
-    if (t[v].dot(g) < 0) t[v] = -t[v];
-  });
-
-  // G_ref per face (Fig 7.1), unit, and the face field from the vertex directions.
-  std::vector<V3f> gref(F);
-  tbb::parallel_for(size_t(0), F, [&](size_t f) {
-    gref[f] = unit_or_zero(on_plane(kGravity, m.face_normals[f]));
-  });
+  // The face field from the vertex directions.
   auto face_field = [&](const std::vector<V3f>& vertex_dir, std::vector<V3f>& field) {
     field.resize(F);
     tbb::parallel_for(size_t(0), F, [&](size_t f) {
@@ -366,15 +373,20 @@ SurfaceAnalysis analyse_surface(const TriangleMesh& m, const SurfaceParams& para
   int passes = params.smoothing;
   if (passes < 0) {
     const Tracer trace{m, topo, around.first, around.faces, field, rates, params.max_segments};
-    double sum = 0;
-    size_t n = 0;
-    std::vector<V3f> pts;
-    std::vector<uint32_t> through;
-    for (size_t f = 0; f < F; f += 61, ++n) {
-      pts.clear(), through.clear();
-      trace(f, pts, &through);
-      sum += double(through.size());
-    }
+    const size_t n = (F + 60) / 61;  // faces 0, 61, 122, ...
+    std::vector<uint32_t> crossed(n);
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 256),
+                      [&](const tbb::blocked_range<size_t>& r) {
+                        std::vector<V3f> pts;
+                        std::vector<uint32_t> through;
+                        for (size_t i = r.begin(); i < r.end(); ++i) {
+                          pts.clear(), through.clear();
+                          trace(61 * i, pts, &through);
+                          crossed[i] = uint32_t(through.size());
+                        }
+                      });
+    double sum = 0;  // whole numbers: exact in any order
+    for (uint32_t c : crossed) sum += c;
     passes = n ? std::clamp(int(std::lround(sum / double(n))), 1, 50) : 1;
   }
   out.smoothing_passes = passes;
@@ -432,18 +444,20 @@ SurfaceAnalysis analyse_surface(const TriangleMesh& m, const SurfaceParams& para
   out.average_segments = F ? segments / double(F) : 0;
 
   // Ridge faces (7.3.2): crossed by at most S_threshold streamlines.
-  out.crossings.assign(F, 0);
+  out.crossings.resize(F);
   out.ridge.resize(F);
-  for (const std::vector<uint32_t>& c : crossings_per_thread)
-    for (size_t g = 0; g < F; ++g) out.crossings[g] += c[g];
-  // Not a border face (nothing flows in from beyond the edge, so its count says nothing), nor
-  // one whose own streamline goes nowhere (a flat face: a lake, a plateau, counts only itself).
-  for (size_t g = 0; g < F; ++g) {
+  tbb::parallel_for(size_t(0), F, [&](size_t g) {
+    uint32_t crossings = 0;
+    for (const std::vector<uint32_t>& c : crossings_per_thread) crossings += c[g];
+    out.crossings[g] = crossings;
+    // Not a border face (nothing flows in from beyond the edge, so its count says nothing),
+    // nor one whose own streamline goes nowhere (a flat face: a lake, a plateau, counts only
+    // itself).
     const auto& across = topo.across[g];
     const bool border = across[0] < 0 || across[1] < 0 || across[2] < 0;
     out.ridge[g] = topo.face_ok[g] && !border && out.crossed[g] >= 2 &&
-                   out.crossings[g] <= uint32_t(params.ridge_threshold);
-  }
+                   crossings <= uint32_t(params.ridge_threshold);
+  });
 
   // Level of detail (7.3.3): a quadtree over the ground plane. In each cell of each level the
   // streamline whose seed hashes lowest represents it; a streamline's level is the coarsest
@@ -469,22 +483,31 @@ SurfaceAnalysis analyse_surface(const TriangleMesh& m, const SurfaceParams& para
     const int shift = levels - k;
     return (finest.second >> shift) * (size_t(1) << k) + (finest.first >> shift);
   };
+  // The lowest hash of each cell, on every thread: a minimum is the same in any order.
   std::vector<std::vector<uint64_t>> lowest(size_t(levels) + 1);
-  for (int k = 0; k <= levels; ++k) lowest[k].assign(size_t(1) << (2 * k), UINT64_MAX);
-  for (size_t s = 0; s < F; ++s) {
+  for (int k = 0; k <= levels; ++k) lowest[k].resize(size_t(1) << (2 * k));
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, lowest[levels].size(), 1 << 16),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      std::fill(lowest[levels].begin() + long(r.begin()),
+                                lowest[levels].begin() + long(r.end()), UINT64_MAX);
+                    });
+  tbb::parallel_for(size_t(0), F, [&](size_t s) {
     const uint64_t h = mix64(s);
-    uint64_t& slot = lowest[levels][cell(finest_cell(s), levels)];
-    slot = std::min(slot, h);
-  }
+    std::atomic_ref<uint64_t> slot(lowest[levels][cell(finest_cell(s), levels)]);
+    uint64_t now = slot.load(std::memory_order_relaxed);
+    while (h < now && !slot.compare_exchange_weak(now, h, std::memory_order_relaxed)) {
+    }
+  });
   for (int k = levels - 1; k >= 0; --k) {
     const int n = 1 << k;
-    for (int z = 0; z < n; ++z)
+    tbb::parallel_for(0, n, [&](int z) {
       for (int x = 0; x < n; ++x) {
         const auto& fine = lowest[k + 1];
         const size_t i = size_t(2 * z) * size_t(2 * n) + size_t(2 * x);
         lowest[k][size_t(z) * n + x] =
             std::min({fine[i], fine[i + 1], fine[i + 2 * n], fine[i + 2 * n + 1]});
       }
+    });
   }
   tbb::parallel_for(size_t(0), F, [&](size_t s) {
     const uint64_t h = mix64(s);
