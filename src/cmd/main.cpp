@@ -529,14 +529,16 @@ int main(int argc, char** argv) {
   render->add_option("--plugin-path", ro.plugin_paths,
                      "also load the style plugins (*.so) in this folder");
   render->add_option("--cache", ro.cache,
-                     "surface analysis cache (default: $TSUN_CACHE_DIR or ~/.cache/tsun)");
+                     "surface analysis cache: a file, or a folder to keep it in "
+                     "(default: $TSUN_CACHE_DIR or ~/.cache/tsun)");
 
   RenderOptions po;
   CLI::App* prepare =
       app.add_subcommand("prepare", "analyse a scene's terrain surface once, into its cache");
   prepare->add_option("SCENE", po.scene, "scene file (.yaml) or terrain file")->required();
   prepare->add_option("--cache", po.cache,
-                      "cache file to write (default: $TSUN_CACHE_DIR or ~/.cache/tsun)");
+                      "cache file to write, or a folder to write it in "
+                      "(default: $TSUN_CACHE_DIR or ~/.cache/tsun)");
   prepare->add_option("--stats", po.stats, "write figures to this JSON file");
   prepare->add_option("--plugin-path", po.plugin_paths,
                       "also load the style plugins (*.so) in this folder");

@@ -253,6 +253,36 @@ TEST(Prepare, RenderUsesTheCacheRebuildsAStaleOneAndDistrustsACorruptOne) {
   EXPECT_EQ(read_exr(dir / "b.exr").pixels, read_exr(dir / "c.exr").pixels);
 }
 
+// `--cache DIR`, a folder that exists, holds the caches under their own names: `tsun prepare`
+// writes the surface analysis there (it once tried to rename the file over the folder after the
+// whole analysis, and failed), the paper sheet and shadow map beside it, and a render reads all
+// three from there.
+TEST(Prepare, CacheGivenAsAFolderKeepsTheFilesInIt) {
+  auto dir = testing::temp_folder();
+  const fs::path folder = dir / "caches";
+  fs::create_directories(folder);
+  const std::string size = " --set render.width=160 --set render.height=90";
+  Result p = run("prepare " + sample_scene() + size + " --cache " + folder.string(), dir);
+  ASSERT_EQ(p.status, 0) << p.err;
+  std::vector<std::string> made;
+  for (const auto& f : fs::directory_iterator(folder)) made.push_back(f.path().filename());
+  std::sort(made.begin(), made.end());
+  ASSERT_EQ(made.size(), 3u);
+  EXPECT_EQ(made[0].rfind("paper-", 0), 0u) << made[0];
+  EXPECT_EQ(made[1].rfind("shadow-", 0), 0u) << made[1];
+  EXPECT_EQ(made[2].rfind("surface-", 0), 0u) << made[2];
+  EXPECT_EQ(fs::path(made[2]).extension(), ".tsurf");
+  Result r = run("render " + sample_scene() + " -f 1" + size +
+                     " --set output.preview= --progress none --set 'render.debug_layers=[ridge]'"
+                     " --cache " +
+                     folder.string() + " -o " + (dir / "a.exr").string(),
+                 dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("surface analysis from " + (folder / made[2]).string()), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("paper sheet from " + folder.string()), std::string::npos) << r.err;
+}
+
 // No usable cache folder (no $TSUN_CACHE_DIR, no $HOME, and a temporary one open to others):
 // the outline needs no surface analysis, so the frame is still rendered, the paper sheet made
 // for this process, and the user told why.

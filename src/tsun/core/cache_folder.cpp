@@ -48,6 +48,8 @@ std::string shot_cache_folder(const std::string& surface_cache_file) {
   if (const char* dir = std::getenv("TSUN_SHOT_CACHE_DIR"); dir && *dir)
     return std::string(dir) == "none" ? "" : dir;
   if (surface_cache_file.empty()) return default_cache_folder();
+  std::error_code ec;
+  if (fs::is_directory(surface_cache_file, ec)) return surface_cache_file;  // --cache FOLDER
   const fs::path folder = fs::path(surface_cache_file).parent_path();
   return folder.empty() ? "." : folder.string();
 }

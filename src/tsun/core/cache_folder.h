@@ -17,8 +17,8 @@ std::string default_cache_folder();
 // Where a render keeps what its shot makes once (the paper sheet, the shadow map):
 // $TSUN_SHOT_CACHE_DIR if set ("none": nowhere, made by each process; for shared storage slower
 // to read than they are to make), else beside the surface cache (the folder of
-// `surface_cache_file` when the command line gave one, else default_cache_folder()). "" for
-// nowhere.
+// `surface_cache_file` when the command line gave one, that folder itself when it gave a folder,
+// else default_cache_folder()). "" for nowhere.
 std::string shot_cache_folder(const std::string& surface_cache_file);
 
 }  // namespace tsun

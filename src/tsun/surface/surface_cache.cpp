@@ -93,8 +93,11 @@ uint64_t surface_cache_key(const TriangleMesh& mesh, const SurfaceParams& p) {
 }
 
 std::string surface_cache_path(const std::string& given, uint64_t key) {
+  const std::string name = fmt::format("surface-{:016x}.tsurf", key);
+  std::error_code ec;
+  if (!given.empty() && fs::is_directory(given, ec)) return (fs::path(given) / name).string();
   if (!given.empty()) return given;
-  return (fs::path(default_cache_folder()) / fmt::format("surface-{:016x}.tsurf", key)).string();
+  return (fs::path(default_cache_folder()) / name).string();
 }
 
 void write_surface_cache(const std::string& path, uint64_t key, const SurfaceAnalysis& a) {

@@ -15,7 +15,8 @@ namespace tsun {
 // What a cache must match: the refined mesh's content, the parameters, the format version.
 uint64_t surface_cache_key(const TriangleMesh& mesh, const SurfaceParams& params);
 
-// --cache FILE if given; else a name from the key in default_cache_folder().
+// --cache FILE if given; a name from the key in --cache FOLDER (a folder that exists), else in
+// default_cache_folder().
 std::string surface_cache_path(const std::string& from_command_line, uint64_t key);
 
 struct CacheRead {
