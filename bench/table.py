@@ -43,6 +43,20 @@ def size(w, h):
     return ["--set", f"render.width={w}", "--set", f"render.height={h}"]
 
 
+def dem_4000():
+    """The Li River DEM resampled (Lanczos) to 4000x4000 samples, made once in bench/out by
+    OpenImageIO's oiiotool; the --set arguments that render it over the sample's ground."""
+    source = os.path.join(ROOT, "samples", "li_river", "yangshuo_li_river_648x648_u16_feet.png")
+    dem = os.path.join(OUT, "li_river_4000x4000_u16_feet.png")
+    if not os.path.exists(dem):
+        tmp = dem + ".tmp.png"
+        subprocess.run(["oiiotool", source, "--resize:filter=lanczos3", "4000x4000",
+                        "-d", "uint16", "-o", tmp], check=True)
+        os.replace(tmp, dem)
+    # 647 cells of 90 m become 3999 cells over the same ground.
+    return ["--set", f"terrain.source={dem}", "--set", f"terrain.cell_size={90 * 647 / 3999}"]
+
+
 def level(n):
     return ["--set", f"terrain.subdivision.level={n}"]
 
@@ -220,6 +234,12 @@ def main():
     if not a.quick:
         run("four-style 1920x1080 L2, caches made", FOUR, size(1920, 1080) + level(2),
             os.path.join(caches, "level2"))
+    # The goals' largest terrain: a 4000x4000 DEM (32 M triangles) must fit this machine. The
+    # Li River sample resampled to 4000x4000 over the same ground (not in the growth fits,
+    # which span the sample and its two subdivision levels).
+    if not a.quick:
+        run("four-style 1920x1080, 4000x4000 DEM, first render", FOUR,
+            size(1920, 1080) + dem_4000(), os.path.join(caches, "dem4000"), fresh=True)
     prep = prepare("prepare L1", FOUR, level(1), os.path.join(caches, "prepare"))
     print(f"  {prep['case']}: {prep['whole']:.2f} s", flush=True)
     shutil.rmtree(caches, ignore_errors=True)
