@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace tsun {
 namespace {
@@ -111,46 +112,78 @@ TSUN_AVX2_CLONES void rasterise_band(const std::vector<ScreenTriangle>& tris,
   }
 }
 
+// The bands of rows [b0, b1] a screen triangle may cover; false when it lies off the screen
+// (or is degenerate: NaN corners), so it covers no pixel.
+TSUN_INLINE bool band_span(const ScreenTriangle& t, int W, int H, int bands, int& b0, int& b1) {
+  const float ylo = std::min({t.y[0], t.y[1], t.y[2]}), yhi = std::max({t.y[0], t.y[1], t.y[2]});
+  const float xlo = std::min({t.x[0], t.x[1], t.x[2]}), xhi = std::max({t.x[0], t.x[1], t.x[2]});
+  if (yhi < 0 || ylo > H || xhi < 0 || xlo > W || !(yhi >= ylo)) return false;
+  b0 = std::max(0, int(std::floor(ylo - 0.5f)) / kBandRows);
+  b1 = std::min(bands - 1, int(std::ceil(yhi)) / kBandRows);
+  return true;
+}
+
 Raster rasterise(const TriangleMesh& mesh, const ViewCamera& cam) {
   const int W = cam.width(), H = cam.height();
+  const int bands = (H + kBandRows - 1) / kBandRows;
   const size_t F = mesh.triangles.size();
-  // Pass 1: how many screen triangles each face makes; pass 2: make them in face order.
+  // Pass 1: how many screen triangles each face makes on the screen; pass 2: make them in face
+  // order. One off the screen is never kept (most of a dense terrain's, for a camera low over
+  // it), so it takes neither memory nor a look from the binning.
   std::vector<uint8_t> counts(F);
   auto camera_corners = [&](size_t f, V3d c[3]) {
     for (int k = 0; k < 3; ++k) c[k] = cam.to_camera(to_d(mesh.positions[mesh.triangles[f][k]]));
   };
+  auto project_on_screen = [&](size_t f, ScreenTriangle out[2]) {
+    V3d c[3];
+    camera_corners(f, c);
+    const int made = project_triangle(cam, c, int32_t(f), out);
+    int kept = 0, b0, b1;
+    for (int i = 0; i < made; ++i)
+      if (band_span(out[i], W, H, bands, b0, b1)) out[kept++] = out[i];
+    return kept;
+  };
   tbb::parallel_for(tbb::blocked_range<size_t>(0, F, 4096), [&](const auto& range) {
     ScreenTriangle tmp[2];
-    for (size_t f = range.begin(); f != range.end(); ++f) {
-      V3d c[3];
-      camera_corners(f, c);
-      counts[f] = uint8_t(project_triangle(cam, c, int32_t(f), tmp));
-    }
+    for (size_t f = range.begin(); f != range.end(); ++f)
+      counts[f] = uint8_t(project_on_screen(f, tmp));
   });
   std::vector<uint32_t> offsets(F + 1, 0);
   for (size_t f = 0; f < F; ++f) offsets[f + 1] = offsets[f] + counts[f];
   std::vector<ScreenTriangle> tris(offsets[F]);
   tbb::parallel_for(tbb::blocked_range<size_t>(0, F, 4096), [&](const auto& range) {
+    ScreenTriangle tmp[2];
     for (size_t f = range.begin(); f != range.end(); ++f) {
       if (!counts[f]) continue;
-      V3d c[3];
-      camera_corners(f, c);
-      project_triangle(cam, c, int32_t(f), &tris[offsets[f]]);
+      project_on_screen(f, tmp);
+      std::copy(tmp, tmp + counts[f], &tris[offsets[f]]);
     }
   });
 
-  // Bin by bands of rows (in triangle order, so each band's list is deterministic).
-  const int bands = (H + kBandRows - 1) / kBandRows;
+  // Bin by bands of rows, each band's list in triangle order (so it is deterministic): counted
+  // by chunks of triangles, then each chunk writes its share of every band in parallel.
+  constexpr size_t kChunk = size_t(1) << 14;
+  const size_t chunks = (tris.size() + kChunk - 1) / kChunk;
+  std::vector<uint32_t> at(chunks * size_t(bands), 0);  // [chunk][band]: count, then start
+  auto for_bands = [&](size_t chunk, auto&& f) {
+    const size_t end = std::min(tris.size(), (chunk + 1) * kChunk);
+    int b0, b1;
+    for (size_t i = chunk * kChunk; i < end; ++i)
+      if (band_span(tris[i], W, H, bands, b0, b1))
+        for (int b = b0; b <= b1; ++b) f(uint32_t(i), b);
+  };
+  tbb::parallel_for(size_t(0), chunks, [&](size_t c) {
+    for_bands(c, [&](uint32_t, int b) { ++at[c * bands + size_t(b)]; });
+  });
   std::vector<std::vector<uint32_t>> band_lists(bands);
-  for (uint32_t i = 0; i < tris.size(); ++i) {
-    const ScreenTriangle& t = tris[i];
-    float ylo = std::min({t.y[0], t.y[1], t.y[2]}), yhi = std::max({t.y[0], t.y[1], t.y[2]});
-    float xlo = std::min({t.x[0], t.x[1], t.x[2]}), xhi = std::max({t.x[0], t.x[1], t.x[2]});
-    if (yhi < 0 || ylo > H || xhi < 0 || xlo > W || !(yhi >= ylo)) continue;
-    int b0 = std::max(0, int(std::floor(ylo - 0.5f)) / kBandRows);
-    int b1 = std::min(bands - 1, int(std::ceil(yhi)) / kBandRows);
-    for (int b = b0; b <= b1; ++b) band_lists[b].push_back(i);
+  for (int b = 0; b < bands; ++b) {
+    uint32_t n = 0;
+    for (size_t c = 0; c < chunks; ++c) n += std::exchange(at[c * bands + size_t(b)], n);
+    band_lists[b].resize(n);
   }
+  tbb::parallel_for(size_t(0), chunks, [&](size_t c) {
+    for_bands(c, [&](uint32_t i, int b) { band_lists[b][at[c * bands + size_t(b)]++] = i; });
+  });
   Raster r{Grid<int32_t>(W, H, -1), Grid<float>(W, H, 0.0f)};
   tbb::parallel_for(0, bands, [&](int b) {
     rasterise_band(tris, band_lists[b], b * kBandRows, std::min(H, (b + 1) * kBandRows), r);
