@@ -1,3 +1,8 @@
+// GCC notes that a 32-byte vector (f8 below, and paper_sheet.h's water_held and out_rate taking
+// one) is passed differently with AVX: they are all inlined, so no call passes one. Before the
+// includes, so the note is off for the headers' templates too.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 #include "tsun/paper/diffusion.h"
 
 #include "tsun/core/huge_pages.h"
@@ -12,10 +17,6 @@
 #include <cstring>
 #include <limits>
 #include <stdexcept>
-
-// GCC notes that a 32-byte vector (f8 below) is passed differently with AVX: they are all
-// inlined, so no call passes one.
-#pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace tsun {
 
@@ -71,6 +72,34 @@ TSUN_INLINE f8 load8(const float* p) {
   return v;
 }
 TSUN_INLINE void store8(float* p, f8 v) {
+  std::memcpy(p, &v, sizeof v);
+}
+using i8 = int32_t __attribute__((vector_size(32)));  // masks: -1 true, 0 false
+
+// Four or eight lanes, for a loop written once for either width: eight at a time where a row
+// has room, four for the rest. Lane by lane the same operations either way.
+struct FourLanes {
+  using F = lanes::f4;
+  using I = lanes::i4;
+  static constexpr int kWidth = 4;
+  static I index(int first) { return I{0, 1, 2, 3} + first; }
+  static bool any(I m) { return lanes::any(m); }
+};
+struct EightLanes {
+  using F = f8;
+  using I = i8;
+  static constexpr int kWidth = 8;
+  static I index(int first) { return I{0, 1, 2, 3, 4, 5, 6, 7} + first; }
+  static bool any(I m) { return (m[0] | m[1] | m[2] | m[3] | m[4] | m[5] | m[6] | m[7]) != 0; }
+};
+template <typename V>
+TSUN_INLINE V load_lanes(const float* p) {
+  V v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+template <typename V>
+TSUN_INLINE void store_lanes(float* p, V v) {
   std::memcpy(p, &v, sizeof v);
 }
 
@@ -407,7 +436,6 @@ class InkFlow {
     const float* water = water_[cur_].data();
     const float* mxs = mx_[cur_].data();
     const float* mys = my_[cur_].data();
-    const f4 zero = splat(0);
     const float a1 = params_.gradient_weight, a4 = params_.inertia_weight;
     const float mass_filter = params_.mass_filter, stickiness = params_.stickiness;
     // The local columns on the paper: lo..hi-1.
@@ -501,49 +529,55 @@ class InkFlow {
       // or it overshoots and the water rings from papel to papel. The rest (alpha2 A_k +
       // alpha3 m_k + alpha4 I_k: capillary pull along the fibres, towards absorbent papels,
       // and inertia) draws on all the free water, so the paper's grain shapes the spread.
-      i4 sending = {};
-      for (int m = m0; m < m1; m += lanes::kWidth) {
+      bool sending = false;
+      auto flows_at = [&](auto width, int m) {
+        using L = decltype(width);
+        using F = typename L::F;
+        using I = typename L::I;
+        const F none{};
         const size_t i = i0 + size_t(m);
-        const i4 lane = lanes::lane_index(m);
-        const i4 on_paper = (lane >= lo) & (lane < hi);
+        const I lane = L::index(m);
+        const I on_paper = (lane >= lo) & (lane < hi);
         // What the paper holds and passes on follows from its absorbency (paper_sheet.h).
-        const f4 absorbency = load(paper_.absorbency.data() + i);
-        const f4 wc = load(water + i), free = wc - water_held(params_, absorbency);
-        const f4 gs = load(gsum + m), is = load(isum + m);
-        f4 pulls = zero;  // the eight in order of k
-        for (int k = 0; k < 8; ++k) pulls = pulls + load(paper_.pull[k].data() + i);
-        const f4 pull_sum = pulls + select(is > 0, splat(a4), zero);
-        const f4 total = a1 + pull_sum;
-        const i4 downhill = gs > 0, pulled = pull_sum > 0;
-        const i4 sends = on_paper & (free > 0) & (total > 0) & (downhill | pulled);
-        const f4 K = out_rate(params_, absorbency);
-        const f4 down =
-            select(sends & downhill, K * (a1 / total) * lanes::vmin(free, gs / 4), zero);
-        const f4 drawn = select(sends, K * (pull_sum / total) * free, zero);
-        const f4 gshare = select(downhill, down / (gs * wc), zero);
-        const f4 pshare = select(sends & pulled, drawn / (pull_sum * wc), zero);
-        const f4 ishare = select(is > 0, a4 / is, zero);
+        const F absorbency = load_lanes<F>(paper_.absorbency.data() + i);
+        const F wc = load_lanes<F>(water + i), free = wc - water_held(params_, absorbency);
+        const F gs = load_lanes<F>(gsum + m), is = load_lanes<F>(isum + m);
+        F pulls = none;  // the eight in order of k
+        for (int k = 0; k < 8; ++k) pulls = pulls + load_lanes<F>(paper_.pull[k].data() + i);
+        const F pull_sum = pulls + (is > 0 ? none + a4 : none);
+        const F total = a1 + pull_sum;
+        const I downhill = gs > 0, pulled = pull_sum > 0;
+        const I sends = on_paper & (free > 0) & (total > 0) & (downhill | pulled);
+        const F K = out_rate(params_, absorbency);
+        const F most = gs / 4 < free ? gs / 4 : free;  // min(free, gs / 4), as lanes::vmin
+        const F down = (sends & downhill) ? K * (a1 / total) * most : none;
+        const F drawn = sends ? K * (pull_sum / total) * free : none;
+        const F gshare = downhill ? down / (gs * wc) : none;
+        const F pshare = (sends & pulled) ? drawn / (pull_sum * wc) : none;
+        const F ishare = is > 0 ? a4 / is : none;
         for (int k = 0; k < 8; ++k) {
-          const f4 pull = load(paper_.pull[k].data() + i);
-          lanes::store(
-              f.flow[k] + j0 + m,
-              select(sends, gshare * load(g[k] + m) + pshare * (pull + ishare * load(in[k] + m)),
-                     zero));
+          const F pull = load_lanes<F>(paper_.pull[k].data() + i);
+          const F flow = gshare * load_lanes<F>(g[k] + m) +
+                         pshare * (pull + ishare * load_lanes<F>(in[k] + m));
+          store_lanes(f.flow[k] + j0 + m, sends ? flow : none);
         }
         // The filters of 4.2.2: a particle larger than the holes stays; one heavier than
         // T_p = mass_filter * out-flow / hole^2 (eq. 4.3) stays. What moves of the carbon
         // that may: the fibres catch some on the way (4.1).
-        const f4 hole = load(paper_.hole.data() + i);
-        const f4 threshold = mass_filter * (down + drawn) / (hole * hole);
-        const f4 carry = 1 - stickiness * absorbency;
+        const F hole = load_lanes<F>(paper_.hole.data() + i);
+        const F threshold = mass_filter * (down + drawn) / (hole * hole);
+        const F carry = 1 - stickiness * absorbency;
         for (int c = 0; c < kClasses; ++c) {
-          const i4 moves = sends & (kDiameter[c] <= hole) & (kMass[c] <= threshold);
-          lanes::store(f.mobile[c] + j0 + m, select(moves, carry, zero));
-          f.any_mobile[c] = f.any_mobile[c] || lanes::any(moves);
+          const I moves = sends & (kDiameter[c] <= hole) & (kMass[c] <= threshold);
+          store_lanes(f.mobile[c] + j0 + m, moves ? carry : none);
+          f.any_mobile[c] = f.any_mobile[c] || L::any(moves);
         }
-        sending |= sends & (lane >= 1) & (lane <= w);
-      }
-      f.flowing = f.flowing || (ly >= 1 && ly <= h && lanes::any(sending));
+        sending = sending || L::any(sends & (lane >= 1) & (lane <= w));
+      };
+      int m = m0;
+      for (; m + EightLanes::kWidth <= m1; m += EightLanes::kWidth) flows_at(EightLanes{}, m);
+      for (; m < m1; m += FourLanes::kWidth) flows_at(FourLanes{}, m);
+      f.flowing = f.flowing || (ly >= 1 && ly <= h && sending);
     }
   }
 

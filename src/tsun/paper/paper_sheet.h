@@ -48,7 +48,7 @@ PaperSheet make_paper(const PaperParams& params, int width, int height, uint64_t
 // Eq. 4.1's premise: the water a papel keeps from the ink passing through it grows with its
 // fibres, Absorbency(p) ~ N ~ Q. So the fibres hold the most, and as the paper dries they keep
 // their ink rather than give it up to the drier paper between them.
-// Both take a float or four lanes of them (lanes::f4), with the same operations on each.
+// Both take a float or four or eight lanes of them, with the same operations on each.
 template <typename F>
 F water_held(const PaperParams& p, F absorbency) {
   return p.retention * absorbency;
