@@ -412,8 +412,12 @@ int run_prepare(const RenderOptions& o) {
   const uint64_t key = surface_cache_key(terrain.mesh, params);
   const std::string path = surface_cache_path(o.cache, key);
   refuse_to_overwrite(path, inputs);
+  // The analysis is most of the work (a minute on a 4000x4000 DEM); the shot's caches the rest.
+  Progress progress(Progress::parse(o.progress, isatty(STDOUT_FILENO)));
+  progress.update(0, "surface analysis");
   auto t0 = std::chrono::steady_clock::now();
-  const SurfaceAnalysis a = analyse_surface(terrain.mesh, params);
+  const SurfaceAnalysis a = analyse_surface(
+      terrain.mesh, params, [&](double done) { progress.update(0.9 * done, "surface analysis"); });
   const double analysis_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   t0 = std::chrono::steady_clock::now();
@@ -423,10 +427,13 @@ int run_prepare(const RenderOptions& o) {
   // The shot's paper sheet (at its frames' size) and shadow map too, made as a render makes
   // them: a farm's tasks then only read them.
   if (std::string folder = shot_cache_folder_or_none(o.cache, log); !folder.empty()) {
+    progress.update(0.9, "paper sheet and shadow map");
     const ShotCache shot_cache{std::move(folder), log};
     const ColourManager colour(find_ocio_config(""));
     const Shot shot(scene, terrain, styles, colour, &shot_cache);
   }
+  progress.update(1, "done");
+  progress.finish();
   size_t ridges = 0, points = 0;
   for (uint8_t r : a.ridge) ridges += r;
   for (uint32_t n : a.point_count) points += n;
@@ -544,6 +551,10 @@ int main(int argc, char** argv) {
                       "also load the style plugins (*.so) in this folder");
   prepare->add_option("--set", po.sets, "override a scene value: key.path=value")->take_all();
   add_threads(prepare);
+  prepare
+      ->add_option("--progress", po.progress,
+                   "alf, percent, bar or none (default: bar on a terminal)")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
 
   StrokeOptions so;
   CLI::App* stroke =

@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "run_tsun.h"
 
@@ -256,14 +258,22 @@ TEST(Prepare, RenderUsesTheCacheRebuildsAStaleOneAndDistrustsACorruptOne) {
 // `--cache DIR`, a folder that exists, holds the caches under their own names: `tsun prepare`
 // writes the surface analysis there (it once tried to rename the file over the folder after the
 // whole analysis, and failed), the paper sheet and shadow map beside it, and a render reads all
-// three from there.
+// three from there. Its --progress rises to 100%.
 TEST(Prepare, CacheGivenAsAFolderKeepsTheFilesInIt) {
   auto dir = testing::temp_folder();
   const fs::path folder = dir / "caches";
   fs::create_directories(folder);
   const std::string size = " --set render.width=160 --set render.height=90";
-  Result p = run("prepare " + sample_scene() + size + " --cache " + folder.string(), dir);
+  Result p = run(
+      "prepare " + sample_scene() + size + " --progress percent --cache " + folder.string(), dir);
   ASSERT_EQ(p.status, 0) << p.err;
+  std::vector<int> percents;
+  std::istringstream lines(p.out);
+  for (std::string line; std::getline(lines, line);)
+    if (int n; std::sscanf(line.c_str(), "%d%% done", &n) == 1) percents.push_back(n);
+  ASSERT_GE(percents.size(), 5u) << p.out;
+  EXPECT_TRUE(std::is_sorted(percents.begin(), percents.end())) << p.out;
+  EXPECT_EQ(percents.back(), 100) << p.out;
   std::vector<std::string> made;
   for (const auto& f : fs::directory_iterator(folder)) made.push_back(f.path().filename());
   std::sort(made.begin(), made.end());

@@ -141,6 +141,25 @@ TEST(Surface, BowlStreamlinesEndAtTheBottom) {
   EXPECT_GT(checked, 50u);
 }
 
+// The progress a long analysis reports (tsun prepare's --progress): rising, one call at a time,
+// ending at 1, and nothing it reports changes what is analysed.
+TEST(Surface, ProgressRisesToOneAndChangesNothing) {
+  TriangleMesh terrain = testing::bumpy_grid(60, 1, 6, 3);
+  const SurfaceAnalysis quiet = analyse_surface(terrain, SurfaceParams{});
+  std::vector<double> heard;
+  const SurfaceAnalysis told =
+      analyse_surface(terrain, SurfaceParams{}, [&](double done) { heard.push_back(done); });
+  ASSERT_GE(heard.size(), 4u);  // the set-up, a smoothing pass, the streamlines, the end
+  EXPECT_GT(heard.front(), 0.0);
+  for (size_t i = 1; i < heard.size(); ++i) EXPECT_GT(heard[i], heard[i - 1]) << i;
+  EXPECT_EQ(heard.back(), 1.0);
+  EXPECT_EQ(quiet.point_count, told.point_count);
+  EXPECT_EQ(quiet.crossings, told.crossings);
+  EXPECT_EQ(quiet.ridge, told.ridge);
+  EXPECT_EQ(quiet.level, told.level);
+  EXPECT_TRUE(quiet.field == told.field);
+}
+
 TEST(Surface, SameAnalysisForOneAndTwoThreads) {
   TriangleMesh terrain = testing::bumpy_grid(60, 1, 6, 3);
   auto analyse = [&](int threads) {

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <mutex>
 #include <stdexcept>
 #include <utility>
 
@@ -327,9 +328,36 @@ V3f streamline_seed(const TriangleMesh& m, size_t s) {
   return (m.positions[t0[0]] + m.positions[t0[1]] + m.positions[t0[2]]) / 3.0f;
 }
 
-SurfaceAnalysis analyse_surface(const TriangleMesh& m, const SurfaceParams& params) {
+namespace {
+
+// The share of the analysis done, for its progress: passed on rising and one call at a time.
+// Each part's share is about its part of the time on a large terrain (a 4000x4000 DEM): the
+// set-up and AVG(S) a sixth, the smoothing passes three tenths, the streamlines half.
+class Done {
+ public:
+  explicit Done(const AnalysisProgress& to) : to_(to) {}
+  void at(double done) {
+    if (!to_) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (done <= last_) return;
+    last_ = done;
+    to_(done);
+  }
+
+ private:
+  const AnalysisProgress& to_;
+  std::mutex mutex_;
+  double last_ = 0;
+};
+constexpr double kSetUpShare = 0.15, kSmoothingShare = 0.3, kTracingShare = 0.5;
+
+}  // namespace
+
+SurfaceAnalysis analyse_surface(const TriangleMesh& m, const SurfaceParams& params,
+                                const AnalysisProgress& progress) {
   SurfaceAnalysis out;
   const size_t V = m.positions.size(), F = m.triangles.size();
+  Done done(progress);
   // OpenMesh's topology is built one face after another; what needs only the mesh is worked
   // out beside it, on the other threads.
   MeshTopology topo;
@@ -400,6 +428,7 @@ SurfaceAnalysis analyse_surface(const TriangleMesh& m, const SurfaceParams& para
       total += weight[i] = (m.positions[topo.ring[i]] - m.positions[v]).length();
     for (uint32_t i = a; i < b; ++i) weight[i] = total > 0 ? weight[i] / total : 0;
   });
+  done.at(kSetUpShare);
   std::vector<V3f> next(V);
   for (int pass = 0; pass < passes; ++pass) {
     tbb::parallel_for(size_t(0), V, [&](size_t v) {
@@ -413,6 +442,7 @@ SurfaceAnalysis analyse_surface(const TriangleMesh& m, const SurfaceParams& para
       next[v] = unit_or_zero(on_plane(sum / total, m.vertex_normals[v]));
     });
     std::swap(t, next);
+    done.at(kSetUpShare + kSmoothingShare * double(pass + 1) / passes);
   }
   face_field(t, field);
   rates = field_rates_of(m, field);
@@ -424,6 +454,7 @@ SurfaceAnalysis analyse_surface(const TriangleMesh& m, const SurfaceParams& para
   out.crossed.resize(F);
   tbb::enumerable_thread_specific<std::vector<uint32_t>> crossings_per_thread(
       [&] { return std::vector<uint32_t>(F, 0); });
+  std::atomic<size_t> traced{0};
   tbb::parallel_for(tbb::blocked_range<size_t>(0, F, 4096),
                     [&](const tbb::blocked_range<size_t>& r) {
                       std::vector<V3f> pts;
@@ -438,6 +469,8 @@ SurfaceAnalysis analyse_surface(const TriangleMesh& m, const SurfaceParams& para
                         out.crossed[f] = uint32_t(through.size());
                         for (uint32_t g : through) ++crossings[g];
                       }
+                      const size_t now = traced += r.size();
+                      done.at(kSetUpShare + kSmoothingShare + kTracingShare * double(now) / F);
                     });
   double segments = 0;
   for (uint32_t c : out.crossed) segments += c;
@@ -459,6 +492,7 @@ SurfaceAnalysis analyse_surface(const TriangleMesh& m, const SurfaceParams& para
                    crossings <= uint32_t(params.ridge_threshold);
   });
 
+  done.at(kSetUpShare + kSmoothingShare + kTracingShare);
   // Level of detail (7.3.3): a quadtree over the ground plane. In each cell of each level the
   // streamline whose seed hashes lowest represents it; a streamline's level is the coarsest
   // level it represents. Representatives of a cell also represent its sub-cell, so the levels
@@ -524,6 +558,7 @@ SurfaceAnalysis analyse_surface(const TriangleMesh& m, const SurfaceParams& para
   out.vertex_face_start = std::move(around.first);
   out.vertex_faces = std::move(around.faces);
   out.max_segments = params.max_segments;
+  done.at(1);
   return out;
 }
 

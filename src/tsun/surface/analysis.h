@@ -4,6 +4,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -56,7 +57,11 @@ struct SurfaceAnalysis {
   uint32_t segments(size_t s) const { return crossed[s]; }
 };
 
-SurfaceAnalysis analyse_surface(const TriangleMesh& mesh, const SurfaceParams& params);
+// `progress`, when given, hears the share of the work done, rising from 0 to 1, one call at a
+// time (from whichever thread finished that part).
+using AnalysisProgress = std::function<void(double done)>;
+SurfaceAnalysis analyse_surface(const TriangleMesh& mesh, const SurfaceParams& params,
+                                const AnalysisProgress& progress = {});
 
 // The faces around each vertex and the field's rates, from the mesh the analysis was made on
 // (after read_surface_cache, which keeps neither).
