@@ -15,6 +15,7 @@
 #include <fstream>
 #include <future>
 #include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -191,6 +192,25 @@ int run_render(const RenderOptions& o) {
   // which do not read it; a frame's strokes wait for it (Shot::surface). With one thread it is
   // read when first asked for. The stats give it its own time. Its cache is checked here, so a
   // refusal is said before any work.
+  // The progress only rises (a frame's write finishes while the next one renders; a first
+  // render's surface analysis reports from its own thread).
+  std::mutex reached_mutex;
+  double reached = -1;
+  auto advance = [&](double fraction, const std::string& label) {
+    const std::lock_guard<std::mutex> lock(reached_mutex);
+    if (fraction <= reached) return;
+    reached = fraction;
+    progress.update(fraction, label);
+  };
+  // Made afresh, the analysis is what the first frame's strokes wait for: its progress goes
+  // between that frame's view (a quarter of its stages) and its strokes (a half).
+  const std::string analysis_label =
+      frames.empty() ? ""
+                     : fmt::format("frame {} (1/{}): surface analysis", frames[0], frames.size());
+  auto analysis_progress = [&](double done) {
+    advance((0.25 + 0.24 * done) * 0.9 / double(std::max<size_t>(frames.size(), 1)),
+            analysis_label);
+  };
   SurfaceAnalysis surface;
   double shot_seconds = 0, surface_seconds = 0;
   auto seconds_since = [](std::chrono::steady_clock::time_point t0) {
@@ -206,7 +226,8 @@ int run_render(const RenderOptions& o) {
         tbb::this_task_arena::max_concurrency() > 1 ? std::launch::async : std::launch::deferred;
     surface_read = std::async(policy, [&, sp, cache = std::move(cache)] {
                      const auto t0 = std::chrono::steady_clock::now();
-                     surface = cached_surface_analysis(terrain.mesh, sp, cache, log);
+                     surface =
+                         cached_surface_analysis(terrain.mesh, sp, cache, log, analysis_progress);
                      surface_seconds = seconds_since(t0);
                      return static_cast<const SurfaceAnalysis*>(&surface);
                    }).share();
@@ -230,13 +251,6 @@ int run_render(const RenderOptions& o) {
   stats["terrain"] = terrain_json(terrain);
   stats["terrain"]["source"] = scene.terrain.source;
   stats["frames"] = nlohmann::json::array();
-  // The progress only rises (a frame's write finishes while the next one renders).
-  double reached = -1;
-  auto advance = [&](double fraction, const std::string& label) {
-    if (fraction <= reached) return;
-    reached = fraction;
-    progress.update(fraction, label);
-  };
   // A frame's EXR and preview are written while the next frame renders, when more than one
   // thread is allowed: the write is about a sixth of a 1080p frame's time, most of it zip
   // compression. Lines and stats stay in frame order; a failed write fails the render.

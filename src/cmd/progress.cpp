@@ -20,6 +20,7 @@ Progress::Mode Progress::parse(const std::string& text, bool tty) {
 
 void Progress::update(double fraction, const std::string& label) {
   int percent = int(std::floor(std::clamp(fraction, 0.0, 1.0) * 100));
+  const std::lock_guard<std::mutex> lock(mutex_);
   if (mode_ == Mode::None || percent == last_percent_) return;
   last_percent_ = percent;
   switch (mode_) {
@@ -42,11 +43,13 @@ void Progress::update(double fraction, const std::string& label) {
 }
 
 void Progress::finish() {
+  const std::lock_guard<std::mutex> lock(mutex_);
   if (mode_ == Mode::Bar && last_percent_ >= 0) fmt::print("\n");
   std::fflush(stdout);
 }
 
 void Progress::line(const std::string& text) {
+  const std::lock_guard<std::mutex> lock(mutex_);
   if (mode_ == Mode::Bar) fmt::print("\r\033[K");
   fmt::print("{}\n", text);
   last_percent_ = -1;  // redraw the bar after the line

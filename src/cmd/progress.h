@@ -2,6 +2,7 @@
 // Alfred), `percent` prints "n% done" (a Deadline-style regex), `bar` redraws a bar on a terminal.
 #pragma once
 #include <cstdio>
+#include <mutex>
 #include <string>
 
 namespace tsun {
@@ -17,8 +18,10 @@ class Progress {
   void finish();
   // A line of output ("wrote ..."): on a terminal bar, clears the bar first.
   void line(const std::string& text);
+  // Each call is whole: a first render's surface analysis reports from its own thread.
 
  private:
+  std::mutex mutex_;
   Mode mode_;
   int last_percent_ = -1;
 };

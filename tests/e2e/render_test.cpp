@@ -258,7 +258,8 @@ TEST(Prepare, RenderUsesTheCacheRebuildsAStaleOneAndDistrustsACorruptOne) {
 // `--cache DIR`, a folder that exists, holds the caches under their own names: `tsun prepare`
 // writes the surface analysis there (it once tried to rename the file over the folder after the
 // whole analysis, and failed), the paper sheet and shadow map beside it, and a render reads all
-// three from there. Its --progress rises to 100%.
+// three from there. Its --progress rises to 100%, and so does a first render's while it makes
+// the analysis.
 TEST(Prepare, CacheGivenAsAFolderKeepsTheFilesInIt) {
   auto dir = testing::temp_folder();
   const fs::path folder = dir / "caches";
@@ -291,6 +292,24 @@ TEST(Prepare, CacheGivenAsAFolderKeepsTheFilesInIt) {
   EXPECT_NE(r.err.find("surface analysis from " + (folder / made[2]).string()), std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find("paper sheet from " + folder.string()), std::string::npos) << r.err;
+  // A first render (an empty cache folder) makes the analysis while its frame waits for it, and
+  // the progress moves while it does: between the frame's view (22%) and its strokes (45%).
+  const fs::path empty = dir / "empty";
+  fs::create_directories(empty);
+  Result first = run("render " + sample_scene() + " -f 1" + size +
+                         " --set output.preview= --progress percent"
+                         " --set 'render.debug_layers=[ridge]' --cache " +
+                         empty.string() + " -o " + (dir / "b.exr").string(),
+                     dir);
+  ASSERT_EQ(first.status, 0) << first.err;
+  EXPECT_NE(first.err.find("analysing the surface"), std::string::npos) << first.err;
+  std::vector<int> seen;
+  std::istringstream out(first.out);
+  for (std::string line; std::getline(out, line);)
+    if (int n; std::sscanf(line.c_str(), "%d%% done", &n) == 1) seen.push_back(n);
+  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end())) << first.out;
+  EXPECT_GE(std::count_if(seen.begin(), seen.end(), [](int n) { return n > 22 && n < 45; }), 5)
+      << first.out;
 }
 
 // No usable cache folder (no $TSUN_CACHE_DIR, no $HOME, and a temporary one open to others):

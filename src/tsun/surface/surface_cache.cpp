@@ -220,7 +220,8 @@ uint64_t surface_cache_file_key(const std::string& path) {
 }
 
 SurfaceAnalysis cached_surface_analysis(const TriangleMesh& mesh, const SurfaceParams& params,
-                                        const std::string& path, const Log& log) {
+                                        const std::string& path, const Log& log,
+                                        const AnalysisProgress& progress) {
   const uint64_t key = surface_cache_key(mesh, params);
   CacheRead r = read_surface_cache(path, key, mesh.triangles.size(), mesh.positions.size());
   if (r.state == CacheState::Valid) {
@@ -234,7 +235,7 @@ SurfaceAnalysis cached_surface_analysis(const TriangleMesh& mesh, const SurfaceP
     log.warning(
         fmt::format("surface cache {} is corrupt ({}); not using it, rebuilding", path, r.why));
   if (r.state == CacheState::Missing) log.info(fmt::format("analysing the surface into {}", path));
-  SurfaceAnalysis a = analyse_surface(mesh, params);
+  SurfaceAnalysis a = analyse_surface(mesh, params, progress);
   write_surface_cache(path, key, a);
   return a;
 }

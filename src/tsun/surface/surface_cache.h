@@ -40,9 +40,10 @@ uint64_t surface_cache_file_key(const std::string& path);
 // Written under a temporary name and renamed into place; the folder is made if missing.
 void write_surface_cache(const std::string& path, uint64_t key, const SurfaceAnalysis& analysis);
 
-// The analysis from a valid cache, or made afresh and cached (saying why on the log), ready
-// for tracing.
+// The analysis from a valid cache, or made afresh and cached (saying why on the log, and
+// reporting its progress to `progress` when given), ready for tracing.
 SurfaceAnalysis cached_surface_analysis(const TriangleMesh& mesh, const SurfaceParams& params,
-                                        const std::string& path, const Log& log);
+                                        const std::string& path, const Log& log,
+                                        const AnalysisProgress& progress = {});
 
 }  // namespace tsun
