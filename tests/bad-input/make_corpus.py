@@ -165,6 +165,9 @@ case("render", put(t + "fuzz_off_vertical_tab_after_magic.off", "OFF\x0b0  0\n")
 case("render", put(t + "fuzz_off_no_edge_count.off", "OFF\n0 0\n"), "fuzz_off_no_edge_count.off:2:1: bad OFF header")
 case("render", put(t + "fuzz_off_no_vertices_no_faces.off", "OFF\n0 0 00 0"), "fuzz_off_no_vertices_no_faces.off: bad OFF header: 0 faces on 0 vertices")
 case("render", put("scene/fuzz_preset_name_too_long.yaml", "terrain: {source: dem.png}\npaper: {preset: " + "x" * 300 + "}\n"), "fuzz_preset_name_too_long.yaml:2:17: no paper preset")
+# Found by tsun_fuzz_mesh: a face's corner count too large for OpenMesh's unsigned int fails
+# its stream, and the failed reads of four billion corners took 17 GB and 47 s.
+case("render", put(t + "fuzz_off_face_corner_count_overflows.off", "OFF\n3 1 0 0 0\n1 0 0\n0440\n0 0 0\n1 0 0\n044444444444 0 1\n3 0 1 7\n"), "fuzz_off_face_corner_count_overflows.off:7:1: face 1 has '044444444444' corners")
 # Found by tsun_fuzz_mesh: OpenMesh reads a property of an unknown type for ever.
 case("render", put(t + "fuzz_ply_unknown_type.ply", base64.b64decode("cGx5CmZvcm1hdCBhc2NpaSAxLjAKZWxlbWVudCB2ZXJ0ZXggMwpwcm9wZXJ0eSBmbG9hdCB4CnByb3BlcnR5IGZjb2FlbGVtZW4/cGVydHn/cwplbmRfaGVhZGVyCjUgMCAwCjEgMCAwCjAgMCAxCjMgMCAxIDIK")), "fuzz_ply_unknown_type.ply:5:1: bad PLY header")
 # Found by tsun_fuzz_mesh: OpenMesh sizes a face from past the end when there are no vertices.

@@ -151,6 +151,24 @@ TEST(Meshes, ObjPlyOffAndBothStlKinds) {
                  {})
                 .mesh.face_sizes.size(),
             4u);
+  // What the check of each face's corner count walks past as OpenMesh reads it: a blank line,
+  // colours (COFF: a vertex's and a face's, on the rest of their lines), a quad, a face's
+  // indices across lines, and normals (NOFF).
+  const std::string coff =
+      "COFF\n5 3 0\n\n0 0 0 255 0 0\n1 0 0\n0 0 1\n1 0 1\n0 1 0\n"
+      "4 0 2 3 1 0.5 0.5 0.5\n3 0 1\n 4\n3 1 3 4\n";
+  EXPECT_EQ(read(write_text(dir / "c.off", coff), {}).mesh.face_sizes.size(), 3u);
+  const std::string noff =
+      "NOFF\n4 4 0\n0 0 0 0 1 0\n1 0 0 0 1 0\n0 0 1 0 1 0\n0 1 0 0 1 0\n"
+      "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 2 0 3\n";
+  EXPECT_EQ(read(write_text(dir / "n.off", noff), {}).mesh.face_sizes.size(), 4u);
+  try {
+    read(write_text(dir / "big.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 0 1\n4 0 1 2 0\n"), {});
+    FAIL() << "expected an error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("big.off:6:1: face 1 has '4' corners"), std::string::npos)
+        << e.what();
+  }
   EXPECT_EQ(read(write_text(dir / "t.ply",
                             "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
                             "property float y\nproperty float z\nelement face 1\n"

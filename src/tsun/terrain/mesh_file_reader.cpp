@@ -86,6 +86,55 @@ bool whole_number(const std::string& s) {
   return !s.empty() && s.size() <= 18 && s.find_first_not_of("0123456789") == std::string::npos;
 }
 
+// Each face of a text OFF file starts with its number of corners, which OpenMesh 9 reads into an
+// unsigned int and then reads that many indices: one too large for it ("044444444444", fuzzing)
+// fails the stream and is taken as four billion, and the failed reads grew a list of corners
+// to 17 GB. So each face's count must be a whole number no larger than the vertex count. The
+// file is walked as OpenMesh 9's read_ascii reads it: the counts, then per vertex its
+// coordinates, its normal (NOFF) and the rest of that line, then per face its count and its
+// indices, and the rest of that line only where faces have colours (COFF).
+void check_off_face_sizes(const std::string& path, const std::string& magic, double vertices,
+                          double faces) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  std::getline(in, line);  // the OFF line
+  int line_no = 1;
+  std::istringstream words;
+  size_t column = 0;
+  // The next word, across lines as operator>> reads them; "" at the file's end.
+  auto next = [&]() -> std::string {
+    std::string w;
+    while (!(words >> w)) {
+      if (!std::getline(in, line)) return "";
+      ++line_no;
+      words = std::istringstream(line);
+    }
+    column =
+        size_t(words.tellg() == -1 ? std::streamoff(line.size()) : std::streamoff(words.tellg())) -
+        w.size();
+    return w;
+  };
+  auto rest_of_line = [&] { words = std::istringstream(); };
+  for (int i = 0; i < 3; ++i) next();  // the vertex, face and edge counts
+  const int per_vertex = 3 + (magic.find('N') != std::string::npos ? 3 : 0);
+  const bool face_colours = magic.find('C') != std::string::npos;
+  for (double i = 0; i < vertices; ++i) {
+    for (int k = 0; k < per_vertex; ++k) next();
+    rest_of_line();
+  }
+  for (double i = 0; i < faces; ++i) {
+    const std::string count = next();
+    if (count.empty()) return;  // the word count above has said what is missing
+    if (!whole_number(count) || std::stod(count) > vertices)
+      throw InputError({path, line_no, int(column) + 1},
+                       fmt::format("face {:.0f} has '{}' corners; a face lists at most the "
+                                   "file's {:.0f} vertices",
+                                   i + 1, count, vertices));
+    for (double k = 0, n = std::stod(count); k < n; ++k) next();
+    if (face_colours) rest_of_line();
+  }
+}
+
 // OpenMesh sizes its arrays from the counts a PLY, OFF or binary STL header declares, so a
 // 40-byte file promising four billion vertices ends in std::bad_alloc. Each element takes at
 // least a few bytes of the file: a count the file is too small to hold is refused first.
@@ -259,6 +308,7 @@ void check_declared_counts(const std::string& path) {
         throw InputError({path, 0, 0}, fmt::format("the OFF file ends before its {} vertices and "
                                                    "{} faces (truncated?)",
                                                    v, f));
+      check_off_face_sizes(path, magic, vertices, faces);
     }
   } else if (ext == ".stl" && head.rfind("solid", 0) != 0 && size >= 84) {
     uint32_t triangles = 0;
