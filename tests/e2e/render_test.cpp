@@ -265,13 +265,17 @@ TEST(Prepare, CacheGivenAsAFolderKeepsTheFilesInIt) {
   const fs::path folder = dir / "caches";
   fs::create_directories(folder);
   const std::string size = " --set render.width=160 --set render.height=90";
+  auto percents_in = [](const std::string& out) {
+    std::vector<int> percents;
+    std::istringstream lines(out);
+    for (std::string line; std::getline(lines, line);)
+      if (int n; std::sscanf(line.c_str(), "%d%% done", &n) == 1) percents.push_back(n);
+    return percents;
+  };
   Result p = run(
       "prepare " + sample_scene() + size + " --progress percent --cache " + folder.string(), dir);
   ASSERT_EQ(p.status, 0) << p.err;
-  std::vector<int> percents;
-  std::istringstream lines(p.out);
-  for (std::string line; std::getline(lines, line);)
-    if (int n; std::sscanf(line.c_str(), "%d%% done", &n) == 1) percents.push_back(n);
+  const std::vector<int> percents = percents_in(p.out);
   ASSERT_GE(percents.size(), 5u) << p.out;
   EXPECT_TRUE(std::is_sorted(percents.begin(), percents.end())) << p.out;
   EXPECT_EQ(percents.back(), 100) << p.out;
@@ -283,11 +287,15 @@ TEST(Prepare, CacheGivenAsAFolderKeepsTheFilesInIt) {
   EXPECT_EQ(made[1].rfind("shadow-", 0), 0u) << made[1];
   EXPECT_EQ(made[2].rfind("surface-", 0), 0u) << made[2];
   EXPECT_EQ(fs::path(made[2]).extension(), ".tsurf");
-  Result r = run("render " + sample_scene() + " -f 1" + size +
-                     " --set output.preview= --progress none --set 'render.debug_layers=[ridge]'"
-                     " --cache " +
-                     folder.string() + " -o " + (dir / "a.exr").string(),
-                 dir);
+  // A render with the ridge layer, which needs the analysis, from the caches in `cache`.
+  auto render = [&](const fs::path& cache, const std::string& exr) {
+    return run("render " + sample_scene() + " -f 1" + size +
+                   " --set output.preview= --progress percent"
+                   " --set 'render.debug_layers=[ridge]' --cache " +
+                   cache.string() + " -o " + (dir / exr).string(),
+               dir);
+  };
+  Result r = render(folder, "a.exr");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("surface analysis from " + (folder / made[2]).string()), std::string::npos)
       << r.err;
@@ -296,17 +304,10 @@ TEST(Prepare, CacheGivenAsAFolderKeepsTheFilesInIt) {
   // the progress moves while it does: between the frame's view (22%) and its strokes (45%).
   const fs::path empty = dir / "empty";
   fs::create_directories(empty);
-  Result first = run("render " + sample_scene() + " -f 1" + size +
-                         " --set output.preview= --progress percent"
-                         " --set 'render.debug_layers=[ridge]' --cache " +
-                         empty.string() + " -o " + (dir / "b.exr").string(),
-                     dir);
+  Result first = render(empty, "b.exr");
   ASSERT_EQ(first.status, 0) << first.err;
   EXPECT_NE(first.err.find("analysing the surface"), std::string::npos) << first.err;
-  std::vector<int> seen;
-  std::istringstream out(first.out);
-  for (std::string line; std::getline(out, line);)
-    if (int n; std::sscanf(line.c_str(), "%d%% done", &n) == 1) seen.push_back(n);
+  const std::vector<int> seen = percents_in(first.out);
   EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end())) << first.out;
   EXPECT_GE(std::count_if(seen.begin(), seen.end(), [](int n) { return n > 22 && n < 45; }), 5)
       << first.out;
