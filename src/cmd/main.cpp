@@ -188,10 +188,6 @@ int run_render(const RenderOptions& o) {
   setup.done("scene");
   const Terrain terrain = load_terrain(readers, scene.terrain, log);
   setup.done("terrain");
-  // The surface analysis (from its cache) is read beside the shot and the first frame's view,
-  // which do not read it; a frame's strokes wait for it (Shot::surface). With one thread it is
-  // read when first asked for. The stats give it its own time. Its cache is checked here, so a
-  // refusal is said before any work.
   // The progress only rises (a frame's write finishes while the next one renders; a first
   // render's surface analysis reports from its own thread).
   std::mutex reached_mutex;
@@ -202,15 +198,23 @@ int run_render(const RenderOptions& o) {
     reached = fraction;
     progress.update(fraction, label);
   };
+  // Frame i's share `done` of its stages, as a share of the whole job (the last tenth of a
+  // frame is its write, which finishes later).
+  auto frame_fraction = [&](size_t i, double done) {
+    return (double(i) + done * 0.9) / double(std::max<size_t>(frames.size(), 1));
+  };
   // Made afresh, the analysis is what the first frame's strokes wait for: its progress goes
   // between that frame's view (a quarter of its stages) and its strokes (a half).
   const std::string analysis_label =
       frames.empty() ? ""
                      : fmt::format("frame {} (1/{}): surface analysis", frames[0], frames.size());
   auto analysis_progress = [&](double done) {
-    advance((0.25 + 0.24 * done) * 0.9 / double(std::max<size_t>(frames.size(), 1)),
-            analysis_label);
+    advance(frame_fraction(0, 0.25 + 0.24 * done), analysis_label);
   };
+  // The surface analysis (from its cache) is read beside the shot and the first frame's view,
+  // which do not read it; a frame's strokes wait for it (Shot::surface). With one thread it is
+  // read when first asked for. The stats give it its own time. Its cache is checked here, so a
+  // refusal is said before any work.
   SurfaceAnalysis surface;
   double shot_seconds = 0, surface_seconds = 0;
   auto seconds_since = [](std::chrono::steady_clock::time_point t0) {
@@ -290,7 +294,7 @@ int run_render(const RenderOptions& o) {
     }
     FrameStats fs;
     auto image = std::make_shared<RenderedFrame>(render_frame(
-        shot, frame, fs, [&](double done) { advance((i + done * 0.9) / frames.size(), label); },
+        shot, frame, fs, [&](double done) { advance(frame_fraction(i, done), label); },
         planes_ahead ? &*planes_ahead : nullptr));
     finish_write();
     nlohmann::json fj;

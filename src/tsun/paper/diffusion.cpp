@@ -66,14 +66,6 @@ constexpr float kInvLength[8] = {1, 0.70710678f, 1, 0.70710678f, 1, 0.70710678f,
 // Eight floats at once, for a whole tile row's sums: a ymm register in the AVX2 clone, two SSE
 // halves in the baseline. Lane by lane the same operations as the scalar loops (lanes.h).
 using f8 = float __attribute__((vector_size(32)));
-TSUN_INLINE f8 load8(const float* p) {
-  f8 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-TSUN_INLINE void store8(float* p, f8 v) {
-  std::memcpy(p, &v, sizeof v);
-}
 using i8 = int32_t __attribute__((vector_size(32)));  // masks: -1 true, 0 false
 
 // Four or eight lanes, for a loop written once for either width: eight at a time where a row
@@ -82,7 +74,7 @@ struct FourLanes {
   using F = lanes::f4;
   using I = lanes::i4;
   static constexpr int kWidth = 4;
-  static I index(int first) { return I{0, 1, 2, 3} + first; }
+  static I index(int first) { return lanes::lane_index(first); }
   static bool any(I m) { return lanes::any(m); }
 };
 struct EightLanes {
@@ -426,11 +418,10 @@ class InkFlow {
 
   // Eqs. 4.2-4.4, 4.6 and R_k for tile t's papels and the ring around them: how much of each
   // papel's water leaves towards each neighbour, as fractions of its water, and which carbon
-  // sizes go with it. Papels off the paper send nothing. Worked a row at a time, four papels
-  // at once, every quantity for every papel and then chosen, with no branches; what a
+  // sizes go with it. Papels off the paper send nothing. Worked a row at a time, eight or four
+  // papels at once, every quantity for every papel and then chosen, with no branches; what a
   // condition rules out is never used. (Lanes past the paper's edge read the grids' slack.)
   TSUN_INLINE void tile_flows(size_t t, TileFlows& f) const {
-    using lanes::f4, lanes::i4, lanes::load, lanes::select, lanes::splat;
     const int x0 = int(t % tiles_x_) * kTile, y0 = int(t / tiles_x_) * kTile;
     const int w = tile_width(t), h = tile_height(t);
     const float* water = water_[cur_].data();
@@ -685,14 +676,15 @@ class InkFlow {
           const float* fk = f.flow[(k + 4) & 7] + long(local_row) + local_offset[k];
           const float dx = float(kNeighbourDx[k]), dy = float(kNeighbourDy[k]);
           for (int j = 0; j < kV; ++j) {
-            const f8 flow = load8(wk + 8 * j) * load8(fk + 8 * j);
+            const f8 flow = load_lanes<f8>(wk + 8 * j) * load_lanes<f8>(fk + 8 * j);
             in8[j] += flow;
             mx8[j] -= flow * dx * kInvLength[k];
             my8[j] -= flow * dy * kInvLength[k];
           }
         }
         for (int j = 0; j < kV; ++j)
-          store8(in + 8 * j, in8[j]), store8(mx + 8 * j, mx8[j]), store8(my + 8 * j, my8[j]);
+          store_lanes(in + 8 * j, in8[j]), store_lanes(mx + 8 * j, mx8[j]),
+              store_lanes(my + 8 * j, my8[j]);
       } else {
         for (int k = 0; k < 8; ++k) {
           const float* wk = water.data() + long(row) + offset_[k];
@@ -762,10 +754,11 @@ class InkFlow {
           for (int k = 0; k < 8; ++k) {
             const float* ck = cc + offset_[k];
             for (int j = 0; j < kTile / 8; ++j)
-              in[j] += load8(ck + 8 * j) * load8(share[cls][k] + 8 * j);
+              in[j] += load_lanes<f8>(ck + 8 * j) * load_lanes<f8>(share[cls][k] + 8 * j);
           }
           for (int j = 0; j < kTile / 8; ++j)
-            store8(c_next + row + 8 * j, load8(cc + 8 * j) * load8(keep[cls] + 8 * j) + in[j]);
+            store_lanes(c_next + row + 8 * j,
+                        load_lanes<f8>(cc + 8 * j) * load_lanes<f8>(keep[cls] + 8 * j) + in[j]);
           continue;
         }
         float in[kTile] = {};
