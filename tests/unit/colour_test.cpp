@@ -41,6 +41,27 @@ TEST(Colour, DisplayTransformUndoesThePickedEncoding) {
   for (int i = 0; i < 9; ++i) EXPECT_NEAR(rgb[i], expected[i], 2e-3) << i;
 }
 
+TEST(Colour, DisplayTransformOfAFrameIsEachPixelsAlone) {
+  // A frame is worked a run of pixels at a time: every pixel, the last run's ragged end too,
+  // must come out as it does on its own.
+  ColourManager c(kConfig);
+  const size_t pixels = 3 * 4096 + 77;
+  std::vector<float> frame(pixels * 3);
+  for (size_t i = 0; i < frame.size(); ++i) frame[i] = float((i * 7919) % 1000) / 700.0f;
+  std::vector<float> alone = frame;
+  c.working_to_display(frame);
+  for (size_t p = 0; p < pixels; p += 409) {
+    std::vector<float> one(alone.begin() + long(p * 3), alone.begin() + long(p * 3 + 3));
+    c.working_to_display(one);
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(frame[p * 3 + k], one[k]) << p;
+  }
+  for (size_t p = pixels - 5; p < pixels; ++p) {
+    std::vector<float> one(alone.begin() + long(p * 3), alone.begin() + long(p * 3 + 3));
+    c.working_to_display(one);
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(frame[p * 3 + k], one[k]) << p;
+  }
+}
+
 TEST(Colour, BadConfigIsAnInputError) {
   EXPECT_THROW(ColourManager("/nonexistent.ocio"), InputError);
   EXPECT_THROW(find_ocio_config("/nonexistent.ocio"), InputError);

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
@@ -58,9 +59,16 @@ V3f ColourManager::picked_to_working(const std::array<double, 3>& rgb) const {
 }
 
 void ColourManager::working_to_display(std::vector<float>& rgb) const {
-  if (rgb.empty()) return;
-  OCIO::PackedImageDesc image(rgb.data(), long(rgb.size() / 3), 1, 3);
-  impl_->working_to_display->apply(image);
+  // A run of pixels at a time: OCIO works a row of its image at once through a buffer of that
+  // row's width, so the whole frame as one row was a fresh 33 MB at 1080p (zeroed by the
+  // kernel, then by OCIO) and every operator's pass over it went out to memory. Each pixel is
+  // worked out alone, so the pixels are the same however they are cut.
+  constexpr size_t kRun = 4096;
+  const size_t pixels = rgb.size() / 3;
+  for (size_t first = 0; first < pixels; first += kRun) {
+    OCIO::PackedImageDesc image(rgb.data() + first * 3, long(std::min(kRun, pixels - first)), 1, 3);
+    impl_->working_to_display->apply(image);
+  }
 }
 
 bool ColourManager::has_space(const std::string& name) const {
