@@ -120,13 +120,6 @@ std::vector<unsigned char> encode_preview(const std::string& path, int width, in
                                           const float* r, const float* g, const float* b,
                                           const ColourManager& colour) {
   const std::string format = format_for(path);
-  std::vector<float> rgb(size_t(width) * height * 3);
-  for (size_t i = 0; i < size_t(width) * height; ++i) {
-    rgb[i * 3] = r[i];
-    rgb[i * 3 + 1] = g[i];
-    rgb[i * 3 + 2] = b[i];
-  }
-  colour.working_to_display(rgb);
   OIIO::ImageSpec out_spec(width, height, 3, OIIO::TypeDesc::UINT8);
   out_spec.attribute("oiio:ColorSpace", "sRGB");
   if (format == "jpeg") out_spec.attribute("Compression", "jpeg:92");
@@ -136,8 +129,24 @@ std::vector<unsigned char> encode_preview(const std::string& path, int width, in
   out_spec.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
   auto out = OIIO::ImageOutput::create(format);
   if (!out) throw Failure(fmt::format("OpenImageIO has no {} writer", format));
-  if (!out->open(path, out_spec) || !out->write_image(OIIO::TypeDesc::FLOAT, rgb.data()) ||
-      !out->close())
+  // A strip of rows at a time, interleaved, to the display and to the encoder, which takes
+  // rows in order: the whole frame interleaved was a fresh 25 MB at 1080p, read three times.
+  constexpr int kRows = 16;
+  std::vector<float> rgb;
+  bool ok = out->open(path, out_spec);
+  for (int y0 = 0; ok && y0 < height; y0 += kRows) {
+    const int y1 = std::min(height, y0 + kRows);
+    const size_t first = size_t(y0) * width, pixels = size_t(y1 - y0) * width;
+    rgb.resize(pixels * 3);
+    for (size_t i = 0; i < pixels; ++i) {
+      rgb[i * 3] = r[first + i];
+      rgb[i * 3 + 1] = g[first + i];
+      rgb[i * 3 + 2] = b[first + i];
+    }
+    colour.working_to_display(rgb);
+    ok = out->write_scanlines(y0, y1, 0, OIIO::TypeDesc::FLOAT, rgb.data());
+  }
+  if (!ok || !out->close())
     throw Failure(fmt::format("{}: cannot write preview: {}", path, out->geterror()));
   return bytes;
 }
