@@ -82,6 +82,7 @@ add_library(tsun_core STATIC
   src/tsun/output/exr_writer.cpp
   src/tsun/output/cryptomatte.cpp
   src/tsun/output/painting.cpp
+  src/tsun/output/zip_deflate.cpp
   src/tsun/render/ink.cpp
   src/tsun/render/mattes.cpp
   src/tsun/render/mist.cpp
@@ -96,7 +97,8 @@ set_source_files_properties(src/tsun/brush/hairy_brush.cpp src/tsun/brush/bristl
                             PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 target_link_libraries(tsun_core PUBLIC
   fmt::fmt yaml-cpp TBB::tbb Imath::Imath OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO
-  tsun_opensubdiv tsun_openmesh TIFF::TIFF TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+  tsun_opensubdiv tsun_openmesh TIFF::TIFF TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
+  PkgConfig::LIBDEFLATE ZLIB::ZLIB ${CMAKE_DL_LIBS})
 # libFuzzer's coverage (TSUN_FUZZ, the sanitize preset) only where the fuzzers read input: the
 # parsers and readers. The rasteriser, brush, diffusion and styles stay without its comparison
 # tracing, so the sanitized test suite runs at ASan's speed.

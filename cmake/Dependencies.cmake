@@ -10,6 +10,11 @@ find_package(OpenEXR REQUIRED)
 find_package(nlohmann_json REQUIRED)
 # libtiff (libtiff-dev): only to check TIFF height maps are complete; OIIO reads them.
 find_package(TIFF REQUIRED)
+# The EXR's zip blocks are deflated by libdeflate (libdeflate-dev), zlib's streams (zlib1g-dev)
+# otherwise: src/tsun/output/zip_deflate.h. Debian ships libdeflate with a pkg-config file only.
+find_package(ZLIB REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 # glTF 2.0 cameras and meshes: Debian builds tinygltf as a shared library (README.Debian).
 find_package(TinyGLTF REQUIRED)
 

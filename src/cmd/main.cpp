@@ -31,6 +31,7 @@
 #include "tsun/core/image_file.h"
 #include "tsun/output/atomic_file.h"
 #include "tsun/output/colour.h"
+#include "tsun/output/zip_deflate.h"
 #include "tsun/paper/paper_cache.h"
 #include "tsun/paper/paper_params.h"
 #include "tsun/render/frame.h"
@@ -250,6 +251,7 @@ int run_render(const RenderOptions& o) {
 
   nlohmann::json stats;
   stats["tsun_version"] = TSUN_VERSION;
+  stats["exr_zip_deflater"] = exr_zip_deflater();
   stats["scene"] = scene.file;
   stats["scene_hash"] = shot.scene_hash();
   stats["terrain"] = terrain_json(terrain);

@@ -80,6 +80,30 @@ TEST(Render, SamePixelsForAnyThreadCount) {
               }));
 }
 
+TEST(Render, ZipBlocksByLibdeflateReadBackToTheSamePixels) {
+  // The executable's own compress2 deflates OpenEXR's zip blocks (output/zip_deflate.h): the
+  // stats say so, and every zip level reads back (through libz's inflate) to the pixels of
+  // the same frame written without compression.
+  auto dir = testing::temp_folder();
+  auto render = [&](const std::string& name, const std::string& compression) {
+    Result r = run("render " + sample_scene() + " -f 1 -o " + (dir / (name + ".exr")).string() +
+                       kSmall + " --set output.compression=" + compression + " --stats " +
+                       (dir / (name + ".json")).string(),
+                   dir);
+    EXPECT_EQ(r.status, 0) << r.err;
+    return nlohmann::json::parse(testing::read_bytes(dir / (name + ".json")));
+  };
+  const auto stats = render("zip1", "zip:1");
+  EXPECT_EQ(stats["exr_zip_deflater"].get<std::string>().rfind("libdeflate ", 0), 0u) << stats;
+  render("zips", "zips"), render("zip9", "zip:9"), render("none", "none");
+  const Exr none = read_exr(dir / "none.exr");
+  for (const char* name : {"zip1", "zips", "zip9"}) {
+    EXPECT_EQ(read_exr(dir / (std::string(name) + ".exr")).pixels, none.pixels) << name;
+    EXPECT_LT(fs::file_size(dir / (std::string(name) + ".exr")), fs::file_size(dir / "none.exr"))
+        << name;
+  }
+}
+
 TEST(Render, FramePatternsPreviewsSkipExistingAndStats) {
   auto dir = testing::temp_folder();
   std::string args = "render " + sample_scene() + " -f 1-2 -o '" + (dir / "s.$F4.exr").string() +
