@@ -2,9 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <map>
 #include <random>
 #include <utility>
+
+#include "tsun/terrain/height_grid.h"
 
 namespace tsun {
 namespace {
@@ -25,6 +29,89 @@ std::vector<MeshEdge> edges_by_map(const TriangleMesh& mesh) {
       for (int f : faces) edges.push_back({key.first, key.second, f, -1});
   }
   return edges;
+}
+
+TEST(Mesh, GridWithHolesMakesTheMeshOfOnePassInRowOrder) {
+  // Rows are counted and written in parallel: the lists must be one row-order pass's, no-data
+  // holes (here scattered over many rows, and a whole row) included.
+  HeightGrid g;
+  g.columns = 61, g.rows = 47;
+  std::mt19937 random(5);
+  for (int i = 0; i < g.columns * g.rows; ++i)
+    g.heights.push_back(random() % 9 == 0 ? NAN : float(random() % 1000) / 10.0f);
+  for (int c = 0; c < g.columns; ++c) g.heights[size_t(20 * g.columns + c)] = NAN;
+  size_t missing = 0;
+  const PolygonMesh m = grid_to_mesh(g, 7.5, &missing);
+  std::vector<int> index(g.heights.size(), -1);
+  std::vector<V3f> positions;
+  for (int r = 0; r < g.rows; ++r)
+    for (int c = 0; c < g.columns; ++c)
+      if (const float h = g.heights[size_t(r * g.columns + c)]; std::isfinite(h)) {
+        index[size_t(r * g.columns + c)] = int(positions.size());
+        positions.emplace_back(float(c * 7.5), h, float(r * 7.5));
+      }
+  std::vector<int> corners;
+  for (int r = 0; r + 1 < g.rows; ++r)
+    for (int c = 0; c + 1 < g.columns; ++c) {
+      const int a = index[size_t(r * g.columns + c)], b = index[size_t((r + 1) * g.columns + c)];
+      const int d = index[size_t((r + 1) * g.columns + c + 1)],
+                e = index[size_t(r * g.columns + c + 1)];
+      if (a >= 0 && b >= 0 && d >= 0 && e >= 0) corners.insert(corners.end(), {a, b, d, e});
+    }
+  EXPECT_EQ(missing, g.heights.size() - positions.size());
+  EXPECT_EQ(m.positions, positions);
+  EXPECT_EQ(m.face_indices, corners);
+  EXPECT_EQ(m.face_sizes, std::vector<int>(corners.size() / 4, 4));
+}
+
+TEST(Mesh, TriangulateKeepsFaceOrderAndTheUsedVerticesInTheirOrder) {
+  // Fans of triangles, quads and pentagons over 9000 faces (blocks of 4096 are triangulated in
+  // parallel), some with zero area (a repeated corner, three in a line), and vertices no face
+  // uses: the result is one pass's, in face order, with the used vertices in their order.
+  std::mt19937 random(11);
+  PolygonMesh p;
+  for (int i = 0; i < 12000; ++i)
+    p.positions.emplace_back(float(random() % 997), float(random() % 89), float(random() % 991));
+  p.positions.emplace_back(0.f, 0.f, 0.f), p.positions.emplace_back(1.f, 0.f, 0.f);
+  p.positions.emplace_back(2.f, 0.f, 0.f);  // three in a line: 12000..12002
+  std::vector<std::array<int, 3>> expected;
+  size_t degenerate = 0;
+  for (int f = 0; f < 9000; ++f) {
+    const int n = 3 + int(random() % 3);
+    std::vector<int> c;
+    for (int k = 0; k < n; ++k) c.push_back(int(random() % 9000));  // 9000..11999 unused
+    if (f % 97 == 0) c[1] = c[0];
+    if (f % 389 == 0) c = {12000, 12001, 12002};
+    p.face_sizes.push_back(int(c.size()));
+    p.face_indices.insert(p.face_indices.end(), c.begin(), c.end());
+    for (size_t k = 1; k + 1 < c.size(); ++k) {
+      const V3f& a = p.positions[size_t(c[0])];
+      const V3f cross = (p.positions[size_t(c[k])] - a).cross(p.positions[size_t(c[k + 1])] - a);
+      if (cross.length2() > 0 && c[0] != c[k] && c[k] != c[k + 1] && c[0] != c[k + 1])
+        expected.push_back({c[0], c[k], c[k + 1]});
+      else
+        ++degenerate;
+    }
+  }
+  std::vector<int> kept(p.positions.size(), -1);
+  std::vector<V3f> positions;
+  for (const auto& t : expected)
+    for (int v : t) kept[size_t(v)] = 0;
+  for (size_t v = 0; v < kept.size(); ++v)
+    if (kept[v] == 0) kept[v] = int(positions.size()), positions.push_back(p.positions[v]);
+  MeshReport report;
+  const TriangleMesh m = triangulate(p, &report);
+  ASSERT_EQ(m.triangles.size(), expected.size());
+  for (size_t i = 0; i < expected.size(); ++i)
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(m.triangles[i][k], kept[size_t(expected[i][k])]) << i;
+  EXPECT_EQ(m.positions, positions);
+  EXPECT_EQ(report.degenerate_faces_removed, degenerate);
+  EXPECT_EQ(report.unused_vertices_removed, p.positions.size() - positions.size());
+  Box3f box;
+  for (const V3f& v : positions) box.extendBy(v);
+  EXPECT_EQ(m.bounds.min, box.min);
+  EXPECT_EQ(m.bounds.max, box.max);
+  EXPECT_GT(degenerate, 90u);
 }
 
 TEST(Mesh, EdgesPairTheFacesBesideThemAsAMapWould) {

@@ -4,7 +4,6 @@
 #include <libdeflate.h>
 #include <zlib.h>
 
-#include <cstring>
 #include <random>
 #include <vector>
 
@@ -25,8 +24,8 @@ void expect_inflates_to(const std::vector<uint8_t>& stream, const std::vector<ui
   std::vector<uint8_t> back(source.size() + 1);
   unsigned long size = back.size();
   ASSERT_EQ(uncompress(back.data(), &size, stream.data(), stream.size()), Z_OK);
-  ASSERT_EQ(size, source.size());
-  EXPECT_EQ(std::memcmp(back.data(), source.data(), size), 0);
+  back.resize(size);
+  EXPECT_EQ(back, source);
 }
 
 TEST(ZipDeflate, EveryLevelIsAZlibStreamOfTheSameBytes) {
