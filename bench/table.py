@@ -100,6 +100,7 @@ def render(name, scene, args, cache, fresh=False, threads=0):
     for k in FRAME + ["write"]:
         row[k] = f.get(k, 0.0)
     row["diffusion_steps"] = s["frames"][0].get("diffusion_steps", 0)
+    row["deflater"] = s.get("exr_zip_deflater", "zlib")
     row["frame"] = sum(row[k] for k in FRAME)
     row["outside"] = (whole - row["frame"]) / whole
     return row
@@ -314,6 +315,8 @@ def main():
                  f"GiB/s against a copy's {bw['copy_bytes_per_s'] / 2**30:.1f} GiB/s in the same "
                  f"run: {bw['fraction']:.2f} (goal 0.5; bytes counted as bench/diffusion_bench.cpp "
                  f"states).")
+    lines.append(f"- The EXRs' zip blocks deflated by {rows[0]['deflater']} "
+                 f"(src/tsun/output/zip_deflate.h).")
     table = "\n".join(lines)
     stamp = datetime.datetime.now().isoformat(timespec="seconds")
     commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"],
