@@ -98,7 +98,7 @@ set_source_files_properties(src/tsun/brush/hairy_brush.cpp src/tsun/brush/bristl
 target_link_libraries(tsun_core PUBLIC
   fmt::fmt yaml-cpp TBB::tbb Imath::Imath OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO
   tsun_opensubdiv tsun_openmesh TIFF::TIFF TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
-  PkgConfig::LIBDEFLATE ZLIB::ZLIB ${CMAKE_DL_LIBS})
+  PkgConfig::ISAL PkgConfig::LIBDEFLATE ZLIB::ZLIB ${CMAKE_DL_LIBS})
 # libFuzzer's coverage (TSUN_FUZZ, the sanitize preset) only where the fuzzers read input: the
 # parsers and readers. The rasteriser, brush, diffusion and styles stay without its comparison
 # tracing, so the sanitized test suite runs at ASan's speed.

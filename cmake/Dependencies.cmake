@@ -10,11 +10,13 @@ find_package(OpenEXR REQUIRED)
 find_package(nlohmann_json REQUIRED)
 # libtiff (libtiff-dev): only to check TIFF height maps are complete; OIIO reads them.
 find_package(TIFF REQUIRED)
-# The EXR's zip blocks are deflated by libdeflate (libdeflate-dev), zlib's streams (zlib1g-dev)
-# otherwise: src/tsun/output/zip_deflate.h. Debian ships libdeflate with a pkg-config file only.
+# The EXR's zip blocks are deflated by ISA-L (libisal-dev) and libdeflate (libdeflate-dev), the
+# rest by zlib (zlib1g-dev): src/tsun/output/zip_deflate.h. Debian ships ISA-L and libdeflate
+# with pkg-config files only.
 find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)
 # glTF 2.0 cameras and meshes: Debian builds tinygltf as a shared library (README.Debian).
 find_package(TinyGLTF REQUIRED)
 

@@ -8,7 +8,7 @@ packages=(
   libopencolorio-dev opencolorio-tools
   libosd-dev libopenmesh-dev libtbb-dev
   libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libtiff-dev libtinygltf-dev
-  libdeflate-dev zlib1g-dev  # the EXR's zip blocks (src/tsun/output/zip_deflate.h)
+  libisal-dev libdeflate-dev zlib1g-dev  # the EXR's zip blocks (src/tsun/output/zip_deflate.h)
   libgtest-dev libgmock-dev libbenchmark-dev
   fonts-dejavu-core  # labels on the contact sheets (tools/contact-sheet.sh)
   blender python3-numpy  # the DCC tests run Blender headless; its glTF exporter needs numpy

@@ -80,10 +80,10 @@ TEST(Render, SamePixelsForAnyThreadCount) {
               }));
 }
 
-TEST(Render, ZipBlocksByLibdeflateReadBackToTheSamePixels) {
+TEST(Render, ZipBlocksByIsaLAndLibdeflateReadBackToTheSamePixels) {
   // The executable's own compress2 deflates OpenEXR's zip blocks (output/zip_deflate.h): the
-  // stats say so, and every zip level reads back (through libz's inflate) to the pixels of
-  // the same frame written without compression.
+  // stats say so, and zip levels on both of its deflaters (ISA-L's 1-3, libdeflate's 4-9)
+  // read back (through libz's inflate) to the pixels of the frame written without compression.
   auto dir = testing::temp_folder();
   auto render = [&](const std::string& name, const std::string& compression) {
     Result r = run("render " + sample_scene() + " -f 1 -o " + (dir / (name + ".exr")).string() +
@@ -94,7 +94,9 @@ TEST(Render, ZipBlocksByLibdeflateReadBackToTheSamePixels) {
     return nlohmann::json::parse(testing::read_bytes(dir / (name + ".json")));
   };
   const auto stats = render("zip1", "zip:1");
-  EXPECT_EQ(stats["exr_zip_deflater"].get<std::string>().rfind("libdeflate ", 0), 0u) << stats;
+  const std::string deflater = stats["exr_zip_deflater"];
+  EXPECT_EQ(deflater.rfind("ISA-L ", 0), 0u) << deflater;
+  EXPECT_NE(deflater.find("libdeflate "), std::string::npos) << deflater;
   render("zips", "zips"), render("zip9", "zip:9"), render("none", "none");
   const Exr none = read_exr(dir / "none.exr");
   for (const char* name : {"zip1", "zips", "zip9"}) {

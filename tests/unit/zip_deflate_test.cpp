@@ -46,10 +46,10 @@ TEST(ZipDeflate, EveryLevelIsAZlibStreamOfTheSameBytes) {
 }
 
 TEST(ZipDeflate, NoLargerThanZlibsOwnAtLevelOne) {
+  // Levels 1-3 (ISA-L) within 1% of zlib's level 1 on a block like an EXR's; 4-9 (libdeflate)
+  // no larger than it.
   const std::vector<uint8_t> source = block_like_an_exrs(1920 * 13 * 4 * 16, 7);
   std::vector<uint8_t> ours(compressBound(source.size())), zlibs(ours.size());
-  unsigned long our_size = ours.size();
-  ASSERT_EQ(deflate_zlib_stream(ours.data(), &our_size, source.data(), source.size(), 1), Z_OK);
   z_stream s{};
   ASSERT_EQ(deflateInit(&s, 1), Z_OK);
   s.next_in = const_cast<Bytef*>(source.data()), s.avail_in = uInt(source.size());
@@ -57,7 +57,12 @@ TEST(ZipDeflate, NoLargerThanZlibsOwnAtLevelOne) {
   ASSERT_EQ(deflate(&s, Z_FINISH), Z_STREAM_END);
   const unsigned long zlib_size = s.total_out;
   deflateEnd(&s);
-  EXPECT_LE(our_size, zlib_size);
+  for (int level : {1, 3, 4, 9}) {
+    unsigned long our_size = ours.size();
+    ASSERT_EQ(deflate_zlib_stream(ours.data(), &our_size, source.data(), source.size(), level),
+              Z_OK);
+    EXPECT_LE(double(our_size), double(zlib_size) * (level <= 3 ? 1.01 : 1.0)) << level;
+  }
 }
 
 TEST(ZipDeflate, TooLittleRoomAndBadLevelsAreZlibsErrors) {
@@ -75,8 +80,9 @@ TEST(ZipDeflate, TooLittleRoomAndBadLevelsAreZlibsErrors) {
 
 TEST(ZipDeflate, OpenExrsCallsReachItInAProgramThatLinksIt) {
   // The linker exports a program's compress2 when a library it links (OpenEXR) calls one, so
-  // this test program deflates its EXRs by libdeflate as the tsun executable does.
-  EXPECT_EQ(exr_zip_deflater(), std::string("libdeflate ") + LIBDEFLATE_VERSION_STRING);
+  // this test program deflates its EXRs as the tsun executable does.
+  EXPECT_EQ(exr_zip_deflater().rfind("ISA-L ", 0), 0u) << exr_zip_deflater();
+  EXPECT_NE(exr_zip_deflater().find(LIBDEFLATE_VERSION_STRING), std::string::npos);
 }
 
 }  // namespace

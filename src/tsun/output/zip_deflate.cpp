@@ -1,11 +1,14 @@
 #include "tsun/output/zip_deflate.h"
 
 #include <dlfcn.h>
+#include <fmt/format.h>
+#include <isa-l.h>
 #include <libdeflate.h>
 #include <zlib.h>
 
 #include <algorithm>
 #include <climits>
+#include <memory>
 
 namespace tsun {
 namespace {
@@ -42,12 +45,30 @@ int deflate_zlib_stream(uint8_t* dest, unsigned long* dest_size, const uint8_t* 
   if (level == Z_DEFAULT_COMPRESSION) level = 6;
   if (level < 0 || level > 9) return Z_STREAM_ERROR;
   if (level == 0) return zlib_stream(dest, dest_size, source, source_size, level);
+  if (level <= 3 && source_size <= UINT32_MAX) {
+    // ISA-L's level 2, for zlib's quick levels: no larger than zlib's level 1 within 1% on
+    // tsun's frames, and a fifth of libdeflate's time.
+    isal_zstream s;
+    isal_deflate_stateless_init(&s);
+    std::vector<uint8_t> level_buffer(ISAL_DEF_LVL2_DEFAULT);
+    s.level = 2, s.level_buf = level_buffer.data(),
+    s.level_buf_size = uint32_t(level_buffer.size());
+    s.gzip_flag = IGZIP_ZLIB;
+    s.next_in = const_cast<uint8_t*>(source), s.avail_in = uint32_t(source_size);
+    s.next_out = dest, s.avail_out = uint32_t(std::min<unsigned long>(*dest_size, UINT32_MAX));
+    s.end_of_stream = 1, s.flush = NO_FLUSH;
+    if (isal_deflate_stateless(&s) == COMP_OK) {
+      *dest_size = s.total_out;
+      return Z_OK;
+    }
+    // No room for ISA-L's stream: zlib's may still fit (compress2's contract is zlib's).
+    return zlib_stream(dest, dest_size, source, source_size, level);
+  }
   libdeflate_compressor* compressor = libdeflate_alloc_compressor(level);
   if (!compressor) return Z_MEM_ERROR;
   const size_t written =
       libdeflate_zlib_compress(compressor, source, source_size, dest, *dest_size);
   libdeflate_free_compressor(compressor);
-  // No room for libdeflate's stream: zlib's may still fit (compress2's contract is zlib's).
   if (written == 0) return zlib_stream(dest, dest_size, source, source_size, level);
   *dest_size = written;
   return Z_OK;
@@ -55,7 +76,8 @@ int deflate_zlib_stream(uint8_t* dest, unsigned long* dest_size, const uint8_t* 
 
 std::string exr_zip_deflater() {
   if (dlsym(RTLD_DEFAULT, "compress2") == reinterpret_cast<void*>(&compress2))
-    return std::string("libdeflate ") + LIBDEFLATE_VERSION_STRING;
+    return fmt::format("ISA-L {}.{} (levels 1-3), libdeflate {} (4-9)", ISAL_MAJOR_VERSION,
+                       ISAL_MINOR_VERSION, LIBDEFLATE_VERSION_STRING);
   return std::string("zlib ") + zlibVersion();
 }
 
