@@ -50,9 +50,8 @@ int deflate_zlib_stream(uint8_t* dest, unsigned long* dest_size, const uint8_t* 
     // tsun's frames, and a fifth of libdeflate's time.
     isal_zstream s;
     isal_deflate_stateless_init(&s);
-    std::vector<uint8_t> level_buffer(ISAL_DEF_LVL2_DEFAULT);
-    s.level = 2, s.level_buf = level_buffer.data(),
-    s.level_buf_size = uint32_t(level_buffer.size());
+    const std::unique_ptr<uint8_t[]> level_buffer(new uint8_t[ISAL_DEF_LVL2_DEFAULT]);
+    s.level = 2, s.level_buf = level_buffer.get(), s.level_buf_size = ISAL_DEF_LVL2_DEFAULT;
     s.gzip_flag = IGZIP_ZLIB;
     s.next_in = const_cast<uint8_t*>(source), s.avail_in = uint32_t(source_size);
     s.next_out = dest, s.avail_out = uint32_t(std::min<unsigned long>(*dest_size, UINT32_MAX));
