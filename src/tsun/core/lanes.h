@@ -15,6 +15,9 @@
 #define TSUN_AVX2_CLONES
 #endif
 #define TSUN_INLINE inline __attribute__((always_inline))
+// The same for a lambda, written after its parameters: `[&](int i) TSUN_INLINE_LAMBDA { ... }`.
+// (GCC does not inline a lambda called in a hot loop by itself when the loop is large.)
+#define TSUN_INLINE_LAMBDA __attribute__((always_inline))
 
 namespace tsun::lanes {
 

@@ -95,6 +95,25 @@ TSUN_INLINE void store_lanes(float* p, V v) {
   std::memcpy(p, &v, sizeof v);
 }
 
+// p[0 .. n) = 0 by vector stores. A tile's rows are short (32 to 36 floats), and memset's
+// start-up (rep stos) cost more than the stores: a sixth of a tile's step went to it.
+// (The empty asm hides the count from GCC, which would make each loop a memset call again.)
+TSUN_INLINE void zero_floats(float* p, int n) {
+  int i = 0;
+  for (; i + 8 <= n; i += 8) {
+    store_lanes(p + i, f8{});
+    asm("" : "+r"(i));
+  }
+  for (; i + 4 <= n; i += 4) {
+    store_lanes(p + i, lanes::f4{});
+    asm("" : "+r"(i));
+  }
+  for (; i < n; ++i) {
+    p[i] = 0;
+    asm("" : "+r"(i));
+  }
+}
+
 // sum + p[0] + p[1] + ... + p[n - 1], one after another (the order its last bits depend on).
 // Out of line so the running sum stays in a register: inlined into a tile's step, the compiler
 // kept it on the stack, and each add waited on a store and a load (a seventh of the step).
@@ -454,15 +473,11 @@ class InkFlow {
         for (const auto& plane : paper_.pull) prefetch_row(plane.data() + next_row, kLocal);
       }
       // The row's papels outside lanes [m0, m1) send nothing and carry no carbon.
-      auto send_nothing_outside = [&](int m0, int m1) {
-        for (float* plane : f.flow) {
-          std::fill(plane + j0, plane + j0 + m0, 0.0f);
-          std::fill(plane + j0 + m1, plane + j0 + kLocal, 0.0f);
-        }
-        for (float* plane : f.mobile) {
-          std::fill(plane + j0, plane + j0 + m0, 0.0f);
-          std::fill(plane + j0 + m1, plane + j0 + kLocal, 0.0f);
-        }
+      auto send_nothing_outside = [&](int m0, int m1) TSUN_INLINE_LAMBDA {
+        for (float* plane : f.flow)
+          zero_floats(plane + j0, m0), zero_floats(plane + j0 + m1, kLocal - m1);
+        for (float* plane : f.mobile)
+          zero_floats(plane + j0, m0), zero_floats(plane + j0 + m1, kLocal - m1);
       };
       if (y < 0 || y >= H_) {
         send_nothing_outside(0, 0);
@@ -478,11 +493,11 @@ class InkFlow {
       // Only a papel with water can send (free water is what it holds beyond what the paper
       // keeps, which is never negative): the lanes from the first to the last are worked out,
       // the others send nothing, as the work would have found.
-      int first = kLocal, last = 0;
-      for (int m = 0; m < kLocal; ++m)
-        if (water[i0 + size_t(m)] != 0) first = std::min(first, m), last = m;
-      const int m0 = first / lanes::kWidth * lanes::kWidth;
-      const int m1 = std::min(kLocal, (last / lanes::kWidth + 1) * lanes::kWidth);
+      // Four papels at a time: only the first and last lanes of four with water are needed.
+      int m0 = kLocal, m1 = 0;
+      for (int m = 0; m < kLocal; m += lanes::kWidth)
+        if (lanes::any(lanes::load(water + i0 + size_t(m)) != 0))
+          m0 = std::min(m0, m), m1 = m + lanes::kWidth;
       send_nothing_outside(m0, m1);
       // The four factors, per neighbour: eq. 4.4's u(W_c - W_k), and the inertia.
       float g[8][kLocal], in[8][kLocal];
@@ -631,9 +646,9 @@ class InkFlow {
       // full work below would give is known.
       if (dry(water.data() + row - S_ - 1, w + 2) && dry(water.data() + row - 1, w + 2) &&
           dry(water.data() + row + S_ - 1, w + 2)) {
-        std::fill_n(water_next + row, w, 0.0f);
-        std::fill_n(mx_next + row, w, 0.0f);
-        std::fill_n(my_next + row, w, 0.0f);
+        zero_floats(water_next + row, w);
+        zero_floats(mx_next + row, w);
+        zero_floats(my_next + row, w);
         const uint32_t bit = 1u << unsigned(y - y0);
         agree |= bit;
         // A row dry in the last step too already has this carbon in the other buffer (that
@@ -667,7 +682,7 @@ class InkFlow {
       }
       // From the neighbour in direction k, its flow in the opposite direction, (k + 4) % 8,
       // summed in the order of k for every papel.
-      float in[kTile] = {}, mx[kTile] = {}, my[kTile] = {};
+      float in[kTile], mx[kTile], my[kTile];  // every papel's is stored below
       if (w == kTile && whole_rows_) {  // the loop below with its sums in registers, 8 at once
         constexpr int kV = kTile / 8;
         f8 in8[kV] = {}, mx8[kV] = {}, my8[kV] = {};
@@ -686,6 +701,7 @@ class InkFlow {
           store_lanes(in + 8 * j, in8[j]), store_lanes(mx + 8 * j, mx8[j]),
               store_lanes(my + 8 * j, my8[j]);
       } else {
+        zero_floats(in, w), zero_floats(mx, w), zero_floats(my, w);
         for (int k = 0; k < 8; ++k) {
           const float* wk = water.data() + long(row) + offset_[k];
           const float* fk = f.flow[(k + 4) & 7] + long(local_row) + local_offset[k];
@@ -802,7 +818,7 @@ class InkFlow {
     const float* water = water_[cur_].data();
     float* water_next = water_[next].data();
     double tile_water = 0, tile_evaporated = 0;
-    for_rows(t, [&](size_t row, int w) {
+    for_rows(t, [&](size_t row, int w) TSUN_INLINE_LAMBDA {
       for (int x = 0; x < w; ++x) {
         const size_t i = row + size_t(x);
         float wn = water[i];
@@ -812,8 +828,8 @@ class InkFlow {
         water_next[i] = wn;
         tile_water += wn, tile_evaporated += e;
       }
-      std::fill_n(mx_[next].data() + row, w, 0.0f);
-      std::fill_n(my_[next].data() + row, w, 0.0f);
+      zero_floats(mx_[next].data() + row, w);
+      zero_floats(my_[next].data() + row, w);
       traffic_[t].still += uint32_t(w);
       if (synced_[t]) return;
       for (size_t plane = 0; plane < planes.size(); ++plane) {
