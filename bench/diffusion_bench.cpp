@@ -2,10 +2,17 @@
 // diffusion under 2 s on the 2-core machine, and each step moving its data at no less than half
 // the bandwidth of a plain copy of as many bytes (BM_CopySameArrays, in the same run; issue 17
 // counts the bytes honestly: bytes_moved below).
-// Run: build/bin/tsun_bench_diffusion [--benchmark_repetitions=3]
+// Run: build/bin/tsun_bench_diffusion [--benchmark_repetitions=3] [--threads=N]
+// (--threads=1 runs every tile on the calling thread, as cachegrind needs to count the bytes of
+// the whole diffusion: `make bench` does so, bench/table.py's diffusion_cachegrind().)
 #include <benchmark/benchmark.h>
+#include <tbb/global_control.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <memory>
+#include <string_view>
 
 #include "bench_shot.h"
 #include "tsun/render/ink.h"
@@ -26,6 +33,10 @@ namespace {
 // - a papel refilled from the surface: water and surface water read and written, 16 bytes, and
 //   16 more for each carbon plane refilled.
 // Writes are counted once (as the copy's are), though a cache line written is also read first.
+// This is an upper bound: cachegrind, simulating this machine's 32 MiB last-level cache on one
+// thread, finds three quarters of it reaching memory (49.9 B a papel update against 66.7
+// counted, 2026-12-25): some of the rows a step reads are still in the cache from the step
+// before. `make bench` prints both, and the bandwidth with cachegrind's bytes.
 double bytes_moved(const DiffusionStats& s) {
   const double full = double(s.papel_updates - s.still_papel_updates);
   return 64 * full + 20 * double(s.still_papel_updates) + 8 * double(s.carbon_plane_updates) +
@@ -117,4 +128,30 @@ BENCHMARK(BM_MakePaperSheet1080p)->Unit(benchmark::kMillisecond)->UseRealTime();
 }  // namespace
 }  // namespace tsun::bench
 
-BENCHMARK_MAIN();
+// Google Benchmark's own flags, and --threads=N (N > 0) to hold TBB to N threads.
+int main(int argc, char** argv) {
+  std::unique_ptr<tbb::global_control> threads;
+  int kept = 1;
+  for (int i = 1; i < argc; ++i) {
+    constexpr std::string_view kFlag = "--threads=";
+    const std::string_view arg = argv[i];
+    if (arg.substr(0, kFlag.size()) != kFlag) {
+      argv[kept++] = argv[i];
+      continue;
+    }
+    const int n = std::atoi(argv[i] + kFlag.size());
+    if (n < 1) {
+      std::fprintf(stderr, "tsun_bench_diffusion: --threads wants a count of 1 or more, not %s\n",
+                   argv[i] + kFlag.size());
+      return 2;
+    }
+    threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                    size_t(n));
+  }
+  argc = kept;
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

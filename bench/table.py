@@ -7,7 +7,8 @@ seconds per stage (from --stats), the whole command (/usr/bin/time) and peak mem
 fitted growth of each stage against pixels and against triangles, 1 against 2 threads, the
 share of a one-frame task spent outside the frame, Blender Freestyle's outline time on the same
 mesh, camera and resolution, the diffusion's bandwidth against a plain copy
-(build/bin/tsun_bench_diffusion), and what the Cryptomatte mattes add to a frame.
+(build/bin/tsun_bench_diffusion) with its byte count checked by cachegrind (when valgrind is
+installed; not with --quick), and what the Cryptomatte mattes add to a frame.
 
 The table is kept in bench/out/table.md, and every run is appended to bench/out/history.jsonl:
 the `before` column is the previous run's whole-command time for the same case, so a slower
@@ -172,6 +173,64 @@ def diffusion_bandwidth():
             "bytes_per_update": d.get("bytes_per_update")}
 
 
+def last_level_cache():
+    """This machine's last-level cache as cachegrind's --LL wants it: size,ways,line."""
+    base = "/sys/devices/system/cpu/cpu0/cache"
+    best = None
+    for index in sorted(os.listdir(base)) if os.path.isdir(base) else []:
+        d = os.path.join(base, index)
+        try:
+            kind = open(os.path.join(d, "type")).read().strip()
+            level = int(open(os.path.join(d, "level")).read())
+            size = open(os.path.join(d, "size")).read().strip()
+            ways = int(open(os.path.join(d, "ways_of_associativity")).read())
+            line = int(open(os.path.join(d, "coherency_line_size")).read())
+        except (OSError, ValueError):
+            continue
+        if kind == "Instruction" or (best and best[0] >= level):
+            continue
+        factor = {"K": 1024, "M": 1024 * 1024}.get(size[-1], 1)
+        best = (level, int(size.rstrip("KM")) * factor, ways, line)
+    return f"{best[1]},{best[2]},{best[3]}" if best else None
+
+
+def diffusion_cachegrind():
+    """The bytes that reach main memory in the diffusion benchmark, as cachegrind simulates this
+    machine's last-level cache: its misses (reads, and writes, which allocate a line) times the
+    line, on one thread so every tile runs where the collection is on. None without valgrind."""
+    ll = last_level_cache()
+    if not shutil.which("valgrind") or not ll:
+        return None
+    work = tempfile.mkdtemp(prefix="tsun-bench-")
+    try:
+        out = os.path.join(work, "callgrind.out")
+        r = subprocess.run(["valgrind", "--tool=callgrind", "--cache-sim=yes", f"--LL={ll}",
+                            "--toggle-collect=tsun::diffuse*", f"--callgrind-out-file={out}",
+                            os.path.join(ROOT, "build", "bin", "tsun_bench_diffusion"),
+                            "--threads=1", "--benchmark_filter=BM_DiffuseSampleFrame1080p",
+                            "--benchmark_min_time=0.01", "--benchmark_format=json"],
+                           capture_output=True, text=True)
+        if r.returncode != 0:
+            print(f"bench/table.py: cachegrind's run failed (exit {r.returncode}):\n"
+                  f"{r.stderr[-2000:]}")
+            return None
+        bench = json.loads(r.stdout)["benchmarks"][0]
+        events = totals = None
+        for line in open(out):
+            if line.startswith("events:"):
+                events = line.split()[1:]
+            elif line.startswith("totals:"):
+                totals = [int(v) for v in line.split()[1:]]
+    finally:
+        shutil.rmtree(work)
+    misses = dict(zip(events, totals))
+    line = int(ll.split(",")[2])
+    updates = bench["papel_updates"] * bench["iterations"]
+    return {"ll": ll, "measured_bytes_per_update":
+            (misses["DLmr"] + misses["DLmw"]) * line / updates,
+            "counted_bytes_per_update": bench["bytes_per_update"]}
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true")
@@ -247,6 +306,8 @@ def main():
 
     fs = None if a.no_freestyle else freestyle()
     bw = diffusion_bandwidth()
+    # A few minutes under valgrind: not with --quick.
+    cg = None if a.quick else diffusion_cachegrind()
 
     history = os.path.join(OUT, "history.jsonl")
     before = {}
@@ -315,6 +376,14 @@ def main():
                  f"GiB/s against a copy's {bw['copy_bytes_per_s'] / 2**30:.1f} GiB/s in the same "
                  f"run: {bw['fraction']:.2f} (goal 0.5; bytes counted as bench/diffusion_bench.cpp "
                  f"states).")
+    if cg:
+        mib = int(cg["ll"].split(",")[0]) / 2**20
+        lines.append(f"- The diffusion's bytes checked by cachegrind ({mib:.0f} MiB last-level "
+                     f"cache, one thread): {cg['measured_bytes_per_update']:.1f} B a papel update "
+                     f"reach memory against the {cg['counted_bytes_per_update']:.1f} counted; "
+                     f"with cachegrind's bytes the diffusion is "
+                     f"{bw['fraction'] * cg['measured_bytes_per_update'] / cg['counted_bytes_per_update']:.2f}"
+                     f" of a copy's bandwidth.")
     lines.append(f"- The EXRs' zip blocks deflated by {rows[0]['deflater']} "
                  f"(src/tsun/output/zip_deflate.h).")
     table = "\n".join(lines)
@@ -326,7 +395,7 @@ def main():
     open(os.path.join(OUT, "table.md"), "w").write(text)
     with open(history, "a") as h:
         h.write(json.dumps({"time": stamp, "commit": commit, "rows": rows, "prepare": prep,
-                            "freestyle": fs, "diffusion": bw}) + "\n")
+                            "freestyle": fs, "diffusion": bw, "cachegrind": cg}) + "\n")
     print(f"(kept in {os.path.relpath(os.path.join(OUT, 'table.md'), ROOT)} and "
           f"{os.path.relpath(history, ROOT)})")
 
