@@ -79,5 +79,30 @@ TEST(HugePages, ZeroedBuffersReadZeroAndGridsKeepTheirFill) {
   }
 }
 
+TEST(HugePages, FaultingInParallelWritesOnlyEachPagesFirstByteInTheRange) {
+  // 3 MiB and a ragged start and end inside a 5 MiB block of 0xab: every 4 KiB page the range
+  // touches reads zero at its first byte in the range, and no other byte changes.
+  std::vector<unsigned char> block(size_t(5) << 20, 0xab);
+  const size_t from = 4096 * 7 + 123, bytes = (size_t(3) << 20) + 77;
+  fault_in_parallel(block.data() + from, bytes);
+  size_t zeros = 0, wrong = 0;
+  for (size_t i = 0; i < block.size(); ++i) {
+    const uintptr_t address = uintptr_t(block.data() + i);
+    const bool in_range = i >= from && i < from + bytes;
+    const bool first_of_page = in_range && (i == from || address % 4096 == 0);
+    if (first_of_page) {
+      zeros += block[i] == 0;
+    } else {
+      wrong += block[i] != 0xab;
+    }
+  }
+  const size_t pages = (uintptr_t(block.data() + from + bytes - 1) / 4096) -
+                       (uintptr_t(block.data() + from) / 4096) + 1;
+  EXPECT_EQ(zeros, pages);
+  EXPECT_EQ(wrong, 0u);
+  fault_in_parallel(block.data(), 0);  // nothing to touch
+  EXPECT_EQ(block[0], 0xab);
+}
+
 }  // namespace
 }  // namespace tsun

@@ -65,23 +65,24 @@ TEST(Mesh, GridWithHolesMakesTheMeshOfOnePassInRowOrder) {
 }
 
 TEST(Mesh, TriangulateKeepsFaceOrderAndTheUsedVerticesInTheirOrder) {
-  // Fans of triangles, quads and pentagons over 9000 faces (blocks of 4096 are triangulated in
-  // parallel), some with zero area (a repeated corner, three in a line), and vertices no face
-  // uses: the result is one pass's, in face order, with the used vertices in their order.
+  // Fans of triangles, quads and pentagons over 90000 faces, some with zero area (a repeated
+  // corner, three in a line), and vertices no face uses: the result is one pass's, in face
+  // order, with the used vertices in their order (numbered by blocks of 65536 in parallel:
+  // three blocks here), and the normals and bounds as one pass works them out.
   std::mt19937 random(11);
   PolygonMesh p;
-  for (int i = 0; i < 12000; ++i)
+  for (int i = 0; i < 150000; ++i)
     p.positions.emplace_back(float(random() % 997), float(random() % 89), float(random() % 991));
   p.positions.emplace_back(0.f, 0.f, 0.f), p.positions.emplace_back(1.f, 0.f, 0.f);
-  p.positions.emplace_back(2.f, 0.f, 0.f);  // three in a line: 12000..12002
+  p.positions.emplace_back(2.f, 0.f, 0.f);  // three in a line: 150000..150002
   std::vector<std::array<int, 3>> expected;
   size_t degenerate = 0;
-  for (int f = 0; f < 9000; ++f) {
+  for (int f = 0; f < 90000; ++f) {
     const int n = 3 + int(random() % 3);
     std::vector<int> c;
-    for (int k = 0; k < n; ++k) c.push_back(int(random() % 9000));  // 9000..11999 unused
+    for (int k = 0; k < n; ++k) c.push_back(int(random() % 140000));  // 140000.. unused
     if (f % 97 == 0) c[1] = c[0];
-    if (f % 389 == 0) c = {12000, 12001, 12002};
+    if (f % 389 == 0) c = {150000, 150001, 150002};
     p.face_sizes.push_back(int(c.size()));
     p.face_indices.insert(p.face_indices.end(), c.begin(), c.end());
     for (size_t k = 1; k + 1 < c.size(); ++k) {
@@ -111,7 +112,22 @@ TEST(Mesh, TriangulateKeepsFaceOrderAndTheUsedVerticesInTheirOrder) {
   for (const V3f& v : positions) box.extendBy(v);
   EXPECT_EQ(m.bounds.min, box.min);
   EXPECT_EQ(m.bounds.max, box.max);
-  EXPECT_GT(degenerate, 90u);
+  std::vector<V3d> sum(positions.size(), V3d(0, 0, 0));
+  for (size_t i = 0; i < m.triangles.size(); ++i) {
+    const auto& t = m.triangles[i];
+    const V3f c = (positions[size_t(t[1])] - positions[size_t(t[0])])
+                      .cross(positions[size_t(t[2])] - positions[size_t(t[0])]);
+    ASSERT_EQ(m.face_normals[i], c.normalized()) << i;
+    const V3d cd = to_d(positions[size_t(t[1])] - positions[size_t(t[0])])
+                       .cross(to_d(positions[size_t(t[2])] - positions[size_t(t[0])]));
+    for (int v : t) sum[size_t(v)] += cd;
+  }
+  ASSERT_EQ(m.vertex_normals.size(), positions.size());
+  for (size_t v = 0; v < sum.size(); ++v) {
+    const V3d n = sum[v].length2() > 0 ? sum[v].normalized() : V3d(0, 1, 0);
+    ASSERT_EQ(m.vertex_normals[v], V3f(float(n.x), float(n.y), float(n.z))) << v;
+  }
+  EXPECT_GT(degenerate, 900u);
 }
 
 TEST(Mesh, EdgesPairTheFacesBesideThemAsAMapWould) {

@@ -2,6 +2,7 @@
 
 #include <malloc.h>
 #include <sys/mman.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -77,6 +78,27 @@ void release_zeroed(void* p, size_t bytes) noexcept {
     std::free(p);
   else
     munmap(p, mapped_size(bytes));
+}
+
+}  // namespace tsun
+
+namespace tsun {
+
+void fault_in_parallel(void* p, size_t bytes) {
+  constexpr size_t kPage = 4096;
+  if (bytes == 0) return;
+  char* const base = static_cast<char*>(p);
+  const uintptr_t first = uintptr_t(base) & ~uintptr_t(kPage - 1);
+  const size_t pages = (uintptr_t(base) + bytes - 1 - first) / kPage + 1;
+  // Chunks of 2 MiB: a huge page is faulted (and zeroed) whole by its first touch.
+  constexpr size_t kChunk = kHugePage / kPage;
+  tbb::parallel_for(size_t(0), (pages + kChunk - 1) / kChunk, [&](size_t c) {
+    for (size_t i = c * kChunk; i < std::min(pages, (c + 1) * kChunk); ++i) {
+      // The page's first byte inside the range (the first page may start before it).
+      char* q = std::max(base, reinterpret_cast<char*>(first + i * kPage));
+      *static_cast<volatile char*>(q) = 0;
+    }
+  });
 }
 
 }  // namespace tsun

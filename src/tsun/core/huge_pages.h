@@ -28,6 +28,12 @@ bool huge_page_advice_built_in();
 void* allocate_zeroed(size_t bytes);
 void release_zeroed(void* p, size_t bytes) noexcept;
 
+// Faults in the pages of [p, p + bytes) on every thread, a touch a page, before a serial loop
+// fills them: the kernel's zeroing of fresh pages (most of what a fresh page costs on this
+// virtual machine) is then shared between the cores, where the loop would pay it on one. The
+// bytes must hold nothing yet: each page's first byte is written as zero.
+void fault_in_parallel(void* p, size_t bytes);
+
 // An allocator for buffers that must start as zeros (a float or int plane): a vector's
 // resize(n) leaves the memory as allocate_zeroed() gave it instead of writing zeros over it, so
 // a large buffer's pages are only faulted in, by the thread that first uses each, and pages

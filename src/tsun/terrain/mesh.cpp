@@ -15,10 +15,16 @@ bool PolygonMesh::all_quads() const {
 }
 
 TriangleMesh triangulate(const PolygonMesh& mesh, MeshReport* report) {
+  // Serial where the order is the result (the triangles, the vertices kept, the normals' sums),
+  // parallel elsewhere; the serial loops' fresh pages are faulted in on every thread first
+  // (fault_in_parallel): at 32 M triangles they were most of this function's time.
   TriangleMesh out;
   size_t degenerate = 0;
   size_t offset = 0;
-  out.triangles.reserve(mesh.face_sizes.size() * 2);
+  size_t most = 0;  // triangles, before the degenerate ones are dropped
+  for (int n : mesh.face_sizes) most += size_t(std::max(n - 2, 0));
+  out.triangles.reserve(most);
+  fault_in_parallel(out.triangles.data(), most * sizeof(out.triangles[0]));
   for (int n : mesh.face_sizes) {
     const int* f = mesh.face_indices.data() + offset;
     offset += n;
@@ -34,21 +40,37 @@ TriangleMesh triangulate(const PolygonMesh& mesh, MeshReport* report) {
       out.triangles.push_back(t);
     }
   }
-  // Keep only the vertices the triangles use, in their original order.
-  std::vector<int> remap(mesh.positions.size(), -1);
-  out.positions.reserve(mesh.positions.size());  // at most all of them
+  // Keep only the vertices the triangles use, in their original order: marked, then numbered
+  // by blocks (each block's count, then its place after the blocks before it).
+  const size_t vertices = mesh.positions.size();
+  ZeroPagesVector<int> remap(vertices);  // 1 where used, then the new index
+  fault_in_parallel(remap.data(), vertices * sizeof(int));
   for (const auto& t : out.triangles)
-    for (int v : t) remap[v] = 0;
-  for (size_t i = 0; i < remap.size(); ++i)
-    if (remap[i] == 0) {
-      remap[i] = int(out.positions.size());
-      out.positions.push_back(mesh.positions[i]);
-    }
-  for (auto& t : out.triangles)
-    for (int& v : t) v = remap[v];
+    for (int v : t) remap[size_t(v)] = 1;
+  constexpr size_t kBlock = 1 << 16;
+  const size_t blocks = (vertices + kBlock - 1) / kBlock;
+  std::vector<size_t> block_start(blocks + 1, 0);
+  tbb::parallel_for(size_t(0), blocks, [&](size_t b) {
+    size_t used = 0;
+    for (size_t i = b * kBlock; i < std::min(vertices, (b + 1) * kBlock); ++i) used += remap[i];
+    block_start[b + 1] = used;
+  });
+  for (size_t b = 0; b < blocks; ++b) block_start[b + 1] += block_start[b];
+  out.positions.resize(block_start[blocks]);
+  tbb::parallel_for(size_t(0), blocks, [&](size_t b) {
+    size_t next = block_start[b];
+    for (size_t i = b * kBlock; i < std::min(vertices, (b + 1) * kBlock); ++i)
+      if (remap[i]) {
+        remap[i] = int(next);
+        out.positions[next++] = mesh.positions[i];
+      }
+  });
+  tbb::parallel_for(size_t(0), out.triangles.size(), [&](size_t i) {
+    for (int& v : out.triangles[i]) v = remap[size_t(v)];
+  });
   if (report) {
     report->degenerate_faces_removed += degenerate;
-    report->unused_vertices_removed += mesh.positions.size() - out.positions.size();
+    report->unused_vertices_removed += vertices - out.positions.size();
   }
 
   out.face_normals.resize(out.triangles.size());
@@ -59,19 +81,27 @@ TriangleMesh triangulate(const PolygonMesh& mesh, MeshReport* report) {
     out.face_normals[i] = c.normalized();
   });
   // Area-weighted vertex normals, summed in face order so the result never depends on threads.
-  ZeroPagesVector<V3d> sum(out.positions.size());  // zeros, their pages faulted in as summed
+  ZeroPagesVector<V3d> sum(out.positions.size());
+  fault_in_parallel(sum.data(), sum.size() * sizeof(V3d));
   for (const auto& t : out.triangles) {
     V3d c = to_d(out.positions[t[1]] - out.positions[t[0]])
                 .cross(to_d(out.positions[t[2]] - out.positions[t[0]]));
     for (int v : t) sum[v] += c;
   }
   out.vertex_normals.resize(out.positions.size());
-  for (size_t i = 0; i < sum.size(); ++i) {
+  tbb::parallel_for(size_t(0), sum.size(), [&](size_t i) {
     V3d n = sum[i].length2() > 0 ? sum[i].normalized() : V3d(0, 1, 0);
     out.vertex_normals[i] = V3f(float(n.x), float(n.y), float(n.z));
-  }
+  });
+  // The bounds by blocks (a minimum and a maximum are the same in any order).
+  std::vector<Box3f> block_bounds((out.positions.size() + kBlock - 1) / kBlock);
+  tbb::parallel_for(size_t(0), block_bounds.size(), [&](size_t b) {
+    block_bounds[b].makeEmpty();
+    for (size_t i = b * kBlock; i < std::min(out.positions.size(), (b + 1) * kBlock); ++i)
+      block_bounds[b].extendBy(out.positions[i]);
+  });
   out.bounds.makeEmpty();
-  for (const V3f& p : out.positions) out.bounds.extendBy(p);
+  for (const Box3f& b : block_bounds) out.bounds.extendBy(b);
   return out;
 }
 
@@ -92,7 +122,8 @@ MeshEdges build_edges(const TriangleMesh& mesh) {
       return other != o.other ? other < o.other : face < o.face;
     }
   };
-  ZeroPagesVector<Half> halves(bucket_start[vertices]);  // each written once below
+  ZeroPagesVector<Half> halves(bucket_start[vertices]);            // each written once below
+  fault_in_parallel(halves.data(), halves.size() * sizeof(Half));  // before the serial fill
   {
     std::vector<uint32_t> fill(bucket_start.begin(), bucket_start.end() - 1);
     for (size_t f = 0; f < mesh.triangles.size(); ++f) {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <utility>
 
 #include "tsun/scene/scene.h"
 #include "tsun/terrain/subdivision.h"
@@ -22,10 +23,14 @@ Terrain load_terrain(const TerrainReaderRegistry& readers, const TerrainSettings
   t.source = read_terrain(readers, settings, log);
   t.seconds.read = lap();
   PolygonMesh refined;
-  try {
-    refined = subdivide(t.source.mesh, settings);
-  } catch (const InputError& e) {
-    throw InputError(settings.source_location, fmt::format("{}: {}", settings.source, e.what()));
+  if (settings.subdivision_level == 0) {
+    refined = std::move(t.source.mesh);  // as read: a copy was 0.6 s of a 4000x4000 DEM's load
+  } else {
+    try {
+      refined = subdivide(t.source.mesh, settings);
+    } catch (const InputError& e) {
+      throw InputError(settings.source_location, fmt::format("{}: {}", settings.source, e.what()));
+    }
   }
   t.seconds.subdivide = lap();
   MeshReport report;
