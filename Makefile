@@ -50,11 +50,12 @@ install: build
 
 # One table of the whole command, stage by stage, at three sizes and three subdivision levels,
 # with 1 against 2 threads, Blender Freestyle's outlines (installs Blender) and the diffusion's
-# bandwidth against a copy; kept in bench/out/table.md and bench/out/history.jsonl. About ten
-# minutes; BENCH_ARGS=--quick skips 4K and level 2. The stage benchmarks run alone too:
+# bandwidth against a copy, its byte count checked by cachegrind (installs valgrind); kept in
+# bench/out/table.md and bench/out/history.jsonl. About fifteen minutes; BENCH_ARGS=--quick
+# skips 4K, level 2 and cachegrind. The stage benchmarks run alone too:
 # build/bin/tsun_bench_{brush,diffusion,outline,painting,prepare}, bench/freestyle/compare.sh.
 bench: build
-	@tools/install-deps.sh blender time  # /usr/bin/time gives the whole command and its peak memory
+	@tools/install-deps.sh blender time valgrind  # /usr/bin/time: the whole command and its peak memory
 	bench/table.py $(BENCH_ARGS)
 
 # The Blender add-on as a zip Blender installs (Edit > Preferences > Add-ons > Install...).
