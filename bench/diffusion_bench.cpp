@@ -8,6 +8,7 @@
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -34,9 +35,9 @@ namespace {
 //   16 more for each carbon plane refilled.
 // Writes are counted once (as the copy's are), though a cache line written is also read first.
 // This is an upper bound: cachegrind, simulating this machine's 32 MiB last-level cache on one
-// thread, finds three quarters of it reaching memory (49.9 B a papel update against 66.7
-// counted, 2026-12-25): some of the rows a step reads are still in the cache from the step
-// before. `make bench` prints both, and the bandwidth with cachegrind's bytes.
+// thread, finds two thirds of it reaching memory (36.6 B a papel update against 56.3 counted,
+// 2026-12-25): some of the rows a step reads are still in the cache from the step before.
+// `make bench` prints both, and the bandwidth with cachegrind's bytes.
 double bytes_moved(const DiffusionStats& s) {
   const double full = double(s.papel_updates - s.still_papel_updates);
   return 64 * full + 20 * double(s.still_papel_updates) + 8 * double(s.carbon_plane_updates) +
@@ -50,11 +51,22 @@ struct Frame {
     const Scene& scene = shot.scene;
     const ViewCamera camera = shot.shot.camera(1);
     ViewBuffers view = trace_view(shot.terrain.mesh, camera);
-    shade_view(view, camera, shot.shot.shading(view, camera));
+    const Shading shading = shot.shot.shading(view, camera);
+    shade_view(view, camera, shading);
+    // The strokes as render_frame() makes them (frame.cpp): with the light and fog, the
+    // diffusion's steps and each style's delay, so the deposits are the render's.
+    const DiffusionSettings diffusion = scene.paper.diffusion_settings();
     std::vector<Stroke> strokes;
     for (size_t i = 0; i < shot.shot.styles().size(); ++i) {
-      FrameView fv{shot.terrain, camera, view, scene.seed, 1, int(i), shot.shot.styles()[i].brush};
-      for (Stroke& s : shot.shot.styles()[i].style->strokes(fv)) strokes.push_back(std::move(s));
+      FrameView fv{
+          shot.terrain,        camera,  view, scene.seed, 1, int(i), shot.shot.styles()[i].brush,
+          shot.shot.surface(), &shading};
+      const int delay = diffusion.style_delay * int(i);
+      fv.diffusion_steps = std::max(0, diffusion.max_steps - delay);
+      for (Stroke& s : shot.shot.styles()[i].style->strokes(fv)) {
+        s.start += uint32_t(delay);
+        strokes.push_back(std::move(s));
+      }
     }
     paint_strokes(strokes, scene.seed, scene.render.width, scene.render.height,
                   scene.paper.diffusion_settings().segment_pixels, deposits);
