@@ -80,10 +80,6 @@ void release_zeroed(void* p, size_t bytes) noexcept {
     munmap(p, mapped_size(bytes));
 }
 
-}  // namespace tsun
-
-namespace tsun {
-
 void fault_in_parallel(void* p, size_t bytes) {
   constexpr size_t kPage = 4096;
   if (bytes == 0) return;
