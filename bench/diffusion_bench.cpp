@@ -8,7 +8,6 @@
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
-#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -53,21 +52,11 @@ struct Frame {
     ViewBuffers view = trace_view(shot.terrain.mesh, camera);
     const Shading shading = shot.shot.shading(view, camera);
     shade_view(view, camera, shading);
-    // The strokes as render_frame() makes them (frame.cpp): with the light and fog, the
-    // diffusion's steps and each style's delay, so the deposits are the render's.
-    const DiffusionSettings diffusion = scene.paper.diffusion_settings();
+    // The strokes as render_frame() makes them, so the deposits are the render's.
     std::vector<Stroke> strokes;
-    for (size_t i = 0; i < shot.shot.styles().size(); ++i) {
-      FrameView fv{
-          shot.terrain,        camera,  view, scene.seed, 1, int(i), shot.shot.styles()[i].brush,
-          shot.shot.surface(), &shading};
-      const int delay = diffusion.style_delay * int(i);
-      fv.diffusion_steps = std::max(0, diffusion.max_steps - delay);
-      for (Stroke& s : shot.shot.styles()[i].style->strokes(fv)) {
-        s.start += uint32_t(delay);
-        strokes.push_back(std::move(s));
-      }
-    }
+    for (std::vector<Stroke>& style :
+         style_strokes(shot.shot, camera, view, shading, shot.shot.surface(), 1))
+      for (Stroke& s : style) strokes.push_back(std::move(s));
     paint_strokes(strokes, scene.seed, scene.render.width, scene.render.height,
                   scene.paper.diffusion_settings().segment_pixels, deposits);
   }

@@ -212,6 +212,25 @@ Shading Shot::shading(const ViewBuffers& view, const ViewCamera& camera) const {
   return s;
 }
 
+std::vector<std::vector<Stroke>> style_strokes(const Shot& shot, const ViewCamera& camera,
+                                               const ViewBuffers& view, const Shading& shading,
+                                               const SurfaceAnalysis* surface, int frame) {
+  const Scene& scene = shot.scene();
+  const DiffusionSettings diffusion = scene.paper.diffusion_settings();
+  const uint32_t style_delay = uint32_t(diffusion.style_delay);
+  // The styles side by side: each reads only the frame's views (see Style::strokes).
+  std::vector<std::vector<Stroke>> by_style(shot.styles().size());
+  tbb::parallel_for(size_t(0), by_style.size(), [&](size_t i) {
+    FrameView fv{shot.terrain(),         camera,  view,    scene.seed, frame, int(i),
+                 shot.styles()[i].brush, surface, &shading};
+    const uint32_t delay = style_delay * uint32_t(i);
+    if (diffusion.enabled) fv.diffusion_steps = std::max(0, diffusion.max_steps - int(delay));
+    by_style[i] = shot.styles()[i].style->strokes(fv);
+    for (Stroke& st : by_style[i]) st.start += delay;
+  });
+  return by_style;
+}
+
 RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
                            const StageCallback& on_stage, PlanesAhead* ahead) {
   const Scene& scene = shot.scene();
@@ -228,31 +247,17 @@ RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
   std::vector<std::string> layers;
   for (const ShotStyle& s : shot.styles()) layers.push_back(s.info->layer);
   std::vector<Stroke> strokes;
-  const DiffusionSettings diffusion = scene.paper.diffusion_settings();
-  const uint32_t style_delay = uint32_t(diffusion.style_delay);
-  // The styles side by side (each reads only the frame's views; see Style::strokes), their
-  // strokes then joined in the scene's order.
-  std::vector<std::vector<Stroke>> by_style(shot.styles().size());
   // On the first frame the analysis may still be on its way from its cache (main.cpp): the
   // view above did not need it, the strokes wait here, and the wait is not the strokes' time.
   const SurfaceAnalysis* surface = shot.surface();
   if (surface) timer.aside("surface_wait");
-  tbb::parallel_for(size_t(0), by_style.size(), [&](size_t i) {
-    FrameView fv{shot.terrain(),         camera,  view,    scene.seed, frame, int(i),
-                 shot.styles()[i].brush, surface, &shading};
-    if (diffusion.enabled)
-      fv.diffusion_steps = std::max(0, diffusion.max_steps - int(style_delay * uint32_t(i)));
-    by_style[i] = shot.styles()[i].style->strokes(fv);
-  });
+  std::vector<std::vector<Stroke>> by_style =
+      style_strokes(shot, camera, view, shading, surface, frame);
   for (size_t i = 0; i < shot.styles().size(); ++i) {
     std::vector<Stroke>& s = by_style[i];
     stats.strokes[shot.styles()[i].info->name] = int(s.size());
     stats.stroke_sizes[shot.styles()[i].info->name] = stroke_sizes(s);
-    const uint32_t delay = style_delay * uint32_t(i);
-    for (Stroke& st : s) {
-      st.start += delay;
-      strokes.push_back(std::move(st));
-    }
+    for (Stroke& st : s) strokes.push_back(std::move(st));
   }
   timer.done("strokes");
 

@@ -109,6 +109,13 @@ struct RenderedFrame {
 // Callback after each stage, with the fraction of the frame done, for progress reports.
 using StageCallback = std::function<void(double fraction_done)>;
 
+// Each style's strokes of a frame, in the scene's order of styles, as render_frame() paints
+// them: each style given the light and fog, the surface analysis and the diffusion steps left
+// after its style_delay, and its strokes starting that delay later. The styles run side by side.
+std::vector<std::vector<Stroke>> style_strokes(const Shot& shot, const ViewCamera& camera,
+                                               const ViewBuffers& view, const Shading& shading,
+                                               const SurfaceAnalysis* surface, int frame);
+
 // `ahead`: the diffusion's planes, made for the scene's frame size before (PlanesAhead).
 RenderedFrame render_frame(const Shot& shot, int frame, FrameStats& stats,
                            const StageCallback& on_stage = {}, PlanesAhead* ahead = nullptr);
