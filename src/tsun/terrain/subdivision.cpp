@@ -41,7 +41,7 @@ double predict_subdivision_bytes(const PolygonMesh& mesh, int level) {
   return total_faces * 120.0 + last_faces * (12.0 + 2 * 24.0 + 24.0);
 }
 
-PolygonMesh subdivide(const PolygonMesh& mesh, const TerrainSettings& settings) {
+PolygonMesh subdivide(PolygonMesh mesh, const TerrainSettings& settings) {
   const int level = settings.subdivision_level;
   if (level == 0) return mesh;
   double mb = predict_subdivision_bytes(mesh, level) / (1024.0 * 1024.0);

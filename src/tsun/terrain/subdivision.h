@@ -11,8 +11,9 @@ struct TerrainSettings;
 // the positions and the triangles made from the last one).
 double predict_subdivision_bytes(const PolygonMesh& mesh, int level);
 
-// Refines to settings.subdivision_level (0: returns the mesh as it is). Throws InputError when
-// the prediction passes settings.subdivision_max_memory_mb or the scheme does not fit the mesh.
-PolygonMesh subdivide(const PolygonMesh& mesh, const TerrainSettings& settings);
+// Refines to settings.subdivision_level (0: returns the mesh as it is, moved rather than copied
+// when the caller moves it in). Throws InputError when the prediction passes
+// settings.subdivision_max_memory_mb or the scheme does not fit the mesh.
+PolygonMesh subdivide(PolygonMesh mesh, const TerrainSettings& settings);
 
 }  // namespace tsun

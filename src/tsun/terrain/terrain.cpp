@@ -23,14 +23,12 @@ Terrain load_terrain(const TerrainReaderRegistry& readers, const TerrainSettings
   t.source = read_terrain(readers, settings, log);
   t.seconds.read = lap();
   PolygonMesh refined;
-  if (settings.subdivision_level == 0) {
-    refined = std::move(t.source.mesh);  // as read: a copy was 0.6 s of a 4000x4000 DEM's load
-  } else {
-    try {
-      refined = subdivide(t.source.mesh, settings);
-    } catch (const InputError& e) {
-      throw InputError(settings.source_location, fmt::format("{}: {}", settings.source, e.what()));
-    }
+  try {
+    // Moved in: at level 0 the mesh as read is the result (a copy was 0.6 s of a 4000x4000
+    // DEM's load), and the frames use the refined triangles only.
+    refined = subdivide(std::move(t.source.mesh), settings);
+  } catch (const InputError& e) {
+    throw InputError(settings.source_location, fmt::format("{}: {}", settings.source, e.what()));
   }
   t.seconds.subdivide = lap();
   MeshReport report;
@@ -40,7 +38,6 @@ Terrain load_terrain(const TerrainReaderRegistry& readers, const TerrainSettings
   if (report.degenerate_faces_removed)
     log.warning(fmt::format("{}: removed {} zero-area triangles", settings.source,
                             report.degenerate_faces_removed));
-  t.source.mesh = PolygonMesh();  // the refined triangles are what frames use
   t.edges = build_edges(t.mesh);
   t.seconds.mesh = lap();
   return t;
