@@ -49,6 +49,7 @@ add_library(tsun_core STATIC
   src/tsun/terrain/registry.cpp
   src/tsun/terrain/subdivision.cpp
   src/tsun/terrain/terrain.cpp
+  src/tsun/terrain/terrain_cache.cpp
   src/tsun/surface/topology.cpp
   src/tsun/surface/analysis.cpp
   src/tsun/surface/surface_cache.cpp

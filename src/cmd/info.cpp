@@ -18,16 +18,16 @@
 #include "tsun/surface/surface_cache.h"
 #include "tsun/terrain/registry.h"
 #include "tsun/terrain/terrain.h"
+#include "tsun/terrain/terrain_cache.h"
 #include "tsun/view/shadow_cache.h"
 
 namespace tsun {
 namespace {
 
-void print_terrain(const TerrainSettings& settings, const TerrainReaderRegistry& readers) {
-  Log log([](Log::Level, const std::string& m) { fmt::print(stderr, "tsun: warning: {}\n", m); });
-  Terrain t = load_terrain(readers, settings, log);
+// A terrain as loaded or as its cache holds it; `label` says which file it came from.
+void print_terrain_mesh(const Terrain& t, const std::string& label) {
   const Box3f& b = t.mesh.bounds;
-  fmt::print("terrain   {}\n", settings.source);
+  fmt::print("terrain   {}\n", label);
   fmt::print("format    {}\n", t.source.format);
   if (t.source.grid_columns)
     fmt::print("grid      {} x {} samples, cell {} m, {} no-data samples\n", t.source.grid_columns,
@@ -39,6 +39,11 @@ void print_terrain(const TerrainSettings& settings, const TerrainReaderRegistry&
   fmt::print("bounds    x {:.6g}..{:.6g}  y {:.6g}..{:.6g}  z {:.6g}..{:.6g} (m)\n", b.min.x,
              b.max.x, b.min.y, b.max.y, b.min.z, b.max.z);
   fmt::print("heights   {:.6g}..{:.6g} m (relief {:.6g} m)\n", b.min.y, b.max.y, b.max.y - b.min.y);
+}
+
+void print_terrain(const TerrainSettings& settings, const TerrainReaderRegistry& readers) {
+  Log log([](Log::Level, const std::string& m) { fmt::print(stderr, "tsun: warning: {}\n", m); });
+  print_terrain_mesh(load_terrain(readers, settings, log), settings.source);
 }
 
 void print_exr(const std::string& path) {
@@ -138,6 +143,16 @@ int run_info(const std::string& path) {
     fmt::print("cells       {} x {}, {:.4g} apart\n", r.map->depths().width(),
                r.map->depths().height(), f.cell);
     fmt::print("light from  ({:.3f}, {:.3f}, {:.3f})\n", f.towards.x, f.towards.y, f.towards.z);
+    return 0;
+  }
+  if (ext == ".tmesh") {
+    const uint64_t key = terrain_cache_file_key(path);
+    if (key == 0) throw InputError({path, 0, 0}, "not a tsun terrain cache");
+    const TerrainCacheRead r = read_terrain_cache(path, key);
+    if (r.state != CacheState::Valid)
+      throw InputError({path, 0, 0}, fmt::format("not a usable terrain cache: {}", r.why));
+    print_terrain_mesh(*r.terrain, fmt::format("{} (checksum good, key {:016x})", path, key));
+    for (const std::string& w : r.warnings) fmt::print("warned    {}\n", w);
     return 0;
   }
   if (ext == ".exr") {

@@ -41,6 +41,7 @@
 #include "tsun/surface/analysis.h"
 #include "tsun/surface/surface_cache.h"
 #include "tsun/terrain/registry.h"
+#include "tsun/terrain/terrain_cache.h"
 #include "tsun/version.h"
 
 namespace fs = std::filesystem;
@@ -187,7 +188,12 @@ int run_render(const RenderOptions& o) {
   const ColourManager colour(ocio);
   Progress progress(Progress::parse(o.progress, isatty(STDOUT_FILENO)));
   setup.done("scene");
-  const Terrain terrain = load_terrain(readers, scene.terrain, log);
+  // The shot's cache: the meshed terrain, the paper sheet and the shadow map.
+  std::optional<ShotCache> shot_cache;
+  if (std::string folder = shot_cache_folder_or_none(o.cache, log); !folder.empty())
+    shot_cache = ShotCache{std::move(folder), log};
+  const Terrain terrain =
+      cached_terrain(readers, scene.terrain, shot_cache ? shot_cache->folder : "", log);
   setup.done("terrain");
   // The progress only rises (a frame's write finishes while the next one renders; a first
   // render's surface analysis reports from its own thread).
@@ -237,9 +243,6 @@ int run_render(const RenderOptions& o) {
                      return static_cast<const SurfaceAnalysis*>(&surface);
                    }).share();
   }
-  std::optional<ShotCache> shot_cache;
-  if (std::string folder = shot_cache_folder_or_none(o.cache, log); !folder.empty())
-    shot_cache = ShotCache{std::move(folder), log};
   {
     const auto t0 = std::chrono::steady_clock::now();
     made_shot.emplace(scene, terrain, styles, colour, shot_cache ? &*shot_cache : nullptr);
@@ -427,7 +430,9 @@ int run_prepare(const RenderOptions& o) {
     check_folder(o.cache, "cache");
     refuse_to_overwrite(o.cache, inputs);
   }
-  const Terrain terrain = load_terrain(readers, scene.terrain, log);
+  // The meshed terrain into the shot's cache as well, for the farm's tasks to read.
+  const std::string shot_folder = shot_cache_folder_or_none(o.cache, log);
+  const Terrain terrain = cached_terrain(readers, scene.terrain, shot_folder, log);
   const SurfaceParams params = surface_params_from(scene.surface);
   const uint64_t key = surface_cache_key(terrain.mesh, params);
   const std::string path = surface_cache_path(o.cache, key);
@@ -446,9 +451,9 @@ int run_prepare(const RenderOptions& o) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // The shot's paper sheet (at its frames' size) and shadow map too, made as a render makes
   // them: a farm's tasks then only read them.
-  if (std::string folder = shot_cache_folder_or_none(o.cache, log); !folder.empty()) {
+  if (!shot_folder.empty()) {
     progress.update(0.9, "paper sheet and shadow map");
-    const ShotCache shot_cache{std::move(folder), log};
+    const ShotCache shot_cache{shot_folder, log};
     const ColourManager colour(find_ocio_config(""));
     const Shot shot(scene, terrain, styles, colour, &shot_cache);
   }
@@ -628,7 +633,7 @@ int main(int argc, char** argv) {
   CLI::App* info =
       app.add_subcommand("info", "describe a scene, a terrain, a surface cache or an output EXR");
   info->add_option("FILE", info_file,
-                   "scene, terrain, .tsurf, .tpaper or .tshadow cache, or EXR file")
+                   "scene, terrain, .tsurf, .tpaper, .tshadow or .tmesh cache, or EXR file")
       ->required();
   add_threads(info);
 

@@ -31,7 +31,8 @@ inline nlohmann::json terrain_json(const Terrain& t) {
           {"seconds", t.seconds.read + t.seconds.subdivide + t.seconds.mesh},
           {"read_seconds", t.seconds.read},
           {"subdivide_seconds", t.seconds.subdivide},
-          {"mesh_seconds", t.seconds.mesh}};
+          {"mesh_seconds", t.seconds.mesh},
+          {"from_cache", t.from_cache}};
 }
 
 // Seconds since this process started (the kernel's start time, to its 10 ms tick): what the

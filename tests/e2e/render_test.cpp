@@ -283,9 +283,9 @@ TEST(Prepare, RenderUsesTheCacheRebuildsAStaleOneAndDistrustsACorruptOne) {
 
 // `--cache DIR`, a folder that exists, holds the caches under their own names: `tsun prepare`
 // writes the surface analysis there (it once tried to rename the file over the folder after the
-// whole analysis, and failed), the paper sheet and shadow map beside it, and a render reads all
-// three from there. Its --progress rises to 100%, and so does a first render's while it makes
-// the analysis.
+// whole analysis, and failed), the meshed terrain, paper sheet and shadow map beside it, and a
+// render reads all four from there. Its --progress rises to 100%, and so does a first render's
+// while it makes the analysis.
 TEST(Prepare, CacheGivenAsAFolderKeepsTheFilesInIt) {
   auto dir = testing::temp_folder();
   const fs::path folder = dir / "caches";
@@ -308,11 +308,13 @@ TEST(Prepare, CacheGivenAsAFolderKeepsTheFilesInIt) {
   std::vector<std::string> made;
   for (const auto& f : fs::directory_iterator(folder)) made.push_back(f.path().filename());
   std::sort(made.begin(), made.end());
-  ASSERT_EQ(made.size(), 3u);
+  ASSERT_EQ(made.size(), 4u);
   EXPECT_EQ(made[0].rfind("paper-", 0), 0u) << made[0];
   EXPECT_EQ(made[1].rfind("shadow-", 0), 0u) << made[1];
   EXPECT_EQ(made[2].rfind("surface-", 0), 0u) << made[2];
   EXPECT_EQ(fs::path(made[2]).extension(), ".tsurf");
+  EXPECT_EQ(made[3].rfind("terrain-", 0), 0u) << made[3];
+  EXPECT_EQ(fs::path(made[3]).extension(), ".tmesh");
   // A render with the ridge layer, which needs the analysis, from the caches in `cache`.
   auto render = [&](const fs::path& cache, const std::string& exr) {
     return run("render " + sample_scene() + " -f 1" + size +
@@ -326,6 +328,7 @@ TEST(Prepare, CacheGivenAsAFolderKeepsTheFilesInIt) {
   EXPECT_NE(r.err.find("surface analysis from " + (folder / made[2]).string()), std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find("paper sheet from " + folder.string()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("terrain from " + (folder / made[3]).string()), std::string::npos) << r.err;
   // A first render (an empty cache folder) makes the analysis while its frame waits for it, and
   // the progress moves while it does: between the frame's view (22%) and its strokes (45%).
   const fs::path empty = dir / "empty";
@@ -362,8 +365,9 @@ TEST(Render, WithoutAUsableCacheFolderThePaperSheetIsMadeAndSaid) {
   EXPECT_NE(err.find("made for this process only"), std::string::npos) << err;
 }
 
-// `tsun prepare` makes the shot's paper sheet and shadow map beside the surface cache, and a
-// render at that size reads them: the frame is the one a render making its own gives, to the bit.
+// `tsun prepare` makes the shot's meshed terrain, paper sheet and shadow map beside the surface
+// cache, and a render at that size reads them: the frame is the one a render making its own
+// gives, to the bit.
 TEST(Prepare, MakesThePaperSheetAndShadowMapThatRendersThenRead) {
   auto dir = testing::temp_folder();
   const std::string cache = (dir / "li.tsurf").string();
@@ -390,18 +394,26 @@ TEST(Prepare, MakesThePaperSheetAndShadowMapThatRendersThenRead) {
   EXPECT_EQ(map_info.status, 0) << map_info.err;
   EXPECT_NE(map_info.out.find("checksum good"), std::string::npos) << map_info.out;
   EXPECT_NE(map_info.out.find("light from"), std::string::npos) << map_info.out;
+  const std::vector<fs::path> meshes = files_ending(".tmesh");
+  ASSERT_EQ(meshes.size(), 1u);
+  Result mesh_info = run("info " + meshes[0].string(), dir);
+  EXPECT_EQ(mesh_info.status, 0) << mesh_info.err;
+  EXPECT_NE(mesh_info.out.find("checksum good"), std::string::npos) << mesh_info.out;
+  EXPECT_NE(mesh_info.out.find("837218 triangles"), std::string::npos) << mesh_info.out;
   const std::string render = "render " + sample_scene() + " -f 1" + size +
                              " --set output.preview= --progress none --cache " + cache;
   Result read = run(render + " -o " + (dir / "a.exr").string(), dir);
   ASSERT_EQ(read.status, 0) << read.err;
   EXPECT_NE(read.err.find("paper sheet from " + dir.string()), std::string::npos) << read.err;
   EXPECT_NE(read.err.find("shadow map from " + dir.string()), std::string::npos) << read.err;
+  EXPECT_NE(read.err.find("terrain from " + meshes[0].string()), std::string::npos) << read.err;
   setenv("TSUN_SHOT_CACHE_DIR", "none", 1);
   Result made = run(render + " -o " + (dir / "b.exr").string(), dir);
   unsetenv("TSUN_SHOT_CACHE_DIR");
   ASSERT_EQ(made.status, 0) << made.err;
   EXPECT_EQ(made.err.find("paper sheet"), std::string::npos) << made.err;
   EXPECT_EQ(made.err.find("shadow map"), std::string::npos) << made.err;
+  EXPECT_EQ(made.err.find("terrain"), std::string::npos) << made.err;
   EXPECT_EQ(read_exr(dir / "a.exr").pixels, read_exr(dir / "b.exr").pixels);
   // A damaged sheet is bad input to `tsun info`, and a render makes its own again.
   testing::flip_bits(sheets[0], std::streamoff(fs::file_size(sheets[0]) / 2), 1);

@@ -14,7 +14,8 @@ enum class CacheState { Valid, Missing, Stale, Corrupt };
 // others). Not made here: a cache's writer makes it.
 std::string default_cache_folder();
 
-// Where a render keeps what its shot makes once (the paper sheet, the shadow map):
+// Where a render keeps what its shot makes once (the meshed terrain, the paper sheet, the shadow
+// map):
 // $TSUN_SHOT_CACHE_DIR if set ("none": nowhere, made by each process; for shared storage slower
 // to read than they are to make), else beside the surface cache (the folder of
 // `surface_cache_file` when the command line gave one, that folder itself when it gave a folder,

@@ -1,6 +1,10 @@
 #include "tsun/core/hash.h"
 
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
 #include <cstring>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -21,6 +25,17 @@ uint64_t checksum64(const void* data, size_t size, uint64_t seed) {
   for (; i < size; ++i) h = (h ^ bytes[i]) * 0x100000001b3ull;
   h ^= h >> 33;
   return h * 0xff51afd7ed558ccdull;
+}
+
+uint64_t parallel_checksum64(const void* data, size_t size, uint64_t seed) {
+  constexpr size_t kChunk = size_t(4) << 20;
+  const size_t chunks = (size + kChunk - 1) / kChunk;
+  std::vector<uint64_t> sums(chunks);
+  tbb::parallel_for(size_t(0), chunks, [&](size_t c) {
+    const size_t begin = c * kChunk, n = std::min(kChunk, size - begin);
+    sums[c] = checksum64(static_cast<const char*>(data) + begin, n, c);
+  });
+  return checksum64(sums.data(), sums.size() * sizeof(uint64_t), seed ^ size);
 }
 
 }  // namespace tsun

@@ -28,4 +28,8 @@ class ContentHash {
 // and lost bytes; it is not a content name).
 uint64_t checksum64(const void* data, size_t size, uint64_t seed = 0);
 
+// checksum64 of a large block, 4 MiB chunks on every thread, the chunks' sums then summed in
+// order: the same value on any thread count (though not checksum64's of the same bytes).
+uint64_t parallel_checksum64(const void* data, size_t size, uint64_t seed = 0);
+
 }  // namespace tsun

@@ -13,6 +13,7 @@ struct Terrain {
   struct Seconds {
     double read = 0, subdivide = 0, mesh = 0;
   } seconds;
+  bool from_cache = false;  // read back from its cache (terrain_cache.h), not loaded
 };
 
 Terrain load_terrain(const TerrainReaderRegistry& readers, const TerrainSettings& settings,

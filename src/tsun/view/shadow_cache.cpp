@@ -1,9 +1,7 @@
 #include "tsun/view/shadow_cache.h"
 
 #include <fmt/format.h>
-#include <tbb/parallel_for.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -29,19 +27,6 @@ struct Header {
   uint64_t sum;      // checksum64 of the depths
 };
 
-// A block's checksum, a chunk at a time in parallel (a fixed chunk size, so the same on any
-// thread count), the chunks' sums then summed in order.
-uint64_t parallel_checksum(const void* data, size_t bytes, uint64_t seed) {
-  constexpr size_t kChunk = size_t(4) << 20;
-  const size_t chunks = (bytes + kChunk - 1) / kChunk;
-  std::vector<uint64_t> sums(chunks);
-  tbb::parallel_for(size_t(0), chunks, [&](size_t c) {
-    const size_t begin = c * kChunk, size = std::min(kChunk, bytes - begin);
-    sums[c] = checksum64(static_cast<const char*>(data) + begin, size, c);
-  });
-  return checksum64(sums.data(), sums.size() * sizeof(uint64_t), seed ^ bytes);
-}
-
 // A small terrain whose map changes when the way maps are made does.
 uint64_t recipe_fingerprint(const V3d& towards_light) {
   TriangleMesh m;
@@ -64,9 +49,9 @@ uint64_t recipe_fingerprint(const V3d& towards_light) {
 
 uint64_t shadow_cache_key(const TriangleMesh& mesh, const V3d& towards_light, int size) {
   uint64_t h =
-      parallel_checksum(mesh.positions.data(), mesh.positions.size() * sizeof(V3f), kVersion);
-  h = parallel_checksum(mesh.triangles.data(), mesh.triangles.size() * sizeof(mesh.triangles[0]),
-                        h);
+      parallel_checksum64(mesh.positions.data(), mesh.positions.size() * sizeof(V3f), kVersion);
+  h = parallel_checksum64(mesh.triangles.data(), mesh.triangles.size() * sizeof(mesh.triangles[0]),
+                          h);
   const double light[3] = {towards_light.x, towards_light.y, towards_light.z};
   h = checksum64(light, sizeof light, h ^ uint64_t(size));
   const uint64_t recipe = recipe_fingerprint(towards_light);
