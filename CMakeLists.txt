@@ -25,8 +25,8 @@ add_library(tsun_core STATIC
   src/tsun/core/cache_folder.cpp
   src/tsun/core/cache_file.cpp
   src/tsun/core/huge_pages.cpp
+  src/tsun/core/image_io.cpp
   src/tsun/core/path.cpp
-  src/tsun/core/image_file.cpp
   src/tsun/core/budget.cpp
   src/tsun/core/params.cpp
   src/tsun/core/yaml_reader.cpp
@@ -43,7 +43,6 @@ add_library(tsun_core STATIC
   src/tsun/scene/gltf_file.cpp
   src/tsun/terrain/mesh.cpp
   src/tsun/terrain/height_grid.cpp
-  src/tsun/terrain/height_map_reader.cpp
   src/tsun/terrain/ascii_grid_reader.cpp
   src/tsun/terrain/mesh_file_reader.cpp
   src/tsun/terrain/registry.cpp
@@ -71,16 +70,13 @@ add_library(tsun_core STATIC
   src/tsun/paper/diffusion.cpp
   src/tsun/paper/paper_setup.cpp
   src/tsun/paper/blot.cpp
-  src/tsun/picture/picture.cpp
   src/tsun/picture/contour.cpp
   src/tsun/picture/painting_mesh.cpp
   src/tsun/picture/texture_strokes.cpp
   src/tsun/picture/painting_file.cpp
   src/tsun/picture/picture_strokes.cpp
-  src/tsun/picture/mesh_guide.cpp
   src/tsun/output/colour.cpp
   src/tsun/output/atomic_file.cpp
-  src/tsun/output/exr_writer.cpp
   src/tsun/output/cryptomatte.cpp
   src/tsun/output/painting.cpp
   src/tsun/output/zip_deflate.cpp
@@ -97,9 +93,37 @@ target_compile_options(tsun_core PRIVATE -Wall -Wextra)
 set_source_files_properties(src/tsun/brush/hairy_brush.cpp src/tsun/brush/bristle_sums.cpp
                             PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 target_link_libraries(tsun_core PUBLIC
-  fmt::fmt yaml-cpp TBB::tbb Imath::Imath OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO
-  tsun_opensubdiv tsun_openmesh TIFF::TIFF TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
+  fmt::fmt yaml-cpp TBB::tbb Imath::Imath OpenColorIO::OpenColorIO
+  tsun_opensubdiv tsun_openmesh TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
   PkgConfig::ISAL PkgConfig::LIBDEFLATE ZLIB::ZLIB ${CMAKE_DL_LIBS})
+
+# The code that calls OpenImageIO (core/image_io.h): built into the module tsun_image.so, which
+# the command loads beside its own start, and linked straight into the tests and benchmarks
+# (tsun_link_image_code). Debian's OpenImageIO needs 260 libraries; the command no longer waits
+# for them before main.
+add_library(tsun_image_objects OBJECT
+  src/tsun/core/image_io_module.cpp
+  src/tsun/core/image_file.cpp
+  src/tsun/terrain/height_map_reader.cpp
+  src/tsun/picture/picture.cpp
+  src/tsun/picture/mesh_guide.cpp
+  src/tsun/output/exr_writer.cpp
+  src/cmd/info.cpp
+)
+set_target_properties(tsun_image_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(tsun_image_objects PRIVATE -Wall -Wextra)
+# libtiff (TIFF::TIFF): only to check TIFF height maps are complete; OpenImageIO reads them.
+# tsun_styles: `tsun info` lists the styles a scene names.
+target_link_libraries(tsun_image_objects PUBLIC tsun_core tsun_styles OpenImageIO::OpenImageIO TIFF::TIFF)
+add_library(tsun_image MODULE $<TARGET_OBJECTS:tsun_image_objects>)
+set_target_properties(tsun_image PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY
+                                                   ${CMAKE_BINARY_DIR}/lib/tsun)
+# tsun's own functions come from the executable that loads it (ENABLE_EXPORTS below).
+target_link_libraries(tsun_image PRIVATE OpenImageIO::OpenImageIO TIFF::TIFF OpenColorIO::OpenColorIO
+                      fmt::fmt TBB::tbb Imath::Imath)
+function(tsun_link_image_code target)
+  target_link_libraries(${target} PRIVATE tsun_image_objects)
+endfunction()
 # libFuzzer's coverage (TSUN_FUZZ, the sanitize preset) only where the fuzzers read input: the
 # parsers and readers. The rasteriser, brush, diffusion and styles stay without its comparison
 # tracing, so the sanitized test suite runs at ASan's speed.
@@ -130,14 +154,16 @@ function(tsun_precompile target)
   endif()
 endfunction()
 tsun_precompile(tsun_core)
+tsun_precompile(tsun_image_objects)
 set_source_files_properties(src/tsun/brush/hairy_brush.cpp src/tsun/brush/bristle_sums.cpp
                             PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 
 add_subdirectory(plugins/styles)
 
-add_executable(tsun src/cmd/main.cpp src/cmd/info.cpp src/cmd/progress.cpp src/cmd/output_paths.cpp
+add_executable(tsun src/cmd/main.cpp src/cmd/progress.cpp src/cmd/output_paths.cpp
   src/cmd/stroke.cpp src/cmd/drop.cpp src/cmd/paint2d.cpp
   src/cmd/stats_json.cpp)
+add_dependencies(tsun tsun_image)
 target_compile_options(tsun PRIVATE -Wall -Wextra)
 tsun_precompile(tsun)
 target_link_libraries(tsun PRIVATE tsun_styles tsun_core CLI11::CLI11 nlohmann_json::nlohmann_json
@@ -145,10 +171,11 @@ target_link_libraries(tsun PRIVATE tsun_styles tsun_core CLI11::CLI11 nlohmann_j
 # Plugins (plugins/loadable) take tsun's symbols from the executable.
 set_target_properties(tsun PROPERTIES ENABLE_EXPORTS ON)
 target_link_options(tsun PRIVATE -Wl,--whole-archive $<TARGET_FILE:tsun_core> -Wl,--no-whole-archive)
-tsun_startup_order(tsun)  # a quicker process start (cmake/StartupOrder.cmake)
+tsun_startup_order(tsun_image)  # a quicker load (cmake/StartupOrder.cmake)
 add_subdirectory(plugins/loadable)
 
 install(TARGETS tsun RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS tsun_image LIBRARY DESTINATION lib/tsun)  # lib/tsun beside bin/: image_io.cpp
 install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tsun/config)
 install(DIRECTORY samples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tsun/samples)
 

@@ -35,7 +35,7 @@ MATTE_PAIRS = 7  # alternating pairs for the mattes' cost
 FOUR = os.path.join(ROOT, "samples", "li_river", "li_river_tsun.yaml")
 OUTLINE = os.path.join(ROOT, "samples", "li_river", "li_river.yaml")
 
-SETUP = ["before_main", "scene", "read", "subdivide", "mesh", "shot", "surface"]
+SETUP = ["before_main", "image_library", "scene", "read", "subdivide", "mesh", "shot", "surface"]
 FRAME = ["view", "strokes", "brush", "diffusion", "compose"]
 STAGES = SETUP + FRAME + ["write"]
 
@@ -95,7 +95,9 @@ def render(name, scene, args, cache, fresh=False, threads=0):
     setup = s["setup_seconds"]
     t = s["terrain"]
     row = {"case": name, "triangles": t["triangles"], "whole": whole, "peak_mib": peak,
-           "before_main": setup["before_main"], "scene": setup["scene"],
+           "before_main": setup["before_main"],
+           # OpenImageIO's load, beside the frame (core/image_io.h): not added to `outside`.
+           "image_library": setup.get("image_library", 0.0), "scene": setup["scene"],
            "read": t["read_seconds"], "subdivide": t["subdivide_seconds"],
            "mesh": t["mesh_seconds"], "shot": setup["shot"], "surface": setup["surface"]}
     for k in FRAME + ["write"]:
@@ -329,7 +331,9 @@ def main():
         lines.append("| " + " | ".join(cells) + " |")
     lines.append("")
     lines.append("Seconds; `outside` is the share of the whole command spent outside the frame "
-                 "itself (view, strokes, brush, diffusion, compose).")
+                 "itself (view, strokes, brush, diffusion, compose). `image_library` is "
+                 "OpenImageIO's load on a thread of its own beside the frame: on 2 cores the "
+                 "frame's stages include what it took from them.")
     lines.append("")
     lines.append(f"- `tsun prepare` at level 1 ({prep['triangles'] / 1e6:.2f} M triangles): "
                  f"{prep['whole']:.2f} s whole (analysis {prep['analysis']:.2f} s, cache write "
@@ -345,6 +349,8 @@ def main():
             continue
         exps = []
         for k in STAGES + ["frame", "whole"]:
+            if k == "image_library":  # a fixed cost, not the frame's work
+                continue
             e = slope(xs, [r[k] for r in rs])
             if e is not None:
                 exps.append(f"{k} {e:.2f}")

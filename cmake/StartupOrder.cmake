@@ -1,4 +1,6 @@
-# Process start, which every farm task pays before its frame.
+# Loading OpenImageIO, which every farm task pays beside its frame: the module tsun_image.so
+# (core/image_io.h), loaded on a thread of its own, binds what the executable once bound
+# before main, so the order below is the module's.
 #
 # Debian's OpenImageIO needs 266 shared libraries (OpenCV, GDAL, OpenVDB, DCMTK, FFmpeg ...), and
 # Debian builds most of them to be bound at load (BIND_NOW): ld.so resolves 157,000 symbols before

@@ -11,6 +11,7 @@ target_compile_definitions(tsun_unit_tests PRIVATE TSUN_SOURCE_DIR="${CMAKE_SOUR
   TSUN_TEST_CACHE_DIR="${TSUN_TEST_CACHE_DIR}")
 target_include_directories(tsun_unit_tests PRIVATE support)
 target_link_libraries(tsun_unit_tests PRIVATE tsun_styles tsun_core GTest::gtest GTest::gtest_main)
+tsun_link_image_code(tsun_unit_tests)
 tsun_precompile(tsun_unit_tests <gtest/gtest.h> <OpenImageIO/imageio.h>)
 # With the precompiled header GCC 12 inlines differently and reports a std::string copy of
 # "more than PTRDIFF_MAX bytes" in two tests (its known -Wstringop-overflow false positive).
@@ -32,6 +33,7 @@ target_compile_definitions(tsun_e2e_tests PRIVATE
 target_include_directories(tsun_e2e_tests PRIVATE support)
 target_link_libraries(tsun_e2e_tests PRIVATE tsun_core GTest::gtest GTest::gtest_main
   nlohmann_json::nlohmann_json)
+tsun_link_image_code(tsun_e2e_tests)
 tsun_precompile(tsun_e2e_tests <gtest/gtest.h> <OpenImageIO/imageio.h>)
 add_dependencies(tsun_e2e_tests tsun)
 # Seconds an end-to-end test may take (the sanitize preset allows more: ASan is slower).

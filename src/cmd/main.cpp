@@ -1,6 +1,5 @@
 // The tsun command. Exit status: 0 success, 2 bad input or usage (nothing written), 1 any
 // other failure. Errors: one line on stderr, "tsun: error: FILE:LINE:COL: what is wrong".
-#include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 #include <sys/resource.h>
 #include <tbb/global_control.h>
@@ -20,7 +19,6 @@
 #include <optional>
 
 #include "drop.h"
-#include "info.h"
 #include "output_paths.h"
 #include "paint2d.h"
 #include "progress.h"
@@ -28,7 +26,7 @@
 #include "stroke.h"
 #include "tsun/brush/brush_params.h"
 #include "tsun/core/huge_pages.h"
-#include "tsun/core/image_file.h"
+#include "tsun/core/image_io.h"
 #include "tsun/output/atomic_file.h"
 #include "tsun/output/colour.h"
 #include "tsun/output/zip_deflate.h"
@@ -61,6 +59,7 @@ struct RenderOptions {
   std::string cache;
   std::vector<std::string> sets;
   std::vector<std::string> plugin_paths;
+  int threads = 0;  // --threads (0: all cores)
 };
 
 Log make_log();
@@ -85,25 +84,6 @@ double peak_memory_mb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   return u.ru_maxrss / 1024.0;
-}
-
-// A frame written by tsun is complete or absent (atomic rename); still, make sure it opens.
-bool complete_exr(const std::string& path) {
-  if (!fs::exists(path)) return false;
-  auto in = OIIO::ImageInput::create("openexr");
-  OIIO::ImageSpec spec;
-  const bool ok = in && in->open(path, spec) && spec.width > 0;
-  OIIO::geterror();  // a broken frame is re-rendered; its message is not printed at exit
-  return ok;
-}
-
-bool complete_preview(const std::string& path) {
-  if (!fs::exists(path)) return false;
-  try {
-    return open_image_file(path, "the preview")->spec().width > 0;
-  } catch (const InputError&) {
-    return false;
-  }
 }
 
 std::vector<Override> overrides_of(const RenderOptions& o) {
@@ -251,6 +231,10 @@ int run_render(const RenderOptions& o) {
   Shot& shot = *made_shot;
   if (surface_read.valid()) shot.set_surface(surface_read);
   setup.done({{"shot", shot_seconds}});
+  // OpenImageIO loads beside the frames, which need it only to write. Not before: while the
+  // loader binds its libraries no thread can be started, and the set-up above starts two (the
+  // diffusion's planes, the surface's read).
+  start_loading_image_io(o.threads);
 
   nlohmann::json stats;
   stats["tsun_version"] = TSUN_VERSION;
@@ -290,8 +274,8 @@ int run_render(const RenderOptions& o) {
     std::string label = fmt::format("frame {} ({}/{})", frame, i + 1, frames.size());
     // A frame is done when its EXR and its preview both landed (a kill between the two left
     // the EXR alone, and the frame was never finished).
-    if (o.skip_existing && complete_exr(path) &&
-        (preview_path.empty() || complete_preview(preview_path))) {
+    if (o.skip_existing && image_io().complete_exr(path) &&
+        (preview_path.empty() || image_io().complete_preview(preview_path))) {
       finish_write();
       progress.line(fmt::format("skipped {} (exists)", path));
       advance(double(i + 1) / frames.size(), label);
@@ -348,6 +332,11 @@ int run_render(const RenderOptions& o) {
         surface_read.valid() &&
         surface_read.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
     stats["setup_seconds"]["surface"] = surface_done ? surface_seconds : 0.0;
+    // OpenImageIO's load ran beside the frames (on a core they could have used, on a machine
+    // with few); the frames waited for it only where `image_library_wait` says.
+    const ImageIoTimes image_library = image_io_times();
+    stats["setup_seconds"]["image_library"] = image_library.load_seconds;
+    stats["setup_seconds"]["image_library_wait"] = image_library.waited_seconds;
     stats["process_seconds"] = seconds_since_process_start();
     write_stats(o.stats, stats);
   }
@@ -671,16 +660,16 @@ int main(int argc, char** argv) {
     if (threads > 0) {
       limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                     threads);
-      // OpenImageIO's and OpenEXR's own pools (EXR compression) keep to the count too: a farm
-      // slot of one core gets one.
-      OIIO::attribute("threads", threads);
-      OIIO::attribute("exr_threads", threads);
     }
-    // Refuse absurd images before a decoder allocates them (OpenEXR 3.1 has heap CVEs).
-    OIIO::attribute("limits:imagesize_MB", 8192);
+    // The commands that read or write images start loading OpenImageIO now, beside their own
+    // start (core/image_io.h); its pools keep to the thread count too. A render starts it once
+    // its threads are made (run_render).
+    if (*render) check_image_io();
+    if (*prepare || *info || *stroke || *drop || *paint2d) start_loading_image_io(threads);
+    ro.threads = threads;
     if (*render) return run_render(ro);
     if (*prepare) return run_prepare(po);
-    if (*info) return run_info(info_file);
+    if (*info) return image_io().run_info(info_file);
     if (*stroke) return run_stroke(so);
     if (*drop) return run_drop(dopt);
     if (*paint2d) return run_paint2d(p2);

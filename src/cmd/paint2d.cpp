@@ -7,9 +7,9 @@
 #include "output_paths.h"
 #include "stats_json.h"
 #include "tsun/core/error.h"
+#include "tsun/core/image_io.h"
 #include "tsun/output/colour.h"
 #include "tsun/output/painting.h"
-#include "tsun/picture/mesh_guide.h"
 #include "tsun/picture/picture_strokes.h"
 #include "tsun/render/ink.h"
 #include "tsun/version.h"
@@ -36,7 +36,7 @@ int run_paint2d(const Paint2dOptions& o) {
 
   const PictureStrokes strokes = picture_strokes(file);
   if (!o.mesh.empty()) {
-    write_mesh_guide(o.mesh, file, strokes);
+    image_io().write_mesh_guide(o.mesh, file, strokes);
     fmt::print("wrote {}\n", o.mesh);
   }
   const Grid<float>& lightness = file.picture.lightness;

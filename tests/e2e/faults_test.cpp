@@ -208,5 +208,50 @@ TEST(Faults, UnwritableFolderFailsWithStatusOne) {
   EXPECT_FALSE(fs::exists("/proc/tsun_f.exr"));
 }
 
+// The executable finds the code that calls OpenImageIO (lib/tsun/tsun_image.so) beside its
+// bin/, as installed. Without it, or with a file that is not this build's module, a render says
+// so before it paints anything (status 1, the path named, no frame); with it copied beside, the
+// copied executable renders.
+TEST(Faults, AnExecutableWithoutItsImageModuleSaysSoAndWritesNothing) {
+  auto dir = testing::temp_folder();
+  const fs::path built(TSUN_BINARY);
+  const fs::path module = built.parent_path().parent_path() / "lib" / "tsun" / "tsun_image.so";
+  ASSERT_TRUE(fs::exists(module));
+  fs::create_directories(dir / "bin");
+  fs::copy_file(built, dir / "bin" / "tsun");
+  const fs::path copied_module = dir / "lib" / "tsun" / "tsun_image.so";
+  auto render = [&](const std::string& out) {
+    const std::string cmd = "cd '" + dir.string() + "' && TSUN_CACHE_DIR='" +
+                            (dir / "cache").string() + "' '" + (dir / "bin" / "tsun").string() +
+                            "' render " + sample_scene() + " -f 1 -o " + out + kShot +
+                            " 2>err.txt >/dev/null";
+    const int raw = std::system(cmd.c_str());
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  };
+  auto err = [&] { return testing::read_bytes(dir / "err.txt"); };
+
+  EXPECT_EQ(render("missing.exr"), 1);
+  EXPECT_NE(err().find("tsun: error: cannot load tsun's image module: " + copied_module.string() +
+                       " is missing"),
+            std::string::npos)
+      << err();
+  EXPECT_EQ(err().find("making"), std::string::npos) << "it worked first: " << err();
+  EXPECT_FALSE(fs::exists(dir / "missing.exr"));
+
+  // A shared library that is not tsun's module (the C library's math).
+  fs::create_directories(copied_module.parent_path());
+  fs::copy_file("/lib/x86_64-linux-gnu/libm.so.6", copied_module);
+  EXPECT_EQ(render("foreign.exr"), 1);
+  EXPECT_NE(err().find(copied_module.string() + " is not the image module of this tsun"),
+            std::string::npos)
+      << err();
+  EXPECT_FALSE(fs::exists(dir / "foreign.exr"));
+
+  fs::copy_file(module, copied_module, fs::copy_options::overwrite_existing);
+  EXPECT_EQ(render("f.exr"), 0) << err();
+  EXPECT_TRUE(complete_exr(dir / "f.exr"));
+  EXPECT_TRUE(temporaries_in(dir).empty());
+}
+
 }  // namespace
 }  // namespace tsun::e2e

@@ -7,6 +7,7 @@
 #include <exception>
 
 #include "tsun/core/hash.h"
+#include "tsun/core/image_io.h"
 #include "tsun/output/colour.h"
 
 namespace tsun {
@@ -62,21 +63,21 @@ void write_painting(const Painting& p, const std::vector<ExrChannel>& extra,
   if (!preview_path.empty())
     making.run([&] {
       try {
-        preview = encode_preview(preview_path, p.width(), p.height(), p.r.data(), p.g.data(),
-                                 p.b.data(), colour);
+        preview = image_io().encode_preview(preview_path, p.width(), p.height(), p.r.data(),
+                                            p.g.data(), p.b.data(), colour);
       } catch (...) {
         preview_error = std::current_exception();
       }
     });
   try {
-    write_exr(path, p.width(), p.height(), channels, h, groups);
+    image_io().write_exr(path, p.width(), p.height(), channels, h, groups);
   } catch (...) {
     making.wait();
     throw;
   }
   making.wait();
   if (preview_error) std::rethrow_exception(preview_error);
-  if (!preview_path.empty()) write_preview_file(preview_path, preview);
+  if (!preview_path.empty()) image_io().write_preview_file(preview_path, preview);
 }
 
 }  // namespace tsun

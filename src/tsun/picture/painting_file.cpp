@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "tsun/core/budget.h"
+#include "tsun/core/image_io.h"
 
 #include <fmt/format.h>
 
@@ -60,7 +61,7 @@ PaintingFile load_painting_file(const std::string& path, const ColourManager& co
           root["colorspace"], "colorspace",
           fmt::format("the OCIO config {} has no colour space '{}'", colour.config_path(), space));
   }
-  out.picture = load_picture(picture, space, colour);
+  out.picture = image_io().load_picture(picture, space, colour);
   const int W = out.picture.lightness.width(), H = out.picture.lightness.height();
   // The sheet is the picture's size: a float per papel for the three layers and about 16 more.
   if (const double mb = double(W) * H * 4 * (16 + 3) / (1024.0 * 1024); mb > max_memory_mb())

@@ -1,6 +1,5 @@
 #include "tsun/style/streamline_strokes.h"
 
-#include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
 
@@ -9,7 +8,7 @@
 #include <tuple>
 
 #include "tsun/core/error.h"
-#include "tsun/core/image_file.h"
+#include "tsun/core/image_io.h"
 #include "tsun/core/random.h"
 
 namespace tsun {
@@ -47,19 +46,7 @@ Region region_from(const ParamSet& p) {
   r.min_slope = p.real("min_slope"), r.max_slope = p.real("max_slope");
   r.ridges_only = p.has("ridges_only") && p.boolean("ridges_only");
   if (const std::string& file = p.path("mask"); !file.empty()) {
-    auto in = open_image_file(file, "the mask");
-    const OIIO::ImageSpec& spec = in->spec();
-    if (spec.width < 1 || spec.height < 1 || spec.width > 16384 || spec.height > 16384)
-      throw InputError({file, 0, 0}, fmt::format("the mask is {} x {}; tsun reads masks up to "
-                                                 "16384 x 16384",
-                                                 spec.width, spec.height));
-    // Only the first channel is used: only it is read, whatever the channel count.
-    std::vector<float> pixels(size_t(spec.width) * spec.height);
-    if (!in->read_image(0, 0, 0, 1, OIIO::TypeDesc::FLOAT, pixels.data()))
-      throw InputError({file, 0, 0}, fmt::format("cannot read the mask: {}", in->geterror()));
-    auto mask = std::make_shared<Grid<float>>(spec.width, spec.height, 0.0f);
-    for (size_t i = 0; i < mask->size(); ++i) mask->data()[i] = pixels[i];
-    r.mask = std::move(mask);
+    r.mask = image_io().read_mask(file);
   }
   return r;
 }

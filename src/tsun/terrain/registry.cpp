@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "tsun/core/error.h"
+#include "tsun/core/image_io.h"
 #include "tsun/core/path.h"
 #include "tsun/scene/scene.h"
 #include "tsun/terrain/readers.h"
@@ -44,7 +45,12 @@ TerrainData read_gltf_terrain(const TerrainSettings& settings, const Log&) {
 
 TerrainReaderRegistry builtin_terrain_readers() {
   TerrainReaderRegistry registry;
-  registry.add({"height map", {".png", ".tif", ".tiff", ".exr"}, read_height_map});
+  // Through the image module (core/image_io.h): it may still be loading.
+  registry.add({"height map",
+                {".png", ".tif", ".tiff", ".exr"},
+                [](const TerrainSettings& s, const Log& log) {
+                  return image_io().read_height_map(s, log);
+                }});
   registry.add({"ESRI ASCII grid", {".asc"}, read_ascii_grid});
   registry.add({"mesh", {".obj", ".ply", ".off", ".stl"}, read_mesh_file});
   registry.add({"glTF", {".gltf", ".glb"}, read_gltf_terrain});
