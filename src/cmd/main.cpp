@@ -59,7 +59,6 @@ struct RenderOptions {
   std::string cache;
   std::vector<std::string> sets;
   std::vector<std::string> plugin_paths;
-  int threads = 0;  // --threads (0: all cores)
 };
 
 Log make_log();
@@ -234,7 +233,7 @@ int run_render(const RenderOptions& o) {
   // OpenImageIO loads beside the frames, which need it only to write. Not before: while the
   // loader binds its libraries no thread can be started, and the set-up above starts two (the
   // diffusion's planes, the surface's read).
-  start_loading_image_io(o.threads);
+  start_loading_image_io();
 
   nlohmann::json stats;
   stats["tsun_version"] = TSUN_VERSION;
@@ -665,8 +664,7 @@ int main(int argc, char** argv) {
     // start (core/image_io.h); its pools keep to the thread count too. A render starts it once
     // its threads are made (run_render).
     if (*render) check_image_io();
-    if (*prepare || *info || *stroke || *drop || *paint2d) start_loading_image_io(threads);
-    ro.threads = threads;
+    if (*prepare || *info || *stroke || *drop || *paint2d) start_loading_image_io();
     if (*render) return run_render(ro);
     if (*prepare) return run_prepare(po);
     if (*info) return image_io().run_info(info_file);

@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 #include <fmt/format.h>
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
@@ -75,10 +76,13 @@ void check_image_io() {
     throw Failure(fmt::format("cannot load tsun's image module: {} is missing", module_path()));
 }
 
-void start_loading_image_io(int threads) {
+void start_loading_image_io() {
   Loader& l = loader();
   const std::lock_guard<std::mutex> lock(l.mutex);
   if (l.module.valid()) return;
+  // As many threads as tsun's own (--threads, else the cores this process may run on).
+  const int threads =
+      int(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
   if (tsun_image_io) {  // linked in
     std::promise<Loaded> linked;
     const ImageIo* io = tsun_image_io(TSUN_VERSION, sizeof(ImageIo));
@@ -98,7 +102,7 @@ void start_loading_image_io(int threads) {
 }
 
 const ImageIo& image_io() {
-  start_loading_image_io(0);
+  start_loading_image_io();
   Loader& l = loader();
   std::shared_future<Loaded> module;
   {

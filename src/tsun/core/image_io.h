@@ -47,8 +47,8 @@ struct ImageIo {
   bool (*complete_preview)(const std::string& path);
   // `tsun info FILE` (cmd/info.h).
   int (*run_info)(const std::string& path);
-  // OpenImageIO's and OpenEXR's own thread pools keep to `threads` (0: as many as the machine
-  // has), and absurd images are refused before a decoder allocates them.
+  // OpenImageIO's and OpenEXR's own thread pools keep to `threads`, and absurd images are
+  // refused before a decoder allocates them.
   void (*configure)(int threads);
 };
 
@@ -57,8 +57,9 @@ struct ImageIo {
 void check_image_io();
 
 // Starts loading the module on a thread of its own, unless it is loaded or loading; OpenImageIO's
-// and OpenEXR's own pools then keep to `threads` (0: as many as the machine has).
-void start_loading_image_io(int threads);
+// and OpenEXR's own pools then keep to tsun's thread count (tbb::global_control's, which
+// --threads sets; else the cores this process may run on).
+void start_loading_image_io();
 
 // The module, once loaded (started here if it was not). Throws Failure when it cannot be loaded
 // (missing, or from another build of tsun), saying which file.

@@ -54,12 +54,10 @@ bool complete_preview(const std::string& path) {
 }
 
 void configure(int threads) {
-  if (threads > 0) {
-    // OpenImageIO's and OpenEXR's own pools (EXR compression) keep to the count too: a farm
-    // slot of one core gets one.
-    OIIO::attribute("threads", threads);
-    OIIO::attribute("exr_threads", threads);
-  }
+  // OpenImageIO's and OpenEXR's own pools (EXR compression) keep to tsun's count: a farm slot
+  // of one core gets one, a Slurm task on two cores of a large node two.
+  OIIO::attribute("threads", threads);
+  OIIO::attribute("exr_threads", threads);
   // Refuse absurd images before a decoder allocates them (OpenEXR 3.1 has heap CVEs).
   OIIO::attribute("limits:imagesize_MB", 8192);
 }
