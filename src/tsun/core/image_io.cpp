@@ -91,13 +91,19 @@ void start_loading_image_io() {
     l.module = linked.get_future().share();
     return;
   }
+  check_image_io();
+  // One thread (--threads 1): no helper thread, as elsewhere in tsun; the first image read or
+  // write loads it.
+  if (threads <= 1) {
+    l.module = std::async(std::launch::deferred, load_module, threads).share();
+    return;
+  }
   // While the loader maps and binds the module's libraries, glibc lets no other dlopen run and
   // no thread start (both take its TLS lock). TBB dlopens libraries of its own (tbbbind,
   // libiomp5) when it starts, and starts its workers from the thread whose loop first needs
   // them: so it starts here, first, with a loop of more tasks than threads.
   tbb::parallel_for(
       0, 4 * tbb::this_task_arena::max_concurrency(), [](int) {}, tbb::simple_partitioner());
-  check_image_io();
   l.module = std::async(std::launch::async, load_module, threads).share();
 }
 

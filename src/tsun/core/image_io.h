@@ -56,7 +56,8 @@ struct ImageIo {
 // command says so before its work.
 void check_image_io();
 
-// Starts loading the module on a thread of its own, unless it is loaded or loading; OpenImageIO's
+// Starts loading the module on a thread of its own, unless it is loaded or loading (with one
+// thread allowed, it is loaded by the first image read or write instead); OpenImageIO's
 // and OpenEXR's own pools then keep to tsun's thread count (tbb::global_control's, which
 // --threads sets; else the cores this process may run on).
 void start_loading_image_io();
