@@ -3,6 +3,7 @@
 #pragma once
 #include <sys/types.h>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <utility>
@@ -35,6 +36,28 @@ class CacheFileReader {
 // `magic`: "" when both are there, else why not ("truncated", "not a tsun <what>").
 std::string read_cache_header(const CacheFileReader& in, void* header, size_t bytes,
                               const char (&magic)[8], const std::string& what);
+
+// What a shot cache's header says of its file: Valid when its magic, format version and key are
+// this build's (the header is then read into `h`, whose `version` and `key` fields are checked);
+// Missing when there is no file; Stale, with `made_for` (what another key was made for) or the
+// format it has; Corrupt with why.
+struct CacheHeaderCheck {
+  CacheState state = CacheState::Missing;
+  std::string why;
+};
+template <typename Header>
+CacheHeaderCheck check_cache_header(const CacheFileReader& in, Header& h, const char (&magic)[8],
+                                    const std::string& what, uint32_t version, uint64_t key,
+                                    const std::string& made_for) {
+  if (!in.open()) return {};
+  if (std::string why = read_cache_header(in, &h, sizeof h, magic, what); !why.empty())
+    return {CacheState::Corrupt, why};
+  if (h.version != version)
+    return {CacheState::Stale, "format " + std::to_string(h.version) + ", this tsun writes " +
+                                   std::to_string(version)};
+  if (h.key != key) return {CacheState::Stale, made_for};
+  return {CacheState::Valid, {}};
+}
 
 // What became of a shot cache's file, said on the log: "<thing> from PATH" when it was used,
 // "making the <thing> into PATH" when it was missing, a warning when stale or corrupt.

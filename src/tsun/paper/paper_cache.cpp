@@ -66,20 +66,14 @@ PaperCacheRead read_paper_cache(const std::string& path, uint64_t key, int width
     return std::move(r);
   };
   const CacheFileReader in(path);
-  if (!in.open()) return r;  // Missing
   Header h{};
-  if (std::string why = read_cache_header(in, &h, sizeof h, kMagic, "paper cache"); !why.empty())
-    return corrupt(why);
-  if (h.version != kVersion || h.planes != kPlanes) {
-    r.state = CacheState::Stale;
-    r.why = fmt::format("format {}, this tsun writes {}", h.version, kVersion);
+  if (CacheHeaderCheck c =
+          check_cache_header(in, h, kMagic, "paper cache", kVersion, key, "made for other paper");
+      c.state != CacheState::Valid) {
+    r.state = c.state, r.why = std::move(c.why);
     return r;
   }
-  if (h.key != key) {
-    r.state = CacheState::Stale;
-    r.why = "made for other paper";
-    return r;
-  }
+  if (h.planes != kPlanes) return corrupt(fmt::format("{} planes, not {}", h.planes, kPlanes));
   PaperSheet& s = r.sheet;
   s.width = width, s.height = height, s.stride = PaperSheet::stride_for(width);
   const size_t n = s.grid_size();

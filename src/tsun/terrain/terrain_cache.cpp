@@ -137,15 +137,11 @@ TerrainCacheRead read_terrain_cache(const std::string& path, uint64_t key) {
     return std::move(r);
   };
   const CacheFileReader in(path);
-  if (!in.open()) return r;  // Missing
   Header h{};
-  if (std::string why = read_cache_header(in, &h, sizeof h, kMagic, "terrain cache"); !why.empty())
-    return corrupt(why);
-  if (h.version != kVersion || h.key != key) {
-    r.state = CacheState::Stale;
-    r.why = h.version != kVersion
-                ? fmt::format("format {}, this tsun writes {}", h.version, kVersion)
-                : "made for another terrain or settings";
+  if (CacheHeaderCheck c = check_cache_header(in, h, kMagic, "terrain cache", kVersion, key,
+                                              "made for another terrain or settings");
+      c.state != CacheState::Valid) {
+    r.state = c.state, r.why = std::move(c.why);
     return r;
   }
   // Counts a 24 GiB machine could hold, so the sizes below cannot overflow.

@@ -70,15 +70,11 @@ ShadowCacheRead read_shadow_cache(const std::string& path, uint64_t key) {
     return std::move(r);
   };
   const CacheFileReader in(path);
-  if (!in.open()) return r;  // Missing
   Header h{};
-  if (std::string why = read_cache_header(in, &h, sizeof h, kMagic, "shadow cache"); !why.empty())
-    return corrupt(why);
-  if (h.version != kVersion || h.key != key) {
-    r.state = CacheState::Stale;
-    r.why = h.version != kVersion
-                ? fmt::format("format {}, this tsun writes {}", h.version, kVersion)
-                : "made for another terrain or light";
+  if (CacheHeaderCheck c = check_cache_header(in, h, kMagic, "shadow cache", kVersion, key,
+                                              "made for another terrain or light");
+      c.state != CacheState::Valid) {
+    r.state = c.state, r.why = std::move(c.why);
     return r;
   }
   if (h.width < 2 || h.height < 2 || h.width > 65536 || h.height > 65536)
