@@ -3,6 +3,8 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -31,5 +33,11 @@ uint64_t checksum64(const void* data, size_t size, uint64_t seed = 0);
 // checksum64 of a large block, 4 MiB chunks on every thread, the chunks' sums then summed in
 // order: the same value on any thread count (though not checksum64's of the same bytes).
 uint64_t parallel_checksum64(const void* data, size_t size, uint64_t seed = 0);
+
+// The same sum of `size` bytes that are not in memory (a file's): `read(begin, n, into)` puts
+// the n bytes at `begin` into `into` and says whether it could; nothing when a read could not.
+std::optional<uint64_t> parallel_checksum64(
+    size_t size, uint64_t seed,
+    const std::function<bool(size_t begin, size_t n, char* into)>& read);
 
 }  // namespace tsun

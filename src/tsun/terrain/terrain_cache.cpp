@@ -61,22 +61,14 @@ uint64_t body_sum(const std::vector<std::pair<Byte*, size_t>>& blocks) {
   return h;
 }
 
-// The source file's bytes, 4 MiB at a time on every thread; nothing when it cannot be read.
+// The source file's bytes, read a piece at a time on every thread; nothing when it cannot be
+// read.
 std::optional<uint64_t> file_sum(const std::string& path) {
   const CacheFileReader in(path);
   if (!in.open() || in.size() < 0) return std::nullopt;
-  constexpr size_t kChunk = size_t(4) << 20;
-  const size_t size = size_t(in.size()), chunks = (size + kChunk - 1) / kChunk;
-  std::vector<uint64_t> sums(chunks);
-  std::vector<uint8_t> ok(chunks, 0);
-  tbb::parallel_for(size_t(0), chunks, [&](size_t c) {
-    const size_t begin = c * kChunk, n = std::min(kChunk, size - begin);
-    std::vector<char> bytes(n);
-    ok[c] = in.read_at(bytes.data(), n, off_t(begin)) == n;
-    sums[c] = checksum64(bytes.data(), n, c);
+  return parallel_checksum64(size_t(in.size()), 0, [&](size_t begin, size_t n, char* into) {
+    return in.read_at(into, n, off_t(begin)) == n;
   });
-  if (std::find(ok.begin(), ok.end(), 0) != ok.end()) return std::nullopt;
-  return checksum64(sums.data(), sums.size() * sizeof(uint64_t), size);
 }
 
 // The mesh this build makes of a small uneven grid at the settings' refinement: it changes when
